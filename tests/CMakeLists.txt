@@ -29,10 +29,13 @@ if(CURVAO_SANITIZE)
   list(APPEND CURVAO_SCRIPT_ENV "ASAN_OPTIONS=detect_leaks=0")
 endif()
 
-add_library(curvao_test_harness STATIC harness.c)
-target_link_libraries(curvao_test_harness PUBLIC curvao_tools ${CMOCKA_LIBRARIES})
+# The harness sees what the tools see: the public header, the GL layer and
+# the wings (it links them all through the bench wing).
+add_library(curvao_test_harness STATIC support/harness.c)
+target_link_libraries(curvao_test_harness PUBLIC curvao_bench curvao_reference
+                      curvao_gl_api ${CMOCKA_LIBRARIES})
 target_include_directories(curvao_test_harness PUBLIC ${CMOCKA_INCLUDE_DIR}
-                           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+                           ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_options(curvao_test_harness PRIVATE ${CURVAO_C_WARNINGS})
 
 function(curvao_test name)

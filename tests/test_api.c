@@ -4,7 +4,8 @@
  * gives, the caller's GL state is restored, and bad frames are refused. */
 #include "harness.h"
 
-#include "gl/glh.h"
+#include "glh.h"
+#include "gpu_shaders.h"
 
 #include <math.h>
 #include <setjmp.h>
@@ -80,21 +81,21 @@ static float *render_at(const char *spec, int w, int h, bool via_resize)
 {
     scene s;
     th_scene(k_scene, &s);
-    cli_view v;
+    pipe_view v;
     th_view(&s, w, h, &v);
-    cli_view small = v;
+    pipe_view small = v;
     small.width = via_resize ? w / 2 + 3 : w;
     small.height = via_resize ? h / 3 + 1 : h;
     cao_context *ao = th_create(spec, &s, &small);
     if (via_resize)
         assert_int_equal(cao_resize(ao, w, h), CAO_OK);
-    cao_frame f = cli_frame(&v);
+    cao_frame f = pipe_frame(&v);
     assert_int_equal(cao_render(ao, &f), CAO_OK);
     float *out = calloc((size_t)w * h, sizeof *out);
     assert_non_null(out);
     glh_read_texture(cao_output_texture(ao), GL_RED, w, h, 1, out);
     cao_destroy(ao);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     scene_free(&s);
     return out;
 }
@@ -121,12 +122,12 @@ static void test_gl_state_is_restored(void **state)
     (void)state;
     scene s;
     th_scene(k_scene, &s);
-    cli_view v;
+    pipe_view v;
     th_view(&s, 96, 64, &v);
     char err[256];
     cao_context *ao = th_create("hbao", &s, &v);
     GLuint prog =
-        glh_program("fullscreen.vert", "floor.frag", NULL, err, sizeof err);
+        glh_program(gpu_shader_find, "fullscreen.vert", "shade.frag", NULL, err, sizeof err);
     GLuint tex = glh_texture(GL_RGBA8, 8, 8);
     GLuint fbo = glh_framebuffer(&tex, 1, 0, err, sizeof err);
     GLuint vao = glh_empty_vao();
@@ -138,7 +139,7 @@ static void test_gl_state_is_restored(void **state)
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
-    cao_frame f = cli_frame(&v);
+    cao_frame f = pipe_frame(&v);
     assert_int_equal(cao_render(ao, &f), CAO_OK);
     GLint got, vp[4];
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &got);
@@ -170,7 +171,7 @@ static void test_gl_state_is_restored(void **state)
     glDeleteVertexArrays(1, &vao);
     assert_true(ctx_check("state test", err, sizeof err));
     cao_destroy(ao);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     scene_free(&s);
 }
 
@@ -179,11 +180,11 @@ static void test_bad_frames_are_refused(void **state)
     (void)state;
     scene s;
     th_scene(k_scene, &s);
-    cli_view v;
+    pipe_view v;
     th_view(&s, 64, 64, &v);
     char err[256];
     cao_context *ao = th_create("curv-ball:source=mesh", &s, &v);
-    cao_frame f = cli_frame(&v); /* this view has no curvature attachment */
+    cao_frame f = pipe_frame(&v); /* this view has no curvature attachment */
     assert_int_equal(cao_render(ao, &f), CAO_ERROR_INVALID_ARGUMENT);
     f.curvature_texture = v.gbuffer.depth_tex;
     f.depth_texture = 0;
@@ -195,7 +196,7 @@ static void test_bad_frames_are_refused(void **state)
 
     /* Refused calls explain themselves and leave the context usable. */
     ao = th_create("curv-ball", &s, &v);
-    f = cli_frame(&v);
+    f = pipe_frame(&v);
     GLuint small = glh_texture(GL_R16F, 32, 32);
     f.output_texture = small;
     assert_int_equal(cao_render(ao, &f), CAO_ERROR_INVALID_ARGUMENT);
@@ -207,12 +208,12 @@ static void test_bad_frames_are_refused(void **state)
     assert_non_null(strstr(cao_last_error(ao), "not a texture"));
     assert_int_equal(cao_resize(ao, 0, 10), CAO_ERROR_INVALID_ARGUMENT);
     assert_non_null(strstr(cao_last_error(ao), "cao_resize"));
-    f = cli_frame(&v);
+    f = pipe_frame(&v);
     assert_int_equal(cao_render(ao, &f), CAO_OK);
     assert_true(ctx_check("refused calls", err, sizeof err)); /* no GL error */
     glDeleteTextures(1, &small);
     cao_destroy(ao);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     scene_free(&s);
 }
 

@@ -6,7 +6,7 @@
  *     default 1-px tap and again at the smallest tap step that lifts the
  *     normal turn between taps above fp16 rounding (TAP_TURN_MIN);
  *   - curv-ball / curv-cap / curv-paper AO on the inside of a sphere against
- *     DESIGN.md section 2's closed forms, at step 1 and at that step;
+ *     docs/DESIGN.md section 2's closed forms, at step 1 and at that step;
  *   - every curvature pass against the C oracle (src/curvao_math.c) on the
  *     same rasterised G-buffer;
  *   - finite output in [0,1] and untouched background on corrupted
@@ -40,7 +40,7 @@
 enum { SEGMENTS = 256 };
 /* A pixel counts as interior when its 5x5 neighbourhood holds geometry
    whose depth is within this share of its own (the estimator's own edge
-   rule is 5 %: DESIGN.md section 3). */
+   rule is 5 %: docs/DESIGN.md section 3). */
 #define SILHOUETTE_PX 2
 /* Relative curvature tolerance on interior pixels (issue item 7). */
 #define CURV_TOLERANCE 0.02
@@ -172,7 +172,7 @@ static double shape_hit(const shape *s, vec3d o, vec3d d)
 }
 
 /* Principal curvatures at p on the shape, for the normal that faces the
-   eye, ordered k1 >= k2; convex < 0 (DESIGN.md section 1). */
+   eye, ordered k1 >= k2; convex < 0 (docs/DESIGN.md section 1). */
 static void shape_curvature(const shape *s, vec3d p, vec3d eye, double *k1,
                             double *k2)
 {
@@ -211,7 +211,7 @@ static void shape_curvature(const shape *s, vec3d p, vec3d eye, double *k1,
 }
 
 /* World-space ray through pixel (x, y), top row first. */
-static vec3d pixel_ray_world(const cli_view *v, int x, int y)
+static vec3d pixel_ray_world(const pipe_view *v, int x, int y)
 {
     float ndc_x = (2.0f * (float)x + 1.0f) / (float)v->width - 1.0f;
     float ndc_y = 1.0f - (2.0f * (float)y + 1.0f) / (float)v->height;
@@ -326,7 +326,7 @@ static case_result measure_case(const curv_case *c, int cam, int w, int h)
     memset(&r, 0, sizeof r);
     scene s;
     load_shape_scene(&c->shape, c->eye[cam], c->target[cam], 0.5f, &s);
-    cli_view v;
+    pipe_view v;
     th_view(&s, w, h, &v);
     float *depth = th_read_depth(&v);
     unsigned char *mask = th_interior_mask(depth, w, h, SILHOUETTE_PX);
@@ -371,7 +371,7 @@ static case_result measure_case(const curv_case *c, int cam, int w, int h)
     free(mask_safe);
     free(mask);
     free(depth);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     scene_free(&s);
     return r;
 }
@@ -449,7 +449,7 @@ static void test_curvature_of_analytic_shapes(void **state)
 
 /* ---- AO on the inside of a sphere ------------------------------------ */
 
-/* DESIGN.md section 2, eq. (2)+(5) with a = T_h: x = kappa T_h,
+/* docs/DESIGN.md section 2, eq. (2)+(5) with a = T_h: x = kappa T_h,
    theta = arccos(sqrt(x/2)), L = kappa (pi - theta - sin(2 theta)/2) / 4. */
 static double paper_occlusion(double kappa, double t_h)
 {
@@ -460,7 +460,7 @@ static double paper_occlusion(double kappa, double t_h)
 /* AO of spec on every pixel against expect: worst |error| <= tol and the
    mean within mean_tol. */
 static void check_uniform_ao(const char *spec, const scene *s,
-                             const cli_view *v, double expect, double tol,
+                             const pipe_view *v, double expect, double tol,
                              double mean_tol)
 {
     float *ao = th_run(s, v, spec);
@@ -492,7 +492,7 @@ static void test_ao_inside_sphere(void **state)
     for (int cam = 0; cam < 2; cam++) {
         scene s;
         load_shape_scene(&sph, eyes[cam], targets[cam], (float)radius, &s);
-        cli_view v;
+        pipe_view v;
         th_view(&s, AW, AH, &v);
         float *depth = th_read_depth(&v);
         unsigned char *all = malloc((size_t)AW * AH);
@@ -511,7 +511,7 @@ static void test_ao_inside_sphere(void **state)
             }
         free(all);
         free(depth);
-        cli_view_destroy(&v);
+        pipe_view_destroy(&v);
         scene_free(&s);
     }
 }
@@ -546,7 +546,7 @@ static void test_gpu_matches_oracle(void **state)
     enum { OW = 192, OH = 144 };
     scene s;
     th_scene(k_mixed_scene, &s);
-    cli_view v;
+    pipe_view v;
     th_view(&s, OW, OH, &v);
     float *depth_top = th_read_depth(&v), *normal_top = th_read_normals(&v);
     float *depth = flip_rows(depth_top, OW, OH, 1, 1);
@@ -640,7 +640,7 @@ static void test_gpu_matches_oracle(void **state)
     free(depth);
     free(normal_top);
     free(depth_top);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     scene_free(&s);
 }
 

@@ -44,7 +44,7 @@ static void test_plane_depth_is_analytic(void **state)
     (void)state;
     scene s;
     th_scene(k_plane, &s);
-    cli_view v;
+    pipe_view v;
     th_view(&s, W, H, &v);
     float *depth = th_read_depth(&v);
     /* The plane y = 0 in view space: normal n_v, n_v . p = c. */
@@ -77,7 +77,7 @@ static void test_plane_depth_is_analytic(void **state)
     assert_true(checked > W * H / 3);
     assert_true(worst < 1e-4);
     free(depth);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     scene_free(&s);
 }
 
@@ -86,7 +86,7 @@ static void test_sphere_normals_are_analytic(void **state)
     (void)state;
     scene s;
     th_scene(k_sphere, &s);
-    cli_view v;
+    pipe_view v;
     th_view(&s, W, H, &v);
     float *n = th_read_normals(&v);
     float *depth = th_read_depth(&v);
@@ -123,7 +123,7 @@ static void test_sphere_normals_are_analytic(void **state)
     assert_true(worst < 1e-3);
     free(n);
     free(depth);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     scene_free(&s);
 }
 
@@ -131,11 +131,11 @@ static void render_with(ctx_backend b, const scene *s, float **depth,
                         float **normal)
 {
     th_context_backend(b);
-    cli_view v;
+    pipe_view v;
     th_view(s, W, H, &v);
     *depth = th_read_depth(&v);
     *normal = th_read_normals(&v);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
 }
 
 static void test_backends_agree(void **state)
@@ -191,7 +191,7 @@ static void test_raster_and_ray_tracer_see_the_same_surface(void **state)
              "   \"transform\": {\"translate\": [0.6, 0.15, 0.3], "
              "\"rotate_deg\": [20, 0, 0]}}]}",
              &s);
-    cli_view v;
+    pipe_view v;
     th_view(&s, W, H, &v);
     float *depth = th_read_depth(&v);
     ref_desc d = {.width = W, .height = H, .spp = 16, .quiet = true};
@@ -223,7 +223,7 @@ static void test_raster_and_ray_tracer_see_the_same_surface(void **state)
     assert_true(worst < 1e-4);
     ref_image_free(&r);
     free(depth);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     scene_free(&s);
 }
 

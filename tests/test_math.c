@@ -2,7 +2,7 @@
  * (src/curvao_math.c).
  *
  * Ground truth comes from closed forms and brute force, never from the code
- * under test: the occlusion models against DESIGN.md section 2's formulas and
+ * under test: the occlusion models against docs/DESIGN.md section 2's formulas and
  * table and against numerical slice averaging in double; the curvature
  * estimators against analytic principal curvatures of G-buffers ray-cast here
  * in double and stored as fp32 (sphere outside and inside, plane, cylinder,
@@ -122,7 +122,7 @@ static void test_models_unclamped_closed_forms(void **state)
         assert_true(fabs(cao_occlusion_ball(fk1, fk2, (float)len) - ball) <
                     3e-6);
     }
-    /* DESIGN.md 2: concave cylinder, R kappa = 2: the slice approximation gives
+    /* docs/DESIGN.md 2: concave cylinder, R kappa = 2: the slice approximation gives
        3/8 = 0.375 */
     assert_float_equal(cao_occlusion_ball(2.0f, 0.0f, 1.0f), 0.375f, 1e-6f);
     /* isotropic = one slice */
@@ -132,12 +132,12 @@ static void test_models_unclamped_closed_forms(void **state)
                        cao_occlusion_cap_1d(0.8f, 1.5f), 1e-7f);
 }
 
-/* DESIGN.md section 2 table, T_h = R = 1. */
+/* docs/DESIGN.md section 2 table, T_h = R = 1. */
 static void test_models_design_table(void **state)
 {
     (void)state;
     const float kt[] = {0.1f, 0.5f, 1.0f, 1.5f, 2.0f};
-    /* DESIGN.md rounds eq. (5) at kappa T_h = 0.1 (0.03946) to 0.040, hence
+    /* docs/DESIGN.md rounds eq. (5) at kappa T_h = 0.1 (0.03946) to 0.040, hence
        the 6e-4 tolerance; test_paper_matches_printed_equations is tighter */
     const float paper[] = {0.040f, 0.208f, 0.464f, 0.819f,
                            1.0f /* 1.571 clamped */};
@@ -647,7 +647,7 @@ static void test_curvature_torus(void **state)
     }
 }
 
-/* Sign convention (DESIGN.md 1) and what the models make of it. */
+/* Sign convention (docs/DESIGN.md 1) and what the models make of it. */
 static void test_curvature_signs(void **state)
 {
     (void)state;

@@ -1,6 +1,6 @@
 /* test_reference.c - the ray-traced reference against closed forms.
  *
- * What it checks (DESIGN.md section 2 gives the closed forms): the inside of
+ * What it checks (docs/DESIGN.md section 2 gives the closed forms): the inside of
  * a sphere (AO = 1 - (R/2rho)^2, and 0 for R >= 2 rho), the bottom of a bowl
  * (1 - d/(2 rho) for rays longer than the bowl), a plane alone (exactly 1), a
  * floor in front of a wall ((arccos c - c sqrt(1-c^2))/pi), the same answers

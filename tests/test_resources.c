@@ -4,7 +4,7 @@
  * mostly-empty frame is measurably cheaper than a full one. */
 #include "harness.h"
 
-#include "gl/glh.h"
+#include "glh.h"
 
 #include <math.h>
 #include <setjmp.h>
@@ -20,9 +20,9 @@ enum { W = 384, H = 384 };
 
 static cao_context *create(const char *spec)
 {
-    cli_method m;
+    pipe_method m;
     char err[256];
-    assert_true(cli_parse_method(spec, &m, err, sizeof err));
+    assert_true(pipe_parse_method(spec, &m, err, sizeof err));
     m.desc.width = W;
     m.desc.height = H;
     m.desc.radius = 0.5f;
@@ -91,7 +91,7 @@ static void test_gbuffer_only_run_has_no_extras(void **state)
              " \"ao\": {\"radius\": 0.5},"
              " \"objects\": [{\"type\": \"sphere\", \"radius\": 1}]}",
              &s);
-    cli_view v;
+    pipe_view v;
     th_view(&s, 64, 64, &v);
     assert_int_equal(v.gbuffer.attachments, 2); /* normals + linear depth */
     assert_int_equal(v.gbuffer.albedo_tex, 0);
@@ -101,7 +101,7 @@ static void test_gbuffer_only_run_has_no_extras(void **state)
     assert_int_equal(v.gbuffer.buffer_bytes,
                      2 * 3 * sizeof(float) * s.mesh.vertex_count +
                          sizeof(uint32_t) * s.mesh.index_count);
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     scene_free(&s);
 }
 
@@ -120,11 +120,11 @@ static int cmp_double(const void *a, const void *b)
 
 /* Median ms of the method's passes over a view (glFinish on both sides,
  * alternating outputs as the benchmark does). */
-static double median_ms(const char *spec, const scene *s, const cli_view *v)
+static double median_ms(const char *spec, const scene *s, const pipe_view *v)
 {
     cao_context *ao = th_create(spec, s, v);
     GLuint out[2] = {glh_texture(GL_R16F, W, H), glh_texture(GL_R16F, W, H)};
-    cao_frame f = cli_frame(v);
+    cao_frame f = pipe_frame(v);
     double ms[15];
     for (int i = -2; i < 15; i++) {
         f.output_texture = out[i & 1];
@@ -155,7 +155,7 @@ static void test_background_pixels_are_skipped(void **state)
              " \"ao\": {\"radius\": 0.5},"
              " \"objects\": [{\"type\": \"sphere\", \"radius\": 1}]}",
              &empty);
-    cli_view vf, ve;
+    pipe_view vf, ve;
     th_view(&full, W, H, &vf);
     th_view(&empty, W, H, &ve);
     const char *specs[] = {"curv-ball", "hbao:blur=0", "gtao", "crytek:blur=0"};
@@ -166,8 +166,8 @@ static void test_background_pixels_are_skipped(void **state)
                specs[i], tf, te, te / tf);
         assert_true(te < 0.5 * tf);
     }
-    cli_view_destroy(&vf);
-    cli_view_destroy(&ve);
+    pipe_view_destroy(&vf);
+    pipe_view_destroy(&ve);
     scene_free(&full);
     scene_free(&empty);
 }

@@ -1,5 +1,5 @@
 /* test_ssao.c - the screen-space baselines (hbao, crytek, gtao) against
- * closed forms (DESIGN.md section 2) on rasterised scenes, their halo
+ * closed forms (docs/DESIGN.md section 2) on rasterised scenes, their halo
  * artefact measured, and their behaviour on hostile G-buffers.
  *
  *   - open plane: no false self-occlusion (hbao, gtao mean AO >= 0.98;
@@ -36,7 +36,7 @@ enum { W = 128, H = 128 };
 
 typedef struct probe {
     scene s;
-    cli_view v;
+    pipe_view v;
     float *depth;  /* top row first */
     float *normal; /* view space, 3 per pixel */
     mat4 inv_view;
@@ -57,7 +57,7 @@ static void probe_close(probe *p)
 {
     free(p->depth);
     free(p->normal);
-    cli_view_destroy(&p->v);
+    pipe_view_destroy(&p->v);
     scene_free(&p->s);
 }
 

@@ -38,7 +38,7 @@ static void test_all_finite_in_range_background_open(void **state)
     for (size_t s = 0; s < sizeof scenes / sizeof *scenes; s++) {
         scene sc;
         load(scenes[s], &sc);
-        cli_view v;
+        pipe_view v;
         th_view(&sc, W, H, &v);
         float *depth = th_read_depth(&v);
         for (size_t m = 0; m < sizeof k_methods / sizeof *k_methods; m++) {
@@ -56,7 +56,7 @@ static void test_all_finite_in_range_background_open(void **state)
             free(ao);
         }
         free(depth);
-        cli_view_destroy(&v);
+        pipe_view_destroy(&v);
         scene_free(&sc);
     }
 }
@@ -96,7 +96,7 @@ static void test_scale_invariance(void **state)
     load("scale_1", &base);
     load("scale_1e-4", &small);
     load("scale_1e4", &large);
-    cli_view vb, vs, vl;
+    pipe_view vb, vs, vl;
     th_view(&base, W, H, &vb);
     th_view(&small, W, H, &vs);
     th_view(&large, W, H, &vl);
@@ -132,9 +132,9 @@ static void test_scale_invariance(void **state)
     free(db);
     free(ds);
     free(dl);
-    cli_view_destroy(&vb);
-    cli_view_destroy(&vs);
-    cli_view_destroy(&vl);
+    pipe_view_destroy(&vb);
+    pipe_view_destroy(&vs);
+    pipe_view_destroy(&vl);
     scene_free(&base);
     scene_free(&small);
     scene_free(&large);

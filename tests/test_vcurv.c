@@ -1,7 +1,7 @@
 /* test_vcurv.c - per-vertex curvature (src/vcurv.c) against closed forms.
  *
  * WHAT IT TESTS
- *   Meshes generated here, ground truth from geometry (DESIGN.md sections 1
+ *   Meshes generated here, ground truth from geometry (docs/DESIGN.md sections 1
  *   and 3): a torus (R = 3, r = 1) with exact normals against
  *   k_minor = -1/r, k_parallel = -cos v / (R + r cos v) (H and K within
  *   0.5 % RMS); spheres with outward normals (-1/rho) and inward normals
@@ -386,7 +386,7 @@ static void test_sphere_inward_is_concave(void **state)
 /* Noise sigma = 5 % of the mean edge length h of a UV sphere (its edges
  * shrink towards the poles, ~10x on the first ring, which only makes the
  * raw estimate noisier there). Curvature noise grows as sigma / h^2
- * (DESIGN.md section 3), so the raw estimate is far off; smoothing over
+ * (docs/DESIGN.md section 3), so the raw estimate is far off; smoothing over
  * 3 h averages ~30 vertices' tensors and, the sphere's curvature being
  * constant, adds no bias. */
 static void test_noisy_sphere_needs_smoothing(void **state)

@@ -7,7 +7,7 @@
  *     curvature signs of back faces), the rasterised curvature against the
  *     closed forms and against the screen-space estimate of the same view;
  *   - curv-ball/cap/paper:source=mesh on the inside of a sphere against
- *     DESIGN.md section 2's closed forms, and no occlusion outside one;
+ *     docs/DESIGN.md section 2's closed forms, and no occlusion outside one;
  *   - a mesh with degenerate and sliver triangles and zero normals, loaded
  *     from an .obj: finite curvature and AO in [0,1].
  * Ground truth: closed forms at the surface point each pixel sees (from its
@@ -38,7 +38,7 @@ enum { W = 160, H = 128 };
 /* Issue "Per-vertex curvature", item 4: mesh vs screen within 3 %. */
 #define MESH_VS_SCREEN_TOLERANCE 0.03
 /* Rusinkiewicz's estimator on a 256-segment tessellation is within 0.2 %
-   (DESIGN.md section 3); bilinear interpolation across triangles adds
+   (docs/DESIGN.md section 3); bilinear interpolation across triangles adds
    O(edge^2 * k''), far less. 1 % leaves room for both. */
 #define MESH_VS_TRUTH_TOLERANCE 0.01
 /* The screen estimate reads fp16 normals: two taps must turn the normal by
@@ -65,17 +65,17 @@ static void load_scene(const char *object, const double eye[3],
 
 /* G-buffer with per-vertex curvature smoothed over smooth * R (cli's
    convention; 0 = unsmoothed). */
-static void mesh_view(const scene *s, float smooth, cli_view *v)
+static void mesh_view(const scene *s, float smooth, pipe_view *v)
 {
     char err[1024];
     th_context();
-    if (!cli_view_create(s, W, H, false, smooth, v, err, sizeof err))
+    if (!pipe_view_create(s, W, H, false, smooth, v, err, sizeof err))
         fail_msg("G-buffer with per-vertex curvature: %s", err);
     assert_non_null(v->vertex_curvature);
     assert_true(v->gbuffer.curvature_tex != 0);
 }
 
-static float *read_mesh_curvature(const cli_view *v)
+static float *read_mesh_curvature(const pipe_view *v)
 {
     float *k = calloc(2 * (size_t)W * H, sizeof(float));
     assert_non_null(k);
@@ -85,7 +85,7 @@ static float *read_mesh_curvature(const cli_view *v)
 
 /* World-space point that pixel (x, y) (top row first) sees at linear depth d.
  */
-static void pixel_world_point(const cli_view *v, int x, int y, float d,
+static void pixel_world_point(const pipe_view *v, int x, int y, float d,
                               double out[3])
 {
     float ndc_x = (2.0f * (float)x + 1.0f) / W - 1.0f;
@@ -205,7 +205,7 @@ static void test_mesh_curvature_matches_truth_and_screen(void **state)
         const vs_case *c = &k_cases[ci];
         scene s;
         load_scene(c->object, c->eye, c->target, 0.5f, &s);
-        cli_view v;
+        pipe_view v;
         mesh_view(&s, 0.0f, &v);
         float *depth = th_read_depth(&v);
         unsigned char *mask = th_interior_mask(depth, W, H, SILHOUETTE_PX);
@@ -247,14 +247,14 @@ static void test_mesh_curvature_matches_truth_and_screen(void **state)
         free(mask_screen);
         free(mask);
         free(depth);
-        cli_view_destroy(&v);
+        pipe_view_destroy(&v);
         scene_free(&s);
     }
 }
 
 /* ---- AO from the per-vertex source ----------------------------------- */
 
-/* DESIGN.md section 2, eq. (2)+(5) with a = T_h. */
+/* docs/DESIGN.md section 2, eq. (2)+(5) with a = T_h. */
 static double paper_occlusion(double kappa, double t_h)
 {
     double x = fmin(kappa * t_h, 2.0), theta = acos(sqrt(0.5 * x));
@@ -263,11 +263,11 @@ static double paper_occlusion(double kappa, double t_h)
 
 /* Runs spec on s with the per-vertex smoothing the spec asks for (as the
    render tool does); AO top row first. */
-static float *run_mesh_source(const scene *s, const char *spec, cli_view *v)
+static float *run_mesh_source(const scene *s, const char *spec, pipe_view *v)
 {
-    cli_method m;
+    pipe_method m;
     char err[512];
-    if (!cli_parse_method(spec, &m, err, sizeof err))
+    if (!pipe_parse_method(spec, &m, err, sizeof err))
         fail_msg("%s", err);
     assert_true(m.mesh_source);
     mesh_view(s, m.smooth, v);
@@ -310,7 +310,7 @@ static void test_mesh_source_ao_inside_sphere(void **state)
         for (size_t si = 0; si < sizeof specs / sizeof specs[0]; si++) {
             scene s;
             load_scene(objects[oi], eye, target, (float)radius, &s);
-            cli_view v;
+            pipe_view v;
             float *ao = run_mesh_source(&s, specs[si], &v);
             float *depth = th_read_depth(&v);
             char label[128];
@@ -319,7 +319,7 @@ static void test_mesh_source_ao_inside_sphere(void **state)
             check_uniform(label, ao, depth, expect[si], 0.01);
             free(depth);
             free(ao);
-            cli_view_destroy(&v);
+            pipe_view_destroy(&v);
             scene_free(&s);
         }
 }
@@ -336,7 +336,7 @@ static void test_mesh_source_ao_outside_sphere_is_open(void **state)
         scene s;
         load_scene("{\"type\": \"sphere\", \"radius\": 2, \"segments\": 256}",
                    eye, target, 1.6f, &s);
-        cli_view v;
+        pipe_view v;
         float *ao = run_mesh_source(&s, specs[si], &v);
         float *depth = th_read_depth(&v);
         char label[128];
@@ -344,7 +344,7 @@ static void test_mesh_source_ao_outside_sphere_is_open(void **state)
         check_uniform(label, ao, depth, 1.0, 1e-3);
         free(depth);
         free(ao);
-        cli_view_destroy(&v);
+        pipe_view_destroy(&v);
         scene_free(&s);
     }
 }
@@ -447,7 +447,7 @@ static void test_degenerate_mesh_gives_finite_ao(void **state)
                    st.degenerate_faces, st.isolated_vertices);
             free(k);
         }
-        cli_view v;
+        pipe_view v;
         float *ao = run_mesh_source(&s, specs[si], &v);
         float *depth = th_read_depth(&v);
         for (uint32_t i = 0; i < 2 * s.mesh.vertex_count; i++)
@@ -472,7 +472,7 @@ static void test_degenerate_mesh_gives_finite_ao(void **state)
         free(km);
         free(depth);
         free(ao);
-        cli_view_destroy(&v);
+        pipe_view_destroy(&v);
         scene_free(&s);
     }
     remove(k_obj_path);

@@ -3,7 +3,7 @@
  * and radius sweeps; the stiff-case stability table; CSV/JSON/Markdown,
  * plots and comparison sheets.
  *
- * Timing (DESIGN.md sections 5 and 8): llvmpipe's GL timer queries lie and
+ * Timing (docs/DESIGN.md sections 5 and 8): llvmpipe's GL timer queries lie and
  * it drops full-screen draws that a later draw overwrites, so every pass is
  * timed with glFinish on both sides and CLOCK_MONOTONIC, frames alternate
  * between two output textures, and one texel of each frame is read back.
@@ -14,11 +14,12 @@
 #include "bench_plot.h"
 #include "bench_sheet.h"
 #include "cli_cmds.h"
-#include "cli_common.h"
+#include "pipeline.h"
 #include "composite.h"
-#include "gl/glh.h"
+#include "glh.h"
 #include "reference.h"
 #include "util.h"
+#include "img.h"
 #include "vcurv.h"
 
 #include <getopt.h>
@@ -162,7 +163,7 @@ static bool parse_sizes(const char *list, bench_opts *o)
     o->size_count = 0;
     for (char *s = strtok(buf, ","); s; s = strtok(NULL, ",")) {
         if (o->size_count == 8 ||
-            !cli_parse_size(s, &o->sizes[o->size_count][0],
+            !util_parse_size(s, &o->sizes[o->size_count][0],
                             &o->sizes[o->size_count][1]))
             return false;
         o->size_count++;
@@ -232,7 +233,7 @@ static int parse_args(int argc, char **argv, bench_opts *o)
     int idx = 0;
     while ((c = getopt_long(argc, argv, "", longs, &idx)) != -1) {
         bool bad = false;
-        cli_method m;
+        pipe_method m;
         switch (c) {
         case 's':
             bad = o->scene_count == 64;
@@ -240,10 +241,10 @@ static int parse_args(int argc, char **argv, bench_opts *o)
                 o->scenes[o->scene_count++] = optarg;
             break;
         case 'm':
-            if (!cli_parse_method(optarg, &m, err, sizeof err) ||
-                m.kind != CLI_KIND_AO) {
+            if (!pipe_parse_method(optarg, &m, err, sizeof err) ||
+                m.kind != PIPE_KIND_AO) {
                 fprintf(stderr, "curvao bench: %s\n",
-                        m.kind != CLI_KIND_AO
+                        m.kind != PIPE_KIND_AO
                             ? "--method: raytrace is the reference, not a row"
                             : err);
                 return CLI_USAGE;
@@ -252,7 +253,7 @@ static int parse_args(int argc, char **argv, bench_opts *o)
             if (!bad)
                 o->methods[o->method_count++] = optarg;
             break;
-        case 'z': bad = !cli_parse_size(optarg, &o->width, &o->height); break;
+        case 'z': bad = !util_parse_size(optarg, &o->width, &o->height); break;
         case 'Z': bad = !parse_sizes(optarg, o); break;
         case 'W': o->sweeps = false; break;
         case 'P': o->precompute = false; break;
@@ -345,11 +346,6 @@ typedef struct timing {
     double gl_timer_ms;
 } timing;
 
-static bool is_blur_pass(const char *name)
-{
-    return strncmp(name, "blur", 4) == 0;
-}
-
 /* A 1-texel read of the frame's output: the frame must really have been
  * drawn (llvmpipe skips overwritten work). */
 static float consume(GLuint tex, int w, int h)
@@ -383,7 +379,7 @@ static double gl_timer_median(cao_context *ao, cao_frame *f, double wall_ms,
                : -1;
 }
 
-static timing time_method(bench_env *e, cao_context *ao, const cli_view *v,
+static timing time_method(bench_env *e, cao_context *ao, const pipe_view *v,
                           const GLuint targets[2])
 {
     const bench_opts *o = e->o;
@@ -392,7 +388,7 @@ static timing time_method(bench_env *e, cao_context *ao, const cli_view *v,
     double total_ms[BENCH_MAX_FRAMES];
     int n = 0, passes = cao_pass_count(ao);
     bool has_blur = false;
-    cao_frame f = cli_frame(v);
+    cao_frame f = pipe_frame(v);
     volatile float sink = 0;
     double start = 0;
     for (int i = 0; n < o->frames; i++) {
@@ -409,7 +405,7 @@ static timing time_method(bench_env *e, cao_context *ao, const cli_view *v,
             cao_render_passes(ao, &f, p, 1);
             glFinish();
             double dt = util_now_s() - tp;
-            if (is_blur_pass(cao_pass_name(ao, p))) {
+            if (cao_pass_kind_of(ao, p) == CAO_PASS_BLUR) {
                 b += dt;
                 has_blur = true;
             } else {
@@ -448,8 +444,8 @@ typedef struct scene_data {
     char name[64];
     scene s;
     int w, h;
-    cli_view view; /* plain G-buffer (with albedo, for the Lambert panel) */
-    cli_view
+    pipe_view view; /* plain G-buffer (with albedo, for the Lambert panel) */
+    pipe_view
         mesh_view; /* with per-vertex curvature; only if a preset needs it */
     bool has_mesh_view;
     ref_image ref;
@@ -507,26 +503,26 @@ static void fill_timing(bench_row *r, const timing *t, const bench_stat *floor)
 
 /* Creates the method on a view, times it, and (if ao_out) reads the AO of
  * the last frame, top row first. */
-static bool measure(bench_env *e, const scene_data *sd, const cli_view *v,
+static bool measure(bench_env *e, const scene_data *sd, const pipe_view *v,
                     const char *spec, float radius_scale, int slot, timing *t,
                     float **ao_out)
 {
-    cli_method m;
+    pipe_method m;
     char err[512];
-    if (!cli_parse_method(spec, &m, err, sizeof err)) {
+    if (!pipe_parse_method(spec, &m, err, sizeof err)) {
         log_line("bench: %s", err);
         return false;
     }
     scene s = sd->s; /* shallow: only the radius changes */
     s.ao_radius *= radius_scale;
     cao_context *ao = NULL;
-    if (cli_create_ao(&m, &s, v, e->c, &ao) != CAO_OK) {
+    if (pipe_create_ao(&m, &s, v, e->c, &ao) != CAO_OK) {
         log_line("bench: %s: %s", spec, cao_last_error(ao));
         cao_destroy(ao);
         return false;
     }
     if (e->o->report_resources)
-        cli_print_resources(spec, ao, v);
+        pipe_print_resources(spec, ao, v);
     *t = time_method(e, ao, v, e->targets[slot]);
     if (ao_out) {
         *ao_out = alloc_image(v->width, v->height, 1);
@@ -578,7 +574,7 @@ static bool load_scene(bench_env *e, const char *path, int w, int h,
     rd.height = h;
     rd.spp = e->o->max_spp;
     rd.target_stderr = target_stderr;
-    rd.cache_dir = cli_cache_dir();
+    rd.cache_dir = ref_cache_dir();
     if (!ref_render(&sd->s, &rd, &sd->ref, &sd->ref_stats, err, sizeof err)) {
         log_line("bench: %s: reference: %s", sd->name, err);
         return false;
@@ -587,7 +583,7 @@ static bool load_scene(bench_env *e, const char *path, int w, int h,
              sd->ref_stats.from_cache ? "from cache" : "traced",
              sd->ref_stats.cache_key, sd->ref_stats.mrays_per_s);
     /* No albedo: the timed frames carry only what AO needs. */
-    if (!cli_view_create(&sd->s, w, h, false, -1, &sd->view, err, sizeof err)) {
+    if (!pipe_view_create(&sd->s, w, h, false, -1, &sd->view, err, sizeof err)) {
         log_line("bench: %s: %s", sd->name, err);
         return false;
     }
@@ -606,7 +602,7 @@ static bool ensure_mesh_view(scene_data *sd, float smooth)
     if (sd->has_mesh_view)
         return true;
     char err[1024];
-    if (!cli_view_create(&sd->s, sd->w, sd->h, false, smooth, &sd->mesh_view,
+    if (!pipe_view_create(&sd->s, sd->w, sd->h, false, smooth, &sd->mesh_view,
                          err, sizeof err)) {
         log_line("bench: %s: %s", sd->name, err);
         return false;
@@ -619,9 +615,9 @@ static bool ensure_mesh_view(scene_data *sd, float smooth)
 
 static void free_scene(scene_data *sd)
 {
-    cli_view_destroy(&sd->view);
+    pipe_view_destroy(&sd->view);
     if (sd->has_mesh_view)
-        cli_view_destroy(&sd->mesh_view);
+        pipe_view_destroy(&sd->mesh_view);
     ref_image_free(&sd->ref);
     free(sd->depth);
     free(sd->geometry);
@@ -643,9 +639,9 @@ static void write_single_images(const bench_env *e, const scene_data *sd,
         diff[i] = sd->geometry[i] ? ao[i] - sd->ref.ao[i] : NAN;
     char path[1280];
     snprintf(path, sizeof path, "%s/error.png", dir);
-    if (!cli_make_dirs(dir, err, sizeof err) ||
-        !cli_write_image(dir, "ao.exr", sd->w, sd->h, 1, ao, err, sizeof err) ||
-        !cli_write_image(dir, "ao.png", sd->w, sd->h, 1, ao, err, sizeof err) ||
+    if (!util_make_dirs(dir, err, sizeof err) ||
+        !img_write_in(dir, "ao.exr", sd->w, sd->h, 1, ao, err, sizeof err) ||
+        !img_write_in(dir, "ao.png", sd->w, sd->h, 1, ao, err, sizeof err) ||
         !bench_write_error_png(path, diff, sd->edge, sd->w, sd->h, err,
                                sizeof err))
         log_line("bench: %s", err);
@@ -656,9 +652,9 @@ static void write_scene_inputs(const bench_env *e, const scene_data *sd)
 {
     char dir[1024], err[512];
     snprintf(dir, sizeof dir, "%s/%s/reference", e->run.dir, sd->name);
-    if (!cli_make_dirs(dir, err, sizeof err) ||
+    if (!util_make_dirs(dir, err, sizeof err) ||
         !ref_write_dir(&sd->ref, dir, err, sizeof err) ||
-        !cli_write_image(dir, "raster_depth.exr", sd->w, sd->h, 1, sd->depth,
+        !img_write_in(dir, "raster_depth.exr", sd->w, sd->h, 1, sd->depth,
                          err, sizeof err))
         log_line("bench: %s", err);
 }
@@ -713,7 +709,7 @@ static void write_sheet(const bench_env *e, const scene_data *sd,
     char path[1024], work[1024], err[512];
     snprintf(path, sizeof path, "%s/sheet_%s.png", e->o->images_dir, sd->name);
     snprintf(work, sizeof work, "%s/%s/sheet", e->run.dir, sd->name);
-    if (!cli_make_dirs(work, err, sizeof err) ||
+    if (!util_make_dirs(work, err, sizeof err) ||
         !bench_write_sheet(path, sd->name, sd->w, sd->h, panels, count,
                            sd->edge, work, err, sizeof err))
         log_line("bench: sheet %s: %s", sd->name, err);
@@ -728,10 +724,10 @@ static void write_sheet(const bench_env *e, const scene_data *sd,
 static float *lambert_image(const scene_data *sd)
 {
     char err[1024];
-    cli_view v;
+    pipe_view v;
     float *rgb = alloc_image(sd->w, sd->h, 3);
     if (!rgb ||
-        !cli_view_create(&sd->s, sd->w, sd->h, true, -1, &v, err, sizeof err)) {
+        !pipe_view_create(&sd->s, sd->w, sd->h, true, -1, &v, err, sizeof err)) {
         free(rgb);
         return NULL;
     }
@@ -740,7 +736,7 @@ static float *lambert_image(const scene_data *sd)
         free(rgb);
         rgb = NULL;
     }
-    cli_view_destroy(&v);
+    pipe_view_destroy(&v);
     return rgb;
 }
 
@@ -763,8 +759,8 @@ static void run_main_rows(bench_env *e, scene_data *sd)
     for (int i = 0; i < o->method_count; i++) {
         const char *spec = o->methods[i];
         bool mesh = strstr(spec, "source=mesh") != NULL;
-        cli_method m;
-        cli_parse_method(spec, &m, err, sizeof err);
+        pipe_method m;
+        pipe_parse_method(spec, &m, err, sizeof err);
         if (mesh && !ensure_mesh_view(sd, m.smooth))
             continue;
         float *ao = NULL;
@@ -804,9 +800,9 @@ static void run_resolution_sweep(bench_env *e, scene_data *sd)
 {
     for (int s = 0; s < e->o->size_count; s++) {
         int w = e->o->sizes[s][0], h = e->o->sizes[s][1];
-        cli_view v;
+        pipe_view v;
         char err[1024];
-        if (!cli_view_create(&sd->s, w, h, false, -1, &v, err, sizeof err)) {
+        if (!pipe_view_create(&sd->s, w, h, false, -1, &v, err, sizeof err)) {
             log_line("bench: %s", err);
             continue;
         }
@@ -827,7 +823,7 @@ static void run_resolution_sweep(bench_env *e, scene_data *sd)
             log_line("bench: %dx%d %-22s %8.2f ms", w, h, k_sweep_methods[i],
                      r->total.median);
         }
-        cli_view_destroy(&v);
+        pipe_view_destroy(&v);
     }
 }
 
@@ -1064,8 +1060,8 @@ static int run_bench(bench_opts *o)
         snprintf(images, sizeof images, "%s/images", e.run.dir);
         o->images_dir = images;
     }
-    if (!cli_make_dirs(e.run.dir, err, sizeof err) ||
-        !cli_make_dirs(o->images_dir, err, sizeof err) ||
+    if (!util_make_dirs(e.run.dir, err, sizeof err) ||
+        !util_make_dirs(o->images_dir, err, sizeof err) ||
         !ctx_create(o->backend, &e.c, err, sizeof err)) {
         log_line("curvao bench: %s", err);
         return CLI_FAILED;

@@ -1,6 +1,8 @@
 /* cmd_reference.c - `curvao reference`: the Embree ground truth. */
 #include "cli_cmds.h"
-#include "cli_common.h"
+#include "pipeline.h"
+#include "util.h"
+#include "img.h"
 #include "reference.h"
 
 #include <getopt.h>
@@ -50,7 +52,7 @@ int cli_cmd_reference(int argc, char **argv)
     ref_desc d = {0};
     d.width = 1280;
     d.height = 720;
-    d.cache_dir = cli_cache_dir();
+    d.cache_dir = ref_cache_dir();
     int c;
     char *end;
     optind = 1;
@@ -60,7 +62,7 @@ int cli_cmd_reference(int argc, char **argv)
         switch (c) {
         case 's': scene_path = optarg; break;
         case 'o': out = optarg; break;
-        case 'z': bad = !cli_parse_size(optarg, &d.width, &d.height); break;
+        case 'z': bad = !util_parse_size(optarg, &d.width, &d.height); break;
         case 'n':
             d.spp = (int)strtol(optarg, &end, 10);
             bad = *end || d.spp < 1;
@@ -105,9 +107,9 @@ int cli_cmd_reference(int argc, char **argv)
     ref_stats st;
     bool ok = ref_render(&s, &d, &img, &st, err, sizeof err);
     if (ok) {
-        ok = cli_make_dirs(out, err, sizeof err) &&
+        ok = util_make_dirs(out, err, sizeof err) &&
              ref_write_dir(&img, out, err, sizeof err) &&
-             cli_write_image(out, "ao.png", img.width, img.height, 1, img.ao,
+             img_write_in(out, "ao.png", img.width, img.height, 1, img.ao,
                              err, sizeof err);
         if (!d.quiet)
             fprintf(stderr, "reference %s: cache key %s%s\n", scene_path,

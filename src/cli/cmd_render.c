@@ -1,8 +1,10 @@
 /* cmd_render.c - `curvao render`: one scene, one method, its images. */
 #include "cli_cmds.h"
-#include "cli_common.h"
+#include "pipeline.h"
+#include "util.h"
+#include "img.h"
 #include "composite.h"
-#include "gl/glh.h"
+#include "glh.h"
 #include "reference.h"
 
 #include <getopt.h>
@@ -35,7 +37,7 @@ typedef struct render_opts {
     int width, height;
     ctx_backend backend;
     bool has_method, gbuffer, report;
-    cli_method method;
+    pipe_method method;
 } render_opts;
 
 static int parse_args(int argc, char **argv, render_opts *o)
@@ -64,7 +66,7 @@ static int parse_args(int argc, char **argv, render_opts *o)
         case 'r': o->report = true; break;
         case 'h': fputs(k_usage, stdout); return -1;
         case 'z':
-            if (!cli_parse_size(optarg, &o->width, &o->height)) {
+            if (!util_parse_size(optarg, &o->width, &o->height)) {
                 fprintf(stderr,
                         "curvao render: --size: expected WxH, got \"%s\"\n",
                         optarg);
@@ -81,7 +83,7 @@ static int parse_args(int argc, char **argv, render_opts *o)
             }
             break;
         case 'm':
-            if (!cli_parse_method(optarg, &o->method, err, sizeof err)) {
+            if (!pipe_parse_method(optarg, &o->method, err, sizeof err)) {
                 fprintf(stderr, "curvao render: %s\n", err);
                 return CLI_USAGE;
             }
@@ -122,7 +124,7 @@ static float *alloc_px(const render_images *im, int channels)
                   sizeof(float));
 }
 
-static bool read_gbuffer(const cli_view *v, render_images *im)
+static bool read_gbuffer(const pipe_view *v, render_images *im)
 {
     size_t n = (size_t)im->w * (size_t)im->h;
     float *rgba = alloc_px(im, 4);
@@ -146,27 +148,20 @@ static bool read_gbuffer(const cli_view *v, render_images *im)
     return true;
 }
 
-static bool is_curvature_method(const cli_method *m)
-{
-    return m->kind == CLI_KIND_AO && (m->desc.method == CAO_METHOD_CURV_BALL ||
-                                      m->desc.method == CAO_METHOD_CURV_CAP ||
-                                      m->desc.method == CAO_METHOD_CURV_PAPER);
-}
-
 /* AO through the library; the AO texture stays alive for shading. */
-static bool run_library(const render_opts *o, const scene *s, const cli_view *v,
+static bool run_library(const render_opts *o, const scene *s, const pipe_view *v,
                         const ctx *c, render_images *im, char *err, size_t n)
 {
     cao_context *ao = NULL;
-    if (cli_create_ao(&o->method, s, v, c, &ao) != CAO_OK) {
+    if (pipe_create_ao(&o->method, s, v, c, &ao) != CAO_OK) {
         snprintf(err, n, "%s: %s", o->method.spec, cao_last_error(ao));
         cao_destroy(ao);
         return false;
     }
-    cao_frame f = cli_frame(v);
+    cao_frame f = pipe_frame(v);
     bool ok = cao_render(ao, &f) == CAO_OK && ctx_check(o->method.spec, err, n);
     if (ok && o->report)
-        cli_print_resources(o->method.spec, ao, v);
+        pipe_print_resources(o->method.spec, ao, v);
     im->ao = alloc_px(im, 1);
     im->shaded = alloc_px(im, 3);
     ok = ok && im->ao && im->shaded;
@@ -175,7 +170,7 @@ static bool run_library(const render_opts *o, const scene *s, const cli_view *v,
         ok =
             comp_shade(&v->gbuffer, cao_output_texture(ao), im->shaded, err, n);
     }
-    if (ok && is_curvature_method(&o->method)) {
+    if (ok && pipe_is_curvature(&o->method)) {
         /* The curvature the method used: rasterised per-vertex values, or
            the screen-space estimate with the method's estimator and taps. */
         cao_desc d = cao_desc_defaults(&o->method.desc);
@@ -195,7 +190,7 @@ static bool run_library(const render_opts *o, const scene *s, const cli_view *v,
 
 /* AO from the ray tracer, uploaded so the shaded image uses it. */
 static bool run_raytrace(const render_opts *o, const scene *s,
-                         const cli_view *v, render_images *im, char *err,
+                         const pipe_view *v, render_images *im, char *err,
                          size_t n)
 {
     ref_desc d = {0};
@@ -204,7 +199,7 @@ static bool run_raytrace(const render_opts *o, const scene *s,
     d.spp = o->method.spp;
     d.target_stderr = o->method.target_stderr;
     d.seed = o->method.seed;
-    d.cache_dir = cli_cache_dir();
+    d.cache_dir = ref_cache_dir();
     ref_image r;
     if (!ref_render(s, &d, &r, NULL, err, n))
         return false;
@@ -235,19 +230,19 @@ static bool write_images(const render_opts *o, const render_images *im,
 {
     const char *d = o->out;
     int w = im->w, h = im->h;
-    if (!cli_make_dirs(d, err, n) ||
-        !cli_write_image(d, "shaded.png", w, h, 3, im->shaded, err, n))
+    if (!util_make_dirs(d, err, n) ||
+        !img_write_in(d, "shaded.png", w, h, 3, im->shaded, err, n))
         return false;
-    if (im->ao && (!cli_write_image(d, "ao.exr", w, h, 1, im->ao, err, n) ||
-                   !cli_write_image(d, "ao.png", w, h, 1, im->ao, err, n)))
+    if (im->ao && (!img_write_in(d, "ao.exr", w, h, 1, im->ao, err, n) ||
+                   !img_write_in(d, "ao.png", w, h, 1, im->ao, err, n)))
         return false;
     if (im->curvature &&
-        !cli_write_image(d, "curvature.exr", w, h, 2, im->curvature, err, n))
+        !img_write_in(d, "curvature.exr", w, h, 2, im->curvature, err, n))
         return false;
     if (o->gbuffer &&
-        (!cli_write_image(d, "normal.exr", w, h, 3, im->normal, err, n) ||
-         !cli_write_image(d, "depth.exr", w, h, 1, im->depth, err, n) ||
-         !cli_write_image(d, "gbuffer.png", w, h, 3, im->gbuffer_rgb, err, n)))
+        (!img_write_in(d, "normal.exr", w, h, 3, im->normal, err, n) ||
+         !img_write_in(d, "depth.exr", w, h, 1, im->depth, err, n) ||
+         !img_write_in(d, "gbuffer.png", w, h, 3, im->gbuffer_rgb, err, n)))
         return false;
     return true;
 }
@@ -260,19 +255,19 @@ static int render(const render_opts *o, const scene *s)
         fprintf(stderr, "curvao render: %s\n", err);
         return CLI_FAILED;
     }
-    cli_view v;
+    pipe_view v;
     float smooth =
         o->has_method && o->method.mesh_source ? o->method.smooth : -1;
     render_images im = {o->width, o->height, NULL, NULL,
                         NULL,     NULL,      NULL, NULL};
-    bool ok = cli_view_create(s, o->width, o->height, true, smooth, &v, err,
+    bool ok = pipe_view_create(s, o->width, o->height, true, smooth, &v, err,
                               sizeof err);
     if (ok) {
         if (!o->has_method) {
             im.shaded = alloc_px(&im, 3);
             ok = im.shaded &&
                  comp_shade(&v.gbuffer, 0, im.shaded, err, sizeof err);
-        } else if (o->method.kind == CLI_KIND_RAYTRACE) {
+        } else if (o->method.kind == PIPE_KIND_RAYTRACE) {
             ok = run_raytrace(o, s, &v, &im, err, sizeof err);
         } else {
             ok = run_library(o, s, &v, c, &im, err, sizeof err);
@@ -280,7 +275,7 @@ static int render(const render_opts *o, const scene *s)
         ok = ok && (!o->gbuffer || read_gbuffer(&v, &im));
         ok = ok && ctx_check("render", err, sizeof err);
         ok = ok && write_images(o, &im, err, sizeof err);
-        cli_view_destroy(&v);
+        pipe_view_destroy(&v);
     }
     free_images(&im);
     ctx_destroy(c);

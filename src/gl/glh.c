@@ -6,9 +6,10 @@
 #include <string.h>
 
 /* Expands `#include "x.glsl"` lines (one level) into a new malloc'd string;
- * NULL with a message if a file is unknown. */
-static char *expand_includes(const char *file, const char *text, char *err,
-                             size_t errlen)
+ * NULL with a message if a file is unknown. compile_stage repeats it for
+ * includes that include (cao_constants.h from common.glsl). */
+static char *expand_includes(glh_shader_find find, const char *file,
+                             const char *text, char *err, size_t errlen)
 {
     size_t cap = strlen(text) + 1, len = 0;
     const char *p = text;
@@ -20,7 +21,7 @@ static char *expand_includes(const char *file, const char *text, char *err,
             break;
         memcpy(buf, name, n);
         buf[n] = '\0';
-        const char *inc = cao__shader_find(buf);
+        const char *inc = find(buf);
         if (!inc) {
             snprintf(err, errlen, "%s: unknown include \"%s\"", file, buf);
             return NULL;
@@ -41,7 +42,7 @@ static char *expand_includes(const char *file, const char *text, char *err,
         size_t n = (size_t)(end - name);
         memcpy(buf, name, n);
         buf[n] = '\0';
-        const char *inc = cao__shader_find(buf);
+        const char *inc = find(buf);
         size_t m = strlen(inc);
         memcpy(out + len, inc, m);
         len += m;
@@ -51,15 +52,22 @@ static char *expand_includes(const char *file, const char *text, char *err,
     return out;
 }
 
-static GLuint compile_stage(GLenum stage, const char *file, const char *defines,
-                            char *err, size_t errlen)
+static GLuint compile_stage(glh_shader_find find, GLenum stage,
+                            const char *file, const char *defines, char *err,
+                            size_t errlen)
 {
-    const char *text = cao__shader_find(file);
+    const char *text = find(file);
     if (!text) {
         snprintf(err, errlen, "shader %s is not embedded", file);
         return 0;
     }
-    char *body = expand_includes(file, text, err, errlen);
+    char *body = expand_includes(find, file, text, err, errlen);
+    for (int depth = 1; body && strstr(body, "#include \"") && depth < 4;
+         depth++) {
+        char *deeper = expand_includes(find, file, body, err, errlen);
+        free(body);
+        body = deeper;
+    }
     if (!body)
         return 0;
     const char *parts[3] = {"#version 450 core\n", defines ? defines : "",
@@ -80,15 +88,16 @@ static GLuint compile_stage(GLenum stage, const char *file, const char *defines,
     return s;
 }
 
-GLuint glh_program(const char *vert_file, const char *frag_file,
-                   const char *defines, char *err, size_t errlen)
+GLuint glh_program(glh_shader_find find, const char *vert_file,
+                   const char *frag_file, const char *defines, char *err,
+                   size_t errlen)
 {
     GLuint vs =
-        compile_stage(GL_VERTEX_SHADER, vert_file, defines, err, errlen);
+        compile_stage(find, GL_VERTEX_SHADER, vert_file, defines, err, errlen);
     if (!vs)
         return 0;
     GLuint fs =
-        compile_stage(GL_FRAGMENT_SHADER, frag_file, defines, err, errlen);
+        compile_stage(find, GL_FRAGMENT_SHADER, frag_file, defines, err, errlen);
     if (!fs) {
         glDeleteShader(vs);
         return 0;

@@ -1,0 +1,72 @@
+// common.glsl - G-buffer access shared by every AO pass.
+//
+// Prepended (after "#version 450 core" and the pass's #defines) to every
+// full-screen fragment shader by the library; the build validates each pass
+// with exactly that concatenation. Conventions: docs/DESIGN.md section 1 - view
+// space right-handed, camera looking down -Z, linear depth = distance along
+// -Z (> 0), 0 = background. Normals unit, view space, facing the camera.
+
+#include "cao_constants.h"
+
+// Texture units: 0 depth, 1 normals, 2 and 3 per pass (curvature, noise,
+// the AO being blurred). Fixed bindings keep the C side free of lookups.
+layout(binding = 0) uniform sampler2D u_depth;  // R32F linear view depth
+layout(binding = 1) uniform sampler2D u_normal; // RGBA16F normal in .xyz
+uniform vec4 u_proj;        // projection (P[0][0], P[1][1], P[2][0], P[2][1])
+uniform ivec2 u_size;       // G-buffer size in pixels
+uniform float u_radius;     // AO radius R, world units
+
+layout(location = 0) out vec4 o_color;
+
+bool cao_is_background(float d)
+{
+    // NaN and Inf depths are treated as background, never propagated.
+    return !(d > 0.0) || isinf(d) || isnan(d);
+}
+
+bool cao_in_image(ivec2 p)
+{
+    return all(greaterThanEqual(p, ivec2(0))) && all(lessThan(p, u_size));
+}
+
+// Linear depth at a pixel; 0 outside the image.
+float cao_depth(ivec2 p)
+{
+    return cao_in_image(p) ? texelFetch(u_depth, p, 0).r : 0.0;
+}
+
+// Unit view-space normal; a zero-length or NaN normal becomes +Z (facing the
+// camera) so that no pass divides by its length.
+vec3 cao_normal(ivec2 p)
+{
+    vec3 n = texelFetch(u_normal, p, 0).xyz;
+    float l2 = dot(n, n);
+    if (!(l2 > 1e-12) || isinf(l2))
+        return vec3(0.0, 0.0, 1.0);
+    return n * inversesqrt(l2);
+}
+
+// View-space position of a pixel centre at linear depth d.
+// x_view = (ndc_x + P[2][0]) * d / P[0][0], likewise y; z_view = -d.
+vec3 cao_view_pos(vec2 pixel_centre, float d)
+{
+    vec2 ndc = pixel_centre / vec2(u_size) * 2.0 - 1.0;
+    return vec3((ndc + u_proj.zw) * d / u_proj.xy, -d);
+}
+
+vec3 cao_view_pos_at(ivec2 p, float d)
+{
+    return cao_view_pos(vec2(p) + 0.5, d);
+}
+
+// Projected length in pixels of a world-space length at depth d (vertical).
+float cao_pixels_per_unit(float d)
+{
+    return 0.5 * float(u_size.y) * u_proj.y / d;
+}
+
+void cao_write_ao(float ao)
+{
+    // Finite and in [0,1] whatever happened upstream.
+    o_color = vec4(isnan(ao) ? 1.0 : clamp(ao, 0.0, 1.0));
+}

@@ -1,0 +1,151 @@
+// gtao.frag - ground-truth-based ambient occlusion, the accuracy anchor.
+//
+// Implements Jimenez, Wu, Pesce, Jarabo, "Practical Realtime Strategies for
+// Accurate Indirect Occlusion", Activision tech. report ATVI-TR-16-01 (2016),
+// section 4 and its Algorithm 1; docs/DESIGN.md section 4. Per slice (a plane
+// through the view vector V and a screen direction phi):
+//   - two horizon angles h1 (-phi side), h2 (+phi side), measured from V,
+//     from the highest samples within R on each side, clamped to the normal
+//     hemisphere: h1 = n + max(h1 - n, -pi/2), h2 = n + min(h2 - n, pi/2);
+//   - n = the angle of the normal projected into the slice, from V;
+//   - the analytic cosine-weighted inner integral, eq. (10):
+//       a = 1/4 (-cos(2 h1 - n) + cos n + 2 h1 sin n)
+//         + 1/4 (-cos(2 h2 - n) + cos n + 2 h2 sin n),
+//     weighted by the projected normal's length |n_p|;
+//   AO = sum_slices |n_p| a / sum_slices |n_p| a_open (see the departures).
+// Slices are rotated per pixel by the noise tile (angles spread over
+// [0, pi/CAO_SLICES)), steps jittered per pixel; CAO_STEPS steps per side
+// out to the projected radius of R.
+// Departures, labelled:
+//   - falloff: none. Samples within R count fully, beyond R not at all: that
+//     is what the reference measures (rays of length R, docs/DESIGN.md 1);
+//   - no thickness heuristic (the paper's guess at thin occluders), no
+//     multi-bounce and no specular occlusion: plain AO only;
+//   - no denoising: the paper's 4x4 spatial + temporal filter is out of
+//     scope (single frames, no history), and in this comparison GTAO is kept
+//     noise-limited: it ignores desc.blur_radius (see src/cao_ssao.c);
+//   - the outer integral: the paper averages |n_p| a over slices, which is
+//     1 for an open surface only on average over slice angles (it relies on
+//     temporal accumulation); with 2 slices and one frame a single pixel
+//     reads above or below 1 and the clamp to 1 darkens open planes by ~2 %.
+//     Here each pixel is divided by what the same slices give for an open
+//     hemisphere, |n_p| (cos n + n sin n): exactly 1 on open surfaces, the
+//     same limit with many slices;
+//   - the search radius is R projected at the nearest depth a point within
+//     R can have, max(d - R, d/2), not at d: a surface curving towards the
+//     camera (the inside of a sphere) has occluders within R that project
+//     further out than R at d, and missing them biased AO high (0.862 at
+//     best instead of 0.840 inside a sphere with R = 0.8 rho);
+//   - steps spaced linearly from 1 px to the radius with per-pixel jitter;
+//     the screen radius is capped at CAO_GTAO_MAX_RADIUS_PX (as hbao.frag);
+//     radius < 1 px: AO = 1 (no neighbouring pixel lies within R).
+// Knobs: CAO_SLICES, CAO_STEPS (#defines), u_radius (R, world units).
+#include "common.glsl"
+#include "ssao_common.glsl"
+
+#ifndef CAO_SLICES
+#define CAO_SLICES 2 // cao_desc default
+#endif
+#ifndef CAO_STEPS
+#define CAO_STEPS 3 // cao_desc default for gtao
+#endif
+
+// Same bound as hbao.frag, for the same reason: cost and cache behaviour
+// when R projects over much of the screen.
+#define CAO_GTAO_MAX_RADIUS_PX 100.0
+#define CAO_HALF_PI 1.57079632679490
+
+// Cosine of the highest horizon within R along screen direction dir from p,
+// starting from the hemisphere boundary cos_start.
+float horizon_cos(ivec2 p, vec3 P, vec3 V, vec2 dir, float radius_px,
+                  float jitter, float cos_start)
+{
+    float R2 = u_radius * u_radius;
+    float best = cos_start;
+    vec2 centre = vec2(p) + 0.5;
+    for (int s = 0; s < CAO_STEPS; s++) {
+        // From 1 px (never the pixel itself) out to the radius.
+        float t = 1.0 + (radius_px - 1.0) * (float(s) + jitter) /
+                            float(CAO_STEPS);
+        ivec2 q = ivec2(floor(centre + dir * t));
+        float dq = cao_depth(q);
+        if (cao_is_background(dq))
+            continue;
+        vec3 D = cao_view_pos_at(q, dq) - P;
+        float r2 = dot(D, D);
+        if (!(r2 < R2) || !(r2 > 0.0))
+            continue;
+        best = max(best, dot(D, V) * inversesqrt(r2));
+    }
+    return best;
+}
+
+// Eq. (10): the cosine-weighted visible arc of one slice.
+float inner_integral(float h1, float h2, float n)
+{
+    float cn = cos(n), sn = sin(n);
+    return 0.25 * (-cos(2.0 * h1 - n) + cn + 2.0 * h1 * sn) +
+           0.25 * (-cos(2.0 * h2 - n) + cn + 2.0 * h2 * sn);
+}
+
+// (|n_p| a, |n_p| a_open): the slice's weighted visible arc, and the same
+// for an unoccluded hemisphere (h = n -+ pi/2: a_open = cos n + n sin n).
+vec2 slice_visibility(ivec2 p, vec3 P, vec3 N, vec3 V, vec2 dir,
+                      float radius_px, float jitter)
+{
+    vec3 D = vec3(dir, 0.0);
+    vec3 ortho = D - dot(D, V) * V; // the slice's +phi direction across V
+    vec3 axis = cross(ortho, V);
+    float axis_len2 = dot(axis, axis);
+    if (!(axis_len2 > 1e-20))
+        return vec2(0.0);
+    axis *= inversesqrt(axis_len2);
+    vec3 np = N - axis * dot(N, axis);
+    float np_len = length(np);
+    if (!(np_len > 1e-6)) // normal across the slice: it carries no weight
+        return vec2(0.0);
+    float cos_n = clamp(dot(np, V) / np_len, -1.0, 1.0);
+    float n = (dot(np, ortho) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
+    // Each side starts at its hemisphere boundary, n +- pi/2.
+    float c2 = horizon_cos(p, P, V, dir, radius_px, jitter,
+                           cos(n + CAO_HALF_PI));
+    float c1 = horizon_cos(p, P, V, -dir, radius_px, jitter,
+                           cos(n - CAO_HALF_PI));
+    float h1 = -acos(clamp(c1, -1.0, 1.0));
+    float h2 = acos(clamp(c2, -1.0, 1.0));
+    h1 = n + max(h1 - n, -CAO_HALF_PI);
+    h2 = n + min(h2 - n, CAO_HALF_PI);
+    return np_len * vec2(inner_integral(h1, h2, n), cos(n) + n * sin(n));
+}
+
+void main()
+{
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    float d = cao_depth(p);
+    if (cao_is_background(d)) {
+        cao_write_ao(1.0);
+        return;
+    }
+    float d_near = max(d - u_radius, 0.5 * d);
+    float radius_px =
+        min(u_radius * cao_pixels_per_unit(d_near), CAO_GTAO_MAX_RADIUS_PX);
+    if (!(radius_px >= 1.0)) {
+        cao_write_ao(1.0);
+        return;
+    }
+    vec3 P = cao_view_pos_at(p, d);
+    vec3 N = cao_normal(p);
+    vec3 V = -normalize(P);
+    vec4 rnd = cao_noise(p);
+    const float turn = CAO_PI_F / float(CAO_SLICES);
+    vec2 turn_cs = vec2(cos(turn), sin(turn));
+    vec2 dir = rnd.xy * inversesqrt(max(dot(rnd.xy, rnd.xy), 1e-12));
+    vec2 vis = vec2(0.0);
+    for (int i = 0; i < CAO_SLICES; i++) {
+        vis += slice_visibility(p, P, N, V, dir, radius_px, rnd.z);
+        dir = cao_rotate(dir, turn_cs);
+    }
+    // Ratio to the open hemisphere seen through the same slices (see the
+    // departures above); no slice with weight: nothing occludes.
+    cao_write_ao(vis.y > 1e-6 ? vis.x / vis.y : 1.0);
+}

@@ -1,0 +1,40 @@
+// ssao_common.glsl - what the screen-space baselines (hbao.frag, crytek.frag,
+// gtao.frag) share: the tiled per-pixel noise and the projection of a
+// view-space point to pixels. Included after common.glsl (no #version, no
+// main, no includes of its own: the library expands includes one level).
+//
+// Noise: a 4x4 RGBA16F tile made in C (src/cao_ssao.c) from desc.seed and
+// read with texelFetch at (pixel mod 4), so no sampler wrap state is needed.
+// Its meaning is per method:
+//   hbao, gtao: .xy = (cos, sin) of the per-pixel rotation, .z = jitter of
+//               the first step in [0,1);
+//   crytek:     .xyz = a unit vector, the plane the kernel is reflected in.
+// Why 4x4 and not NVIDIA's 64x64: the default 4 px bilateral blur spans 9 px,
+// more than two whole periods of a 4x4 tile, so the tile's pattern averages
+// out completely; a 64x64 random texture leaves low-frequency noise that a
+// 9-tap blur cannot remove. (HBAO+ interleaves a 4x4 pattern too.) The size,
+// CAO_NOISE_SIZE, is in cao_constants.h, read by the C side that fills it.
+
+
+layout(binding = 2) uniform sampler2D u_noise;
+
+vec4 cao_noise(ivec2 p)
+{
+    // Pixels are >= 0, so the mask is the modulo.
+    return texelFetch(u_noise, p & ivec2(CAO_NOISE_SIZE - 1), 0);
+}
+
+// Continuous pixel coordinates of view-space point v (v.z < 0): the inverse
+// of cao_view_pos, ndc = v.xy * P[0][0],P[1][1] / d - P[2][0],P[2][1].
+vec2 cao_project(vec3 v)
+{
+    float d = -v.z;
+    vec2 ndc = v.xy * u_proj.xy / d - u_proj.zw;
+    return (ndc * 0.5 + 0.5) * vec2(u_size);
+}
+
+// Rotates 2D vector v by the angle whose (cos, sin) is cs.
+vec2 cao_rotate(vec2 v, vec2 cs)
+{
+    return vec2(cs.x * v.x - cs.y * v.y, cs.y * v.x + cs.x * v.y);
+}

@@ -1,0 +1,39 @@
+// gbuffer.frag - writes the G-buffer: view-space unit normal facing the
+// camera (RGBA32F: docs/DESIGN.md section 3 measured 8-bit normals at 12-29 %
+// curvature error, and fp16 costs up to ~8 % with 1-px taps on gentle
+// curvature), linear view depth (R32F), and only if the run needs them
+// albedo and per-vertex curvature.
+in vec3 v_view_pos;
+in vec3 v_view_normal;
+#ifdef CAO_GBUF_CURVATURE
+in vec2 v_curvature;
+#endif
+uniform vec3 u_albedo;
+
+layout(location = 0) out vec4 o_normal;
+layout(location = 1) out float o_depth;
+#ifdef CAO_GBUF_ALBEDO
+layout(location = CAO_GBUF_ALBEDO) out vec4 o_albedo;
+#endif
+#ifdef CAO_GBUF_CURVATURE
+layout(location = CAO_GBUF_CURVATURE) out vec2 o_curvature;
+#endif
+
+void main()
+{
+    vec3 n = normalize(v_view_normal);
+    // Seen from behind, the surface faces the other way: flip the normal so
+    // it faces the camera (docs/DESIGN.md section 1).
+    bool flipped = dot(n, -v_view_pos) < 0.0;
+    if (flipped)
+        n = -n;
+    o_normal = vec4(n, 1.0);
+    o_depth = -v_view_pos.z;
+#ifdef CAO_GBUF_ALBEDO
+    o_albedo = vec4(u_albedo, 1.0);
+#endif
+#ifdef CAO_GBUF_CURVATURE
+    // Concave along n is convex along -n: a flip negates and swaps kappas.
+    o_curvature = flipped ? -v_curvature.yx : v_curvature;
+#endif
+}

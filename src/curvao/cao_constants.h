@@ -1,0 +1,58 @@
+/* cao_constants.h - tuned constants shared by the C oracle (curvao_math.c)
+ * and the AO shaders (shaders/ao/), read by both as written: common.glsl
+ * includes this file (glh.c expands the include; the build's shader check
+ * does the same), the C side includes it as a header. As XeGTAO.h is to its
+ * C++ and HLSL: nothing here is mirrored by hand.
+ *
+ * Rules that keep it valid in both languages: #define lines and C comments
+ * only, float literals with an `f` suffix (GLSL 4.50 accepts it), no casts,
+ * no C-only or GLSL-only syntax.
+ */
+#ifndef CAO_CONSTANTS_H
+#define CAO_CONSTANTS_H
+
+#define CAO_PI_F 3.14159265358979f
+
+/* ---- Curvature estimate (docs/DESIGN.md section 3) ---------------------- */
+
+/* A neighbour whose depth differs from the centre's by more than this share
+   of the centre depth lies on another surface (~5 % rejection removed the
+   48-850 % errors within 2 px of occluding edges). */
+#define CAO_EDGE_REL_DEPTH 0.05f
+/* Tikhonov weight of the shape-operator fit, relative to trace(A^T A): small
+   enough to bias a well-posed fit by < 0.05 %, large enough that one missing
+   axis or grazing-angle skew never divides by a vanishing determinant. */
+#define CAO_FIT_REG 1e-4f
+/* Keeps the fit's lambda > 0 even if the trace were 0 (it is >= 2 when any
+   axis is used, since the rows are unit directions). */
+#define CAO_FIT_REG_FLOOR 1e-20f
+/* Tangent-plane differences outside [MIN, MAX] world units are not used: they
+   are degenerate (coincident points) or overflow float when squared. Within
+   the range every intermediate of both estimators stays finite. */
+#define CAO_TANGENT_MIN 1e-18f
+#define CAO_TANGENT_MAX 1e18f
+/* tap_step = CAO_TAP_STEP_AUTO: taps this share of R projected at the
+   pixel's depth apart, at most CAO_AUTO_TAP_MAX px. Measured with curv-ball
+   at 640x360 (R = 32-61 px): RMSE against the reference fell from 1-px taps
+   to taps at R/8..R/4 on every built-in scene (dragon 0.169 -> 0.116,
+   spheres 0.192 -> 0.175) and rose again past R/2 on some; R/4 is the
+   middle of the good range. */
+#define CAO_AUTO_TAP_FRACTION 0.25f
+#define CAO_AUTO_TAP_MAX 32
+
+/* ---- Occlusion models (docs/DESIGN.md section 2) ------------------------ */
+
+/* Below this anisotropy d = s*(k1-k2)/2 every slice has the same x = m; the
+   isotropic answer f(m) is then off by at most 2*d (f is 2-Lipschitz). */
+#define CAO_SLICE_ISOTROPIC_EPS 1e-6f
+/* |s*kappa| is clamped to this before the slice average: occlusion saturates
+   long before, and m^2, d^2 and their sums stay below FLT_MAX. */
+#define CAO_SLICE_LIMIT 1e18f
+
+/* ---- Screen-space baselines -------------------------------------------- */
+
+/* Side of the noise tile (rotations, jitters): 4x4, the period the 4 px
+   blur averages (shaders/ao/ssao_common.glsl). */
+#define CAO_NOISE_SIZE 4
+
+#endif

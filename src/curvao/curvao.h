@@ -1,0 +1,276 @@
+/* curvao.h - screen-space ambient occlusion from curvature, and its peers.
+ *
+ * WHAT IT DOES
+ *   Given a deferred G-buffer (linear view depth and view-space normals, as
+ *   GL textures you own) and the projection, writes ambient occlusion (AO,
+ *   cosine-weighted visibility in [0,1], 1 = open) into a GL texture:
+ *     - CAO_METHOD_CURV_BALL / _CAP / _PAPER: per pixel, principal curvatures
+ *       from the G-buffer by a least-squares fit of the shape operator, then
+ *       the occlusion of the local shape in closed form (Hattori, Kubo,
+ *       Morishima; see docs/DESIGN.md sections 2-3). One full-screen pass, no
+ *       noise, no blur.
+ *     - CAO_METHOD_HBAO, _CRYTEK, _GTAO: the screen-space baselines that the
+ *       curvature methods are compared with.
+ *   Background pixels (depth <= 0) get AO = 1 and cost no sampling work.
+ *
+ * WHAT IT DOES NOT
+ *   It never creates a GL context or window, never loads files, and never
+ *   touches your framebuffers or textures except the output you pass. It
+ *   needs an OpenGL 4.5 core context current on the calling thread.
+ *
+ * HOW TO USE
+ *     cao_desc desc = {0};                  // zero = documented defaults
+ *     desc.method = CAO_METHOD_CURV_BALL;
+ *     desc.radius = 0.5f;                   // AO radius R, world units
+ *     desc.width = w; desc.height = h;
+ *     cao_context *ao = NULL;
+ *     if (cao_create(&desc, &ao) != CAO_OK) { puts(cao_last_error(ao)); }
+ *     ...per frame:
+ *     cao_frame f = {0};
+ *     f.depth_texture = my_linear_depth;    // GL_R32F, 0 = background
+ *     f.normal_texture = my_normals;        // RGB(A)16F/32F, unit, view space
+ *     memcpy(f.proj, my_projection, sizeof f.proj); // column-major 4x4
+ *     cao_render(ao, &f);                   // AO in cao_output_texture(ao)
+ *     ...
+ *     cao_destroy(ao);
+ *   A failed cao_create still returns a context that is safe to pass to
+ *   every function (they do nothing and return the stored error), so
+ *   cao_last_error() always has a message.
+ *
+ * GL STATE
+ *   cao_render binds its own program, framebuffer, VAO, textures (units 0-3)
+ *   and viewport, disables blending, scissor and face culling, and restores
+ *   the framebuffer binding, viewport, program, VAO, active texture unit,
+ *   depth test enable, depth function and depth mask it found. Texture units
+ *   0-3 are left unbound; blending, scissor and culling are left disabled.
+ *   It never writes the depth buffer you pass.
+ */
+#ifndef CURVAO_H
+#define CURVAO_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define CAO_VERSION_STRING "0.1.0"
+
+typedef enum cao_result {
+    CAO_OK = 0,
+    CAO_ERROR_INVALID_ARGUMENT,
+    CAO_ERROR_GL,     /* a GL call failed; message says which */
+    CAO_ERROR_SHADER, /* a program failed to compile or link */
+    CAO_ERROR_OUT_OF_MEMORY,
+    CAO_ERROR_NO_CONTEXT, /* no GL 4.5 context current, or functions missing */
+} cao_result;
+
+typedef enum cao_method {
+    CAO_METHOD_DEFAULT = 0, /* = CAO_METHOD_CURV_BALL */
+    /* exact for rays of length R against the osculating sphere */
+    CAO_METHOD_CURV_BALL,
+    /* exact for the paper's cut sphere: T_h * kappa / 2 per slice */
+    CAO_METHOD_CURV_CAP,
+    CAO_METHOD_CURV_PAPER, /* the paper's eq. (2)+(5) as printed, clamped */
+    CAO_METHOD_HBAO,       /* Bavoil/Sainz horizon-based AO + bilateral blur */
+    CAO_METHOD_CRYTEK,     /* Mittring 2007 sphere-sampling SSAO + blur */
+    CAO_METHOD_GTAO,       /* Jimenez et al. 2016 ground-truth-based AO */
+    CAO_METHOD_FLOOR,      /* not AO: reads the G-buffer once, writes 1; the
+                              cost floor every pass is compared with */
+    CAO_METHOD_COUNT_
+} cao_method;
+
+typedef enum cao_estimator {
+    CAO_ESTIMATOR_DEFAULT = 0, /* = CAO_ESTIMATOR_FIT */
+    /* 5 taps, least-squares shape operator: kappa1, kappa2 */
+    CAO_ESTIMATOR_FIT,
+    CAO_ESTIMATOR_DIV, /* 3 taps, forward differences: mean curvature only */
+    CAO_ESTIMATOR_COUNT_
+} cao_estimator;
+
+typedef enum cao_curvature_source {
+    CAO_SOURCE_DEFAULT = 0, /* = CAO_SOURCE_SCREEN */
+    CAO_SOURCE_SCREEN,      /* estimate from depth and normals */
+    /* read kappa1, kappa2 from cao_frame.curvature_texture (per-vertex
+     * curvature rasterised by the caller) */
+    CAO_SOURCE_TEXTURE,
+} cao_curvature_source;
+
+#define CAO_TAP_STEP_AUTO (-1)
+
+/* Defaults (what a 0 in cao_desc means) and limits of every knob, named
+ * once: cao_desc_defaults, cao_create's checks and the tools' help text all
+ * read these (through cao_knob_info_of). */
+#define CAO_DEFAULT_RADIUS 1.0f
+#define CAO_DEFAULT_TAP_STEP 1
+#define CAO_MAX_TAP_STEP 64
+#define CAO_DEFAULT_DIRECTIONS 16 /* hbao: NVIDIA SDK 10 sample */
+#define CAO_MAX_DIRECTIONS 64
+#define CAO_DEFAULT_HBAO_STEPS 8 /* hbao: NVIDIA SDK 10 sample */
+#define CAO_DEFAULT_GTAO_STEPS 3
+#define CAO_MAX_STEPS 64
+#define CAO_DEFAULT_BIAS_DEG 30.0f /* hbao: NVIDIA SDK 10 sample */
+#define CAO_MAX_BIAS_DEG 89.9f
+#define CAO_DEFAULT_SAMPLES 16 /* crytek */
+#define CAO_MAX_SAMPLES 256
+#define CAO_DEFAULT_SLICES 2 /* gtao */
+#define CAO_MAX_SLICES 64
+#define CAO_DEFAULT_BLUR_RADIUS 4 /* hbao, crytek */
+#define CAO_MAX_BLUR_RADIUS 32
+#define CAO_DEFAULT_SEED 1u
+#define CAO_MAX_SIZE 16384 /* width and height */
+
+typedef struct cao_desc {
+    cao_method method; /* 0: CAO_METHOD_CURV_BALL */
+    float radius;      /* AO radius R, world units; 0: CAO_DEFAULT_RADIUS */
+    int width, height; /* output size in pixels, 1..CAO_MAX_SIZE; required */
+
+    /* curvature methods */
+    cao_estimator estimator;     /* 0: CAO_ESTIMATOR_FIT */
+    cao_curvature_source source; /* 0: CAO_SOURCE_SCREEN */
+    float t_h;                   /* the paper's threshold T_h; 0: radius */
+    /* pixel distance of the curvature taps, 1..CAO_MAX_TAP_STEP; 0: 1;
+     * CAO_TAP_STEP_AUTO: a quarter of R projected at each pixel's depth
+     * (curvature at the scale of the AO) */
+    int tap_step;
+
+    /* screen-space baselines (0 = the CAO_DEFAULT_* above) */
+    int directions;  /* hbao */
+    int steps;       /* hbao (default 8), gtao (default 3) */
+    float bias_deg;  /* hbao angle bias, degrees; < 0 means none */
+    int samples;     /* crytek */
+    int slices;      /* gtao */
+    int blur_radius; /* hbao, crytek: px; < 0 turns the blur off */
+    uint32_t seed;   /* noise texture seed */
+
+    /* GL function loader; NULL: eglGetProcAddress, looked up at run time
+       (the library links no GL or EGL library). Pass OSMesaGetProcAddress
+       (cast), glfwGetProcAddress, ... for other contexts. */
+    void *(*get_proc_address)(const char *name);
+} cao_desc;
+
+typedef struct cao_frame {
+    uint32_t depth_texture; /* GL_R32F linear view depth, > 0; 0 = background */
+    uint32_t normal_texture;    /* view-space unit normals in .xyz */
+    uint32_t curvature_texture; /* GL_RG32F kappa1, kappa2 (source=texture) */
+    uint32_t zbuffer_texture;   /* optional: the G-buffer's depth buffer
+                                   (GL_DEPTH_COMPONENT*, cleared to 1). With
+                                   it, background pixels are rejected by the
+                                   depth test before any shading; without it
+                                   each pass returns early on them (a branch,
+                                   which CPU rasterisers do not skip). */
+    float proj[16]; /* column-major projection matrix used for the G-buffer */
+    uint32_t output_texture; /* optional GL_R16F/R32F target of the same size;
+                                0: the library's own (cao_output_texture) */
+} cao_frame;
+
+/* What a context allocated and compiled (for --report-resources). */
+typedef struct cao_resources {
+    int programs; /* programs compiled */
+    const char *program_names[8];
+    int passes; /* full-screen passes per cao_render */
+    const char *pass_names[8];
+    size_t texture_bytes; /* GPU memory of textures the library owns */
+    int noise_textures, blur_targets;
+} cao_resources;
+
+typedef struct cao_context cao_context;
+
+cao_result cao_create(const cao_desc *desc, cao_context **out);
+cao_result cao_resize(cao_context *ctx, int width, int height);
+cao_result cao_render(cao_context *ctx, const cao_frame *frame);
+/* Profiling: the passes cao_render runs, and running a range of them
+ * (later passes read what earlier ones wrote, so run them in order). */
+int cao_pass_count(const cao_context *ctx);
+const char *cao_pass_name(const cao_context *ctx, int index);
+cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
+                             int first, int count);
+void cao_destroy(cao_context *ctx);
+
+uint32_t cao_output_texture(const cao_context *ctx); /* GL_R16F AO */
+/* The message of the most recent failure ("" if none): a failed create
+ * (the context then refuses everything) or a refused call (bad frame,
+ * texture of the wrong size; the context stays usable). */
+const char *cao_last_error(const cao_context *ctx);
+cao_result cao_get_resources(const cao_context *ctx, cao_resources *out);
+/* Fills desc's zeroes with the documented defaults (what cao_create uses). */
+cao_desc cao_desc_defaults(const cao_desc *desc);
+
+const char *cao_method_name(cao_method m); /* "curv-ball", "hbao", ... */
+cao_method cao_method_from_name(const char *name); /* 0 if unknown */
+
+/* ---- The method table ---------------------------------------------------
+ * What each method is and which knobs it reads, with their defaults and
+ * limits: the one place the library and its tools look this up. */
+typedef enum cao_family {
+    CAO_FAMILY_CURVATURE = 1, /* curvature from the G-buffer, closed form */
+    CAO_FAMILY_SSAO,          /* screen-space sampling baselines */
+    CAO_FAMILY_FLOOR,         /* the cost floor, not AO */
+} cao_family;
+
+typedef enum cao_knob {
+    CAO_KNOB_ESTIMATOR, /* "est": fit | div */
+    CAO_KNOB_SOURCE,    /* "source": screen | texture */
+    CAO_KNOB_T_H,       /* "t_h" */
+    CAO_KNOB_TAP_STEP,  /* "step": 1..64 | auto */
+    CAO_KNOB_DIRECTIONS,
+    CAO_KNOB_STEPS,
+    CAO_KNOB_BIAS_DEG, /* "bias" */
+    CAO_KNOB_SAMPLES,
+    CAO_KNOB_SLICES,
+    CAO_KNOB_BLUR_RADIUS, /* "blur" */
+    CAO_KNOB_SEED,
+    CAO_KNOB_COUNT_
+} cao_knob;
+
+typedef struct cao_knob_info {
+    const char *key;      /* as in a method spec ("dirs") */
+    const char *expected; /* what a value must be, for messages and help */
+    double min, max;      /* accepted numeric range (inclusive) */
+    int is_integer;
+    /* Enumerated knobs: names of the values 1, 2, ... ("fit", "div"),
+       NULL-terminated; NULL for numeric knobs. */
+    const char *const *names;
+    /* A word that stands for a special value ("auto" -> CAO_TAP_STEP_AUTO),
+       or NULL. */
+    const char *special_word;
+    double special_value;
+    /* What a literal 0 in a spec means when 0 is a real setting (bias 0 =
+       none, blur 0 = off): stored as this value (0 in the desc would mean
+       the default). 0 when 0 is simply out of range or the default. */
+    double zero_stored_as;
+} cao_knob_info;
+
+typedef struct cao_method_info {
+    cao_method method;
+    const char *name;    /* "curv-ball" */
+    cao_family family;
+    const char *summary; /* one line */
+    uint32_t knobs;      /* bit (1u << cao_knob) for each knob it reads */
+} cao_method_info;
+
+/* NULL for CAO_METHOD_DEFAULT, _COUNT_ or anything unknown. */
+const cao_method_info *cao_method_info_of(cao_method m);
+const cao_knob_info *cao_knob_info_of(cao_knob k); /* NULL if unknown */
+/* The knob a method reads under key ("dirs"), or CAO_KNOB_COUNT_. */
+cao_knob cao_knob_from_key(cao_method m, const char *key);
+/* The knob's value in desc (0 = default, as stored). */
+double cao_knob_get(const cao_desc *desc, cao_knob k);
+/* Parses value text for knob k ("8", "auto", "div") into desc, checking its
+ * range; on failure returns CAO_ERROR_INVALID_ARGUMENT and writes
+ * "expected ..." into why. */
+cao_result cao_knob_set(cao_desc *desc, cao_knob k, const char *value,
+                        char *why, size_t whylen);
+
+/* How a pass of a context is used (profiling splits AO from blur). */
+typedef enum cao_pass_kind {
+    CAO_PASS_AO = 1, /* computes AO (or the floor value) */
+    CAO_PASS_BLUR,   /* filters the AO of an earlier pass */
+} cao_pass_kind;
+cao_pass_kind cao_pass_kind_of(const cao_context *ctx, int index); /* 0: none */
+
+#ifdef __cplusplus
+}
+#endif
+#endif

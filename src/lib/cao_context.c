@@ -1,0 +1,255 @@
+/* cao_context.c - the AO library's context: creation from a desc (with the
+ * method table's defaults and checks), programs, passes and targets the
+ * set-up functions ask for, resize, destroy, errors and resource
+ * accounting. The pass runner is cao_render.c; what each method builds is
+ * cao_curv.c and cao_ssao.c. */
+#include "cao_internal.h"
+
+#include <dlfcn.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+cao_result cao__fail(cao_context *ctx, cao_result code, const char *fmt, ...)
+{
+    if (ctx->status == CAO_OK) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(ctx->error, sizeof ctx->error, fmt, ap);
+        va_end(ap);
+        ctx->status = code;
+    }
+    return ctx->status;
+}
+
+cao_result cao__refuse(cao_context *ctx, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(ctx->error, sizeof ctx->error, fmt, ap);
+    va_end(ap);
+    return CAO_ERROR_INVALID_ARGUMENT;
+}
+
+GLuint cao__program(cao_context *ctx, const char *frag_file,
+                    const char *defines)
+{
+    if (ctx->program_count == CAO__MAX_PROGRAMS) {
+        cao__fail(ctx, CAO_ERROR_INVALID_ARGUMENT, "too many programs");
+        return 0;
+    }
+    char err[2048];
+    GLuint p =
+        glh_program(cao__shader_find, "fullscreen.vert", frag_file, defines,
+                    err, sizeof err);
+    if (!p) {
+        cao__fail(ctx, CAO_ERROR_SHADER, "%s", err);
+        return 0;
+    }
+    ctx->program_names[ctx->program_count] = frag_file;
+    ctx->programs[ctx->program_count++] = p;
+    return p;
+}
+
+/* u_size changes only with the context's size: set at set-up and resize,
+ * not per frame. */
+static void set_size_uniform(const cao_context *ctx, GLuint program)
+{
+    GLint loc = glGetUniformLocation(program, "u_size");
+    if (loc >= 0)
+        glProgramUniform2i(program, loc, ctx->desc.width, ctx->desc.height);
+}
+
+bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
+                   GLuint program, cao__source unit2, cao__source unit3,
+                   cao__target target)
+{
+    if (ctx->pass_count == CAO__MAX_PASSES)
+        return cao__fail(ctx, CAO_ERROR_INVALID_ARGUMENT, "too many passes"),
+               false;
+    ctx->passes[ctx->pass_count++] =
+        (cao__pass){name,   kind,   program,
+                    unit2,  unit3,  target,
+                    glGetUniformLocation(program, "u_proj")};
+    set_size_uniform(ctx, program);
+    return true;
+}
+
+static void make_target(cao_context *ctx, GLuint *tex)
+{
+    *tex = glh_texture(GL_R16F, ctx->desc.width, ctx->desc.height);
+    ctx->texture_bytes += glh_texel_bytes(GL_R16F) * (size_t)ctx->desc.width *
+                          (size_t)ctx->desc.height;
+}
+
+bool cao__temp_target(cao_context *ctx, int index)
+{
+    if (!ctx->temp_tex[index])
+        make_target(ctx, &ctx->temp_tex[index]);
+    return true;
+}
+
+void cao__uniform1f(GLuint program, const char *name, float v)
+{
+    GLint loc = glGetUniformLocation(program, name);
+    if (loc >= 0)
+        glProgramUniform1f(program, loc, v);
+}
+
+void cao__uniform1i(GLuint program, const char *name, int v)
+{
+    GLint loc = glGetUniformLocation(program, name);
+    if (loc >= 0)
+        glProgramUniform1i(program, loc, v);
+}
+
+void cao__uniform2f(GLuint program, const char *name, float x, float y)
+{
+    GLint loc = glGetUniformLocation(program, name);
+    if (loc >= 0)
+        glProgramUniform2f(program, loc, x, y);
+}
+
+cao_result cao__setup_floor(cao_context *ctx)
+{
+    GLuint p = cao__program(ctx, "floor.frag", NULL);
+    if (!p)
+        return ctx->status;
+    cao__add_pass(ctx, "floor", CAO_PASS_AO, p, CAO__SRC_NONE, CAO__SRC_NONE,
+                  CAO__DST_OUTPUT);
+    return ctx->status;
+}
+
+/* The default loader: eglGetProcAddress, found at run time in whatever
+ * EGL the process has loaded (or libEGL.so.1), so that the library links
+ * no EGL of its own and a program that never uses EGL never loads it. */
+typedef void (*(*egl_get_proc_fn)(const char *))(void);
+
+static void *default_loader(const char *name)
+{
+    static egl_get_proc_fn get_proc;
+    if (!get_proc) {
+        void *sym = dlsym(RTLD_DEFAULT, "eglGetProcAddress");
+        if (!sym) {
+            void *lib = dlopen("libEGL.so.1", RTLD_LAZY | RTLD_GLOBAL);
+            sym = lib ? dlsym(lib, "eglGetProcAddress") : NULL;
+        }
+        if (!sym)
+            return NULL;
+        *(void **)(void *)&get_proc = sym;
+    }
+    union {
+        void (*fn)(void);
+        void *obj;
+    } u;
+    u.fn = get_proc(name);
+    return u.obj;
+}
+
+cao_result cao_create(const cao_desc *desc, cao_context **out)
+{
+    static cao_context oom = {.status = CAO_ERROR_OUT_OF_MEMORY,
+                              .error = "out of memory"};
+    cao_context *ctx = calloc(1, sizeof *ctx);
+    *out = ctx ? ctx : &oom;
+    if (!ctx)
+        return CAO_ERROR_OUT_OF_MEMORY;
+    if (!desc)
+        return cao__fail(ctx, CAO_ERROR_INVALID_ARGUMENT, "desc is NULL");
+    ctx->desc = cao_desc_defaults(desc);
+    char why[256];
+    if (!cao__check_desc(&ctx->desc, why, sizeof why))
+        return cao__fail(ctx, CAO_ERROR_INVALID_ARGUMENT, "%s", why);
+    ctx->def = cao__method_def_of(ctx->desc.method);
+    const char *missing = NULL;
+    if (!cao__gl_load(desc->get_proc_address ? desc->get_proc_address
+                                             : default_loader,
+                      &missing))
+        return cao__fail(ctx, CAO_ERROR_NO_CONTEXT,
+                         "OpenGL 4.5 function %s not found: is a 4.5 core "
+                         "context current (and the right get_proc_address "
+                         "given)?",
+                         missing);
+    ctx->vao = glh_empty_vao();
+    make_target(ctx, &ctx->output_tex);
+    return ctx->def->setup(ctx);
+}
+
+static void delete_targets(cao_context *ctx)
+{
+    GLuint tex[3] = {ctx->output_tex, ctx->temp_tex[0], ctx->temp_tex[1]};
+    glDeleteTextures(3, tex);
+    ctx->output_tex = ctx->temp_tex[0] = ctx->temp_tex[1] = 0;
+    cao__delete_framebuffers(ctx);
+}
+
+cao_result cao_resize(cao_context *ctx, int width, int height)
+{
+    if (ctx->status != CAO_OK)
+        return ctx->status;
+    cao_desc d = ctx->desc;
+    d.width = width;
+    d.height = height;
+    char why[256];
+    if (!cao__check_desc(&d, why, sizeof why))
+        return cao__refuse(ctx, "cao_resize: %s", why);
+    bool temp[2] = {ctx->temp_tex[0] != 0, ctx->temp_tex[1] != 0};
+    delete_targets(ctx);
+    ctx->desc = d;
+    /* Size-independent textures (noise) stay; targets are made anew. */
+    ctx->texture_bytes = ctx->noise_bytes;
+    make_target(ctx, &ctx->output_tex);
+    for (int i = 0; i < 2; i++)
+        if (temp[i])
+            cao__temp_target(ctx, i);
+    for (int i = 0; i < ctx->program_count; i++)
+        set_size_uniform(ctx, ctx->programs[i]);
+    return CAO_OK;
+}
+
+void cao_destroy(cao_context *ctx)
+{
+    if (!ctx || ctx->status == CAO_ERROR_OUT_OF_MEMORY)
+        return;
+    if (cao__gl.loaded) {
+        delete_targets(ctx);
+        if (ctx->noise_tex)
+            glDeleteTextures(1, &ctx->noise_tex);
+        for (int i = 0; i < ctx->program_count; i++)
+            glDeleteProgram(ctx->programs[i]);
+        if (ctx->vao)
+            glDeleteVertexArrays(1, &ctx->vao);
+    }
+    free(ctx);
+}
+
+uint32_t cao_output_texture(const cao_context *ctx)
+{
+    return ctx ? ctx->output_tex : 0;
+}
+
+const char *cao_last_error(const cao_context *ctx)
+{
+    if (!ctx)
+        return "no context";
+    return ctx->error;
+}
+
+cao_result cao_get_resources(const cao_context *ctx, cao_resources *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!ctx)
+        return CAO_ERROR_INVALID_ARGUMENT;
+    out->programs = ctx->program_count;
+    for (int i = 0; i < ctx->program_count; i++)
+        out->program_names[i] = ctx->program_names[i];
+    out->passes = ctx->pass_count;
+    for (int i = 0; i < ctx->pass_count; i++)
+        out->pass_names[i] = ctx->passes[i].name;
+    out->texture_bytes = ctx->texture_bytes;
+    out->noise_textures = ctx->noise_tex != 0;
+    out->blur_targets = (ctx->temp_tex[0] != 0) + (ctx->temp_tex[1] != 0);
+    return ctx->status;
+}
+

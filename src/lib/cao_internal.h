@@ -1,0 +1,147 @@
+/* cao_internal.h - what the AO library's files share: the context, the pass
+ * list, and the per-method set-up functions. Not installed.
+ *
+ * A method is a short list of full-screen passes. Each pass names its
+ * program, the textures it reads on units 2 and 3 (units 0 and 1 are always
+ * the caller's depth and normals) and the target it writes. cao_render runs
+ * the list in order; set-up functions build it at cao_create, so a run
+ * compiles and allocates only what its method uses.
+ */
+#ifndef CURVAO_INTERNAL_H
+#define CURVAO_INTERNAL_H
+
+#include "curvao.h"
+#include "cao_constants.h"
+#include "glh.h"
+
+#include <stdbool.h>
+
+/* The library's embedded shaders (shaders/ao, generated). */
+const char *cao__shader_find(const char *name);
+
+#define CAO__MAX_PASSES 4
+#define CAO__MAX_PROGRAMS 8
+#define CAO__MAX_FBOS 8
+
+typedef enum cao__source {
+    CAO__SRC_NONE = 0,
+    CAO__SRC_CURVATURE, /* frame->curvature_texture */
+    CAO__SRC_NOISE,     /* ctx->noise_tex */
+    CAO__SRC_TEMP0,     /* ctx->temp_tex[0] */
+    CAO__SRC_TEMP1,     /* ctx->temp_tex[1] */
+} cao__source;
+
+typedef enum cao__target {
+    CAO__DST_OUTPUT = 0, /* the caller's output texture or the library's */
+    CAO__DST_TEMP0,
+    CAO__DST_TEMP1,
+} cao__target;
+
+/* The occlusion model a curvature method applies (the oracle and the
+   shaders agree on it through the method table). */
+typedef enum cao__model {
+    CAO__MODEL_NONE = 0,
+    CAO__MODEL_BALL,
+    CAO__MODEL_CAP,
+    CAO__MODEL_PAPER,
+} cao__model;
+
+/* The noise tile an SSAO method samples (cao_ssao.c). */
+typedef enum cao__noise {
+    CAO__NOISE_NONE = 0,
+    CAO__NOISE_ROTATION_DIRECTIONS, /* rotations over 2 pi / directions */
+    CAO__NOISE_ROTATION_SLICES,     /* rotations over pi / slices */
+    CAO__NOISE_PLANES,              /* random unit vectors (crytek) */
+} cao__noise;
+
+typedef struct cao_context cao_context;
+
+/* One row of the method table (cao_methods.c). */
+typedef struct cao__method_def {
+    cao_method_info info; /* public part (cao_method_info_of) */
+    const char *shader;   /* its AO pass in shaders/ao/ */
+    cao_result (*setup)(cao_context *ctx);
+    cao__model model;
+    cao__noise noise;
+    bool blurs; /* a separable bilateral blur follows (blur_radius > 0) */
+} cao__method_def;
+
+/* The row of m, or NULL when m is not a method. */
+const cao__method_def *cao__method_def_of(cao_method m);
+/* Checks a desc with its defaults filled in; false with a message. */
+bool cao__check_desc(const cao_desc *d, char *why, size_t n);
+
+typedef struct cao__pass {
+    const char *name; /* for resource reports */
+    cao_pass_kind kind;
+    GLuint program;
+    cao__source unit2, unit3;
+    cao__target target;
+    GLint proj_location; /* u_proj, set every frame; -1 if unused */
+} cao__pass;
+
+struct cao_context {
+    const cao__method_def *def; /* the method's row of the table */
+    cao_desc desc;     /* defaults filled in */
+    cao_result status; /* CAO_OK unless creation failed */
+    char error[1024];
+
+    GLuint vao;
+    GLuint output_tex; /* the library's own output */
+    GLuint noise_tex;
+    GLuint temp_tex[2];
+    /* Framebuffers by (colour texture, depth texture): the output, the
+       scratch targets and up to a few caller outputs, each with or without
+       the caller's z-buffer. Rebuilt lazily; a benchmark alternating two
+       outputs must not time FBO creation. */
+    struct cao__fbo_entry {
+        GLuint color, depth, fbo;
+    } fbos[CAO__MAX_FBOS];
+    int fbo_next;
+
+    GLuint programs[CAO__MAX_PROGRAMS];
+    const char *program_names[CAO__MAX_PROGRAMS];
+    int program_count;
+    cao__pass passes[CAO__MAX_PASSES];
+    int pass_count;
+    size_t texture_bytes; /* all textures the context owns */
+    size_t noise_bytes;   /* the size-independent part of texture_bytes */
+};
+
+/* Records a creation error (first one wins: the context stays failed) and
+ * returns its code. */
+cao_result cao__fail(cao_context *ctx, cao_result code, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* A refused call (bad frame, bad size): the message is kept for
+ * cao_last_error, the context stays usable. */
+cao_result cao__refuse(cao_context *ctx, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Compiles fullscreen.vert + frag_file with defines; the program is owned by
+ * the context. Returns 0 after recording the error. */
+GLuint cao__program(cao_context *ctx, const char *frag_file,
+                    const char *defines);
+/* Adds a pass; returns false when the list is full. */
+bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
+                   GLuint program, cao__source unit2, cao__source unit3,
+                   cao__target target);
+/* A scratch R16F target the size of the output (index 0 or 1). */
+bool cao__temp_target(cao_context *ctx, int index);
+/* Sets a float/int uniform by name if the program has it. */
+void cao__uniform1f(GLuint program, const char *name, float v);
+void cao__uniform1i(GLuint program, const char *name, int v);
+void cao__uniform2f(GLuint program, const char *name, float x, float y);
+
+/* Per-family set-up (cao_curv.c, cao_ssao.c), named by the method table:
+ * compile programs, allocate textures, add passes. Return CAO_OK or a
+ * recorded error. */
+cao_result cao__setup_curvature(cao_context *ctx);
+cao_result cao__setup_ssao(cao_context *ctx);
+cao_result cao__setup_floor(cao_context *ctx);
+
+/* The framebuffer for (colour, depth), from the context's cache or made
+ * now; 0 after refusing the call (cao_render.c). */
+GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth);
+void cao__delete_framebuffers(cao_context *ctx);
+
+#endif

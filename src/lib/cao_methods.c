@@ -1,0 +1,315 @@
+/* cao_methods.c - the method table: what each method is, which knobs it
+ * reads (with their defaults and limits), which shader and set-up build it.
+ * cao_create, cao_desc_defaults, the range checks, the C oracle and the
+ * tools' spec parser all read this table; nothing else switches on the
+ * method. To add a method: an enum value in curvao.h, a row in k_methods
+ * below, its shader in shaders/ao/, and a set-up function (or an existing
+ * one) - docs/ARCHITECTURE.md has the recipe. */
+#include "cao_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define KNOB(k) (1u << (k))
+#define CURV_KNOBS                                                             \
+    (KNOB(CAO_KNOB_ESTIMATOR) | KNOB(CAO_KNOB_SOURCE) | KNOB(CAO_KNOB_T_H) |   \
+     KNOB(CAO_KNOB_TAP_STEP))
+
+static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
+    [CAO_METHOD_CURV_BALL] = {{CAO_METHOD_CURV_BALL, "curv-ball",
+                               CAO_FAMILY_CURVATURE,
+                               "osculating sphere, rays of length R: "
+                               "(kappa R / 2)^2 per slice",
+                               CURV_KNOBS},
+                              "curv_ball.frag", cao__setup_curvature,
+                              CAO__MODEL_BALL, CAO__NOISE_NONE, false},
+    [CAO_METHOD_CURV_CAP] = {{CAO_METHOD_CURV_CAP, "curv-cap",
+                              CAO_FAMILY_CURVATURE,
+                              "the paper's cut sphere, exact: kappa T_h / 2 "
+                              "per slice",
+                              CURV_KNOBS},
+                             "curv_cap.frag", cao__setup_curvature,
+                             CAO__MODEL_CAP, CAO__NOISE_NONE, false},
+    [CAO_METHOD_CURV_PAPER] = {{CAO_METHOD_CURV_PAPER, "curv-paper",
+                                CAO_FAMILY_CURVATURE,
+                                "the paper's eq. (2)+(5) as printed, clamped",
+                                CURV_KNOBS},
+                               "curv_paper.frag", cao__setup_curvature,
+                               CAO__MODEL_PAPER, CAO__NOISE_NONE, false},
+    [CAO_METHOD_HBAO] = {{CAO_METHOD_HBAO, "hbao", CAO_FAMILY_SSAO,
+                          "Bavoil/Sainz horizon-based AO + bilateral blur",
+                          KNOB(CAO_KNOB_DIRECTIONS) | KNOB(CAO_KNOB_STEPS) |
+                              KNOB(CAO_KNOB_BIAS_DEG) |
+                              KNOB(CAO_KNOB_BLUR_RADIUS) | KNOB(CAO_KNOB_SEED)},
+                         "hbao.frag", cao__setup_ssao, CAO__MODEL_NONE,
+                         CAO__NOISE_ROTATION_DIRECTIONS, true},
+    [CAO_METHOD_CRYTEK] = {{CAO_METHOD_CRYTEK, "crytek", CAO_FAMILY_SSAO,
+                            "Mittring 2007 sphere-sampling SSAO + blur",
+                            KNOB(CAO_KNOB_SAMPLES) | KNOB(CAO_KNOB_BLUR_RADIUS) |
+                                KNOB(CAO_KNOB_SEED)},
+                           "crytek.frag", cao__setup_ssao, CAO__MODEL_NONE,
+                           CAO__NOISE_PLANES, true},
+    [CAO_METHOD_GTAO] = {{CAO_METHOD_GTAO, "gtao", CAO_FAMILY_SSAO,
+                          "Jimenez et al. 2016 ground-truth-based AO",
+                          KNOB(CAO_KNOB_SLICES) | KNOB(CAO_KNOB_STEPS) |
+                              KNOB(CAO_KNOB_SEED)},
+                         "gtao.frag", cao__setup_ssao, CAO__MODEL_NONE,
+                         CAO__NOISE_ROTATION_SLICES, false},
+    [CAO_METHOD_FLOOR] = {{CAO_METHOD_FLOOR, "floor", CAO_FAMILY_FLOOR,
+                           "not AO: reads the G-buffer once, writes 1 (the "
+                           "cost floor)",
+                           0},
+                          "floor.frag", cao__setup_floor, CAO__MODEL_NONE,
+                          CAO__NOISE_NONE, false},
+};
+
+static const char *const k_estimator_names[] = {"fit", "div", NULL};
+static const char *const k_source_names[] = {"screen", "texture", NULL};
+
+/* Knobs: public info, where the value lives in cao_desc, its default. */
+typedef struct knob_def {
+    cao_knob_info info;
+    const char *field; /* cao_desc's name for it, for messages */
+    size_t offset;
+    bool is_float;
+    double def; /* what 0 becomes; NAN: computed (t_h = radius, steps) */
+} knob_def;
+
+#define INT_KNOB(field, key, expected, lo, hi, def)                            \
+    {{key, expected, lo, hi, 1, NULL, NULL, 0, 0},                             \
+     #field,                                                                   \
+     offsetof(cao_desc, field),                                                \
+     false,                                                                    \
+     def}
+
+static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
+    [CAO_KNOB_ESTIMATOR] = {{"est", "fit or div", 1, 2, 1, k_estimator_names,
+                             NULL, 0, 0},
+                            "estimator",
+                            offsetof(cao_desc, estimator),
+                            false,
+                            CAO_ESTIMATOR_FIT},
+    [CAO_KNOB_SOURCE] = {{"source", "screen or texture", 1, 2, 1,
+                          k_source_names, NULL, 0, 0},
+                         "source",
+                         offsetof(cao_desc, source),
+                         false,
+                         CAO_SOURCE_SCREEN},
+    [CAO_KNOB_T_H] = {{"t_h", "a positive number (world units)", 1e-30, 1e30,
+                       0, NULL, NULL, 0, 0},
+                      "t_h",
+                      offsetof(cao_desc, t_h),
+                      true,
+                      NAN},
+    [CAO_KNOB_TAP_STEP] = {{"step", "an integer 1..64 or auto (R/4 projected)",
+                            1, CAO_MAX_TAP_STEP, 1, NULL, "auto",
+                            CAO_TAP_STEP_AUTO, 0},
+                           "tap_step",
+                           offsetof(cao_desc, tap_step),
+                           false,
+                           CAO_DEFAULT_TAP_STEP},
+    [CAO_KNOB_DIRECTIONS] = INT_KNOB(directions, "dirs", "an integer 1..64", 1,
+                                     CAO_MAX_DIRECTIONS,
+                                     CAO_DEFAULT_DIRECTIONS),
+    [CAO_KNOB_STEPS] = INT_KNOB(steps, "steps", "an integer 1..64", 1,
+                                CAO_MAX_STEPS, NAN),
+    [CAO_KNOB_BIAS_DEG] = {{"bias", "degrees in [0, 89.9] (0 = none)", 0,
+                            CAO_MAX_BIAS_DEG, 0, NULL, NULL, 0, -1},
+                           "bias_deg",
+                           offsetof(cao_desc, bias_deg),
+                           true,
+                           CAO_DEFAULT_BIAS_DEG},
+    [CAO_KNOB_SAMPLES] = INT_KNOB(samples, "samples", "an integer 1..256", 1,
+                                  CAO_MAX_SAMPLES, CAO_DEFAULT_SAMPLES),
+    [CAO_KNOB_SLICES] = INT_KNOB(slices, "slices", "an integer 1..64", 1,
+                                 CAO_MAX_SLICES, CAO_DEFAULT_SLICES),
+    [CAO_KNOB_BLUR_RADIUS] = {{"blur", "an integer 0..32 (0 = off)", 0,
+                               CAO_MAX_BLUR_RADIUS, 1, NULL, NULL, 0, -1},
+                              "blur_radius",
+                              offsetof(cao_desc, blur_radius),
+                              false,
+                              CAO_DEFAULT_BLUR_RADIUS},
+    [CAO_KNOB_SEED] = INT_KNOB(seed, "seed", "an integer 0..2^30", 0,
+                               1 << 30, CAO_DEFAULT_SEED),
+};
+
+const cao__method_def *cao__method_def_of(cao_method m)
+{
+    if (m <= CAO_METHOD_DEFAULT || m >= CAO_METHOD_COUNT_ ||
+        !k_methods[m].info.name)
+        return NULL;
+    return &k_methods[m];
+}
+
+const cao_method_info *cao_method_info_of(cao_method m)
+{
+    const cao__method_def *d = cao__method_def_of(m);
+    return d ? &d->info : NULL;
+}
+
+const char *cao_method_name(cao_method m)
+{
+    if (m == CAO_METHOD_DEFAULT)
+        return "default";
+    const cao_method_info *i = cao_method_info_of(m);
+    return i ? i->name : "unknown";
+}
+
+cao_method cao_method_from_name(const char *name)
+{
+    for (int m = 1; name && m < CAO_METHOD_COUNT_; m++)
+        if (k_methods[m].info.name && strcmp(name, k_methods[m].info.name) == 0)
+            return (cao_method)m;
+    return CAO_METHOD_DEFAULT;
+}
+
+const cao_knob_info *cao_knob_info_of(cao_knob k)
+{
+    return k >= 0 && k < CAO_KNOB_COUNT_ ? &k_knobs[k].info : NULL;
+}
+
+cao_knob cao_knob_from_key(cao_method m, const char *key)
+{
+    const cao_method_info *mi = cao_method_info_of(m);
+    for (int k = 0; mi && key && k < CAO_KNOB_COUNT_; k++)
+        if ((mi->knobs & KNOB(k)) && strcmp(k_knobs[k].info.key, key) == 0)
+            return (cao_knob)k;
+    return CAO_KNOB_COUNT_;
+}
+
+double cao_knob_get(const cao_desc *desc, cao_knob k)
+{
+    if (!desc || k < 0 || k >= CAO_KNOB_COUNT_)
+        return 0;
+    const char *p = (const char *)desc + k_knobs[k].offset;
+    if (k_knobs[k].is_float)
+        return *(const float *)(const void *)p;
+    if (k == CAO_KNOB_SEED)
+        return *(const uint32_t *)(const void *)p;
+    return *(const int *)(const void *)p;
+}
+
+static void knob_store(cao_desc *desc, cao_knob k, double v)
+{
+    char *p = (char *)desc + k_knobs[k].offset;
+    if (k_knobs[k].is_float)
+        *(float *)(void *)p = (float)v;
+    else if (k == CAO_KNOB_SEED)
+        *(uint32_t *)(void *)p = (uint32_t)v;
+    else
+        *(int *)(void *)p = (int)v;
+}
+
+/* The value text stands for, or NAN. */
+static double knob_parse(const knob_def *kd, const char *text)
+{
+    const cao_knob_info *i = &kd->info;
+    for (int n = 0; i->names && i->names[n]; n++)
+        if (strcmp(text, i->names[n]) == 0)
+            return n + 1;
+    if (i->names)
+        return NAN;
+    if (i->special_word && strcmp(text, i->special_word) == 0)
+        return i->special_value;
+    char *end;
+    double v = strtod(text, &end);
+    if (*text == '\0' || *end != '\0' || !isfinite(v))
+        return NAN;
+    if (i->is_integer && v != floor(v))
+        return NAN;
+    if (!(v >= i->min && v <= i->max))
+        return NAN;
+    /* t_h is stored as a float: a value that rounds to 0 or inf is not in
+       range once stored. */
+    if (kd->is_float && !(isfinite((float)v) && ((float)v != 0 || v == 0)))
+        return NAN;
+    return v == 0 && i->zero_stored_as != 0 ? i->zero_stored_as : v;
+}
+
+cao_result cao_knob_set(cao_desc *desc, cao_knob k, const char *value,
+                        char *why, size_t whylen)
+{
+    if (!desc || !value || k < 0 || k >= CAO_KNOB_COUNT_) {
+        if (why && whylen)
+            snprintf(why, whylen, "no such knob");
+        return CAO_ERROR_INVALID_ARGUMENT;
+    }
+    double v = knob_parse(&k_knobs[k], value);
+    if (isnan(v)) {
+        if (why && whylen)
+            snprintf(why, whylen, "expected %s", k_knobs[k].info.expected);
+        return CAO_ERROR_INVALID_ARGUMENT;
+    }
+    knob_store(desc, k, v);
+    return CAO_OK;
+}
+
+/* The default of knob k for method m (the computed ones: t_h follows R,
+   steps depend on the method). */
+static double knob_default(cao_knob k, cao_method m, const cao_desc *d)
+{
+    if (k == CAO_KNOB_T_H)
+        return d->radius;
+    if (k == CAO_KNOB_STEPS)
+        return m == CAO_METHOD_GTAO ? CAO_DEFAULT_GTAO_STEPS
+                                    : CAO_DEFAULT_HBAO_STEPS;
+    return k_knobs[k].def;
+}
+
+cao_desc cao_desc_defaults(const cao_desc *desc)
+{
+    cao_desc d = desc ? *desc : (cao_desc){0};
+    if (d.method == CAO_METHOD_DEFAULT)
+        d.method = CAO_METHOD_CURV_BALL;
+    if (d.radius == 0)
+        d.radius = CAO_DEFAULT_RADIUS;
+    for (int k = 0; k < CAO_KNOB_COUNT_; k++)
+        if (cao_knob_get(&d, (cao_knob)k) == 0)
+            knob_store(&d, (cao_knob)k, knob_default((cao_knob)k, d.method, &d));
+    return d;
+}
+
+/* A stored value is in range: within [min, max], or a special value the
+   knob documents (auto, or what 0 is stored as: none / off). */
+static bool knob_in_range(const knob_def *kd, double v)
+{
+    const cao_knob_info *i = &kd->info;
+    if (i->special_word && v == i->special_value)
+        return true;
+    if (i->zero_stored_as != 0 && v < 0)
+        return true; /* "< 0 means none / off" (curvao.h) */
+    return v >= i->min && v <= i->max && (!i->is_integer || v == floor(v));
+}
+
+bool cao__check_desc(const cao_desc *d, char *why, size_t n)
+{
+    const cao_method_info *mi = cao_method_info_of(d->method);
+    if (!mi) {
+        snprintf(why, n, "desc.method: unknown method %d", (int)d->method);
+        return false;
+    }
+    if (d->width <= 0 || d->height <= 0 || d->width > CAO_MAX_SIZE ||
+        d->height > CAO_MAX_SIZE) {
+        snprintf(why, n, "desc.width/height: expected 1..%d, got %dx%d",
+                 CAO_MAX_SIZE, d->width, d->height);
+        return false;
+    }
+    if (!(d->radius > 0) || !isfinite(d->radius)) {
+        snprintf(why, n, "desc.radius: expected a finite number > 0");
+        return false;
+    }
+    for (int k = 0; k < CAO_KNOB_COUNT_; k++) {
+        if (!(mi->knobs & KNOB(k)))
+            continue;
+        double v = cao_knob_get(d, (cao_knob)k);
+        if (!knob_in_range(&k_knobs[k], v)) {
+            snprintf(why, n, "desc.%s (%s): expected %s, got %g",
+                     k_knobs[k].field,
+                     mi->name, k_knobs[k].info.expected, v);
+            return false;
+        }
+    }
+    return true;
+}

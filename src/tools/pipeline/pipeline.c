@@ -1,0 +1,289 @@
+/* pipeline.c - see pipeline.h. */
+#include "pipeline.h"
+#include "util.h"
+
+#include "img.h"
+#include "vcurv.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+/* Default per-vertex smoothing radius, as a fraction of the AO radius:
+ * scanned meshes are noisy (docs/DESIGN.md section 3), and AO only needs
+ * curvature at the scale of R. */
+#define PIPE_DEFAULT_SMOOTH 0.25f
+
+/* Keys the tools add to a method spec; the rest are the library's knobs
+ * (cao_knob_info_of), parsed and range-checked by the library. */
+static bool parse_number(const char *v, double lo, double hi, double *out)
+{
+    char *end;
+    double x = strtod(v, &end);
+    if (*v == '\0' || *end != '\0' || !(x >= lo && x <= hi))
+        return false;
+    *out = x;
+    return true;
+}
+
+typedef struct tool_key {
+    const char *key, *expected;
+    bool (*apply)(pipe_method *m, const char *value);
+} tool_key;
+
+static bool k_smooth(pipe_method *m, const char *v)
+{
+    double x;
+    if (!parse_number(v, 0, 1e3, &x))
+        return false;
+    m->smooth = (float)x;
+    return true;
+}
+static bool k_spp(pipe_method *m, const char *v)
+{
+    double x;
+    if (!parse_number(v, 1, 1 << 20, &x) || x != (int)x)
+        return false;
+    m->spp = (int)x;
+    return true;
+}
+static bool k_stderr(pipe_method *m, const char *v)
+{
+    double x;
+    if (!parse_number(v, 1e-9, 1, &x))
+        return false;
+    m->target_stderr = (float)x;
+    return true;
+}
+static bool k_seed(pipe_method *m, const char *v)
+{
+    double x;
+    if (!parse_number(v, 0, 1 << 30, &x) || x != (int)x)
+        return false;
+    m->seed = (unsigned)x;
+    return true;
+}
+/* source=mesh: the library reads a curvature texture, which the pipeline
+   fills from per-vertex curvature. */
+static bool k_source(pipe_method *m, const char *v)
+{
+    m->mesh_source = strcmp(v, "mesh") == 0;
+    m->desc.source = m->mesh_source ? CAO_SOURCE_TEXTURE : CAO_SOURCE_SCREEN;
+    return m->mesh_source || strcmp(v, "screen") == 0;
+}
+
+static const tool_key k_curv_keys[] = {
+    {"source", "screen or mesh", k_source},
+    {"smooth", "a number 0..1000 (fraction of R)", k_smooth},
+    {NULL, NULL, NULL}};
+static const tool_key k_ray_keys[] = {
+    {"spp", "an integer 1..1048576", k_spp},
+    {"stderr", "a number in (0, 1]", k_stderr},
+    {"seed", "an integer 0..2^30", k_seed},
+    {NULL, NULL, NULL}};
+static const tool_key k_no_keys[] = {{NULL, NULL, NULL}};
+
+static const tool_key *tool_keys_for(const pipe_method *m)
+{
+    if (m->kind == PIPE_KIND_RAYTRACE)
+        return k_ray_keys;
+    const cao_method_info *mi = cao_method_info_of(m->desc.method);
+    return mi && mi->family == CAO_FAMILY_CURVATURE ? k_curv_keys : k_no_keys;
+}
+
+/* "a, b, c": the keys the method takes, for messages. */
+static void list_keys(const pipe_method *m, char *out, size_t n)
+{
+    out[0] = '\0';
+    for (const tool_key *t = tool_keys_for(m); t->key; t++)
+        snprintf(out + strlen(out), n - strlen(out), "%s%s", out[0] ? ", " : "",
+                 t->key);
+    const cao_method_info *mi =
+        m->kind == PIPE_KIND_AO ? cao_method_info_of(m->desc.method) : NULL;
+    for (int k = 0; mi && k < CAO_KNOB_COUNT_; k++) {
+        const char *key = cao_knob_info_of((cao_knob)k)->key;
+        if ((mi->knobs & (1u << k)) && !strstr(out, key))
+            snprintf(out + strlen(out), n - strlen(out), "%s%s",
+                     out[0] ? ", " : "", key);
+    }
+}
+
+static bool apply_param(pipe_method *m, char *kv, char *err, size_t errlen)
+{
+    char *eq = strchr(kv, '=');
+    if (!eq) {
+        snprintf(err, errlen, "--method %s: \"%s\": expected key=value",
+                 m->spec, kv);
+        return false;
+    }
+    *eq = '\0';
+    const char *value = eq + 1;
+    for (const tool_key *t = tool_keys_for(m); t->key; t++) {
+        if (strcmp(t->key, kv) != 0)
+            continue;
+        if (t->apply(m, value))
+            return true;
+        snprintf(err, errlen, "--method %s: %s: expected %s, got \"%s\"",
+                 m->spec, kv, t->expected, value);
+        return false;
+    }
+    cao_knob k = m->kind == PIPE_KIND_AO
+                     ? cao_knob_from_key(m->desc.method, kv)
+                     : CAO_KNOB_COUNT_;
+    if (k != CAO_KNOB_COUNT_) {
+        char why[160];
+        if (cao_knob_set(&m->desc, k, value, why, sizeof why) == CAO_OK)
+            return true;
+        snprintf(err, errlen, "--method %s: %s: %s, got \"%s\"", m->spec, kv,
+                 why, value);
+        return false;
+    }
+    char keys[256];
+    list_keys(m, keys, sizeof keys);
+    snprintf(err, errlen, "--method %s: unknown parameter \"%s\" (expected %s)",
+             m->spec, kv, keys[0] ? keys : "none");
+    return false;
+}
+
+/* "curv-ball, curv-cap, ... or raytrace", from the method table. */
+static void list_methods(char *out, size_t n)
+{
+    out[0] = '\0';
+    for (int i = 1; i < CAO_METHOD_COUNT_; i++) {
+        const cao_method_info *mi = cao_method_info_of((cao_method)i);
+        if (mi)
+            snprintf(out + strlen(out), n - strlen(out), "%s, ", mi->name);
+    }
+    snprintf(out + strlen(out), n - strlen(out), "or raytrace");
+}
+
+bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
+                       size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    out->smooth = PIPE_DEFAULT_SMOOTH;
+    snprintf(out->spec, sizeof out->spec, "%s", spec);
+    char buf[160];
+    snprintf(buf, sizeof buf, "%s", spec);
+    char *params = strchr(buf, ':');
+    if (params)
+        *params++ = '\0';
+    if (strcmp(buf, "raytrace") == 0) {
+        out->kind = PIPE_KIND_RAYTRACE;
+    } else {
+        out->desc.method = cao_method_from_name(buf);
+        if (out->desc.method == CAO_METHOD_DEFAULT) {
+            char names[256];
+            list_methods(names, sizeof names);
+            snprintf(err, errlen,
+                     "--method: unknown method \"%s\" (expected %s)", buf,
+                     names);
+            return false;
+        }
+    }
+    for (char *kv = params ? strtok(params, ",") : NULL; kv;
+         kv = strtok(NULL, ","))
+        if (!apply_param(out, kv, err, errlen))
+            return false;
+    return true;
+}
+
+bool pipe_is_curvature(const pipe_method *m)
+{
+    const cao_method_info *mi =
+        m->kind == PIPE_KIND_AO ? cao_method_info_of(m->desc.method) : NULL;
+    return mi && mi->family == CAO_FAMILY_CURVATURE;
+}
+
+static bool compute_vertex_curvature(const scene *s, float smooth, pipe_view *v,
+                                     char *err, size_t errlen)
+{
+    const scene_mesh *m = &s->mesh;
+    v->vertex_curvature = malloc(2 * sizeof(float) * m->vertex_count);
+    if (!v->vertex_curvature) {
+        snprintf(err, errlen, "out of memory for per-vertex curvature");
+        return false;
+    }
+    vcurv_mesh vm = {m->positions, m->normals, m->indices, m->vertex_count,
+                     m->index_count};
+    vcurv_desc d = {0};
+    d.smooth_radius = smooth * s->ao_radius;
+    vcurv_stats st;
+    double t0 = util_now_s();
+    bool ok = vcurv_compute(&vm, &d, v->vertex_curvature, &st, err, errlen);
+    v->vcurv_s = util_now_s() - t0;
+    return ok;
+}
+
+bool pipe_view_create(const scene *s, int width, int height, bool albedo,
+                     float mesh_smooth, pipe_view *out, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    out->width = width;
+    out->height = height;
+    scene_view_matrix(&s->camera, out->view);
+    scene_proj_matrix(&s->camera, width, height, out->proj);
+    if (mesh_smooth >= 0 &&
+        !compute_vertex_curvature(s, mesh_smooth, out, err, errlen))
+        return false;
+    gbuf_desc gd = {width, height, albedo, out->vertex_curvature};
+    if (!gbuf_create(&gd, s, &out->gbuffer, err, errlen)) {
+        free(out->vertex_curvature);
+        out->vertex_curvature = NULL;
+        return false;
+    }
+    gbuf_draw(&out->gbuffer, out->view, out->proj);
+    return true;
+}
+
+void pipe_view_destroy(pipe_view *v)
+{
+    gbuf_destroy(&v->gbuffer);
+    free(v->vertex_curvature);
+    memset(v, 0, sizeof *v);
+}
+
+cao_result pipe_create_ao(const pipe_method *m, const scene *s, const pipe_view *v,
+                         const ctx *c, cao_context **out)
+{
+    cao_desc d = m->desc;
+    d.width = v->width;
+    d.height = v->height;
+    d.radius = s->ao_radius;
+    d.get_proc_address = ctx_loader(c);
+    return cao_create(&d, out);
+}
+
+cao_frame pipe_frame(const pipe_view *v)
+{
+    cao_frame f = {0};
+    f.depth_texture = v->gbuffer.depth_tex;
+    f.normal_texture = v->gbuffer.normal_tex;
+    f.curvature_texture = v->gbuffer.curvature_tex;
+    f.zbuffer_texture = v->gbuffer.zbuffer_tex;
+    memcpy(f.proj, v->proj, sizeof f.proj);
+    return f;
+}
+
+void pipe_print_resources(const char *label, const cao_context *ao,
+                         const pipe_view *v)
+{
+    cao_resources r;
+    cao_get_resources(ao, &r);
+    printf("resources %s:\n  passes:", label);
+    for (int i = 0; i < r.passes; i++)
+        printf(" %s", r.pass_names[i]);
+    printf("\n  programs:");
+    for (int i = 0; i < r.programs; i++)
+        printf(" %s", r.program_names[i]);
+    printf("\n  ao textures: %zu bytes (noise textures %d, blur targets %d)\n",
+           r.texture_bytes, r.noise_textures, r.blur_targets);
+    printf("  g-buffer: %d attachments + depth, %zu bytes textures, %zu bytes "
+           "vertex/index buffers%s\n",
+           v->gbuffer.attachments, v->gbuffer.texture_bytes,
+           v->gbuffer.buffer_bytes,
+           v->vertex_curvature ? " (with per-vertex curvature)" : "");
+}

@@ -1,0 +1,62 @@
+/* pipeline.h - scene -> G-buffer -> AO, as every tool runs it: method specs
+ * ("hbao:dirs=8,steps=6") to a cao_desc, a view (camera matrices, G-buffer,
+ * per-vertex curvature when a method reads it) and the AO context on it.
+ * Prefix `pipe_`. */
+#ifndef CURVAO_PIPELINE_H
+#define CURVAO_PIPELINE_H
+
+#include "ctx.h"
+#include "curvao.h"
+#include "gbuffer.h"
+#include "scene.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef enum pipe_kind {
+    PIPE_KIND_AO = 0,   /* a cao_method (curvature or SSAO) */
+    PIPE_KIND_RAYTRACE, /* the Embree reference */
+} pipe_kind;
+
+typedef struct pipe_method {
+    char spec[160]; /* as given, for labels */
+    pipe_kind kind;
+    cao_desc desc;    /* method and parameters; radius/size filled later */
+    bool mesh_source; /* curv-*:source=mesh (per-vertex curvature) */
+    float smooth; /* per-vertex smoothing radius as a fraction of R; <0 off */
+    int spp;      /* raytrace */
+    float target_stderr;
+    unsigned seed;
+} pipe_method;
+
+bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
+                      size_t errlen);
+
+/* One scene on one context: G-buffer (+ per-vertex curvature when a method
+ * needs it), camera matrices. */
+typedef struct pipe_view {
+    int width, height;
+    float view[16], proj[16];
+    gbuf gbuffer;
+    float *vertex_curvature; /* NULL unless a method reads it */
+    double vcurv_s;          /* per-vertex curvature precompute, seconds */
+} pipe_view;
+
+bool pipe_view_create(const scene *s, int width, int height, bool albedo,
+                     float mesh_smooth, pipe_view *out, char *err,
+                     size_t errlen);
+void pipe_view_destroy(pipe_view *v);
+
+/* The method is of the curvature family (the library's method table). */
+bool pipe_is_curvature(const pipe_method *m);
+
+/* Fills desc's size, radius and loader for this view and creates it. */
+cao_result pipe_create_ao(const pipe_method *m, const scene *s, const pipe_view *v,
+                         const ctx *c, cao_context **out);
+/* cao_frame for the view's G-buffer. */
+cao_frame pipe_frame(const pipe_view *v);
+
+void pipe_print_resources(const char *label, const cao_context *ao,
+                         const pipe_view *v);
+
+#endif

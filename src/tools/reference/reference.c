@@ -1,0 +1,1002 @@
+/* reference.c - ray-traced reference AO with Embree 3 (see reference.h).
+ *
+ * What it does: one Embree triangle geometry holding exactly the scene's
+ * triangles; per pixel a primary ray through the pixel centre (tnear/tfar =
+ * the camera's near/far planes, as the rasteriser clips); at the hit, AO rays
+ * in packets of 16 (rtcOccluded16), cosine-distributed about the interpolated
+ * shading normal, length R, binary visibility, no falloff. Pixels are shared
+ * out in 16x16 tiles through an atomic counter to pthreads.
+ *
+ * What it does not: no falloff, no anti-aliasing, no GL.
+ *
+ * Choices, and why:
+ * - Hemisphere about the shading normal (what the G-buffer holds), both
+ *   normals flipped to face the camera. Rays start off the surface along the
+ *   camera-facing *geometric* normal, by an offset proportional to the scene's
+ *   scale (max(distance to camera, R)) plus a few float ulps of the hit's
+ *   coordinates, so a scene scaled by 1e-4 or 1e4 gives the same AO. Where
+ *   shading and geometric normals differ, some rays point below the geometric
+ *   surface: they are counted as cast like any other (they usually hit the
+ *   surface they start from and count as occluded), as a rasteriser's
+ *   hemisphere about the shading normal would see them.
+ * - The hit point is rebuilt from the triangle and the barycentrics, not from
+ *   org + t*dir, so it lies on the triangle's plane to float precision.
+ * - The primary ray's direction has a forward component of exactly 1, so its
+ *   t is the linear view depth.
+ * - Samples: per pixel a shuffled, Owen-scrambled 2D Sobol sequence (Burley
+ *   2020, "Practical Hash-based Owen Scrambling"), seeded by a hash of (x, y,
+ *   seed): deterministic, independent of thread count and tile order, and
+ *   every power-of-two prefix is a (0,m,2)-net, so the batches of 16 stay
+ *   well stratified.
+ * - Standard error: binomial with the Agresti-Coull-style adjusted share
+ *   p~ = (k+1)/(n+2), se = sqrt(p~(1-p~)/n), so a pixel whose rays all agree
+ *   still reports an error of about 1/n rather than 0 (the adaptive stop would
+ *   otherwise trust 32 identical rays). For scrambled Sobol samples the true
+ *   error is well below this (binomial assumes independent rays): on the
+ *   sphere interior at 256 spp, measured RMS error 0.0009 vs reported 0.023,
+ *   and the RMS error falls 36x from 16 to 256 spp (1/sqrt(spp): 4x).
+ * - Robust intersection (RTC_SCENE_FLAG_ROBUST): without it rays slipped
+ *   out of a closed 256-segment sphere through its edges (8 of 4.2M rays;
+ *   the ground truth must give exactly 0 there). It costs ~12 % of trace time.
+ * - Rays: rtcOccluded16, one origin per packet. BVH quality by measurement on
+ *   the full Stanford dragon (871k triangles, 768x768, 64 spp, 34 % of pixels
+ *   covered, 2 threads, this 2-core AVX-512 Xeon shared with other jobs;
+ *   median of 5, build s / trace s / total s / Mrays/s (best)):
+ *     LOW     0.08 / 1.94 / 2.11 / 6.95 (7.58)
+ *     MEDIUM  0.26 / 1.61 / 1.87 / 8.41 (9.04)   <- kept
+ *     HIGH    0.24 / 1.60 / 1.90 / 8.42 (8.76)
+ *   (not robust, MEDIUM: trace 1.41 s, 9.59 Mrays/s). HIGH ties MEDIUM on
+ *   trace time and never beat it on total; LOW's 0.18 s shorter build pays
+ *   for its 20 % slower trace only below ~7 M rays (512x512 at 64 spp here;
+ *   a 1080p reference is 5x that).
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include "reference.h"
+#include "util.h"
+
+#include "img.h"
+
+#include <embree3/rtcore.h>
+#include <errno.h>
+#include <float.h>
+#include <math.h>
+#include <pmmintrin.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+#include <xmmintrin.h>
+
+/* Bump whenever the image a given key produces changes (sampling, offsets,
+ * estimator, file layout), so old cache entries are never reused. */
+#define REF_CACHE_VERSION 1u
+
+#define REF_TILE                                                               \
+    16 /* pixels per tile side: small enough to balance 2 threads              \
+          on 64x64 images, large enough to amortise the counter */
+
+/* Offset of AO ray origins along the geometric normal, relative to the
+ * scene's length scale max(distance to camera, R): far below any feature the
+ * AO radius resolves (bias ~1e-4 in AO), far above float noise (~1e-7). */
+#define REF_OFFSET_REL 1e-4
+/* ...plus this many float ulps of the hit's largest coordinate: rounding the
+ * origin to float moves it by up to 0.5 ulp per axis (0.87 ulp along the
+ * normal), and 2 ulps keeps it off the surface. Measured on a plane at 5000
+ * (ulp 4.9e-4 > the relative offset): 0 ulps self-occludes, 0.5 already
+ * clears; the bias this costs there is 0.0009 in AO for R = 0.8. */
+#define REF_OFFSET_ULPS 2.0
+
+/* Progress appears only once a run has lasted this long: short runs and
+ * tests stay quiet even when not asked to. */
+#define REF_PROGRESS_DELAY_S 1.0
+#define REF_PROGRESS_TTY_PERIOD_S 0.25
+
+/* Measured (see the top comment): MEDIUM won on total time. */
+#define REF_BVH_QUALITY_DEFAULT RTC_BUILD_QUALITY_MEDIUM
+
+/* ------------------------------------------------------------------ */
+/* small helpers                                                        */
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void cross3(const double a[3], const double b[3], double out[3])
+{
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* Normalises in place; returns false (and leaves v) if v is ~zero. */
+static bool normalize3(double v[3])
+{
+    double len = sqrt(dot3(v, v));
+    if (!(len > 1e-300))
+        return false;
+    for (int i = 0; i < 3; i++)
+        v[i] /= len;
+    return true;
+}
+
+/* ------------------------------------------------------------------ */
+/* samples: shuffled Owen-scrambled Sobol (Burley 2020)                 */
+
+static uint32_t mix32(uint32_t x) /* "lowbias32", C. Wellons */
+{
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+static uint32_t reverse_bits(uint32_t x)
+{
+    x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+    x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+    x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
+    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+    return (x >> 16) | (x << 16);
+}
+
+static uint32_t laine_karras_permutation(uint32_t x, uint32_t seed)
+{
+    x += seed;
+    x ^= x * 0x6c50b47cu;
+    x ^= x * 0xb82f1e52u;
+    x ^= x * 0xc7afe638u;
+    x ^= x * 0x8d22f6e6u;
+    return x;
+}
+
+static uint32_t nested_uniform_scramble(uint32_t x, uint32_t seed)
+{
+    return reverse_bits(laine_karras_permutation(reverse_bits(x), seed));
+}
+
+/* Sobol dimension 1 (the Pascal matrix); dimension 0 is reverse_bits. */
+static uint32_t sobol_dim1(uint32_t i)
+{
+    uint32_t r = 0;
+    for (uint32_t v = 1u << 31; i; i >>= 1, v ^= v >> 1)
+        if (i & 1u)
+            r ^= v;
+    return r;
+}
+
+static float u32_to_unit(uint32_t x)
+{
+    return (float)(x >> 8) * 0x1p-24f; /* [0, 1), exact in float */
+}
+
+static void sample2d(uint32_t index, uint32_t pixel_seed, float *u1, float *u2)
+{
+    uint32_t i = nested_uniform_scramble(index, pixel_seed);
+    uint32_t a = nested_uniform_scramble(reverse_bits(i),
+                                         mix32(pixel_seed ^ 0xa511e9b3u));
+    uint32_t b =
+        nested_uniform_scramble(sobol_dim1(i), mix32(pixel_seed ^ 0x63d83595u));
+    *u1 = u32_to_unit(a);
+    *u2 = u32_to_unit(b);
+}
+
+static uint32_t pixel_seed(int x, int y, uint32_t seed)
+{
+    return mix32(mix32(mix32(seed) ^ (uint32_t)x) ^ (uint32_t)y);
+}
+
+/* ------------------------------------------------------------------ */
+/* camera                                                               */
+
+typedef struct ref_camera {
+    float eye[3];
+    double right[3], up[3], fwd[3]; /* world space, rows of the view matrix */
+    double sx, sy, ox, oy; /* view-space x = (ndc_x + ox) * sx at depth 1 */
+    float near_z, far_z;
+} ref_camera;
+
+/* From the same matrices the rasteriser uses, so both see the same rays. */
+static void camera_from_scene(const scene_camera *c, int w, int h,
+                              ref_camera *out)
+{
+    float v[16], p[16];
+    scene_view_matrix(c, v);
+    scene_proj_matrix(c, w, h, p);
+    for (int i = 0; i < 3; i++) {
+        out->eye[i] = c->eye[i];
+        out->right[i] = v[i * 4 + 0];
+        out->up[i] = v[i * 4 + 1];
+        out->fwd[i] = -(double)v[i * 4 + 2];
+    }
+    out->sx = 1.0 / (double)p[0];
+    out->sy = 1.0 / (double)p[5];
+    out->ox = (double)p[8];
+    out->oy = (double)p[9];
+    out->near_z = c->near_z;
+    out->far_z = c->far_z;
+}
+
+/* World-space direction through pixel (x, y), forward component exactly 1. */
+static void camera_ray_dir(const ref_camera *c, int x, int y, int w, int h,
+                           double d[3])
+{
+    double ndc_x = (2.0 * x + 1.0) / (double)w - 1.0;
+    double ndc_y = 1.0 - (2.0 * y + 1.0) / (double)h;
+    double vx = (ndc_x + c->ox) * c->sx, vy = (ndc_y + c->oy) * c->sy;
+    for (int i = 0; i < 3; i++)
+        d[i] = c->fwd[i] + vx * c->right[i] + vy * c->up[i];
+}
+
+/* ------------------------------------------------------------------ */
+/* the tracing job                                                      */
+
+typedef struct ref_job {
+    const scene *s;
+    RTCScene rtc;
+    ref_camera cam;
+    ref_image *img;
+    int spp;
+    float target_stderr;
+    uint32_t seed;
+    int tiles_x, tile_count;
+    uint64_t tile_stride; /* tile_stride(): the order tiles are traced in */
+    atomic_int next_tile;
+    atomic_uint_fast64_t rays, ao_rays, pixels_done;
+    /* progress */
+    bool quiet, tty, printed;
+    int last_decile;
+    double t0, last_print;
+    pthread_mutex_t progress_lock;
+} ref_job;
+
+typedef struct ref_hit {
+    double p[3];  /* world position on the triangle */
+    double ns[3]; /* shading normal, unit, facing the camera */
+    double ng[3]; /* geometric normal, unit, facing the camera */
+    float depth;  /* linear view depth */
+    double dist;  /* distance from the eye */
+} ref_hit;
+
+static bool trace_primary(const ref_job *job, struct RTCIntersectContext *ctx,
+                          int x, int y, ref_hit *hit)
+{
+    const ref_image *img = job->img;
+    double d[3];
+    camera_ray_dir(&job->cam, x, y, img->width, img->height, d);
+
+    struct RTCRayHit rh;
+    memset(&rh, 0, sizeof rh);
+    rh.ray.org_x = job->cam.eye[0];
+    rh.ray.org_y = job->cam.eye[1];
+    rh.ray.org_z = job->cam.eye[2];
+    rh.ray.dir_x = (float)d[0];
+    rh.ray.dir_y = (float)d[1];
+    rh.ray.dir_z = (float)d[2];
+    rh.ray.tnear = job->cam.near_z;
+    rh.ray.tfar = job->cam.far_z;
+    rh.ray.mask = 0xffffffffu;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(job->rtc, ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+        return false;
+
+    const scene_mesh *m = &job->s->mesh;
+    const uint32_t *tri = m->indices + 3u * rh.hit.primID;
+    double u = (double)rh.hit.u, v = (double)rh.hit.v, w = 1.0 - u - v;
+    double e1[3], e2[3];
+    for (int i = 0; i < 3; i++) {
+        double p0 = m->positions[3u * tri[0] + (unsigned)i];
+        double p1 = m->positions[3u * tri[1] + (unsigned)i];
+        double p2 = m->positions[3u * tri[2] + (unsigned)i];
+        hit->p[i] = w * p0 + u * p1 + v * p2;
+        e1[i] = p1 - p0;
+        e2[i] = p2 - p0;
+        hit->ns[i] = w * m->normals[3u * tri[0] + (unsigned)i] +
+                     u * m->normals[3u * tri[1] + (unsigned)i] +
+                     v * m->normals[3u * tri[2] + (unsigned)i];
+    }
+    cross3(e1, e2, hit->ng);
+    if (!normalize3(hit->ng)) /* Embree does not report degenerate triangles */
+        return false;
+    if (dot3(hit->ng, d) > 0.0)
+        for (int i = 0; i < 3; i++)
+            hit->ng[i] = -hit->ng[i];
+    if (!normalize3(hit->ns))
+        memcpy(hit->ns, hit->ng, sizeof hit->ns);
+    if (dot3(hit->ns, d) > 0.0)
+        for (int i = 0; i < 3; i++)
+            hit->ns[i] = -hit->ns[i];
+    hit->depth = rh.ray.tfar;
+    hit->dist = (double)rh.ray.tfar * sqrt(dot3(d, d));
+    return true;
+}
+
+/* Tangent frame of unit n (Duff et al. 2017, branchless). */
+static void tangent_frame(const double n[3], double t[3], double b[3])
+{
+    double sign = copysign(1.0, n[2]);
+    double a = -1.0 / (sign + n[2]);
+    double c = n[0] * n[1] * a;
+    t[0] = 1.0 + sign * n[0] * n[0] * a;
+    t[1] = sign * c;
+    t[2] = -sign * n[0];
+    b[0] = c;
+    b[1] = sign + n[1] * n[1] * a;
+    b[2] = -n[1];
+}
+
+/* Traces AO rays first..first+count-1 (count <= 16) of the pixel's sequence;
+ * returns how many were unoccluded. */
+static int trace_ao_batch(const ref_job *job, struct RTCIntersectContext *ctx,
+                          const float org[3], const double n[3],
+                          const double t[3], const double b[3], uint32_t seed,
+                          uint32_t first, int count)
+{
+    struct RTCRay16 rays;
+    int valid[16];
+    float R = job->s->ao_radius;
+    for (int j = 0; j < 16; j++) {
+        valid[j] = j < count ? -1 : 0;
+        float u1 = 0.5f, u2 = 0.5f;
+        if (j < count)
+            sample2d(first + (uint32_t)j, seed, &u1, &u2);
+        double r = sqrt((double)u1), phi = 6.283185307179586 * (double)u2;
+        double lx = r * cos(phi), ly = r * sin(phi),
+               lz = sqrt(fmax(0.0, 1.0 - (double)u1));
+        rays.org_x[j] = org[0];
+        rays.org_y[j] = org[1];
+        rays.org_z[j] = org[2];
+        rays.dir_x[j] = (float)(lx * t[0] + ly * b[0] + lz * n[0]);
+        rays.dir_y[j] = (float)(lx * t[1] + ly * b[1] + lz * n[1]);
+        rays.dir_z[j] = (float)(lx * t[2] + ly * b[2] + lz * n[2]);
+        rays.tnear[j] = 0.0f;
+        rays.tfar[j] = R;
+        rays.time[j] = 0.0f;
+        rays.mask[j] = 0xffffffffu;
+        rays.id[j] = (unsigned)j;
+        rays.flags[j] = 0;
+    }
+    rtcOccluded16(valid, job->rtc, ctx, &rays);
+    int open = 0;
+    for (int j = 0; j < count; j++)
+        open += rays.tfar[j] >= 0.0f; /* occluded rays get tfar = -inf */
+    return open;
+}
+
+static double binomial_stderr(int open, int n)
+{
+    double p = ((double)open + 1.0) / ((double)n + 2.0);
+    return sqrt(p * (1.0 - p) / (double)n);
+}
+
+/* Returns the number of AO rays traced. */
+static int shade_pixel(const ref_job *job,
+                       struct RTCIntersectContext *ctx_primary,
+                       struct RTCIntersectContext *ctx_ao, int x, int y)
+{
+    ref_image *img = job->img;
+    size_t i = (size_t)y * (size_t)img->width + (size_t)x;
+    ref_hit hit;
+    if (!trace_primary(job, ctx_primary, x, y, &hit)) {
+        img->ao[i] = 1.0f;
+        img->stderr_[i] = 0.0f;
+        img->depth[i] = 0.0f;
+        img->normal[3 * i + 0] = img->normal[3 * i + 1] =
+            img->normal[3 * i + 2] = 0.0f;
+        return 0;
+    }
+    const ref_camera *c = &job->cam;
+    img->depth[i] = hit.depth;
+    img->normal[3 * i + 0] = (float)dot3(hit.ns, c->right);
+    img->normal[3 * i + 1] = (float)dot3(hit.ns, c->up);
+    img->normal[3 * i + 2] = (float)-dot3(hit.ns, c->fwd);
+
+    double R = (double)job->s->ao_radius;
+    double coord = fmax(fabs(hit.p[0]), fmax(fabs(hit.p[1]), fabs(hit.p[2])));
+    double eps = REF_OFFSET_REL * fmax(hit.dist, R) +
+                 REF_OFFSET_ULPS * FLT_EPSILON * coord;
+    float org[3];
+    for (int k = 0; k < 3; k++)
+        org[k] = (float)(hit.p[k] + eps * hit.ng[k]);
+    double t[3], b[3];
+    tangent_frame(hit.ns, t, b);
+
+    uint32_t seed = pixel_seed(x, y, job->seed);
+    bool adaptive = job->target_stderr > 0.0f;
+    int n = 0, open = 0;
+    while (n < job->spp) {
+        int count = job->spp - n < REF_BATCH ? job->spp - n : REF_BATCH;
+        open += trace_ao_batch(job, ctx_ao, org, hit.ns, t, b, seed,
+                               (uint32_t)n, count);
+        n += count;
+        if (adaptive && n >= REF_ADAPTIVE_MIN_SPP &&
+            binomial_stderr(open, n) < (double)job->target_stderr)
+            break;
+    }
+    img->ao[i] = (float)open / (float)n;
+    img->stderr_[i] = (float)binomial_stderr(open, n);
+    return n;
+}
+
+static void format_eta(double s, char *buf, size_t n)
+{
+    if (s >= 3600.0)
+        snprintf(buf, n, "%dh%02dm", (int)(s / 3600.0),
+                 (int)fmod(s / 60.0, 60.0));
+    else if (s >= 60.0)
+        snprintf(buf, n, "%dm%02ds", (int)(s / 60.0), (int)fmod(s, 60.0));
+    else
+        snprintf(buf, n, "%.0fs", s);
+}
+
+static void report_progress(ref_job *job, uint64_t pixels)
+{
+    uint64_t total = (uint64_t)job->img->width * (uint64_t)job->img->height;
+    uint64_t done = atomic_fetch_add(&job->pixels_done, pixels) + pixels;
+    if (job->quiet)
+        return;
+    double t = util_now_s(), elapsed = t - job->t0;
+    if (elapsed < REF_PROGRESS_DELAY_S)
+        return;
+    pthread_mutex_lock(&job->progress_lock);
+    double frac = (double)done / (double)total;
+    int decile = (int)(frac * 10.0);
+    bool due = job->tty ? (t - job->last_print >= REF_PROGRESS_TTY_PERIOD_S ||
+                           done == total)
+                        : decile > job->last_decile;
+    if (due) {
+        char eta[32];
+        format_eta(elapsed * (1.0 - frac) / fmax(frac, 1e-9), eta, sizeof eta);
+        double mrays = (double)atomic_load(&job->rays) / elapsed * 1e-6;
+        fprintf(stderr, "%sreference: %5.1f%%  %6.2f Mrays/s  ETA %-8s%s",
+                job->tty ? "\r" : "", 100.0 * frac, mrays, eta,
+                job->tty ? "" : "\n");
+        fflush(stderr);
+        job->last_print = t;
+        job->last_decile = decile;
+        job->printed = true;
+    }
+    pthread_mutex_unlock(&job->progress_lock);
+}
+
+static uint64_t gcd_u64(uint64_t a, uint64_t b)
+{
+    while (b) {
+        uint64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+/* Tiles are traced k * stride mod count: a fixed stride through all tiles
+ * (coprime with their count, so every tile comes once), spreading the expensive
+ * tiles (geometry) and the cheap ones (background) over the run. The progress
+ * share and ETA, which count pixels, then track the work. The image does
+ * not depend on the order: samples are seeded by pixel. */
+static uint64_t tile_stride(int count)
+{
+    /* About the golden ratio of the count, nudged to be coprime. */
+    uint64_t stride = (uint64_t)((double)count * 0.6180339887) | 1u;
+    while (count > 1 && gcd_u64(stride, (uint64_t)count) != 1)
+        stride += 2;
+    return stride;
+}
+
+static void render_tile(ref_job *job, struct RTCIntersectContext *cp,
+                        struct RTCIntersectContext *ca, int tile)
+{
+    int x0 = (tile % job->tiles_x) * REF_TILE,
+        y0 = (tile / job->tiles_x) * REF_TILE;
+    int x1 = x0 + REF_TILE < job->img->width ? x0 + REF_TILE : job->img->width;
+    int y1 =
+        y0 + REF_TILE < job->img->height ? y0 + REF_TILE : job->img->height;
+    uint64_t ao_rays = 0;
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++)
+            ao_rays += (uint64_t)shade_pixel(job, cp, ca, x, y);
+    uint64_t pixels = (uint64_t)(x1 - x0) * (uint64_t)(y1 - y0);
+    atomic_fetch_add(&job->ao_rays, ao_rays);
+    atomic_fetch_add(&job->rays, ao_rays + pixels);
+    report_progress(job, pixels);
+}
+
+/* Flush-to-zero and denormals-are-zero, Embree's advice for speed in every
+ * thread that traces; denormals never matter for visibility. (The
+ * _MM_SET_*_MODE macros trip -Wconversion, hence the bits by hand.) */
+static void set_ftz_daz(void)
+{
+    _mm_setcsr(_mm_getcsr() | _MM_FLUSH_ZERO_ON |
+               0x0040u /* _MM_DENORMALS_ZERO_ON */);
+}
+
+static void *worker(void *arg)
+{
+    ref_job *job = arg;
+    set_ftz_daz();
+    struct RTCIntersectContext cp, ca;
+    rtcInitIntersectContext(&cp);
+    cp.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcInitIntersectContext(&ca);
+    ca.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    for (;;) {
+        int k = atomic_fetch_add(&job->next_tile, 1);
+        if (k >= job->tile_count)
+            break;
+        int tile =
+            (int)(((uint64_t)k * job->tile_stride) % (uint64_t)job->tile_count);
+        render_tile(job, &cp, &ca, tile);
+    }
+    return NULL;
+}
+
+/* ------------------------------------------------------------------ */
+/* Embree scene                                                         */
+
+typedef struct ref_embree_error {
+    char msg[256];
+} ref_embree_error;
+
+static void on_embree_error(void *user, enum RTCError code, const char *str)
+{
+    ref_embree_error *e = user;
+    if (e->msg[0] == '\0')
+        snprintf(e->msg, sizeof e->msg, "embree error %d: %s", (int)code,
+                 str ? str : "");
+}
+
+static enum RTCBuildQuality build_quality(int q)
+{
+    switch (q) {
+    case REF_BVH_LOW: return RTC_BUILD_QUALITY_LOW;
+    case REF_BVH_MEDIUM: return RTC_BUILD_QUALITY_MEDIUM;
+    case REF_BVH_HIGH: return RTC_BUILD_QUALITY_HIGH;
+    default: return REF_BVH_QUALITY_DEFAULT;
+    }
+}
+
+/* Copies (not shares) the buffers: Embree reads vertex buffers with 16-byte
+ * loads, past the end of the scene's tightly packed float3 array. */
+static RTCScene build_scene(RTCDevice dev, const scene_mesh *m,
+                            enum RTCBuildQuality q)
+{
+    RTCScene rs = rtcNewScene(dev);
+    if (!rs)
+        return NULL;
+    rtcSetSceneFlags(rs, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(rs, q);
+    if (m->index_count == 0) { /* an empty scene: every pixel is background */
+        rtcCommitScene(rs);
+        return rs;
+    }
+    RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+    if (!g)
+        return rs;
+    float *v =
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), m->vertex_count);
+    uint32_t *ix =
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(uint32_t), m->index_count / 3);
+    if (v && ix) {
+        memcpy(v, m->positions, (size_t)m->vertex_count * 3 * sizeof(float));
+        memcpy(ix, m->indices,
+               (size_t)(m->index_count / 3) * 3 * sizeof(uint32_t));
+    }
+    rtcSetGeometryBuildQuality(g, q);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(rs, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(rs);
+    return rs;
+}
+
+/* ------------------------------------------------------------------ */
+/* images, files, cache                                                 */
+
+static const char *const ref_file_names[4] = {"ao.exr", "stderr.exr",
+                                              "depth.exr", "normal.exr"};
+
+static float **image_plane(ref_image *img, int k)
+{
+    switch (k) {
+    case 0: return &img->ao;
+    case 1: return &img->stderr_;
+    case 2: return &img->depth;
+    default: return &img->normal;
+    }
+}
+
+static int plane_channels(int k)
+{
+    return k == 3 ? 3 : 1;
+}
+
+void ref_image_free(ref_image *img)
+{
+    if (!img)
+        return;
+    for (int k = 0; k < 4; k++)
+        free(*image_plane(img, k));
+    memset(img, 0, sizeof *img);
+}
+
+static bool image_alloc(ref_image *img, int w, int h)
+{
+    memset(img, 0, sizeof *img);
+    img->width = w;
+    img->height = h;
+    size_t px = (size_t)w * (size_t)h;
+    for (int k = 0; k < 4; k++) {
+        *image_plane(img, k) =
+            malloc(px * (size_t)plane_channels(k) * sizeof(float));
+        if (!*image_plane(img, k)) {
+            ref_image_free(img);
+            return false;
+        }
+    }
+    return true;
+}
+
+static bool join_path(char *buf, size_t n, const char *dir, const char *name)
+{
+    int len = snprintf(buf, n, "%s/%s", dir, name);
+    return len >= 0 && (size_t)len < n;
+}
+
+/* mkdir -p: the default cache (.cache/reference) may lack its parent. */
+static bool make_dirs(const char *dir, char *err, size_t n)
+{
+    char path[4096];
+    size_t len = strlen(dir);
+    if (len == 0 || len >= sizeof path) {
+        util_set_error(err, n, "\"%s\": bad directory name", dir);
+        return false;
+    }
+    memcpy(path, dir, len + 1);
+    for (size_t i = 1; i <= len; i++) {
+        if (path[i] != '/' && path[i] != '\0')
+            continue;
+        char saved = path[i];
+        path[i] = '\0';
+        if (mkdir(path, 0777) != 0 && errno != EEXIST) {
+            util_set_error(err, n, "%s: cannot create directory: %s", path,
+                           strerror(errno));
+            return false;
+        }
+        path[i] = saved;
+    }
+    return true;
+}
+
+bool ref_write_dir(const ref_image *img, const char *dir, char *err, size_t n)
+{
+    if (!make_dirs(dir, err, n))
+        return false;
+    for (int k = 0; k < 4; k++) {
+        char path[4096];
+        if (!join_path(path, sizeof path, dir, ref_file_names[k])) {
+            util_set_error(err, n, "%s: path too long", dir);
+            return false;
+        }
+        const float *px = *image_plane((ref_image *)img, k);
+        if (!img_write(path, img->width, img->height, plane_channels(k), px,
+                       err, n))
+            return false;
+    }
+    return true;
+}
+
+/* All four files, each of the expected size; anything else is a miss. */
+static bool read_dir(const char *dir, int w, int h, ref_image *out)
+{
+    if (!image_alloc(out, w, h))
+        return false;
+    for (int k = 0; k < 4; k++) {
+        char path[4096], msg[256];
+        int rw = 0, rh = 0, rc = 0;
+        float *px = NULL;
+        if (!join_path(path, sizeof path, dir, ref_file_names[k]) ||
+            !img_read(path, &rw, &rh, &rc, &px, msg, sizeof msg) || rw != w ||
+            rh != h || rc != plane_channels(k)) {
+            free(px);
+            ref_image_free(out);
+            return false;
+        }
+        float **plane = image_plane(out, k);
+        free(*plane);
+        *plane = px;
+    }
+    return true;
+}
+
+static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *p = data;
+    for (size_t i = 0; i < n; i++) {
+        h ^= p[i];
+        h *= 0x100000001b3ull;
+    }
+    return h;
+}
+
+static int resolved_spp(const ref_desc *d)
+{
+    return d->spp > 0 ? d->spp : REF_DEFAULT_SPP;
+}
+
+void ref_cache_key(const scene *s, const ref_desc *d, char key[17])
+{
+    uint32_t version = REF_CACHE_VERSION, seed = d->seed, stderr_bits;
+    int32_t w = d->width, h = d->height, spp = resolved_spp(d);
+    float target = d->target_stderr > 0.0f ? d->target_stderr : 0.0f;
+    memcpy(&stderr_bits, &target, sizeof stderr_bits);
+    uint64_t k = 0xcbf29ce484222325ull;
+    k = fnv1a(k, &version, sizeof version);
+    k = fnv1a(k, &s->content_hash, sizeof s->content_hash);
+    k = fnv1a(k, &w, sizeof w);
+    k = fnv1a(k, &h, sizeof h);
+    k = fnv1a(k, &spp, sizeof spp);
+    k = fnv1a(k, &stderr_bits, sizeof stderr_bits);
+    k = fnv1a(k, &seed, sizeof seed);
+    snprintf(key, 17, "%016llx", (unsigned long long)k);
+}
+
+static void remove_entry_dir(const char *dir)
+{
+    for (int k = 0; k < 4; k++) {
+        char path[4096];
+        if (join_path(path, sizeof path, dir, ref_file_names[k]))
+            unlink(path);
+    }
+    rmdir(dir);
+}
+
+/* Writes the entry beside its final name and renames it into place, so an
+ * interrupted run leaves only a .tmp.<pid> directory that no lookup reads. */
+static bool cache_store(const char *cache_dir, const char *key,
+                        const ref_image *img, char *err, size_t n)
+{
+    char tmp[4096], final[4096], name[64];
+    snprintf(name, sizeof name, "%s.tmp.%ld", key, (long)getpid());
+    if (!make_dirs(cache_dir, err, n))
+        return false;
+    if (!join_path(tmp, sizeof tmp, cache_dir, name) ||
+        !join_path(final, sizeof final, cache_dir, key)) {
+        util_set_error(err, n, "%s: path too long", cache_dir);
+        return false;
+    }
+    remove_entry_dir(tmp); /* a leftover of an earlier failure in this pid */
+    if (mkdir(tmp, 0777) != 0) {
+        util_set_error(err, n, "%s: cannot create directory: %s", tmp,
+                       strerror(errno));
+        return false;
+    }
+    if (!ref_write_dir(img, tmp, err, n)) {
+        remove_entry_dir(tmp);
+        return false;
+    }
+    if (rename(tmp, final) != 0) {
+        int e = errno;
+        remove_entry_dir(tmp);
+        if (e == EEXIST || e == ENOTEMPTY)
+            return true; /* another run stored the same key first */
+        util_set_error(err, n, "%s: cannot rename into place: %s", final,
+                       strerror(e));
+        return false;
+    }
+    return true;
+}
+
+static bool cache_load(const char *cache_dir, const char *key, int w, int h,
+                       ref_image *out)
+{
+    char dir[4096];
+    struct stat sb;
+    if (!join_path(dir, sizeof dir, cache_dir, key) || stat(dir, &sb) != 0 ||
+        !S_ISDIR(sb.st_mode))
+        return false;
+    return read_dir(dir, w, h, out);
+}
+
+/* ------------------------------------------------------------------ */
+/* ref_render                                                           */
+
+static bool validate(const scene *s, const ref_desc *d, char *err, size_t n)
+{
+    if (!s || !d) {
+        util_set_error(err, n, "ref_render: scene and desc are required");
+        return false;
+    }
+    if (d->width <= 0 || d->height <= 0 || d->width > 65536 ||
+        d->height > 65536) {
+        util_set_error(err, n,
+                       "ref_render: image size %dx%d out of range (1..65536)",
+                       d->width, d->height);
+        return false;
+    }
+    if (d->spp < 0 || d->threads < 0 || !(d->target_stderr >= 0.0f)) {
+        util_set_error(
+            err, n,
+            "ref_render: spp, threads and target_stderr must not be negative");
+        return false;
+    }
+    if (!(s->ao_radius > 0.0f) || !isfinite(s->ao_radius)) {
+        util_set_error(err, n, "ref_render: AO radius must be positive, got %g",
+                       (double)s->ao_radius);
+        return false;
+    }
+    if (s->mesh.index_count % 3 != 0) {
+        util_set_error(err, n,
+                       "ref_render: index count %u is not a multiple of 3",
+                       s->mesh.index_count);
+        return false;
+    }
+    for (uint32_t i = 0; i < s->mesh.index_count; i++)
+        if (s->mesh.indices[i] >= s->mesh.vertex_count) {
+            util_set_error(err, n, "ref_render: index %u out of range", i);
+            return false;
+        }
+    return true;
+}
+
+static int thread_count(const ref_desc *d)
+{
+    if (d->threads > 0)
+        return d->threads;
+    long nproc = sysconf(_SC_NPROCESSORS_ONLN);
+    return nproc > 0 ? (int)nproc : 1;
+}
+
+/* Threads trace, the caller waits; returns false if a thread did not start. */
+static bool run_workers(ref_job *job, int threads, char *err, size_t n)
+{
+    pthread_t *tids = calloc((size_t)threads, sizeof *tids);
+    if (!tids) {
+        util_set_error(err, n, "ref_render: out of memory");
+        return false;
+    }
+    int started = 0;
+    for (; started < threads; started++)
+        if (pthread_create(&tids[started], NULL, worker, job) != 0)
+            break;
+    if (started == 0) /* nobody to do the work: do it here */
+        worker(job);
+    for (int i = 0; i < started; i++)
+        pthread_join(tids[i], NULL);
+    free(tids);
+    return true;
+}
+
+static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
+                        ref_stats *st, char *err, size_t n)
+{
+    int threads = thread_count(d);
+    char config[64] = "";
+    if (d->threads > 0)
+        snprintf(config, sizeof config, "threads=%d", threads);
+    ref_embree_error eerr = {{0}};
+    RTCDevice dev = rtcNewDevice(config);
+    if (!dev) {
+        util_set_error(err, n, "ref_render: rtcNewDevice failed (error %d)",
+                       (int)rtcGetDeviceError(NULL));
+        return false;
+    }
+    rtcSetDeviceErrorFunction(dev, on_embree_error, &eerr);
+
+    unsigned int csr = _mm_getcsr(); /* the build runs partly on this thread */
+    set_ftz_daz();
+    double t0 = util_now_s();
+    RTCScene rs = build_scene(dev, &s->mesh, build_quality(d->bvh_quality));
+    double t1 = util_now_s();
+    bool ok =
+        rs && eerr.msg[0] == '\0' && image_alloc(out, d->width, d->height);
+    if (!ok) {
+        util_set_error(err, n, "ref_render: %s",
+                       eerr.msg[0] ? eerr.msg : "out of memory");
+    } else {
+        ref_job job;
+        memset(&job, 0, sizeof job);
+        job.s = s;
+        job.rtc = rs;
+        job.img = out;
+        job.spp = resolved_spp(d);
+        job.target_stderr = d->target_stderr;
+        job.seed = d->seed;
+        job.tiles_x = (d->width + REF_TILE - 1) / REF_TILE;
+        job.tile_count = job.tiles_x * ((d->height + REF_TILE - 1) / REF_TILE);
+        job.tile_stride = tile_stride(job.tile_count);
+        atomic_init(&job.next_tile, 0);
+        atomic_init(&job.rays, 0);
+        atomic_init(&job.ao_rays, 0);
+        atomic_init(&job.pixels_done, 0);
+        job.quiet = d->quiet;
+        job.tty = isatty(STDERR_FILENO) != 0;
+        job.last_decile = 0;
+        job.t0 = t1;
+        pthread_mutex_init(&job.progress_lock, NULL);
+        camera_from_scene(&s->camera, d->width, d->height, &job.cam);
+
+        ok = run_workers(&job, threads, err, n);
+        double t2 = util_now_s();
+        pthread_mutex_destroy(&job.progress_lock);
+        if (job.tty && job.printed)
+            fputc('\n', stderr);
+        if (ok && eerr.msg[0]) {
+            util_set_error(err, n, "ref_render: %s", eerr.msg);
+            ok = false;
+        }
+        st->bvh_build_s = t1 - t0;
+        st->trace_s = t2 - t1;
+        st->rays = (uint64_t)atomic_load(&job.rays);
+        st->ao_rays = (uint64_t)atomic_load(&job.ao_rays);
+        st->mrays_per_s =
+            st->trace_s > 0.0 ? (double)st->rays / st->trace_s * 1e-6 : 0.0;
+        if (!ok)
+            ref_image_free(out);
+    }
+    _mm_setcsr(csr);
+    if (rs)
+        rtcReleaseScene(rs);
+    rtcReleaseDevice(dev);
+    return ok;
+}
+
+bool ref_render(const scene *s, const ref_desc *d, ref_image *out,
+                ref_stats *st_out, char *err, size_t n)
+{
+    ref_stats st;
+    memset(&st, 0, sizeof st);
+    if (out)
+        memset(out, 0, sizeof *out);
+    if (!out) {
+        util_set_error(err, n, "ref_render: out is required");
+        return false;
+    }
+    if (!validate(s, d, err, n))
+        return false;
+    ref_cache_key(s, d, st.cache_key);
+
+    if (d->cache_dir &&
+        cache_load(d->cache_dir, st.cache_key, d->width, d->height, out)) {
+        st.from_cache = true;
+        if (!d->quiet)
+            fprintf(stderr, "reference: %dx%d loaded from cache %s/%s\n",
+                    d->width, d->height, d->cache_dir, st.cache_key);
+    } else {
+        if (!trace_image(s, d, out, &st, err, n))
+            return false;
+        if (!d->quiet)
+            fprintf(stderr,
+                    "reference: %dx%d, %u triangles, BVH %.3f s, trace %.3f s, "
+                    "%llu rays (%llu AO), %.2f Mrays/s\n",
+                    d->width, d->height, s->mesh.index_count / 3,
+                    st.bvh_build_s, st.trace_s, (unsigned long long)st.rays,
+                    (unsigned long long)st.ao_rays, st.mrays_per_s);
+        char msg[512];
+        if (d->cache_dir &&
+            !cache_store(d->cache_dir, st.cache_key, out, msg, sizeof msg))
+            fprintf(stderr, "reference: warning: result not cached: %s\n", msg);
+    }
+    if (st_out)
+        *st_out = st;
+    return true;
+}
+
+#ifndef CURVAO_CACHE_DIR
+#define CURVAO_CACHE_DIR ".cache/reference"
+#endif
+
+const char *ref_cache_dir(void)
+{
+    const char *env = getenv("CURVAO_CACHE_DIR");
+    return env && *env ? env : CURVAO_CACHE_DIR;
+}

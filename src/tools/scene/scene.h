@@ -1,0 +1,82 @@
+/* scene.h - scenes for the curvao tools: JSON scene files, analytic shapes
+ * tessellated into triangles, meshes through assimp, and the camera.
+ *
+ * What it does: scene_load() parses a scene file (schema in README.md),
+ * tessellates every object in world space into one shared triangle list with
+ * exact analytic per-vertex normals, and fills in the camera and AO radius.
+ * The rasteriser and the ray-traced reference both draw exactly these
+ * triangles, so they see the same surface.
+ *
+ * What it does not: no GL. Errors are reported as one line naming the file,
+ * the JSON path and what was expected (scene_error); nothing is allocated on
+ * failure.
+ *
+ * Conventions (docs/DESIGN.md section 1): world space is right-handed, y up. Image
+ * rows are top row first everywhere in the tools; pixel (x, y) has its centre
+ * at NDC ((2x+1)/W - 1, 1 - (2y+1)/H).
+ */
+#ifndef CURVAO_SCENE_H
+#define CURVAO_SCENE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct scene_camera {
+    float eye[3], target[3], up[3];
+    float fov_y_deg;     /* vertical field of view, degrees, in (0, 180) */
+    float near_z, far_z; /* clip planes, 0 < near < far */
+} scene_camera;
+
+/* One object's range in the shared triangle list. */
+typedef struct scene_object {
+    uint32_t first_index; /* into scene_mesh.indices */
+    uint32_t index_count;
+    float albedo[3];
+} scene_object;
+
+/* All objects, world space, indexed triangles. Vertices are never shared
+ * between objects. */
+typedef struct scene_mesh {
+    float *positions;  /* 3 floats per vertex */
+    float *normals;    /* 3 floats per vertex, unit */
+    uint32_t *indices; /* 3 per triangle */
+    uint32_t vertex_count;
+    uint32_t index_count;
+} scene_mesh;
+
+typedef struct scene {
+    char path[1024];
+    scene_camera camera;
+    float ao_radius; /* R, world units */
+    scene_mesh mesh;
+    scene_object *objects;
+    uint32_t object_count;
+    uint64_t content_hash; /* FNV-1a over triangles, camera and R */
+    double mesh_load_s;    /* seconds spent in assimp */
+} scene;
+
+typedef struct scene_error {
+    char msg[1024];
+} scene_error;
+
+/* Loads and tessellates. On failure returns false, fills err (one line:
+ * "FILE: JSON.PATH: what was expected") and leaves *out zeroed. */
+bool scene_load(const char *path, scene *out, scene_error *err);
+/* Parses from a string; name is used in messages and to resolve relative
+ * mesh paths (its directory). */
+bool scene_load_string(const char *name, const char *json, scene *out,
+                       scene_error *err);
+void scene_free(scene *s);
+
+/* Column-major 4x4 matrices (cglm layout), OpenGL clip conventions. */
+void scene_view_matrix(const scene_camera *cam, float out[16]);
+void scene_proj_matrix(const scene_camera *cam, int width, int height,
+                       float out[16]);
+
+/* The mesh assets shipped by name ("dragon", "dragon-res2", "suzanne",
+ * "suzanne-subdiv"): resolves to a file path, or NULL with a message that
+ * says how to fetch it. */
+const char *scene_asset_path(const char *name, char *buf, size_t n);
+
+#endif

@@ -1,0 +1,210 @@
+/* harness.c - see harness.h. */
+#include "harness.h"
+
+#include "composite.h"
+#include "glh.h"
+
+#include <setjmp.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static ctx *g_ctx;
+
+ctx *th_context_backend(ctx_backend b)
+{
+    if (g_ctx && ctx_get_backend(g_ctx) == b)
+        return g_ctx;
+    th_context_release();
+    char err[512];
+    if (!ctx_create(b, &g_ctx, err, sizeof err))
+        fail_msg("GL context (%s): %s", ctx_backend_name(b), err);
+    return g_ctx;
+}
+
+ctx *th_context(void)
+{
+    if (g_ctx)
+        return g_ctx;
+    const char *env = getenv("CURVAO_TEST_BACKEND");
+    ctx_backend b = CTX_BACKEND_EGL;
+    if (env && !ctx_backend_from_name(env, &b))
+        fail_msg("CURVAO_TEST_BACKEND: expected egl or osmesa");
+    return th_context_backend(b);
+}
+
+void th_context_release(void)
+{
+    ctx_destroy(g_ctx);
+    g_ctx = NULL;
+}
+
+void th_scene(const char *json, scene *out)
+{
+    scene_error e;
+    if (!scene_load_string("test-scene.json", json, out, &e))
+        fail_msg("scene: %s", e.msg);
+}
+
+void th_view(const scene *s, int w, int h, pipe_view *out)
+{
+    char err[1024];
+    th_context();
+    if (!pipe_view_create(s, w, h, false, -1, out, err, sizeof err))
+        fail_msg("G-buffer: %s", err);
+}
+
+static float *alloc_img(int w, int h, int c)
+{
+    float *p = calloc((size_t)w * (size_t)h * (size_t)c, sizeof(float));
+    assert_non_null(p);
+    return p;
+}
+
+float *th_read_depth(const pipe_view *v)
+{
+    float *d = alloc_img(v->width, v->height, 1);
+    comp_read(v->gbuffer.depth_tex, GL_RED, v->width, v->height, 1, d);
+    return d;
+}
+
+float *th_read_normals(const pipe_view *v)
+{
+    float *n = alloc_img(v->width, v->height, 3);
+    comp_read(v->gbuffer.normal_tex, GL_RGB, v->width, v->height, 3, n);
+    return n;
+}
+
+static float *run_desc(const cao_desc *d0, const cao_frame *f, int w, int h,
+                       const char *spec, bool flip)
+{
+    cao_desc d = *d0;
+    d.get_proc_address = ctx_loader(th_context());
+    cao_context *ao = NULL;
+    if (cao_create(&d, &ao) != CAO_OK)
+        fail_msg("%s: cao_create: %s", spec, cao_last_error(ao));
+    /* An R32F output, so tests see the passes' arithmetic rather than the
+       R16F rounding of the library's own output. */
+    cao_frame frame = *f;
+    GLuint tex = glh_texture(GL_R32F, w, h);
+    frame.output_texture = tex;
+    if (cao_render(ao, &frame) != CAO_OK)
+        fail_msg("%s: cao_render: %s", spec, cao_last_error(ao));
+    char err[512];
+    if (!ctx_check(spec, err, sizeof err))
+        fail_msg("%s", err);
+    float *out = alloc_img(w, h, 1);
+    if (flip)
+        comp_read(tex, GL_RED, w, h, 1, out);
+    else
+        glh_read_texture(tex, GL_RED, w, h, 1, out);
+    glDeleteTextures(1, &tex);
+    cao_destroy(ao);
+    return out;
+}
+
+static pipe_method parse(const char *spec)
+{
+    pipe_method m;
+    char err[512];
+    if (!pipe_parse_method(spec, &m, err, sizeof err))
+        fail_msg("%s", err);
+    return m;
+}
+
+float *th_run(const scene *s, const pipe_view *v, const char *spec)
+{
+    pipe_method m = parse(spec);
+    m.desc.width = v->width;
+    m.desc.height = v->height;
+    m.desc.radius = s->ao_radius;
+    cao_frame f = pipe_frame(v);
+    return run_desc(&m.desc, &f, v->width, v->height, spec, true);
+}
+
+float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
+                     const float proj[16], float radius, const char *spec)
+{
+    th_context();
+    pipe_method m = parse(spec);
+    m.desc.width = w;
+    m.desc.height = h;
+    m.desc.radius = radius;
+    GLuint dt = glh_texture(GL_R32F, w, h), nt = glh_texture(GL_RGBA16F, w, h);
+    glTextureSubImage2D(dt, 0, 0, 0, w, h, GL_RED, GL_FLOAT, depth);
+    glTextureSubImage2D(nt, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, normal_rgba);
+    cao_frame f = {0};
+    f.depth_texture = dt;
+    f.normal_texture = nt;
+    memcpy(f.proj, proj, sizeof f.proj);
+    float *out = run_desc(&m.desc, &f, w, h, spec, false);
+    glDeleteTextures(1, &dt);
+    glDeleteTextures(1, &nt);
+    return out;
+}
+
+double th_mean(const float *img, const unsigned char *mask, size_t n)
+{
+    double sum = 0;
+    size_t count = 0;
+    for (size_t i = 0; i < n; i++)
+        if (!mask || mask[i]) {
+            sum += img[i];
+            count++;
+        }
+    return count ? sum / (double)count : 0.0;
+}
+
+cao_context *th_create(const char *spec, const scene *s, const pipe_view *v)
+{
+    pipe_method m = parse(spec);
+    cao_context *ao = NULL;
+    if (pipe_create_ao(&m, s, v, th_context(), &ao) != CAO_OK)
+        fail_msg("%s: cao_create: %s", spec, cao_last_error(ao));
+    return ao;
+}
+
+float *th_curvature(const pipe_view *v, int estimator, int tap_step)
+{
+    float *k = alloc_img(v->width, v->height, 2);
+    char err[512];
+    if (!comp_curvature(&v->gbuffer, v->proj, estimator, tap_step, 1.0f, k, err,
+                        sizeof err))
+        fail_msg("comp_curvature: %s", err);
+    return k;
+}
+
+unsigned char *th_interior_mask(const float *depth, int w, int h, int r)
+{
+    unsigned char *m = calloc((size_t)w * (size_t)h, 1);
+    assert_non_null(m);
+    for (int y = r; y < h - r; y++)
+        for (int x = r; x < w - r; x++) {
+            double dc = depth[y * w + x];
+            bool ok = dc > 0;
+            for (int dy = -r; ok && dy <= r; dy++)
+                for (int dx = -r; ok && dx <= r; dx++) {
+                    double dq = depth[(y + dy) * w + x + dx];
+                    ok =
+                        dq > 0 && fabs(dq - dc) <= TH_SILHOUETTE_REL_DEPTH * dc;
+                }
+            m[y * w + x] = ok;
+        }
+    return m;
+}
+
+void th_stats_add(th_stats *s, double err)
+{
+    s->worst = fmax(s->worst, err);
+    s->sum_sq += err * err;
+    s->n++;
+}
+
+double th_stats_rms(const th_stats *s)
+{
+    return s->n ? sqrt(s->sum_sq / (double)s->n) : 0;
+}

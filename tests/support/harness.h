@@ -1,0 +1,69 @@
+/* harness.h - shared set-up for the GL tests: one headless context per test
+ * process, scenes from JSON strings, G-buffers, a cao method run, and
+ * read-back as top-row-first float images. Every failure is a test failure
+ * with the reason printed. */
+#ifndef CURVAO_TEST_HARNESS_H
+#define CURVAO_TEST_HARNESS_H
+
+#include "pipeline.h"
+#include "ctx.h"
+#include "curvao.h"
+#include "scene.h"
+
+#include <stdbool.h>
+
+/* The process's context (created on first use; EGL unless
+ * CURVAO_TEST_BACKEND=osmesa). */
+ctx *th_context(void);
+/* A second context of another backend replaces the current one. */
+ctx *th_context_backend(ctx_backend b);
+void th_context_release(void);
+
+/* Loads a scene from JSON, failing the test on error. */
+void th_scene(const char *json, scene *out);
+
+/* G-buffer of s at w x h (albedo off, no per-vertex curvature). */
+void th_view(const scene *s, int w, int h, pipe_view *out);
+/* Reads back the view's linear depth (1 ch) / normals (3 ch), top row first;
+ * malloc'd. */
+float *th_read_depth(const pipe_view *v);
+float *th_read_normals(const pipe_view *v);
+
+/* Runs a method spec ("curv-ball", "hbao:dirs=8") on the view into an R32F
+ * output and returns AO, top row first, malloc'd. Fails the test if creation or
+ * rendering fails. */
+float *th_run(const scene *s, const pipe_view *v, const char *spec);
+
+/* Runs a method on synthetic G-buffer arrays (GL order: row 0 = bottom;
+ * normals 4 floats per pixel) with projection proj and radius R; returns AO
+ * in GL order, malloc'd. */
+float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
+                     const float proj[16], float radius, const char *spec);
+
+/* A method spec created on a view (its size, the scene's R); fails the
+ * test if the spec or the creation fails. */
+cao_context *th_create(const char *spec, const scene *s, const pipe_view *v);
+
+/* kappa1, kappa2 (2 floats per pixel, top row first) of the view by the
+ * curv_debug pass; malloc'd. */
+float *th_curvature(const pipe_view *v, int estimator, int tap_step);
+
+/* 1 where the pixel and every pixel within r px hold geometry on the same
+ * surface (no background, no relative depth jump over
+ * TH_SILHOUETTE_REL_DEPTH); the image border counts as a silhouette. Depth
+ * top row first; malloc'd. */
+#define TH_SILHOUETTE_REL_DEPTH 0.05
+unsigned char *th_interior_mask(const float *depth, int w, int h, int r);
+
+/* Worst and RMS of a stream of errors. */
+typedef struct th_stats {
+    double worst, sum_sq;
+    long n;
+} th_stats;
+void th_stats_add(th_stats *s, double err);
+double th_stats_rms(const th_stats *s);
+
+/* Mean of img over pixels where mask (same size) is true. */
+double th_mean(const float *img, const unsigned char *mask, size_t n);
+
+#endif
