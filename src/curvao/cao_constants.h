@@ -49,6 +49,29 @@
    long before, and m^2, d^2 and their sums stay below FLT_MAX. */
 #define CAO_SLICE_LIMIT 1e18f
 
+/* ---- Crease and contact term (curv, shaders/ao/crease.glsl) ----------- */
+
+/* A tap whose normal is within acos(CAO_CREASE_COS) of the pixel's lies on
+   the pixel's own (gently curved) surface, left to the curvature term;
+   beyond it, on another plane. cos 20 degrees. */
+#define CAO_CREASE_COS 0.9397f
+/* The crease tap's distance along the pixel's tangent plane, as a share of
+   R: a crease nearer than this is found (a tap on its far face gives the
+   edge's exact distance); the wedge's occlusion beyond it is small (0.12 at
+   0.6 R, 0.07 at 0.75 R for a right angle). */
+#define CAO_CREASE_FAR 0.7f
+#define CAO_CREASE_MAX_PX 128
+/* Taps farther than this many R from the pixel cannot reveal an occluder
+   within reach. */
+#define CAO_CREASE_REACH_R 2.0f
+/* A tap this far (in R) below the pixel's tangent plane cannot occlude it:
+   background seen past a silhouette, the source of halos. */
+#define CAO_CREASE_BELOW_R 0.05f
+/* Two taps reveal the same plane when their normals are within acos(0.98)
+   (11 degrees) and their offsets within 0.1 R. */
+#define CAO_CREASE_SAME_PLANE_COS 0.98f
+#define CAO_CREASE_SAME_PLANE_R 0.1f
+
 /* ---- Screen-space baselines -------------------------------------------- */
 
 /* Side of the noise tile (rotations, jitters): 4x4, the period the 4 px

@@ -78,6 +78,9 @@ typedef enum cao_method {
     CAO_METHOD_GTAO,       /* Jimenez et al. 2016 ground-truth-based AO */
     CAO_METHOD_FLOOR,      /* not AO: reads the G-buffer once, writes 1; the
                               cost floor every pass is compared with */
+    /* curvature at the scale of R plus the creases and contacts it cannot
+       see (wedge closed form); deterministic, one pass */
+    CAO_METHOD_CURV,
     CAO_METHOD_COUNT_
 } cao_method;
 
@@ -98,6 +101,13 @@ typedef enum cao_curvature_source {
 } cao_curvature_source;
 
 #define CAO_TAP_STEP_AUTO (-1)
+
+/* An on/off knob; 0 = the method's default. */
+typedef enum cao_switch {
+    CAO_SWITCH_DEFAULT = 0,
+    CAO_ON,
+    CAO_OFF,
+} cao_switch;
 
 /* Defaults (what a 0 in cao_desc means) and limits of every knob, named
  * once: cao_desc_defaults, cao_create's checks and the tools' help text all
@@ -134,6 +144,8 @@ typedef struct cao_desc {
      * CAO_TAP_STEP_AUTO: a quarter of R projected at each pixel's depth
      * (curvature at the scale of the AO) */
     int tap_step;
+    /* curv: the crease and contact term; 0: CAO_ON */
+    cao_switch crease;
 
     /* screen-space baselines (0 = the CAO_DEFAULT_* above) */
     int directions;  /* hbao */
@@ -221,6 +233,7 @@ typedef enum cao_knob {
     CAO_KNOB_SLICES,
     CAO_KNOB_BLUR_RADIUS, /* "blur" */
     CAO_KNOB_SEED,
+    CAO_KNOB_CREASE, /* "crease": on | off */
     CAO_KNOB_COUNT_
 } cao_knob;
 

@@ -1,5 +1,5 @@
 /* cao_curv.c - set-up of the curvature family (curv-ball, curv-cap,
- * curv-paper): one full-screen pass each, the method table's shader with
+ * curv-paper, curv): one full-screen pass each, the method table's shader with
  * the estimator and curvature source chosen at compile time; no noise, no
  * blur, no scratch targets. */
 #include "cao_internal.h"
@@ -9,9 +9,10 @@
 cao_result cao__setup_curvature(cao_context *ctx)
 {
     const cao_desc *d = &ctx->desc;
-    char defines[128];
-    snprintf(defines, sizeof defines, "#define CAO_ESTIMATOR %d\n%s",
-             (int)d->estimator,
+    char defines[160];
+    snprintf(defines, sizeof defines,
+             "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n%s",
+             (int)d->estimator, (int)d->crease,
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "");
     GLuint p = cao__program(ctx, ctx->def->shader, defines);

@@ -64,6 +64,12 @@ typedef struct cao__method_def {
     cao__model model;
     cao__noise noise;
     bool blurs; /* a separable bilateral blur follows (blur_radius > 0) */
+    /* Knob defaults of this method that differ from the knob's own (up to
+       two; knob CAO_KNOB_COUNT_ ends the list). */
+    struct {
+        cao_knob knob;
+        double value;
+    } defaults[2];
 } cao__method_def;
 
 /* The row of m, or NULL when m is not a method. */

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #define KNOB(k) (1u << (k))
+#define NO_DEFAULTS {{CAO_KNOB_COUNT_, 0}, {CAO_KNOB_COUNT_, 0}}
 #define CURV_KNOBS                                                             \
     (KNOB(CAO_KNOB_ESTIMATOR) | KNOB(CAO_KNOB_SOURCE) | KNOB(CAO_KNOB_T_H) |   \
      KNOB(CAO_KNOB_TAP_STEP))
@@ -24,49 +25,62 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                                "(kappa R / 2)^2 per slice",
                                CURV_KNOBS},
                               "curv_ball.frag", cao__setup_curvature,
-                              CAO__MODEL_BALL, CAO__NOISE_NONE, false},
+                              CAO__MODEL_BALL, CAO__NOISE_NONE, false, NO_DEFAULTS},
     [CAO_METHOD_CURV_CAP] = {{CAO_METHOD_CURV_CAP, "curv-cap",
                               CAO_FAMILY_CURVATURE,
                               "the paper's cut sphere, exact: kappa T_h / 2 "
                               "per slice",
                               CURV_KNOBS},
                              "curv_cap.frag", cao__setup_curvature,
-                             CAO__MODEL_CAP, CAO__NOISE_NONE, false},
+                             CAO__MODEL_CAP, CAO__NOISE_NONE, false, NO_DEFAULTS},
     [CAO_METHOD_CURV_PAPER] = {{CAO_METHOD_CURV_PAPER, "curv-paper",
                                 CAO_FAMILY_CURVATURE,
                                 "the paper's eq. (2)+(5) as printed, clamped",
                                 CURV_KNOBS},
                                "curv_paper.frag", cao__setup_curvature,
-                               CAO__MODEL_PAPER, CAO__NOISE_NONE, false},
+                               CAO__MODEL_PAPER, CAO__NOISE_NONE, false, NO_DEFAULTS},
     [CAO_METHOD_HBAO] = {{CAO_METHOD_HBAO, "hbao", CAO_FAMILY_SSAO,
                           "Bavoil/Sainz horizon-based AO + bilateral blur",
                           KNOB(CAO_KNOB_DIRECTIONS) | KNOB(CAO_KNOB_STEPS) |
                               KNOB(CAO_KNOB_BIAS_DEG) |
                               KNOB(CAO_KNOB_BLUR_RADIUS) | KNOB(CAO_KNOB_SEED)},
                          "hbao.frag", cao__setup_ssao, CAO__MODEL_NONE,
-                         CAO__NOISE_ROTATION_DIRECTIONS, true},
+                         CAO__NOISE_ROTATION_DIRECTIONS, true,
+                         {{CAO_KNOB_STEPS, CAO_DEFAULT_HBAO_STEPS},
+                          {CAO_KNOB_COUNT_, 0}}},
     [CAO_METHOD_CRYTEK] = {{CAO_METHOD_CRYTEK, "crytek", CAO_FAMILY_SSAO,
                             "Mittring 2007 sphere-sampling SSAO + blur",
                             KNOB(CAO_KNOB_SAMPLES) | KNOB(CAO_KNOB_BLUR_RADIUS) |
                                 KNOB(CAO_KNOB_SEED)},
                            "crytek.frag", cao__setup_ssao, CAO__MODEL_NONE,
-                           CAO__NOISE_PLANES, true},
+                           CAO__NOISE_PLANES, true, NO_DEFAULTS},
     [CAO_METHOD_GTAO] = {{CAO_METHOD_GTAO, "gtao", CAO_FAMILY_SSAO,
                           "Jimenez et al. 2016 ground-truth-based AO",
                           KNOB(CAO_KNOB_SLICES) | KNOB(CAO_KNOB_STEPS) |
                               KNOB(CAO_KNOB_SEED)},
                          "gtao.frag", cao__setup_ssao, CAO__MODEL_NONE,
-                         CAO__NOISE_ROTATION_SLICES, false},
+                         CAO__NOISE_ROTATION_SLICES, false,
+                         {{CAO_KNOB_STEPS, CAO_DEFAULT_GTAO_STEPS},
+                          {CAO_KNOB_COUNT_, 0}}},
     [CAO_METHOD_FLOOR] = {{CAO_METHOD_FLOOR, "floor", CAO_FAMILY_FLOOR,
                            "not AO: reads the G-buffer once, writes 1 (the "
                            "cost floor)",
                            0},
                           "floor.frag", cao__setup_floor, CAO__MODEL_NONE,
-                          CAO__NOISE_NONE, false},
+                          CAO__NOISE_NONE, false, NO_DEFAULTS},
+    [CAO_METHOD_CURV] = {{CAO_METHOD_CURV, "curv", CAO_FAMILY_CURVATURE,
+                          "curvature at the scale of R (ball model) + "
+                          "creases and contacts (wedge closed form)",
+                          KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE)},
+                         "curv.frag", cao__setup_curvature, CAO__MODEL_BALL,
+                         CAO__NOISE_NONE, false,
+                         {{CAO_KNOB_TAP_STEP, CAO_TAP_STEP_AUTO},
+                          {CAO_KNOB_COUNT_, 0}}},
 };
 
 static const char *const k_estimator_names[] = {"fit", "div", NULL};
 static const char *const k_source_names[] = {"screen", "texture", NULL};
+static const char *const k_switch_names[] = {"on", "off", NULL};
 
 /* Knobs: public info, where the value lives in cao_desc, its default. */
 typedef struct knob_def {
@@ -133,6 +147,12 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                               CAO_DEFAULT_BLUR_RADIUS},
     [CAO_KNOB_SEED] = INT_KNOB(seed, "seed", "an integer 0..2^30", 0,
                                1 << 30, CAO_DEFAULT_SEED),
+    [CAO_KNOB_CREASE] = {{"crease", "on or off", 1, 2, 1, k_switch_names, NULL,
+                          0, 0},
+                         "crease",
+                         offsetof(cao_desc, crease),
+                         false,
+                         CAO_ON},
 };
 
 const cao__method_def *cao__method_def_of(cao_method m)
@@ -250,11 +270,14 @@ cao_result cao_knob_set(cao_desc *desc, cao_knob k, const char *value,
    steps depend on the method). */
 static double knob_default(cao_knob k, cao_method m, const cao_desc *d)
 {
+    const cao__method_def *md = cao__method_def_of(m);
+    for (int i = 0; md && i < 2 && md->defaults[i].knob != CAO_KNOB_COUNT_; i++)
+        if (md->defaults[i].knob == k)
+            return md->defaults[i].value;
     if (k == CAO_KNOB_T_H)
         return d->radius;
     if (k == CAO_KNOB_STEPS)
-        return m == CAO_METHOD_GTAO ? CAO_DEFAULT_GTAO_STEPS
-                                    : CAO_DEFAULT_HBAO_STEPS;
+        return CAO_DEFAULT_HBAO_STEPS; /* read by hbao and gtao only */
     return k_knobs[k].def;
 }
 

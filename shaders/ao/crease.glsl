@@ -1,0 +1,170 @@
+// crease.glsl - occlusion by a second surface that the pixel's own
+// curvature cannot see: a crease (two faces meeting at an edge: flat-shaded
+// faces, a floor meeting a wall, a fillet narrower than a pixel) or another
+// object within reach (contact). Included after common.glsl.
+//
+// The model: the other surface is a half-plane, the tangent plane of a tap
+// that lies on it (its view position and G-buffer normal), meeting the
+// pixel's own tangent plane at a line - the wedge of docs/DESIGN.md section
+// 2. The wedge's occlusion for rays of length R is in closed form:
+//   occlusion = [S(min(c,1)) - cos(gamma) q^2 S(v)] / pi,
+//   S(u) = acos u - u sqrt(1 - u^2), gamma = pi - beta,
+//   q^2 = 1 - c^2 sin^2 gamma, v = c cos(gamma) / q, c = s / R,
+// with s the distance from the pixel to the edge along its tangent plane and
+// beta the interior opening angle (pi: flat, pi/2: floor and wall). The C
+// oracle is cao_occlusion_wedge() (src/lib/cao_closed_forms.c).
+//
+// Departures, all labelled:
+//   - the second surface is extrapolated from one tap as an unbounded
+//     half-plane: exact for a crease between planar faces, an approximation
+//     for a curved or finite occluder (a sphere's tangent plane at the tap);
+//   - a tap is read as "another surface" only when its normal differs from
+//     the pixel's by more than CAO_CREASE_COS (or its depth jumps, a contact):
+//     gentle turns are left to the curvature term, so nothing is counted
+//     twice;
+//   - several taps that reveal the same plane (normals within
+//     CAO_CREASE_SAME_PLANE_COS and offsets within CAO_CREASE_SAME_PLANE_R x R)
+//     are one crease (the largest occlusion); different planes combine as
+//     independent occluders, 1 - prod(1 - o_i), which is exact for
+//     orthogonal walls meeting at a corner (0.75 at c = 0).
+
+#ifndef CAO_MERGE_N
+#define CAO_MERGE_N 4
+#endif
+// S(u) of the wedge form: the area-like term of a disk segment, pi at -1.
+float cao_segment(float u)
+{
+    u = clamp(u, -1.0, 1.0);
+    return acos(u) - u * sqrt(max(1.0 - u * u, 0.0));
+}
+
+// Occlusion of a wedge whose edge is at c = s / R from the pixel, for
+// cosine-weighted rays of length R; the opening enters as gamma = pi - beta
+// (the angle between the two faces' normals) by its cosine and sine, which
+// are the normals' dot product and its complement - no trigonometry.
+float cao_occlusion_wedge_cs(float c, float cg, float sg)
+{
+    c = max(c, 0.0);
+    float q2 = 1.0 - c * c * sg * sg;
+    if (!(q2 > 0.0))
+        return 0.0;
+    float q = sqrt(q2);
+    float o = (cao_segment(min(c, 1.0)) - cg * q2 * cao_segment(c * cg / q)) / CAO_PI_F;
+    return clamp(o, 0.0, 1.0);
+}
+
+// The same with the interior angle beta in radians ((0, pi], pi = flat).
+float cao_occlusion_wedge(float c, float beta)
+{
+    if (isnan(c) || isnan(beta))
+        return 0.0;
+    float gamma = CAO_PI_F - clamp(beta, 0.0, CAO_PI_F);
+    return cao_occlusion_wedge_cs(c, cos(gamma), sin(gamma));
+}
+
+// The half-plane a tap reveals: its occlusion, or 0 when the tap is on the
+// pixel's own plane, below its horizon (a halo in the making), turning away
+// (a convex edge), or out of reach. pc, nc: the pixel's view position and
+// normal; pq, nq: the tap's; plane = (nq, dot(nq, pq)).
+float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
+{
+    vec3 v = pq - pc;
+    float reach = CAO_CREASE_REACH_R * u_radius;
+    if (!(dot(v, v) <= reach * reach))
+        return 0.0;
+    float cg = clamp(dot(nc, nq), -1.0, 1.0); // cos(gamma), gamma = pi - beta
+    if (cg > CAO_CREASE_COS)
+        return 0.0;
+    vec3 w = nq - cg * nc; // the tap normal's part in the pixel's plane
+    float sg = length(w);  // sin(gamma)
+    if (!(sg > 1e-6))
+        return 0.0; // parallel planes: a ceiling, no edge to meet
+    if (dot(nc, v) < -CAO_CREASE_BELOW_R * u_radius)
+        return 0.0; // below the pixel's horizon: cannot occlude it
+    // u = -w / sg points from the pixel toward the edge; the far face must
+    // face back along it (dot(nq, u) = -sg < 0 holds by construction), and
+    // the edge lies where the tap's plane meets the pixel's:
+    // s = dot(nq, v) / dot(nq, u).
+    float s = max(dot(nq, v) / -sg, 0.0);
+    return cao_occlusion_wedge_cs(s / u_radius, cg, sg);
+}
+
+// Contact: a tap on another surface (its depth jumps from the pixel's by
+// more than CAO_EDGE_REL_DEPTH) is not extrapolated - an object's tangent
+// plane reaches far past the object - but read as a horizon, as GTAO reads
+// its samples: a point at elevation h above the pixel's plane within reach
+// blocks the directions below h across the quarter of azimuths the tap
+// stands for, a cosine-weighted share sin^2(h) / 4 (rays are R long: only
+// points nearer than R count).
+float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
+{
+    vec3 v = pq - pc;
+    float dist = length(v);
+    if (!(dist > 0.0 && dist < u_radius))
+        return 0.0;
+    float sin_h = max(dot(nc, v), 0.0) / dist;
+    return 0.25 * sin_h * sin_h;
+}
+
+// The tap in direction dir at far_px: a crease (same surface, normal
+// turning), a contact (another surface within reach) or nothing. Returns its
+// occlusion; plane receives its plane (w = -1e30 for contacts, which never
+// merge).
+float cao_crease_tap(ivec2 p, ivec2 dir, float dc, vec3 pc, vec3 nc, int far_px, out vec4 plane)
+{
+    plane = vec4(0.0, 0.0, 0.0, -1e30);
+    ivec2 q = p + dir * far_px;
+    float dq = cao_depth(q); // 0 outside the image
+    if (cao_is_background(dq))
+        return 0.0;
+    vec3 pq = cao_view_pos_at(q, dq);
+    if (abs(dq - dc) > CAO_EDGE_REL_DEPTH * dc)
+        return cao_contact_from_tap(pc, nc, pq);
+    vec3 nq = cao_normal(q);
+    plane = vec4(nq, dot(nq, pq));
+    return cao_wedge_from_tap(pc, nc, pq, nq);
+}
+
+bool cao_same_plane(vec4 a, vec4 b)
+{
+    return dot(a.xyz, b.xyz) > CAO_CREASE_SAME_PLANE_COS && abs(a.w - b.w) < CAO_CREASE_SAME_PLANE_R * u_radius;
+}
+
+// Pixels along each screen axis from the pixel to where its tangent plane
+// is CAO_CREASE_FAR x R away: the view ray through the neighbouring pixel
+// centre meets the plane at distance L per pixel (foreshortening: a floor
+// seen at a grazing angle covers far more than R/px per pixel vertically).
+ivec2 cao_crease_tap_distance(ivec2 p, vec3 pc, vec3 nc)
+{
+    ivec2 px;
+    for (int a = 0; a < 2; ++a) {
+        vec3 ray = cao_view_pos(vec2(p) + 0.5 + (a == 0 ? vec2(1.0, 0.0) : vec2(0.0, 1.0)), 1.0);
+        float t = dot(nc, pc) / dot(nc, ray); // the plane through pc along that ray
+        float len = t > 0.0 ? length(ray * t - pc) : 0.0;
+        float n = len > 0.0 ? CAO_CREASE_FAR * u_radius / len : float(CAO_CREASE_MAX_PX);
+        px[a] = int(clamp(n, 1.0, float(CAO_CREASE_MAX_PX)) + 0.5);
+    }
+    return px;
+}
+
+// Crease and contact occlusion at pixel p from one tap along each of the
+// four screen axes, far_px pixels away (per axis).
+// A plane found twice is one crease (its larger occlusion); distinct planes
+// combine as independent occluders.
+float cao_crease_occlusion(ivec2 p, float dc, vec3 pc, vec3 nc, ivec2 far_px)
+{
+    vec4 planes[4] = vec4[4](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+    float occs[4] = float[4](0.0, 0.0, 0.0, 0.0);
+    const ivec2 dirs[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
+    for (int i = 0; i < 4; ++i)
+        occs[i] = cao_crease_tap(p, dirs[i], dc, pc, nc, i < 2 ? far_px.x : far_px.y, planes[i]);
+    for (int i = 1; i < CAO_MERGE_N; ++i) {
+        for (int j = 0; j < i; ++j) {
+            if (occs[i] > 0.0 && occs[j] > 0.0 && cao_same_plane(planes[i], planes[j])) {
+                occs[j] = max(occs[i], occs[j]);
+                occs[i] = 0.0;
+            }
+        }
+    }
+    return 1.0 - (1.0 - occs[0]) * (1.0 - occs[1]) * (1.0 - occs[2]) * (1.0 - occs[3]);
+}
