@@ -50,9 +50,22 @@ endfunction()
 
 foreach(t test_math test_vcurv test_reference test_gbuffer test_scene_errors
           test_curvature_gpu test_vertex_source test_ssao test_resources
-          test_stiff test_bench_metrics test_sample test_api)
+          test_stiff test_bench_metrics test_sample)
   curvao_test(${t})
 endforeach()
+
+# The library's contract as an application sees it: like the sample, the
+# public header and the library alone (its own EGL context and G-buffer),
+# no include path into src/tools, src/gl or tests/support.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+add_executable(test_api test_api.c)
+target_link_libraries(test_api PRIVATE curvao::curvao OpenGL::OpenGL
+                      OpenGL::EGL ${CMOCKA_LIBRARIES} m)
+target_include_directories(test_api PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_compile_options(test_api PRIVATE ${CURVAO_C_WARNINGS})
+add_test(NAME test_api COMMAND test_api)
+set_tests_properties(test_api PROPERTIES TIMEOUT 600
+  ENVIRONMENT "${CURVAO_TEST_ENV}")
 
 if(TARGET test_scene_errors AND TARGET curvao_cli)
   target_compile_definitions(test_scene_errors PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")

@@ -1,28 +1,290 @@
-/* test_api.c - the library's contract (src/curvao.h): zero means the
- * documented default, a failed create returns a context that is safe to use
+/* test_api.c - the library's contract (curvao.h) as an application sees it:
+ * zero means the documented default, the method table answers what each
+ * method and knob is, a failed create returns a context that is safe to use
  * and carries a message, resize gives what a fresh context of that size
- * gives, the caller's GL state is restored, and bad frames are refused. */
-#include "harness.h"
-
-#include "glh.h"
-#include "gpu_shaders.h"
+ * gives, the caller's GL state is restored, and bad frames are refused.
+ *
+ * Like src/sample, it sees the public header and nothing else of the
+ * project: it makes its own surfaceless EGL context (GL 4.5 core, debug
+ * output on) and its own G-buffer textures, ray-cast on the CPU from an
+ * analytic scene (a sphere resting on a floor). */
+#define GL_GLEXT_PROTOTYPES
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/glcorearb.h>
+#include <curvao.h>
 
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <cmocka.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static const char *k_scene =
-    "{\"camera\": {\"eye\": [0.5, 1.4, 3], \"target\": [0, 0.3, 0]},"
-    " \"ao\": {\"radius\": 0.5},"
-    " \"objects\": [{\"type\": \"plane\", \"size\": [6, 6]},"
-    "  {\"type\": \"torus\", \"major\": 0.5, \"minor\": 0.2,"
-    "   \"transform\": {\"translate\": [0, 0.2, 0]}}]}";
+/* ---- The context --------------------------------------------------------
+ * One per process. GL errors reach the test through KHR_debug: the callback
+ * records the first one and gl_check() reports it once. */
+static char g_gl_error[256];
+static bool g_gl_error_seen;
 
+static void APIENTRY on_gl_message(GLenum source, GLenum type, GLuint id,
+                                   GLenum severity, GLsizei length,
+                                   const GLchar *message, const void *user)
+{
+    (void)source;
+    (void)id;
+    (void)length;
+    (void)user;
+    if (type != GL_DEBUG_TYPE_ERROR && severity != GL_DEBUG_SEVERITY_HIGH)
+        return;
+    fprintf(stderr, "test_api: GL error: %s\n", message);
+    if (!g_gl_error_seen) {
+        snprintf(g_gl_error, sizeof g_gl_error, "%s", message);
+        g_gl_error_seen = true;
+    }
+}
+
+/* False (and "where: GL error: ..." in err) if a GL error was reported
+ * since the last call. */
+static bool gl_check(const char *where, char *err, size_t errlen)
+{
+    glFinish();
+    if (!g_gl_error_seen)
+        return true;
+    snprintf(err, errlen, "%s: GL error: %s", where, g_gl_error);
+    g_gl_error_seen = false;
+    return false;
+}
+
+static EGLDisplay surfaceless_display(void)
+{
+    PFNEGLGETPLATFORMDISPLAYEXTPROC get_ext =
+        (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress(
+            "eglGetPlatformDisplayEXT");
+    if (get_ext)
+        return get_ext(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
+                       NULL);
+    return eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA,
+                                 EGL_DEFAULT_DISPLAY, NULL);
+}
+
+static void context(void)
+{
+    static bool made;
+    if (made)
+        return;
+    EGLDisplay d = surfaceless_display();
+    if (d == EGL_NO_DISPLAY || !eglInitialize(d, NULL, NULL))
+        fail_msg("EGL: no surfaceless display (0x%x)", eglGetError());
+    if (!eglBindAPI(EGL_OPENGL_API))
+        fail_msg("EGL: no desktop OpenGL (0x%x)", eglGetError());
+    static const EGLint attr[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                  4,
+                                  EGL_CONTEXT_MINOR_VERSION,
+                                  5,
+                                  EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                  EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                  EGL_CONTEXT_OPENGL_DEBUG,
+                                  EGL_TRUE,
+                                  EGL_NONE};
+    EGLContext c = eglCreateContext(d, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attr);
+    if (c == EGL_NO_CONTEXT ||
+        !eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c))
+        fail_msg("EGL: no GL 4.5 core context (0x%x)", eglGetError());
+    glEnable(GL_DEBUG_OUTPUT);
+    glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+    glDebugMessageCallback(on_gl_message, NULL);
+    glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, NULL,
+                          GL_TRUE);
+    printf("GL: %s\n", (const char *)glGetString(GL_RENDERER));
+    g_gl_error_seen = false;
+    made = true;
+}
+
+/* The application's loader, handed to cao_desc.get_proc_address. */
+static void *loader(const char *name)
+{
+    return (void *)eglGetProcAddress(name);
+}
+
+static GLuint texture(GLenum format, int w, int h)
+{
+    GLuint t = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &t);
+    glTextureStorage2D(t, 1, format, w, h);
+    glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return t;
+}
+
+/* ---- The G-buffer -------------------------------------------------------
+ * A 6x6 floor at y = 0 with a sphere of radius 0.35 standing on it, seen
+ * from (0.5, 1.4, 3) towards (0, 0.3, 0) with a 50-degree perspective;
+ * each pixel's ray is intersected on the CPU. Linear view depth in an R32F
+ * texture (0 = background), view-space unit normals in an RGBA16F one, the
+ * rows in GL order (row 0 at the bottom). */
+typedef struct gbuffer {
+    int w, h;
+    GLuint depth, normal;
+    float proj[16];
+} gbuffer;
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void normalize3(double v[3])
+{
+    double l = sqrt(dot3(v, v));
+    for (int k = 0; k < 3; k++)
+        v[k] /= l;
+}
+
+/* Nearest hit t > 0 of eye + t dir, with its world normal; false if none. */
+static bool cast(const double eye[3], const double dir[3], double *t_out,
+                 double n_out[3])
+{
+    static const double centre[3] = {0, 0.35, 0}, r = 0.35;
+    double best = INFINITY;
+    if (dir[1] < 0) { /* the floor */
+        double t = -eye[1] / dir[1];
+        double x = eye[0] + t * dir[0], z = eye[2] + t * dir[2];
+        if (fabs(x) <= 3 && fabs(z) <= 3) {
+            best = t;
+            n_out[0] = 0;
+            n_out[1] = 1;
+            n_out[2] = 0;
+        }
+    }
+    double oc[3] = {eye[0] - centre[0], eye[1] - centre[1], eye[2] - centre[2]};
+    double a = dot3(dir, dir), b = dot3(oc, dir), c = dot3(oc, oc) - r * r;
+    double disc = b * b - a * c;
+    if (disc >= 0) {
+        double t = (-b - sqrt(disc)) / a;
+        if (t > 0 && t < best) {
+            best = t;
+            for (int k = 0; k < 3; k++)
+                n_out[k] = (eye[k] + t * dir[k] - centre[k]) / r;
+        }
+    }
+    *t_out = best;
+    return isfinite(best);
+}
+
+static gbuffer gbuffer_make(int w, int h)
+{
+    context();
+    gbuffer g = {.w = w, .h = h};
+    const double eye[3] = {0.5, 1.4, 3}, at[3] = {0, 0.3, 0};
+    double f[3], s[3], u[3];
+    for (int k = 0; k < 3; k++)
+        f[k] = at[k] - eye[k];
+    normalize3(f);
+    s[0] = -f[2]; /* f x (0, 1, 0) */
+    s[1] = 0;
+    s[2] = f[0];
+    normalize3(s);
+    u[0] = s[1] * f[2] - s[2] * f[1];
+    u[1] = s[2] * f[0] - s[0] * f[2];
+    u[2] = s[0] * f[1] - s[1] * f[0];
+    const double t = 1 / tan(0.5 * 50 * 3.14159265358979 / 180), zn = 0.05,
+                 zf = 50;
+    const double aspect = (double)w / h;
+    g.proj[0] = (float)(t / aspect);
+    g.proj[5] = (float)t;
+    g.proj[10] = (float)((zf + zn) / (zn - zf));
+    g.proj[11] = -1;
+    g.proj[14] = (float)(2 * zf * zn / (zn - zf));
+
+    float *depth = calloc((size_t)w * h, sizeof *depth);
+    float *normal = calloc((size_t)w * h * 4, sizeof *normal);
+    assert_non_null(depth);
+    assert_non_null(normal);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            /* The view-space ray through the pixel centre, z = -1: its t
+               is the linear depth. */
+            double vx = ((x + 0.5) / w * 2 - 1) / g.proj[0];
+            double vy = ((y + 0.5) / h * 2 - 1) / g.proj[5];
+            double dir[3], hit, n[3];
+            for (int k = 0; k < 3; k++)
+                dir[k] = vx * s[k] + vy * u[k] + f[k];
+            if (!cast(eye, dir, &hit, n))
+                continue;
+            size_t i = (size_t)y * w + x;
+            depth[i] = (float)hit;
+            normal[4 * i] = (float)dot3(n, s);
+            normal[4 * i + 1] = (float)dot3(n, u);
+            normal[4 * i + 2] = (float)-dot3(n, f);
+            normal[4 * i + 3] = 1;
+        }
+    g.depth = texture(GL_R32F, w, h);
+    g.normal = texture(GL_RGBA16F, w, h);
+    glTextureSubImage2D(g.depth, 0, 0, 0, w, h, GL_RED, GL_FLOAT, depth);
+    glTextureSubImage2D(g.normal, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, normal);
+    free(depth);
+    free(normal);
+    return g;
+}
+
+static void gbuffer_free(gbuffer *g)
+{
+    glDeleteTextures(1, &g->depth);
+    glDeleteTextures(1, &g->normal);
+}
+
+static cao_frame frame_of(const gbuffer *g)
+{
+    cao_frame f = {0};
+    f.depth_texture = g->depth;
+    f.normal_texture = g->normal;
+    memcpy(f.proj, g->proj, sizeof f.proj);
+    return f;
+}
+
+/* A context for a method spec ("hbao:dirs=4,steps=3"), set through the
+ * method table as a tool would, at w x h with R = 0.5. */
+static cao_context *create_ao(const char *spec, int w, int h)
+{
+    char buf[160], why[160];
+    snprintf(buf, sizeof buf, "%s", spec);
+    char *knobs = strchr(buf, ':');
+    if (knobs)
+        *knobs++ = '\0';
+    cao_desc d = {0};
+    d.method = cao_method_from_name(buf);
+    if (d.method == CAO_METHOD_DEFAULT)
+        fail_msg("%s: unknown method", spec);
+    for (char *kv = knobs ? strtok(knobs, ",") : NULL; kv;
+         kv = strtok(NULL, ",")) {
+        char *value = strchr(kv, '=');
+        if (!value)
+            fail_msg("%s: %s has no value", spec, kv);
+        *value++ = '\0';
+        cao_knob k = cao_knob_from_key(d.method, kv);
+        if (k == CAO_KNOB_COUNT_)
+            fail_msg("%s: %s reads no knob %s", spec, buf, kv);
+        if (cao_knob_set(&d, k, value, why, sizeof why) != CAO_OK)
+            fail_msg("%s: %s: %s", spec, kv, why);
+    }
+    d.radius = 0.5f;
+    d.width = w;
+    d.height = h;
+    d.get_proc_address = loader;
+    cao_context *ao = NULL;
+    if (cao_create(&d, &ao) != CAO_OK)
+        fail_msg("%s: cao_create: %s", spec, cao_last_error(ao));
+    return ao;
+}
+
+/* ---- Tests --------------------------------------------------------------
+ */
 static void test_zero_desc_means_documented_defaults(void **state)
 {
     (void)state;
@@ -42,14 +304,175 @@ static void test_zero_desc_means_documented_defaults(void **state)
     assert_int_equal(cao_desc_defaults(&g).steps, 3);
     cao_desc r = {.radius = 0.25f};
     assert_true(cao_desc_defaults(&r).t_h == 0.25f); /* T_h follows R */
+
+    /* NULL is the zero desc. */
+    cao_desc n = cao_desc_defaults(NULL);
+    assert_int_equal(n.method, d.method);
+    assert_true(n.radius == d.radius && n.t_h == d.t_h);
+    assert_int_equal(n.estimator, d.estimator);
+    assert_int_equal(n.source, d.source);
+    assert_int_equal(n.tap_step, d.tap_step);
+    assert_int_equal(n.directions, d.directions);
+    assert_int_equal(n.steps, d.steps);
+    assert_true(n.bias_deg == d.bias_deg);
+    assert_int_equal(n.samples, d.samples);
+    assert_int_equal(n.slices, d.slices);
+    assert_int_equal(n.blur_radius, CAO_DEFAULT_BLUR_RADIUS);
+    assert_int_equal(n.blur_radius, d.blur_radius);
+    assert_int_equal(n.seed, CAO_DEFAULT_SEED);
+    assert_int_equal(n.seed, d.seed);
+}
+
+static void test_method_table(void **state)
+{
+    (void)state;
+    assert_null(cao_method_info_of(CAO_METHOD_DEFAULT));
+    assert_null(cao_method_info_of(CAO_METHOD_COUNT_));
+    assert_null(cao_method_info_of((cao_method)-1));
+    for (int m = 1; m < CAO_METHOD_COUNT_; m++) {
+        const cao_method_info *mi = cao_method_info_of((cao_method)m);
+        assert_non_null(mi);
+        assert_int_equal(mi->method, m);
+        assert_non_null(mi->name);
+        assert_non_null(mi->summary);
+        assert_string_equal(mi->name, cao_method_name((cao_method)m));
+        assert_int_equal(cao_method_from_name(mi->name), m);
+    }
+    const cao_method_info *hbao = cao_method_info_of(CAO_METHOD_HBAO);
+    assert_string_equal(hbao->name, "hbao");
+    assert_int_equal(hbao->family, CAO_FAMILY_SSAO);
+    assert_true(hbao->knobs & (1u << CAO_KNOB_DIRECTIONS));
+    assert_false(hbao->knobs & (1u << CAO_KNOB_TAP_STEP));
+    const cao_method_info *ball = cao_method_info_of(CAO_METHOD_CURV_BALL);
+    assert_int_equal(ball->family, CAO_FAMILY_CURVATURE);
+    assert_true(ball->knobs & (1u << CAO_KNOB_TAP_STEP));
+    assert_false(ball->knobs & (1u << CAO_KNOB_DIRECTIONS));
+    const cao_method_info *floor_ = cao_method_info_of(CAO_METHOD_FLOOR);
+    assert_int_equal(floor_->family, CAO_FAMILY_FLOOR);
+    assert_int_equal(floor_->knobs, 0);
+
+    assert_null(cao_knob_info_of(CAO_KNOB_COUNT_));
+    assert_null(cao_knob_info_of((cao_knob)-1));
+    for (int k = 0; k < CAO_KNOB_COUNT_; k++) {
+        const cao_knob_info *ki = cao_knob_info_of((cao_knob)k);
+        assert_non_null(ki);
+        assert_non_null(ki->key);
+        assert_non_null(ki->expected);
+        assert_true(ki->min <= ki->max);
+    }
+    const cao_knob_info *dirs = cao_knob_info_of(CAO_KNOB_DIRECTIONS);
+    assert_string_equal(dirs->key, "dirs");
+    assert_true(dirs->min == 1 && dirs->max == CAO_MAX_DIRECTIONS);
+    assert_true(dirs->is_integer);
+    assert_null(dirs->names);
+    const cao_knob_info *est = cao_knob_info_of(CAO_KNOB_ESTIMATOR);
+    assert_non_null(est->names);
+    assert_string_equal(est->names[CAO_ESTIMATOR_FIT - 1], "fit");
+    assert_string_equal(est->names[CAO_ESTIMATOR_DIV - 1], "div");
+    assert_null(est->names[2]);
+    const cao_knob_info *step = cao_knob_info_of(CAO_KNOB_TAP_STEP);
+    assert_string_equal(step->special_word, "auto");
+    assert_true(step->special_value == CAO_TAP_STEP_AUTO);
+
+    assert_int_equal(cao_knob_from_key(CAO_METHOD_HBAO, "dirs"),
+                     CAO_KNOB_DIRECTIONS);
+    assert_int_equal(cao_knob_from_key(CAO_METHOD_GTAO, "steps"),
+                     CAO_KNOB_STEPS);
+    assert_int_equal(cao_knob_from_key(CAO_METHOD_CURV_BALL, "step"),
+                     CAO_KNOB_TAP_STEP);
+    /* A knob the method does not read, an unknown key, no method. */
+    assert_int_equal(cao_knob_from_key(CAO_METHOD_CURV_BALL, "dirs"),
+                     CAO_KNOB_COUNT_);
+    assert_int_equal(cao_knob_from_key(CAO_METHOD_HBAO, "nope"),
+                     CAO_KNOB_COUNT_);
+    assert_int_equal(cao_knob_from_key(CAO_METHOD_HBAO, NULL), CAO_KNOB_COUNT_);
+    assert_int_equal(cao_knob_from_key(CAO_METHOD_DEFAULT, "dirs"),
+                     CAO_KNOB_COUNT_);
+}
+
+static void test_knob_set_checks_values(void **state)
+{
+    (void)state;
+    char why[160];
+    cao_desc d = {.method = CAO_METHOD_HBAO};
+    assert_int_equal(
+        cao_knob_set(&d, CAO_KNOB_DIRECTIONS, "8", why, sizeof why), CAO_OK);
+    assert_int_equal(d.directions, 8);
+    assert_true(cao_knob_get(&d, CAO_KNOB_DIRECTIONS) == 8);
+    /* Refused values explain themselves and change nothing. */
+    why[0] = '\0';
+    assert_int_equal(
+        cao_knob_set(&d, CAO_KNOB_DIRECTIONS, "65", why, sizeof why),
+        CAO_ERROR_INVALID_ARGUMENT);
+    printf("dirs=65: %s\n", why);
+    assert_non_null(strstr(why, "expected"));
+    assert_int_equal(d.directions, 8);
+    const char *bad[] = {"0", "4.5", "", "eight", "8x", "-1"};
+    for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+        why[0] = '\0';
+        assert_int_equal(
+            cao_knob_set(&d, CAO_KNOB_DIRECTIONS, bad[i], why, sizeof why),
+            CAO_ERROR_INVALID_ARGUMENT);
+        assert_non_null(strstr(why, "expected"));
+        assert_int_equal(d.directions, 8);
+    }
+    assert_int_equal(cao_knob_set(&d, CAO_KNOB_COUNT_, "1", why, sizeof why),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(cao_knob_set(&d, CAO_KNOB_SEED, NULL, why, sizeof why),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(cao_knob_set(NULL, CAO_KNOB_SEED, "1", why, sizeof why),
+                     CAO_ERROR_INVALID_ARGUMENT);
+
+    /* Special words, and a 0 that is a real setting. */
+    cao_desc c = {.method = CAO_METHOD_CURV_BALL};
+    assert_int_equal(
+        cao_knob_set(&c, CAO_KNOB_TAP_STEP, "auto", why, sizeof why), CAO_OK);
+    assert_int_equal(c.tap_step, CAO_TAP_STEP_AUTO);
+    assert_int_equal(cao_knob_set(&c, CAO_KNOB_TAP_STEP, "3", why, sizeof why),
+                     CAO_OK);
+    assert_int_equal(c.tap_step, 3);
+    assert_int_equal(cao_knob_set(&c, CAO_KNOB_TAP_STEP, "65", why, sizeof why),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(
+        cao_knob_set(&c, CAO_KNOB_ESTIMATOR, "div", why, sizeof why), CAO_OK);
+    assert_int_equal(c.estimator, CAO_ESTIMATOR_DIV);
+    assert_int_equal(cao_knob_set(&c, CAO_KNOB_ESTIMATOR, "2", why, sizeof why),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_non_null(strstr(why, "expected"));
+    assert_int_equal(c.estimator, CAO_ESTIMATOR_DIV);
+    assert_int_equal(
+        cao_knob_set(&c, CAO_KNOB_SOURCE, "texture", why, sizeof why), CAO_OK);
+    assert_int_equal(c.source, CAO_SOURCE_TEXTURE);
+    assert_int_equal(cao_knob_set(&c, CAO_KNOB_T_H, "0.25", why, sizeof why),
+                     CAO_OK);
+    assert_true(c.t_h == 0.25f);
+    assert_int_equal(cao_knob_set(&c, CAO_KNOB_T_H, "0", why, sizeof why),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_true(c.t_h == 0.25f);
+
+    assert_int_equal(cao_knob_set(&d, CAO_KNOB_BIAS_DEG, "0", why, sizeof why),
+                     CAO_OK);
+    assert_true(d.bias_deg == -1); /* 0 = none, stored < 0 */
+    assert_true(cao_desc_defaults(&d).bias_deg == -1);
+    assert_int_equal(
+        cao_knob_set(&d, CAO_KNOB_BIAS_DEG, "12.5", why, sizeof why), CAO_OK);
+    assert_true(d.bias_deg == 12.5f);
+    assert_int_equal(cao_knob_set(&d, CAO_KNOB_BIAS_DEG, "90", why, sizeof why),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(
+        cao_knob_set(&d, CAO_KNOB_BLUR_RADIUS, "0", why, sizeof why), CAO_OK);
+    assert_true(d.blur_radius < 0); /* 0 = off */
+    assert_int_equal(
+        cao_knob_set(&d, CAO_KNOB_BLUR_RADIUS, "33", why, sizeof why),
+        CAO_ERROR_INVALID_ARGUMENT);
 }
 
 static void test_failed_create_is_safe(void **state)
 {
     (void)state;
-    th_context();
+    context();
     cao_desc bad = {0}; /* no size */
-    bad.get_proc_address = ctx_loader(th_context());
+    bad.get_proc_address = loader;
     cao_context *ao = NULL;
     assert_int_equal(cao_create(&bad, &ao), CAO_ERROR_INVALID_ARGUMENT);
     assert_non_null(ao);
@@ -65,7 +488,7 @@ static void test_failed_create_is_safe(void **state)
     cao_destroy(ao);
 
     cao_desc neg = {.width = 8, .height = 8, .radius = -1};
-    neg.get_proc_address = ctx_loader(th_context());
+    neg.get_proc_address = loader;
     assert_int_equal(cao_create(&neg, &ao), CAO_ERROR_INVALID_ARGUMENT);
     assert_non_null(strstr(cao_last_error(ao), "radius"));
     cao_destroy(ao);
@@ -79,24 +502,22 @@ static void test_failed_create_is_safe(void **state)
 
 static float *render_at(const char *spec, int w, int h, bool via_resize)
 {
-    scene s;
-    th_scene(k_scene, &s);
-    pipe_view v;
-    th_view(&s, w, h, &v);
-    pipe_view small = v;
-    small.width = via_resize ? w / 2 + 3 : w;
-    small.height = via_resize ? h / 3 + 1 : h;
-    cao_context *ao = th_create(spec, &s, &small);
+    gbuffer g = gbuffer_make(w, h);
+    int cw = via_resize ? w / 2 + 3 : w, ch = via_resize ? h / 3 + 1 : h;
+    cao_context *ao = create_ao(spec, cw, ch);
     if (via_resize)
         assert_int_equal(cao_resize(ao, w, h), CAO_OK);
-    cao_frame f = pipe_frame(&v);
+    cao_frame f = frame_of(&g);
     assert_int_equal(cao_render(ao, &f), CAO_OK);
     float *out = calloc((size_t)w * h, sizeof *out);
     assert_non_null(out);
-    glh_read_texture(cao_output_texture(ao), GL_RED, w, h, 1, out);
+    glGetTextureImage(cao_output_texture(ao), 0, GL_RED, GL_FLOAT,
+                      (GLsizei)((size_t)w * h * sizeof *out), out);
+    char err[1024];
+    if (!gl_check(spec, err, sizeof err))
+        fail_msg("%s", err);
     cao_destroy(ao);
-    pipe_view_destroy(&v);
-    scene_free(&s);
+    gbuffer_free(&g);
     return out;
 }
 
@@ -107,30 +528,58 @@ static void test_resize_equals_fresh_context(void **state)
     for (size_t i = 0; i < sizeof specs / sizeof *specs; i++) {
         float *fresh = render_at(specs[i], 160, 96, false);
         float *resized = render_at(specs[i], 160, 96, true);
-        double worst = 0;
-        for (int p = 0; p < 160 * 96; p++)
+        double worst = 0, lo = 1;
+        for (int p = 0; p < 160 * 96; p++) {
             worst = fmax(worst, fabs(fresh[p] - resized[p]));
-        printf("%s: resized vs fresh, worst difference %g\n", specs[i], worst);
+            lo = fmin(lo, fresh[p]);
+        }
+        printf("%s: resized vs fresh, worst difference %g (darkest %g)\n",
+               specs[i], worst, lo);
         assert_true(worst == 0);
+        assert_true(lo < 0.95); /* the sphere on the floor occludes */
         free(fresh);
         free(resized);
     }
 }
 
+static GLuint trivial_program(void)
+{
+    static const char *vs = "#version 450 core\n"
+                            "void main() { gl_Position = vec4(0, 0, 0, 1); }\n";
+    static const char *fs = "#version 450 core\n"
+                            "layout(location = 0) out vec4 c;\n"
+                            "void main() { c = vec4(1); }\n";
+    GLuint p = glCreateProgram(), s[2] = {glCreateShader(GL_VERTEX_SHADER),
+                                          glCreateShader(GL_FRAGMENT_SHADER)};
+    glShaderSource(s[0], 1, &vs, NULL);
+    glShaderSource(s[1], 1, &fs, NULL);
+    for (int i = 0; i < 2; i++) {
+        glCompileShader(s[i]);
+        glAttachShader(p, s[i]);
+    }
+    glLinkProgram(p);
+    for (int i = 0; i < 2; i++)
+        glDeleteShader(s[i]);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    assert_true(ok);
+    return p;
+}
+
 static void test_gl_state_is_restored(void **state)
 {
     (void)state;
-    scene s;
-    th_scene(k_scene, &s);
-    pipe_view v;
-    th_view(&s, 96, 64, &v);
-    char err[256];
-    cao_context *ao = th_create("hbao", &s, &v);
-    GLuint prog =
-        glh_program(gpu_shader_find, "fullscreen.vert", "shade.frag", NULL, err, sizeof err);
-    GLuint tex = glh_texture(GL_RGBA8, 8, 8);
-    GLuint fbo = glh_framebuffer(&tex, 1, 0, err, sizeof err);
-    GLuint vao = glh_empty_vao();
+    gbuffer g = gbuffer_make(96, 64);
+    char err[1024];
+    cao_context *ao = create_ao("hbao", 96, 64);
+    GLuint prog = trivial_program();
+    GLuint tex = texture(GL_RGBA8, 8, 8);
+    GLuint fbo = 0, vao = 0;
+    glCreateFramebuffers(1, &fbo);
+    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, tex, 0);
+    assert_int_equal(glCheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER),
+                     GL_FRAMEBUFFER_COMPLETE);
+    glCreateVertexArrays(1, &vao);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
     glViewport(1, 2, 3, 4);
     glUseProgram(prog);
@@ -139,7 +588,7 @@ static void test_gl_state_is_restored(void **state)
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
-    cao_frame f = pipe_frame(&v);
+    cao_frame f = frame_of(&g);
     assert_int_equal(cao_render(ao, &f), CAO_OK);
     GLint got, vp[4];
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &got);
@@ -169,24 +618,20 @@ static void test_gl_state_is_restored(void **state)
     glDeleteFramebuffers(1, &fbo);
     glDeleteTextures(1, &tex);
     glDeleteVertexArrays(1, &vao);
-    assert_true(ctx_check("state test", err, sizeof err));
+    assert_true(gl_check("state test", err, sizeof err));
     cao_destroy(ao);
-    pipe_view_destroy(&v);
-    scene_free(&s);
+    gbuffer_free(&g);
 }
 
 static void test_bad_frames_are_refused(void **state)
 {
     (void)state;
-    scene s;
-    th_scene(k_scene, &s);
-    pipe_view v;
-    th_view(&s, 64, 64, &v);
-    char err[256];
-    cao_context *ao = th_create("curv-ball:source=mesh", &s, &v);
-    cao_frame f = pipe_frame(&v); /* this view has no curvature attachment */
+    gbuffer g = gbuffer_make(64, 64);
+    char err[1024];
+    cao_context *ao = create_ao("curv-ball:source=texture", 64, 64);
+    cao_frame f = frame_of(&g); /* no curvature texture */
     assert_int_equal(cao_render(ao, &f), CAO_ERROR_INVALID_ARGUMENT);
-    f.curvature_texture = v.gbuffer.depth_tex;
+    f.curvature_texture = g.depth;
     f.depth_texture = 0;
     assert_int_equal(cao_render(ao, &f), CAO_ERROR_INVALID_ARGUMENT);
     assert_int_equal(cao_render(ao, NULL), CAO_ERROR_INVALID_ARGUMENT);
@@ -195,9 +640,9 @@ static void test_bad_frames_are_refused(void **state)
     cao_destroy(ao);
 
     /* Refused calls explain themselves and leave the context usable. */
-    ao = th_create("curv-ball", &s, &v);
-    f = pipe_frame(&v);
-    GLuint small = glh_texture(GL_R16F, 32, 32);
+    ao = create_ao("curv-ball", 64, 64);
+    f = frame_of(&g);
+    GLuint small = texture(GL_R16F, 32, 32);
     f.output_texture = small;
     assert_int_equal(cao_render(ao, &f), CAO_ERROR_INVALID_ARGUMENT);
     printf("wrong size: %s\n", cao_last_error(ao));
@@ -208,38 +653,64 @@ static void test_bad_frames_are_refused(void **state)
     assert_non_null(strstr(cao_last_error(ao), "not a texture"));
     assert_int_equal(cao_resize(ao, 0, 10), CAO_ERROR_INVALID_ARGUMENT);
     assert_non_null(strstr(cao_last_error(ao), "cao_resize"));
-    f = pipe_frame(&v);
+    f = frame_of(&g);
     assert_int_equal(cao_render(ao, &f), CAO_OK);
-    assert_true(ctx_check("refused calls", err, sizeof err)); /* no GL error */
+    assert_true(gl_check("refused calls", err, sizeof err)); /* no GL error */
     glDeleteTextures(1, &small);
     cao_destroy(ao);
-    pipe_view_destroy(&v);
-    scene_free(&s);
+    gbuffer_free(&g);
 }
 
-/* The tools' debug callback turns a GL error into a failure with the
- * driver's message. */
+/* The kind of each pass: hbao is its AO pass and two blur passes; without
+ * the blur, and for the curvature methods, one AO pass. */
+static void test_pass_kinds(void **state)
+{
+    (void)state;
+    context();
+    cao_context *ao = create_ao("hbao", 32, 32);
+    assert_int_equal(cao_pass_count(ao), 3);
+    assert_int_equal(cao_pass_kind_of(ao, 0), CAO_PASS_AO);
+    assert_int_equal(cao_pass_kind_of(ao, 1), CAO_PASS_BLUR);
+    assert_int_equal(cao_pass_kind_of(ao, 2), CAO_PASS_BLUR);
+    assert_int_equal(cao_pass_kind_of(ao, 3), 0);
+    assert_int_equal(cao_pass_kind_of(ao, -1), 0);
+    assert_int_equal(cao_pass_kind_of(NULL, 0), 0);
+    cao_destroy(ao);
+    const char *single[] = {"hbao:blur=0", "curv-ball", "gtao"};
+    for (size_t i = 0; i < sizeof single / sizeof *single; i++) {
+        ao = create_ao(single[i], 32, 32);
+        assert_int_equal(cao_pass_count(ao), 1);
+        assert_int_equal(cao_pass_kind_of(ao, 0), CAO_PASS_AO);
+        cao_destroy(ao);
+    }
+}
+
+/* A GL error reaches the test through the debug callback as a failure with
+ * the driver's message, once. */
 static void test_gl_errors_become_failures(void **state)
 {
     (void)state;
-    th_context();
-    char err[512];
-    assert_true(ctx_check("before", err, sizeof err));
+    context();
+    char err[1024];
+    assert_true(gl_check("before", err, sizeof err));
     glBindTextureUnit(0, 424242); /* not a texture name: GL_INVALID_OPERATION */
-    assert_false(ctx_check("bad bind", err, sizeof err));
+    assert_false(gl_check("bad bind", err, sizeof err));
     printf("%s\n", err);
     assert_non_null(strstr(err, "bad bind: GL error"));
-    assert_true(ctx_check("after", err, sizeof err)); /* reported once */
+    assert_true(gl_check("after", err, sizeof err)); /* reported once */
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_zero_desc_means_documented_defaults),
+        cmocka_unit_test(test_method_table),
+        cmocka_unit_test(test_knob_set_checks_values),
         cmocka_unit_test(test_failed_create_is_safe),
         cmocka_unit_test(test_resize_equals_fresh_context),
         cmocka_unit_test(test_gl_state_is_restored),
         cmocka_unit_test(test_bad_frames_are_refused),
+        cmocka_unit_test(test_pass_kinds),
         cmocka_unit_test(test_gl_errors_become_failures),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
