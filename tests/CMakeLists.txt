@@ -67,6 +67,12 @@ add_test(NAME test_api COMMAND test_api)
 set_tests_properties(test_api PROPERTIES TIMEOUT 600
   ENVIRONMENT "${CURVAO_TEST_ENV}")
 
+# The floor plan, enforced: each rule_* test builds a file that breaks one
+# rule and must fail (tests/rules/CMakeLists.txt).
+if(CURVAO_BUILD_TOOLS)
+  add_subdirectory(rules)
+endif()
+
 if(TARGET test_scene_errors AND TARGET curvao_cli)
   target_compile_definitions(test_scene_errors PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
   add_dependencies(test_scene_errors curvao_cli)
