@@ -62,10 +62,11 @@ float cao_occlusion_wedge(float c, float beta)
     return cao_occlusion_wedge_cs(c, cos(gamma), sin(gamma));
 }
 
-// The half-plane a tap reveals: its occlusion, or 0 when the tap is on the
-// pixel's own plane, below its horizon (a halo in the making), turning away
-// (a convex edge), or out of reach. pc, nc: the pixel's view position and
-// normal; pq, nq: the tap's; plane = (nq, dot(nq, pq)).
+// The half-plane a tap reveals: its occlusion, or -1 when the tap does not
+// lie on a face that meets the pixel's plane at an edge between them (then
+// it may still be another object: cao_contact_from_tap), 0 when it is on
+// the pixel's own plane, turning away (a convex edge) or out of reach.
+// pc, nc: the pixel's view position and normal; pq, nq: the tap's.
 float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
 {
     vec3 v = pq - pc;
@@ -78,21 +79,24 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
     vec3 w = nq - cg * nc; // the tap normal's part in the pixel's plane
     float sg = length(w);  // sin(gamma)
     if (!(sg > 1e-6))
-        return 0.0; // parallel planes: a ceiling, no edge to meet
-    if (dot(nc, v) < -CAO_CREASE_BELOW_R * u_radius)
-        return 0.0; // below the pixel's horizon: cannot occlude it
-    // u = -w / sg points from the pixel toward the edge; the far face must
-    // face back along it (dot(nq, u) = -sg < 0 holds by construction), and
-    // the edge lies where the tap's plane meets the pixel's:
-    // s = dot(nq, v) / dot(nq, u).
-    float s = max(dot(nq, v) / -sg, 0.0);
-    return cao_occlusion_wedge_cs(s / u_radius, cg, sg);
+        return -1.0; // parallel planes: no edge to meet
+    // u = -w / sg points from the pixel toward the edge, along the pixel's
+    // plane; the edge lies where the tap's plane meets the pixel's:
+    // s = dot(nq, v) / dot(nq, u), dot(nq, u) = -sg.
+    float along = -dot(w, v) / sg; // the tap's distance along u
+    float s = dot(nq, v) / -sg;
+    // A crease has its edge between the pixel and the tap (a floor point,
+    // the wall's foot, the tap on the wall). Elsewhere the tap's plane is
+    // no face of a crease - a sphere's tangent plane meets the floor beyond
+    // the tap - and extrapolating it would darken what it does not reach.
+    if (!(s >= -CAO_CREASE_SLACK_R * u_radius && s <= along + CAO_CREASE_SLACK_R * u_radius))
+        return -1.0;
+    return cao_occlusion_wedge_cs(max(s, 0.0) / u_radius, cg, sg);
 }
 
-// Contact: a tap on another surface (its depth jumps from the pixel's by
-// more than CAO_EDGE_REL_DEPTH) is not extrapolated - an object's tangent
-// plane reaches far past the object - but read as a horizon, as GTAO reads
-// its samples: a point at elevation h above the pixel's plane within reach
+// Contact: a tap on another surface (no crease between it and the pixel)
+// is not extrapolated - an object's tangent plane reaches far past the
+// object - but read as a horizon, as GTAO reads its samples: a point at elevation h above the pixel's plane within reach
 // blocks the directions below h across the quarter of azimuths the tap
 // stands for, a cosine-weighted share sin^2(h) / 4 (rays are R long: only
 // points nearer than R count).
@@ -106,23 +110,31 @@ float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
     return 0.25 * sin_h * sin_h;
 }
 
-// The tap in direction dir at far_px: a crease (same surface, normal
-// turning), a contact (another surface within reach) or nothing. Returns its
-// occlusion; plane receives its plane (w = -1e30 for contacts, which never
-// merge).
-float cao_crease_tap(ivec2 p, ivec2 dir, float dc, vec3 pc, vec3 nc, int far_px, out vec4 plane)
+// The taps in direction dir: the far one (far_px) is a crease (the same
+// surface turning, cao_wedge_from_tap), a contact or nothing; the near one
+// (the curvature fit's distance, near_px) can only be a contact: an
+// occluder nearer than the far tap's reach, which rays of length R meet
+// first. Returns the occlusion; plane receives the crease's plane (w =
+// -1e30 for contacts, which never merge).
+float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, int near_px, int far_px, out vec4 plane)
 {
     plane = vec4(0.0, 0.0, 0.0, -1e30);
+    float contact = 0.0;
+    ivec2 qn = p + dir * near_px;
+    float dn = cao_depth(qn); // 0 outside the image
+    if (!cao_is_background(dn))
+        contact = cao_contact_from_tap(pc, nc, cao_view_pos_at(qn, dn));
     ivec2 q = p + dir * far_px;
-    float dq = cao_depth(q); // 0 outside the image
+    float dq = cao_depth(q);
     if (cao_is_background(dq))
-        return 0.0;
-    vec3 pq = cao_view_pos_at(q, dq);
-    if (abs(dq - dc) > CAO_EDGE_REL_DEPTH * dc)
-        return cao_contact_from_tap(pc, nc, pq);
-    vec3 nq = cao_normal(q);
-    plane = vec4(nq, dot(nq, pq));
-    return cao_wedge_from_tap(pc, nc, pq, nq);
+        return contact;
+    vec3 pq = cao_view_pos_at(q, dq), nq = cao_normal(q);
+    float occ = cao_wedge_from_tap(pc, nc, pq, nq);
+    if (occ >= 0.0) {
+        plane = vec4(nq, dot(nq, pq));
+        return max(occ, contact);
+    }
+    return max(contact, cao_contact_from_tap(pc, nc, pq));
 }
 
 bool cao_same_plane(vec4 a, vec4 b)
@@ -151,13 +163,13 @@ ivec2 cao_crease_tap_distance(ivec2 p, vec3 pc, vec3 nc)
 // four screen axes, far_px pixels away (per axis).
 // A plane found twice is one crease (its larger occlusion); distinct planes
 // combine as independent occluders.
-float cao_crease_occlusion(ivec2 p, float dc, vec3 pc, vec3 nc, ivec2 far_px)
+float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, int near_px, ivec2 far_px)
 {
     vec4 planes[4] = vec4[4](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
     float occs[4] = float[4](0.0, 0.0, 0.0, 0.0);
     const ivec2 dirs[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
     for (int i = 0; i < 4; ++i)
-        occs[i] = cao_crease_tap(p, dirs[i], dc, pc, nc, i < 2 ? far_px.x : far_px.y, planes[i]);
+        occs[i] = cao_crease_tap(p, dirs[i], pc, nc, near_px, i < 2 ? far_px.x : far_px.y, planes[i]);
     for (int i = 1; i < CAO_MERGE_N; ++i) {
         for (int j = 0; j < i; ++j) {
             if (occs[i] > 0.0 && occs[j] > 0.0 && cao_same_plane(planes[i], planes[j])) {

@@ -42,7 +42,7 @@ void main()
     float occ = cao_occlusion_ball(k.k1, k.k2, u_radius);
 #if CAO_CREASE == 1
     vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
-    float oc = cao_crease_occlusion(p, d, pc, nc, cao_crease_tap_distance(p, pc, nc));
+    float oc = cao_crease_occlusion(p, pc, nc, step, cao_crease_tap_distance(p, pc, nc));
     occ = 1.0 - (1.0 - occ) * (1.0 - oc);
 #endif
     cao_write_ao(1.0 - occ);

@@ -67,6 +67,9 @@
 /* A tap this far (in R) below the pixel's tangent plane cannot occlude it:
    background seen past a silhouette, the source of halos. */
 #define CAO_CREASE_BELOW_R 0.05f
+/* Tolerance (in R) of "the edge lies between the pixel and the tap": taps
+   and normals are quantised, an edge at the pixel itself is s = 0. */
+#define CAO_CREASE_SLACK_R 0.05f
 /* Two taps reveal the same plane when their normals are within acos(0.98)
    (11 degrees) and their offsets within 0.1 R. */
 #define CAO_CREASE_SAME_PLANE_COS 0.98f
