@@ -61,7 +61,8 @@ curvao_wing(gpu SOURCES gpu/ctx.c gpu/ctx_egl.c gpu/ctx_osmesa.c gpu/gbuffer.c
 add_dependencies(curvao_gpu curvao_tools_shader_check)
 
 # vcurv: per-vertex principal curvatures (the paper's own path).
-curvao_wing(vcurv SOURCES vcurv/vcurv.c LINKS curvao_common Threads::Threads)
+curvao_wing(vcurv SOURCES vcurv/vcurv.c vcurv/vcurv_face.c vcurv/vcurv_gather.c
+            vcurv/vcurv_smooth.c vcurv/vcurv_pool.c vcurv/vcurv_weld.c LINKS curvao_common Threads::Threads)
 
 # reference: Embree ray-traced AO, its sampler and its cache.
 curvao_wing(reference SOURCES reference/reference.c

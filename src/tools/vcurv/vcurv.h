@@ -9,6 +9,10 @@
  *   accumulated with Meyer et al. 2003 mixed (Voronoi / obtuse) areas; the
  *   per-vertex tensor is eigen-decomposed into k1 >= k2. Optionally the
  *   tensors are smoothed over a radius first (see vcurv_desc).
+ *   By default the estimate runs on the mesh welded by position (vertices
+ *   within 1e-5 of the bounding-box diagonal become one), so that a
+ *   flat-shaded mesh, whose faces share no vertex, shows its creases as
+ *   curvature; every split copy gets its welded vertex's curvature.
  *   Sign per docs/DESIGN.md section 1: concave as seen along the vertex normal
  *   > 0, convex < 0 (outside of a sphere with outward normals: -1/rho).
  *   Units: 1 / (units of the positions).
@@ -23,16 +27,21 @@
  *
  * COST
  *   Memory: about 40 bytes per face + 64 per vertex while it runs; with
- *   smoothing another 8 per corner and 4 per vertex per thread. Time on the
+ *   smoothing another 8 per corner and 4 per vertex per thread; welding
+ *   (serial, a hash grid) another ~60 bytes per vertex and a copy of the
+ *   indices when something merges, and ~0.3 us per vertex. Time on the
  *   full Stanford dragon (871k triangles), 2 cores: ~0.11 s unsmoothed.
  *   Deterministic: the result does not depend on the thread count.
  *
  * HOW TO USE
- *     vcurv_mesh m = { positions, normals, indices, vertex_count, index_count
- * }; vcurv_desc d = {0};            // no smoothing, all cores float *k =
- * malloc(2 * sizeof(float) * vertex_count); char err[256]; if
- * (!vcurv_compute(&m, &d, k, NULL, err, sizeof err)) puts(err);
+ *     vcurv_mesh m = {positions, normals, indices, vertex_count, index_count};
+ *     vcurv_desc d = {0};            // no smoothing, all cores
+ *     float *k = malloc(2 * sizeof(float) * vertex_count);
+ *     char err[256];
+ *     if (!vcurv_compute(&m, &d, k, NULL, err, sizeof err)) puts(err);
  *     // k[2*i] = k1 (larger), k[2*i+1] = k2 of vertex i
+ *     vcurv_weld_desc w = {.off = true};  // curvature on the split vertices
+ *     vcurv_compute_ex(&m, &d, &w, k, NULL, err, sizeof err);
  */
 #ifndef VCURV_H
 #define VCURV_H
@@ -64,12 +73,29 @@ typedef struct vcurv_desc {
     int threads; /* 0 = all online cores */
 } vcurv_desc;
 
+/* Welding (see vcurv_compute_ex). Its own struct, not fields of vcurv_desc,
+ * because callers initialise vcurv_desc positionally ({radius, threads})
+ * under -Werror=missing-field-initializers. All zero = the default. */
+typedef struct vcurv_weld_desc {
+    /* false (the default): estimate on the mesh welded by position; a
+     * welded vertex's normal is the mean of its copies' normals where they
+     * agree (a texture seam), else the area-weighted mean of its faces'
+     * normals (a crease). true: on the vertices as given, where a vertex
+     * split per face sees only its own face and gets (0, 0). */
+    bool off;
+    /* Weld distance in world units; 0 = 1e-5 of the bounding-box diagonal
+     * of the referenced vertices. */
+    float tolerance;
+} vcurv_weld_desc;
+
 typedef struct vcurv_stats {
     double seconds; /* wall time of vcurv_compute */
     uint32_t
         degenerate_faces; /* repeated index, zero area, non-finite: skipped */
     uint32_t isolated_vertices; /* no valid face: output (0, 0) */
-    uint32_t boundary_vertices; /* on an edge that only one valid face uses */
+    uint32_t boundary_vertices; /* on an edge that only one valid face uses
+                                   (counted on the welded mesh) */
+    uint32_t welded_vertices;   /* merged into another vertex (0: none) */
 } vcurv_stats;
 
 /* Writes 2 floats per vertex (k1 >= k2) to k1k2_out. desc and stats may be
@@ -79,6 +105,13 @@ typedef struct vcurv_stats {
  * or when out of memory, with k1k2_out possibly partly written. */
 bool vcurv_compute(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
                    vcurv_stats *stats, char *err, size_t errlen);
+
+/* vcurv_compute with welding options; weld NULL = the default (welded,
+ * default tolerance), which is what vcurv_compute does. A negative or
+ * non-finite tolerance is an invalid argument. */
+bool vcurv_compute_ex(const vcurv_mesh *m, const vcurv_desc *d,
+                      const vcurv_weld_desc *weld, float *k1k2_out,
+                      vcurv_stats *stats, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }
