@@ -1,16 +1,29 @@
 #!/usr/bin/env bash
 # main.sh - the main job (README's first quick-start command): set-up, then
-# the default benchmark on the built-in scenes. Writes bench/results/<run>/
+# the default benchmark on the built-in scenes and the real-model scenes
+# (bench/scenes/real/, models from Debian's assimp-testmodels). Writes bench/results/<run>/
 # (CSV, JSON, Markdown, EXRs), the comparison sheets and plots into images/,
 # and the results table into README.md between its bench markers.
-# Extra arguments go to `curvao bench` (e.g. --quick).
+# Extra arguments go to `curvao bench` (e.g. --quick); when they name scenes
+# (--scene), those replace the default list.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/bench/setup.sh"
 cd "$root"
 id=$(date +%Y%m%d-%H%M%S)
 out=bench/results/$id
-"${CURVAO_BUILD_DIR:-$root/build}/curvao" bench --id "$id" --out "$out" --images images "$@"
+# `curvao bench` runs its built-in four unless given --scene (repeatable);
+# giving any replaces them, so the four are named here beside the real set.
+scenes=()
+given=0
+for a in "$@"; do
+  case $a in --scene | --scene=*) given=1 ;; esac
+done
+if [ "$given" = 0 ]; then
+  for f in spheres room suzanne dragon; do scenes+=(--scene "bench/scenes/$f.json"); done
+  for f in bench/scenes/real/*.json; do scenes+=(--scene "$f"); done
+fi
+"${CURVAO_BUILD_DIR:-$root/build}/curvao" bench --id "$id" --out "$out" --images images "${scenes[@]}" "$@"
 
 # The table README shows is the one this run produced.
 if [ -f "$out/results.md" ] && grep -q '<!-- bench:begin -->' README.md; then

@@ -10,6 +10,8 @@ packages=(build-essential cmake pkg-config libegl-dev libosmesa6-dev libgl-dev
   libopengl-dev libegl-mesa0 libgl1-mesa-dri libopenimageio-dev libcglm-dev
   libembree-dev libassimp-dev libcjson-dev libcmocka-dev zlib1g-dev
   glslang-tools gnuplot-nox assimp-testmodels)
+# assimp-testmodels: Suzanne, and the models of bench/scenes/real/ (absolute
+# paths under /usr/share/assimp/models/).
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
