@@ -28,9 +28,9 @@ function(curvao_wing name)
     $<$<COMPILE_LANGUAGE:CXX>:${CURVAO_WARNINGS}>)
 endfunction()
 
-# common: errors, clock, paths, images.
-curvao_wing(common SOURCES common/util.c common/img.cpp
-            LINKS PkgConfig::OIIO m)
+# common: errors, clock, paths, hashing, images, the thread pool.
+curvao_wing(common SOURCES common/util.c common/img.cpp common/pool.c
+            LINKS PkgConfig::OIIO m Threads::Threads)
 
 # scene: scene files, analytic shapes, meshes through assimp, camera.
 curvao_wing(scene SOURCES scene/scene.c scene/scene_json.c scene/shapes.c

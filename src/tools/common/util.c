@@ -28,22 +28,28 @@ double util_now_s(void)
 
 bool util_make_dirs(const char *dir, char *err, size_t errlen)
 {
-    char buf[1024];
-    snprintf(buf, sizeof buf, "%s", dir);
-    for (char *p = buf + 1;; p++) {
-        bool end = *p == '\0';
-        if (*p == '/' || end) {
-            *p = '\0';
-            if (mkdir(buf, 0755) != 0 && errno != EEXIST) {
-                snprintf(err, errlen, "%s: cannot create directory: %s", buf,
-                         strerror(errno));
-                return false;
-            }
-            if (end)
-                return true;
-            *p = '/';
-        }
+    char buf[4096];
+    size_t len = strlen(dir);
+    if (len == 0 || len >= sizeof buf) {
+        util_set_error(err, errlen, "\"%s\": bad directory name", dir);
+        return false;
     }
+    memcpy(buf, dir, len + 1);
+    /* Each '/' after the first character ends a parent; the last one ends at
+       the terminator. A leading '/' is the root, never created. */
+    for (size_t i = 1; i <= len; i++) {
+        if (buf[i] != '/' && buf[i] != '\0')
+            continue;
+        char saved = buf[i];
+        buf[i] = '\0';
+        if (mkdir(buf, 0755) != 0 && errno != EEXIST) {
+            util_set_error(err, errlen, "%s: cannot create directory: %s", buf,
+                           strerror(errno));
+            return false;
+        }
+        buf[i] = saved;
+    }
+    return true;
 }
 
 bool util_parse_size(const char *text, int *width, int *height)
@@ -56,4 +62,12 @@ bool util_parse_size(const char *text, int *width, int *height)
     *width = w;
     *height = h;
     return true;
+}
+
+uint64_t util_fnv1a(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *p = data;
+    for (size_t i = 0; i < n; i++)
+        h = (h ^ p[i]) * 0x100000001b3ull;
+    return h;
 }

@@ -5,6 +5,7 @@
 #include "mesh_load.h"
 #include "scene_json.h"
 #include "shapes.h"
+#include "util.h"
 
 #include <cglm/cglm.h>
 #include <libgen.h>
@@ -348,10 +349,7 @@ static bool parse_objects(const sj_ctx *c, const cJSON *root,
 
 static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
 {
-    const unsigned char *p = data;
-    for (size_t i = 0; i < n; i++)
-        h = (h ^ p[i]) * 0x100000001b3ull;
-    return h;
+    return util_fnv1a(h, data, n); /* the tools' one FNV-1a (util.h) */
 }
 
 static uint64_t content_hash(const scene *s)
