@@ -64,7 +64,8 @@ add_dependencies(curvao_gpu curvao_tools_shader_check)
 curvao_wing(vcurv SOURCES vcurv/vcurv.c LINKS curvao_common Threads::Threads)
 
 # reference: Embree ray-traced AO, its sampler and its cache.
-curvao_wing(reference SOURCES reference/reference.c
+curvao_wing(reference SOURCES reference/reference.c reference/ref_sampler.c
+            reference/ref_cache.c
             LINKS curvao_scene embree Threads::Threads)
 target_compile_definitions(curvao_reference PRIVATE CURVAO_CACHE_DIR="${CURVAO_CACHE_DIR}")
 

@@ -5,7 +5,8 @@
  * the camera's near/far planes, as the rasteriser clips); at the hit, AO rays
  * in packets of 16 (rtcOccluded16), cosine-distributed about the interpolated
  * shading normal, length R, binary visibility, no falloff. Pixels are shared
- * out in 16x16 tiles through an atomic counter to pthreads.
+ * out in 16x16 tiles through an atomic counter to the tools' thread pool
+ * (pool.h).
  *
  * What it does not: no falloff, no anti-aliasing, no GL.
  *
@@ -23,18 +24,8 @@
  *   org + t*dir, so it lies on the triangle's plane to float precision.
  * - The primary ray's direction has a forward component of exactly 1, so its
  *   t is the linear view depth.
- * - Samples: per pixel a shuffled, Owen-scrambled 2D Sobol sequence (Burley
- *   2020, "Practical Hash-based Owen Scrambling"), seeded by a hash of (x, y,
- *   seed): deterministic, independent of thread count and tile order, and
- *   every power-of-two prefix is a (0,m,2)-net, so the batches of 16 stay
- *   well stratified.
- * - Standard error: binomial with the Agresti-Coull-style adjusted share
- *   p~ = (k+1)/(n+2), se = sqrt(p~(1-p~)/n), so a pixel whose rays all agree
- *   still reports an error of about 1/n rather than 0 (the adaptive stop would
- *   otherwise trust 32 identical rays). For scrambled Sobol samples the true
- *   error is well below this (binomial assumes independent rays): on the
- *   sphere interior at 256 spp, measured RMS error 0.0009 vs reported 0.023,
- *   and the RMS error falls 36x from 16 to 256 spp (1/sqrt(spp): 4x).
+ * - Samples and the adaptive stop: ref_sampler.c; files and the cache:
+ *   ref_cache.c.
  * - Robust intersection (RTC_SCENE_FLAG_ROBUST): without it rays slipped
  *   out of a closed 256-segment sphere through its edges (8 of 4.2M rays;
  *   the ground truth must give exactly 0 there). It costs ~12 % of trace time.
@@ -52,13 +43,11 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#include "reference.h"
+#include "ref_internal.h"
+#include "pool.h"
 #include "util.h"
 
-#include "img.h"
-
 #include <embree3/rtcore.h>
-#include <errno.h>
 #include <float.h>
 #include <math.h>
 #include <pmmintrin.h>
@@ -67,14 +56,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 #include <xmmintrin.h>
-
-/* Bump whenever the image a given key produces changes (sampling, offsets,
- * estimator, file layout), so old cache entries are never reused. */
-#define REF_CACHE_VERSION 1u
 
 #define REF_TILE                                                               \
     16 /* pixels per tile side: small enough to balance 2 threads              \
@@ -99,8 +82,8 @@
 /* Measured (see the top comment): MEDIUM won on total time. */
 #define REF_BVH_QUALITY_DEFAULT RTC_BUILD_QUALITY_MEDIUM
 
-/* ------------------------------------------------------------------ */
-/* small helpers                                                        */
+/* small helpers: in double, as the hit point and its frame are rebuilt
+ * in double before rounding the ray origins to float (cglm is float only) */
 
 static double dot3(const double a[3], const double b[3])
 {
@@ -123,74 +106,6 @@ static bool normalize3(double v[3])
     for (int i = 0; i < 3; i++)
         v[i] /= len;
     return true;
-}
-
-/* ------------------------------------------------------------------ */
-/* samples: shuffled Owen-scrambled Sobol (Burley 2020)                 */
-
-static uint32_t mix32(uint32_t x) /* "lowbias32", C. Wellons */
-{
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
-}
-
-static uint32_t reverse_bits(uint32_t x)
-{
-    x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
-    x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
-    x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
-    return (x >> 16) | (x << 16);
-}
-
-static uint32_t laine_karras_permutation(uint32_t x, uint32_t seed)
-{
-    x += seed;
-    x ^= x * 0x6c50b47cu;
-    x ^= x * 0xb82f1e52u;
-    x ^= x * 0xc7afe638u;
-    x ^= x * 0x8d22f6e6u;
-    return x;
-}
-
-static uint32_t nested_uniform_scramble(uint32_t x, uint32_t seed)
-{
-    return reverse_bits(laine_karras_permutation(reverse_bits(x), seed));
-}
-
-/* Sobol dimension 1 (the Pascal matrix); dimension 0 is reverse_bits. */
-static uint32_t sobol_dim1(uint32_t i)
-{
-    uint32_t r = 0;
-    for (uint32_t v = 1u << 31; i; i >>= 1, v ^= v >> 1)
-        if (i & 1u)
-            r ^= v;
-    return r;
-}
-
-static float u32_to_unit(uint32_t x)
-{
-    return (float)(x >> 8) * 0x1p-24f; /* [0, 1), exact in float */
-}
-
-static void sample2d(uint32_t index, uint32_t pixel_seed, float *u1, float *u2)
-{
-    uint32_t i = nested_uniform_scramble(index, pixel_seed);
-    uint32_t a = nested_uniform_scramble(reverse_bits(i),
-                                         mix32(pixel_seed ^ 0xa511e9b3u));
-    uint32_t b =
-        nested_uniform_scramble(sobol_dim1(i), mix32(pixel_seed ^ 0x63d83595u));
-    *u1 = u32_to_unit(a);
-    *u2 = u32_to_unit(b);
-}
-
-static uint32_t pixel_seed(int x, int y, uint32_t seed)
-{
-    return mix32(mix32(mix32(seed) ^ (uint32_t)x) ^ (uint32_t)y);
 }
 
 /* ------------------------------------------------------------------ */
@@ -347,10 +262,10 @@ static int trace_ao_batch(const ref_job *job, struct RTCIntersectContext *ctx,
         valid[j] = j < count ? -1 : 0;
         float u1 = 0.5f, u2 = 0.5f;
         if (j < count)
-            sample2d(first + (uint32_t)j, seed, &u1, &u2);
-        double r = sqrt((double)u1), phi = 6.283185307179586 * (double)u2;
-        double lx = r * cos(phi), ly = r * sin(phi),
-               lz = sqrt(fmax(0.0, 1.0 - (double)u1));
+            ref_sample2d(first + (uint32_t)j, seed, &u1, &u2);
+        double l[3];
+        ref_cosine_dir(u1, u2, l);
+        double lx = l[0], ly = l[1], lz = l[2];
         rays.org_x[j] = org[0];
         rays.org_y[j] = org[1];
         rays.org_z[j] = org[2];
@@ -369,12 +284,6 @@ static int trace_ao_batch(const ref_job *job, struct RTCIntersectContext *ctx,
     for (int j = 0; j < count; j++)
         open += rays.tfar[j] >= 0.0f; /* occluded rays get tfar = -inf */
     return open;
-}
-
-static double binomial_stderr(int open, int n)
-{
-    double p = ((double)open + 1.0) / ((double)n + 2.0);
-    return sqrt(p * (1.0 - p) / (double)n);
 }
 
 /* Returns the number of AO rays traced. */
@@ -409,20 +318,15 @@ static int shade_pixel(const ref_job *job,
     double t[3], b[3];
     tangent_frame(hit.ns, t, b);
 
-    uint32_t seed = pixel_seed(x, y, job->seed);
-    bool adaptive = job->target_stderr > 0.0f;
+    uint32_t seed = ref_pixel_seed(x, y, job->seed);
     int n = 0, open = 0;
-    while (n < job->spp) {
-        int count = job->spp - n < REF_BATCH ? job->spp - n : REF_BATCH;
+    for (int count; (count = ref_next_batch(job->spp, job->target_stderr, n,
+                                            open)) > 0;
+         n += count)
         open += trace_ao_batch(job, ctx_ao, org, hit.ns, t, b, seed,
                                (uint32_t)n, count);
-        n += count;
-        if (adaptive && n >= REF_ADAPTIVE_MIN_SPP &&
-            binomial_stderr(open, n) < (double)job->target_stderr)
-            break;
-    }
     img->ao[i] = (float)open / (float)n;
-    img->stderr_[i] = (float)binomial_stderr(open, n);
+    img->stderr_[i] = (float)ref_binomial_stderr(open, n);
     return n;
 }
 
@@ -598,215 +502,6 @@ static RTCScene build_scene(RTCDevice dev, const scene_mesh *m,
     rtcCommitScene(rs);
     return rs;
 }
-
-/* ------------------------------------------------------------------ */
-/* images, files, cache                                                 */
-
-static const char *const ref_file_names[4] = {"ao.exr", "stderr.exr",
-                                              "depth.exr", "normal.exr"};
-
-static float **image_plane(ref_image *img, int k)
-{
-    switch (k) {
-    case 0: return &img->ao;
-    case 1: return &img->stderr_;
-    case 2: return &img->depth;
-    default: return &img->normal;
-    }
-}
-
-static int plane_channels(int k)
-{
-    return k == 3 ? 3 : 1;
-}
-
-void ref_image_free(ref_image *img)
-{
-    if (!img)
-        return;
-    for (int k = 0; k < 4; k++)
-        free(*image_plane(img, k));
-    memset(img, 0, sizeof *img);
-}
-
-static bool image_alloc(ref_image *img, int w, int h)
-{
-    memset(img, 0, sizeof *img);
-    img->width = w;
-    img->height = h;
-    size_t px = (size_t)w * (size_t)h;
-    for (int k = 0; k < 4; k++) {
-        *image_plane(img, k) =
-            malloc(px * (size_t)plane_channels(k) * sizeof(float));
-        if (!*image_plane(img, k)) {
-            ref_image_free(img);
-            return false;
-        }
-    }
-    return true;
-}
-
-static bool join_path(char *buf, size_t n, const char *dir, const char *name)
-{
-    int len = snprintf(buf, n, "%s/%s", dir, name);
-    return len >= 0 && (size_t)len < n;
-}
-
-/* mkdir -p: the default cache (.cache/reference) may lack its parent. */
-static bool make_dirs(const char *dir, char *err, size_t n)
-{
-    char path[4096];
-    size_t len = strlen(dir);
-    if (len == 0 || len >= sizeof path) {
-        util_set_error(err, n, "\"%s\": bad directory name", dir);
-        return false;
-    }
-    memcpy(path, dir, len + 1);
-    for (size_t i = 1; i <= len; i++) {
-        if (path[i] != '/' && path[i] != '\0')
-            continue;
-        char saved = path[i];
-        path[i] = '\0';
-        if (mkdir(path, 0777) != 0 && errno != EEXIST) {
-            util_set_error(err, n, "%s: cannot create directory: %s", path,
-                           strerror(errno));
-            return false;
-        }
-        path[i] = saved;
-    }
-    return true;
-}
-
-bool ref_write_dir(const ref_image *img, const char *dir, char *err, size_t n)
-{
-    if (!make_dirs(dir, err, n))
-        return false;
-    for (int k = 0; k < 4; k++) {
-        char path[4096];
-        if (!join_path(path, sizeof path, dir, ref_file_names[k])) {
-            util_set_error(err, n, "%s: path too long", dir);
-            return false;
-        }
-        const float *px = *image_plane((ref_image *)img, k);
-        if (!img_write(path, img->width, img->height, plane_channels(k), px,
-                       err, n))
-            return false;
-    }
-    return true;
-}
-
-/* All four files, each of the expected size; anything else is a miss. */
-static bool read_dir(const char *dir, int w, int h, ref_image *out)
-{
-    if (!image_alloc(out, w, h))
-        return false;
-    for (int k = 0; k < 4; k++) {
-        char path[4096], msg[256];
-        int rw = 0, rh = 0, rc = 0;
-        float *px = NULL;
-        if (!join_path(path, sizeof path, dir, ref_file_names[k]) ||
-            !img_read(path, &rw, &rh, &rc, &px, msg, sizeof msg) || rw != w ||
-            rh != h || rc != plane_channels(k)) {
-            free(px);
-            ref_image_free(out);
-            return false;
-        }
-        float **plane = image_plane(out, k);
-        free(*plane);
-        *plane = px;
-    }
-    return true;
-}
-
-static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
-{
-    const unsigned char *p = data;
-    for (size_t i = 0; i < n; i++) {
-        h ^= p[i];
-        h *= 0x100000001b3ull;
-    }
-    return h;
-}
-
-static int resolved_spp(const ref_desc *d)
-{
-    return d->spp > 0 ? d->spp : REF_DEFAULT_SPP;
-}
-
-void ref_cache_key(const scene *s, const ref_desc *d, char key[17])
-{
-    uint32_t version = REF_CACHE_VERSION, seed = d->seed, stderr_bits;
-    int32_t w = d->width, h = d->height, spp = resolved_spp(d);
-    float target = d->target_stderr > 0.0f ? d->target_stderr : 0.0f;
-    memcpy(&stderr_bits, &target, sizeof stderr_bits);
-    uint64_t k = 0xcbf29ce484222325ull;
-    k = fnv1a(k, &version, sizeof version);
-    k = fnv1a(k, &s->content_hash, sizeof s->content_hash);
-    k = fnv1a(k, &w, sizeof w);
-    k = fnv1a(k, &h, sizeof h);
-    k = fnv1a(k, &spp, sizeof spp);
-    k = fnv1a(k, &stderr_bits, sizeof stderr_bits);
-    k = fnv1a(k, &seed, sizeof seed);
-    snprintf(key, 17, "%016llx", (unsigned long long)k);
-}
-
-static void remove_entry_dir(const char *dir)
-{
-    for (int k = 0; k < 4; k++) {
-        char path[4096];
-        if (join_path(path, sizeof path, dir, ref_file_names[k]))
-            unlink(path);
-    }
-    rmdir(dir);
-}
-
-/* Writes the entry beside its final name and renames it into place, so an
- * interrupted run leaves only a .tmp.<pid> directory that no lookup reads. */
-static bool cache_store(const char *cache_dir, const char *key,
-                        const ref_image *img, char *err, size_t n)
-{
-    char tmp[4096], final[4096], name[64];
-    snprintf(name, sizeof name, "%s.tmp.%ld", key, (long)getpid());
-    if (!make_dirs(cache_dir, err, n))
-        return false;
-    if (!join_path(tmp, sizeof tmp, cache_dir, name) ||
-        !join_path(final, sizeof final, cache_dir, key)) {
-        util_set_error(err, n, "%s: path too long", cache_dir);
-        return false;
-    }
-    remove_entry_dir(tmp); /* a leftover of an earlier failure in this pid */
-    if (mkdir(tmp, 0777) != 0) {
-        util_set_error(err, n, "%s: cannot create directory: %s", tmp,
-                       strerror(errno));
-        return false;
-    }
-    if (!ref_write_dir(img, tmp, err, n)) {
-        remove_entry_dir(tmp);
-        return false;
-    }
-    if (rename(tmp, final) != 0) {
-        int e = errno;
-        remove_entry_dir(tmp);
-        if (e == EEXIST || e == ENOTEMPTY)
-            return true; /* another run stored the same key first */
-        util_set_error(err, n, "%s: cannot rename into place: %s", final,
-                       strerror(e));
-        return false;
-    }
-    return true;
-}
-
-static bool cache_load(const char *cache_dir, const char *key, int w, int h,
-                       ref_image *out)
-{
-    char dir[4096];
-    struct stat sb;
-    if (!join_path(dir, sizeof dir, cache_dir, key) || stat(dir, &sb) != 0 ||
-        !S_ISDIR(sb.st_mode))
-        return false;
-    return read_dir(dir, w, h, out);
-}
-
 /* ------------------------------------------------------------------ */
 /* ref_render                                                           */
 
@@ -848,38 +543,10 @@ static bool validate(const scene *s, const ref_desc *d, char *err, size_t n)
     return true;
 }
 
-static int thread_count(const ref_desc *d)
-{
-    if (d->threads > 0)
-        return d->threads;
-    long nproc = sysconf(_SC_NPROCESSORS_ONLN);
-    return nproc > 0 ? (int)nproc : 1;
-}
-
-/* Threads trace, the caller waits; returns false if a thread did not start. */
-static bool run_workers(ref_job *job, int threads, char *err, size_t n)
-{
-    pthread_t *tids = calloc((size_t)threads, sizeof *tids);
-    if (!tids) {
-        util_set_error(err, n, "ref_render: out of memory");
-        return false;
-    }
-    int started = 0;
-    for (; started < threads; started++)
-        if (pthread_create(&tids[started], NULL, worker, job) != 0)
-            break;
-    if (started == 0) /* nobody to do the work: do it here */
-        worker(job);
-    for (int i = 0; i < started; i++)
-        pthread_join(tids[i], NULL);
-    free(tids);
-    return true;
-}
-
 static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
                         ref_stats *st, char *err, size_t n)
 {
-    int threads = thread_count(d);
+    int threads = d->threads > 0 ? d->threads : pool_default_workers();
     char config[64] = "";
     if (d->threads > 0)
         snprintf(config, sizeof config, "threads=%d", threads);
@@ -898,7 +565,7 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
     RTCScene rs = build_scene(dev, &s->mesh, build_quality(d->bvh_quality));
     double t1 = util_now_s();
     bool ok =
-        rs && eerr.msg[0] == '\0' && image_alloc(out, d->width, d->height);
+        rs && eerr.msg[0] == '\0' && ref_image_alloc(out, d->width, d->height);
     if (!ok) {
         util_set_error(err, n, "ref_render: %s",
                        eerr.msg[0] ? eerr.msg : "out of memory");
@@ -908,7 +575,7 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
         job.s = s;
         job.rtc = rs;
         job.img = out;
-        job.spp = resolved_spp(d);
+        job.spp = ref_resolved_spp(d);
         job.target_stderr = d->target_stderr;
         job.seed = d->seed;
         job.tiles_x = (d->width + REF_TILE - 1) / REF_TILE;
@@ -925,12 +592,14 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
         pthread_mutex_init(&job.progress_lock, NULL);
         camera_from_scene(&s->camera, d->width, d->height, &job.cam);
 
-        ok = run_workers(&job, threads, err, n);
+        /* The calling thread traces as worker 0: its FTZ/DAZ is set above
+           and restored below. */
+        pool_run(threads, worker, &job, 0);
         double t2 = util_now_s();
         pthread_mutex_destroy(&job.progress_lock);
         if (job.tty && job.printed)
             fputc('\n', stderr);
-        if (ok && eerr.msg[0]) {
+        if (eerr.msg[0]) {
             util_set_error(err, n, "ref_render: %s", eerr.msg);
             ok = false;
         }
@@ -966,7 +635,7 @@ bool ref_render(const scene *s, const ref_desc *d, ref_image *out,
     ref_cache_key(s, d, st.cache_key);
 
     if (d->cache_dir &&
-        cache_load(d->cache_dir, st.cache_key, d->width, d->height, out)) {
+        ref_cache_load(d->cache_dir, st.cache_key, d->width, d->height, out)) {
         st.from_cache = true;
         if (!d->quiet)
             fprintf(stderr, "reference: %dx%d loaded from cache %s/%s\n",
@@ -983,7 +652,7 @@ bool ref_render(const scene *s, const ref_desc *d, ref_image *out,
                     (unsigned long long)st.ao_rays, st.mrays_per_s);
         char msg[512];
         if (d->cache_dir &&
-            !cache_store(d->cache_dir, st.cache_key, out, msg, sizeof msg))
+            !ref_cache_store(d->cache_dir, st.cache_key, out, msg, sizeof msg))
             fprintf(stderr, "reference: warning: result not cached: %s\n", msg);
     }
     if (st_out)
@@ -991,12 +660,3 @@ bool ref_render(const scene *s, const ref_desc *d, ref_image *out,
     return true;
 }
 
-#ifndef CURVAO_CACHE_DIR
-#define CURVAO_CACHE_DIR ".cache/reference"
-#endif
-
-const char *ref_cache_dir(void)
-{
-    const char *env = getenv("CURVAO_CACHE_DIR");
-    return env && *env ? env : CURVAO_CACHE_DIR;
-}

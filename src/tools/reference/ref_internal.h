@@ -1,0 +1,46 @@
+/* ref_internal.h - what the reference's three files share, for them alone:
+ * reference.c traces, ref_sampler.c picks the rays and decides when a pixel
+ * has enough, ref_cache.c holds the images' files and the cache. */
+#ifndef CURVAO_REF_INTERNAL_H
+#define CURVAO_REF_INTERNAL_H
+
+#include "reference.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* --- ref_sampler.c ------------------------------------------------------ */
+
+/* The seed of pixel (x, y)'s sequence: a hash of (x, y, seed), so that the
+ * image depends on neither the thread count nor the tile order. */
+uint32_t ref_pixel_seed(int x, int y, uint32_t seed);
+/* Sample `index` of a pixel's 2D sequence, each in [0, 1). */
+void ref_sample2d(uint32_t index, uint32_t pixel_seed, float *u1, float *u2);
+/* The cosine-distributed direction for (u1, u2) in a frame whose z is the
+ * normal: l[2] = cos(theta). */
+void ref_cosine_dir(float u1, float u2, double l[3]);
+/* Standard error of the open share of n rays (adjusted, never 0). */
+double ref_binomial_stderr(int open, int n);
+/* How many rays a pixel with n traced (open unoccluded) traces next: up to
+ * REF_BATCH, 0 once spp is reached or, with target_stderr > 0, once at
+ * least REF_ADAPTIVE_MIN_SPP are in and the error is below the target. */
+int ref_next_batch(int spp, float target_stderr, int n, int open);
+
+/* --- ref_cache.c -------------------------------------------------------- */
+
+/* d->spp, or REF_DEFAULT_SPP for 0 (what the key and the tracer use). */
+int ref_resolved_spp(const ref_desc *d);
+/* Allocates the four planes, uninitialised; false (img zeroed) when memory
+ * runs out. */
+bool ref_image_alloc(ref_image *img, int w, int h);
+/* The entry cache_dir/key if it holds four images of w x h; any other
+ * content is a miss (false, out zeroed). */
+bool ref_cache_load(const char *cache_dir, const char *key, int w, int h,
+                    ref_image *out);
+/* Stores img under cache_dir/key atomically (a rename); another run having
+ * stored the key first is success. */
+bool ref_cache_store(const char *cache_dir, const char *key,
+                     const ref_image *img, char *err, size_t n);
+
+#endif
