@@ -23,14 +23,17 @@ static const char k_usage[] =
     "  --out DIR           output directory (created)\n"
     "  --size WxH          image size (default 1280x720)\n"
     "  --backend NAME      egl (default) or osmesa\n"
-    "  --method SPEC       curv-ball|curv-cap|curv-paper[:est=fit|div,t_h=X,\n"
-    "                      step=N,source=screen|mesh,smooth=F]\n"
-    "                      hbao[:dirs=N,steps=N,bias=DEG,blur=N]\n"
-    "                      crytek[:samples=N,blur=N]  gtao[:slices=N,steps=N]\n"
-    "                      raytrace[:spp=N,stderr=E,seed=S]   floor\n"
+    "  --method SPEC       an AO method and its settings (methods below)\n"
     "  --gbuffer           also write normal.exr, depth.exr, gbuffer.png\n"
     "  --report-resources  print passes, programs and GPU bytes allocated\n"
     "  --help              this text\n";
+
+static void print_usage(FILE *f)
+{
+    fputs(k_usage, f);
+    fputc('\n', f);
+    pipe_print_method_help(f);
+}
 
 typedef struct render_opts {
     const char *scene, *out;
@@ -64,7 +67,7 @@ static int parse_args(int argc, char **argv, render_opts *o)
         case 'o': o->out = optarg; break;
         case 'g': o->gbuffer = true; break;
         case 'r': o->report = true; break;
-        case 'h': fputs(k_usage, stdout); return -1;
+        case 'h': print_usage(stdout); return -1;
         case 'z':
             if (!util_parse_size(optarg, &o->width, &o->height)) {
                 fprintf(stderr,
@@ -89,14 +92,14 @@ static int parse_args(int argc, char **argv, render_opts *o)
             }
             o->has_method = true;
             break;
-        default: fputs(k_usage, stderr); return CLI_USAGE;
+        default: print_usage(stderr); return CLI_USAGE;
         }
     }
     if (!o->scene || !o->out || optind < argc) {
-        fprintf(stderr, "curvao render: %s\n%s",
+        fprintf(stderr, "curvao render: %s\n",
                 optind < argc ? "unexpected argument"
-                              : "--scene and --out are required",
-                k_usage);
+                              : "--scene and --out are required");
+        print_usage(stderr);
         return CLI_USAGE;
     }
     return CLI_OK;

@@ -94,6 +94,16 @@ static const tool_key *tool_keys_for(const pipe_method *m)
     return mi && mi->family == CAO_FAMILY_CURVATURE ? k_curv_keys : k_no_keys;
 }
 
+/* A tool key replaces the library's knob of the same name (source=mesh
+ * stands for the library's source=texture). */
+static bool is_tool_key(const tool_key *tools, const char *key)
+{
+    for (const tool_key *t = tools; t->key; t++)
+        if (strcmp(t->key, key) == 0)
+            return true;
+    return false;
+}
+
 /* "a, b, c": the keys the method takes, for messages. */
 static void list_keys(const pipe_method *m, char *out, size_t n)
 {
@@ -105,7 +115,7 @@ static void list_keys(const pipe_method *m, char *out, size_t n)
         m->kind == PIPE_KIND_AO ? cao_method_info_of(m->desc.method) : NULL;
     for (int k = 0; mi && k < CAO_KNOB_COUNT_; k++) {
         const char *key = cao_knob_info_of((cao_knob)k)->key;
-        if ((mi->knobs & (1u << k)) && !strstr(out, key))
+        if ((mi->knobs & (1u << k)) && !is_tool_key(tool_keys_for(m), key))
             snprintf(out + strlen(out), n - strlen(out), "%s%s",
                      out[0] ? ", " : "", key);
     }
@@ -189,6 +199,38 @@ bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
         if (!apply_param(out, kv, err, errlen))
             return false;
     return true;
+}
+
+/* One "key=  what it must be" line of the help. */
+static void print_key(FILE *f, const char *key, const char *expected)
+{
+    char k[32];
+    snprintf(k, sizeof k, "%s=", key);
+    fprintf(f, "      %-12s%s\n", k, expected);
+}
+
+void pipe_print_method_help(FILE *f)
+{
+    fputs("methods (--method NAME or NAME:KEY=VALUE,...):\n", f);
+    for (int i = 1; i < CAO_METHOD_COUNT_; i++) {
+        const cao_method_info *mi = cao_method_info_of((cao_method)i);
+        if (!mi)
+            continue;
+        fprintf(f, "  %-12s%s\n", mi->name, mi->summary);
+        pipe_method m = {.kind = PIPE_KIND_AO, .desc.method = mi->method};
+        const tool_key *tools = tool_keys_for(&m);
+        for (const tool_key *t = tools; t->key; t++)
+            print_key(f, t->key, t->expected);
+        for (int k = 0; k < CAO_KNOB_COUNT_; k++) {
+            const cao_knob_info *ki = cao_knob_info_of((cao_knob)k);
+            if ((mi->knobs & (1u << k)) && !is_tool_key(tools, ki->key))
+                print_key(f, ki->key, ki->expected);
+        }
+    }
+    fprintf(f, "  %-12s%s\n", "raytrace",
+            "the Embree reference (binary visibility, rays of length R)");
+    for (const tool_key *t = k_ray_keys; t->key; t++)
+        print_key(f, t->key, t->expected);
 }
 
 bool pipe_is_curvature(const pipe_method *m)

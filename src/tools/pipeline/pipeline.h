@@ -12,6 +12,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 typedef enum pipe_kind {
     PIPE_KIND_AO = 0,   /* a cao_method (curvature or SSAO) */
@@ -31,6 +32,10 @@ typedef struct pipe_method {
 
 bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
                       size_t errlen);
+/* What pipe_parse_method accepts, for usage texts: every method of the
+ * library's table with its summary and knobs, the keys the tools add
+ * (source, smooth) and raytrace with its own. */
+void pipe_print_method_help(FILE *f);
 
 /* One scene on one context: G-buffer (+ per-vertex curvature when a method
  * needs it), camera matrices. */
