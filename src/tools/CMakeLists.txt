@@ -73,7 +73,11 @@ target_compile_definitions(curvao_reference PRIVATE CURVAO_CACHE_DIR="${CURVAO_C
 curvao_wing(pipeline SOURCES pipeline/pipeline.c
             LINKS curvao_gpu curvao_vcurv curvao::curvao)
 
-# bench: metrics, reports, plots, sheets.
-curvao_wing(bench SOURCES bench/bench_metrics.c bench/bench_report.c
+# bench: the benchmark's run (presets, timing, scenes, sweeps, suites) and
+# its outputs (metrics, reports, plots, sheets).
+curvao_wing(bench SOURCES bench/bench_exec.c bench/bench_presets.c
+            bench/bench_timing.c bench/bench_scene.c bench/bench_run.c
+            bench/bench_images.c bench/bench_sweep.c bench/bench_suite.c
+            bench/bench_metrics.c bench/bench_report.c
             bench/bench_plot.c bench/bench_sheet.c
             LINKS curvao_pipeline curvao_reference)

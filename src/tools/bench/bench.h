@@ -1,7 +1,8 @@
 /* bench.h - the benchmark's results and its outputs (tables, plots, comparison
- * sheets). Measurement itself is in src/cli/cmd_bench.c; metrics in
- * bench_metrics.c; CSV/JSON/Markdown in bench_report.c; gnuplot plots in
- * bench_plot.c; comparison sheets in bench_sheet.c. Prefix `bench_`. */
+ * sheets). Running it is bench_exec.h (options, presets, one call);
+ * metrics in bench_metrics.c; CSV/JSON/Markdown in bench_report.c; gnuplot
+ * plots in bench_plot.c; comparison sheets in bench_sheet.c. Prefix
+ * `bench_`. */
 #ifndef CURVAO_BENCH_H
 #define CURVAO_BENCH_H
 

@@ -120,18 +120,20 @@ static bool timed(const bench_row *r)
     return isfinite(r->total.median) && r->total.median > 0.0;
 }
 
-/* A point type per method family, so families read apart in grey too. */
+/* A point type per method family, so families read apart in grey too; the
+ * screen-space baselines, one family in the library's table, get one each. */
 static int family_point_type(const char *method)
 {
-    if (strncmp(method, "curv", 4) == 0)
+    cao_method m = cao_method_from_name(method);
+    const cao_method_info *mi = cao_method_info_of(m);
+    if (mi && mi->family == CAO_FAMILY_CURVATURE)
         return 7; /* filled circle */
-    if (strncmp(method, "hbao", 4) == 0)
-        return 5; /* filled square */
-    if (strncmp(method, "crytek", 6) == 0 || strncmp(method, "ssao", 4) == 0)
-        return 9; /* filled triangle */
-    if (strncmp(method, "gtao", 4) == 0)
-        return 13; /* filled diamond */
-    return 11;
+    switch (m) {
+    case CAO_METHOD_HBAO: return 5;    /* filled square */
+    case CAO_METHOD_CRYTEK: return 9;  /* filled triangle */
+    case CAO_METHOD_GTAO: return 13;   /* filled diamond */
+    default: return 11;
+    }
 }
 
 /* What groups rows into one series. */

@@ -1,0 +1,143 @@
+/* bench_presets.c - what the benchmark runs when not told: the scenes, the
+ * method presets of a full and a quick run, the sweeps' and the sheets'
+ * methods, the stiff set, and the other defaults. */
+#include "bench_internal.h"
+#include "util.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static const char *const k_default_scenes[] = {
+    "bench/scenes/spheres.json", "bench/scenes/room.json",
+    "bench/scenes/suzanne.json", "bench/scenes/dragon.json"};
+
+/* Presets: the first of each method is its default, shown in the sheets. */
+static const char *const k_full_methods[] = {"curv-ball",
+                                             "curv-ball:est=div",
+                                             "curv-ball:step=4",
+                                             "curv-ball:step=auto",
+                                             "curv-ball:source=mesh",
+                                             "curv-cap",
+                                             "curv-cap:step=auto",
+                                             "curv-paper",
+                                             "hbao",
+                                             "hbao:dirs=8,steps=6",
+                                             "hbao:dirs=4,steps=4,blur=2",
+                                             "crytek",
+                                             "crytek:samples=8",
+                                             "gtao",
+                                             "gtao:slices=4,steps=6",
+                                             "gtao:slices=1,steps=2"};
+static const char *const k_quick_methods[] = {"curv-ball",
+                                              "curv-ball:est=div",
+                                              "curv-ball:step=auto",
+                                              "curv-ball:source=mesh",
+                                              "curv-cap",
+                                              "curv-paper",
+                                              "hbao:dirs=8,steps=4",
+                                              "crytek:samples=8",
+                                              "gtao"};
+static const char *const k_sweep_methods[] = {"floor",
+                                              "curv-ball",
+                                              "curv-ball:step=auto",
+                                              "hbao:dirs=8,steps=6",
+                                              "crytek:samples=8",
+                                              "gtao"};
+static const char *const k_sheet_methods[] = {
+    "curv-ball", "curv-ball:step=auto",
+    "curv-cap",  "curv-paper",
+    "hbao",      "crytek",
+    "gtao"};
+_Static_assert(sizeof k_sheet_methods / sizeof *k_sheet_methods ==
+                   BENCH_SHEET_PANELS,
+               "BENCH_SHEET_PANELS counts k_sheet_methods");
+
+#define COUNT(a) ((int)(sizeof(a) / sizeof *(a)))
+
+const bench_list bench_sweep_methods = {k_sweep_methods,
+                                        COUNT(k_sweep_methods)};
+const bench_list bench_sheet_methods = {k_sheet_methods,
+                                        COUNT(k_sheet_methods)};
+
+const double bench_radius_factors[] = {0.25, 0.5, 1.0, 2.0, 4.0};
+const int bench_radius_factor_count = COUNT(bench_radius_factors);
+
+/* scale_1 is the base that the scaled copies must match. */
+const bench_stiff_scene bench_stiff_scenes[] = {
+    {"scale_1", BENCH_STIFF_BASE},  {"scale_1e-4", BENCH_STIFF_SCALED},
+    {"scale_1e4", BENCH_STIFF_SCALED}, {"near_far", BENCH_STIFF_OTHER},
+    {"plane_80", BENCH_STIFF_OTHER}, {"plane_89", BENCH_STIFF_OTHER},
+    {"plane_89_9", BENCH_STIFF_OTHER}, {"thin", BENCH_STIFF_OTHER},
+    {"coincident", BENCH_STIFF_OTHER}, {"degenerate", BENCH_STIFF_OTHER}};
+const int bench_stiff_scene_count = COUNT(bench_stiff_scenes);
+
+/* A panel shows one method with its curvature taps either at their default
+ * spacing or at the scale of R (step=auto); quick runs measure other presets
+ * than the panels' own, so the first measured preset of the panel's method
+ * and tap scale fills it. Per-vertex curvature (source=mesh) has no panel. */
+int bench_sheet_panel(const pipe_method *m)
+{
+    if (m->kind != PIPE_KIND_AO || m->mesh_source)
+        return -1;
+    bool auto_step = m->desc.tap_step == CAO_TAP_STEP_AUTO;
+    for (int i = 0; i < COUNT(k_sheet_methods); i++) {
+        pipe_method p;
+        char err[256];
+        if (pipe_parse_method(k_sheet_methods[i], &p, err, sizeof err) &&
+            p.desc.method == m->desc.method &&
+            (p.desc.tap_step == CAO_TAP_STEP_AUTO) == auto_step)
+            return i;
+    }
+    return -1;
+}
+
+void bench_opts_init(bench_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->stiff_dir = "bench/scenes/stiff";
+    o->sweeps = true;
+    o->precompute = true;
+}
+
+bool bench_parse_sizes(const char *list, bench_opts *o)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", list);
+    o->size_count = 0;
+    for (char *s = strtok(buf, ","); s; s = strtok(NULL, ",")) {
+        if (o->size_count == BENCH_MAX_SIZES ||
+            !util_parse_size(s, &o->sizes[o->size_count][0],
+                             &o->sizes[o->size_count][1]))
+            return false;
+        o->size_count++;
+    }
+    return o->size_count > 0;
+}
+
+void bench_opts_defaults(bench_opts *o)
+{
+    if (o->scene_count == 0)
+        for (int i = 0; i < COUNT(k_default_scenes); i++)
+            o->scenes[o->scene_count++] = k_default_scenes[i];
+    if (o->method_count == 0) {
+        const char *const *m = o->quick ? k_quick_methods : k_full_methods;
+        int n = o->quick ? COUNT(k_quick_methods) : COUNT(k_full_methods);
+        for (int i = 0; i < n; i++)
+            o->methods[o->method_count++] = m[i];
+    }
+    if (o->width == 0) {
+        o->width = o->quick ? 480 : 1280;
+        o->height = o->quick ? 270 : 720;
+    }
+    if (o->size_count == 0)
+        bench_parse_sizes(o->quick ? "240x135,480x270,960x540"
+                                   : "640x360,1280x720,1920x1080,3840x2160",
+                          o);
+    if (o->frames == 0)
+        o->frames = o->quick ? 8 : 30;
+    if (o->seconds == 0)
+        o->seconds = o->quick ? 0.5 : 1.5;
+    if (o->target_stderr == 0)
+        o->target_stderr = o->quick ? 0.02f : 0.01f;
+    o->max_spp = o->quick ? 256 : 1024;
+}

@@ -1,0 +1,161 @@
+/* bench_run.c - one scene x the methods: measuring a method on a view, the
+ * rows it makes, and the main table of a scene (every preset with its error
+ * against the reference, its images and the comparison sheet). */
+#include "bench_internal.h"
+#include "composite.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+bool bench_parse(const char *spec, pipe_method *m)
+{
+    char err[512];
+    if (pipe_parse_method(spec, m, err, sizeof err))
+        return true;
+    bench_log("bench: %s", err);
+    return false;
+}
+
+void bench_fill_error(bench_row *r, const float *ao, const bench_scene *sd)
+{
+    size_t n = (size_t)sd->w * (size_t)sd->h;
+    r->all = bench_error_of(ao, sd->ref.ao, sd->geometry, n);
+    r->edge = bench_error_of(ao, sd->ref.ao, sd->edge, n);
+    r->contact_capture =
+        bench_contact_capture(ao, sd->ref.ao, sd->geometry, sd->edge, n);
+    bench_count_bad(ao, n, &r->nan_count, &r->inf_count, &r->out_of_range);
+    double se = 0;
+    size_t count = 0;
+    for (size_t i = 0; i < n; i++)
+        if (sd->geometry[i]) {
+            se += sd->ref.stderr_[i];
+            count++;
+        }
+    r->ref_stderr_mean = count ? se / (double)count : 0;
+}
+
+void bench_init_row(bench_row *r, bench_kind kind, const bench_scene *sd,
+                    const pipe_method *m, int w, int h)
+{
+    r->kind = kind;
+    snprintf(r->scene, sizeof r->scene, "%s", sd->name);
+    snprintf(r->setting, sizeof r->setting, "%s", m->spec);
+    snprintf(r->method, sizeof r->method, "%s",
+             cao_method_name(m->desc.method));
+    /* The label is short by design: a long spec is cut, as before. */
+    snprintf(r->label, sizeof r->label, "%.*s", (int)sizeof r->label - 1,
+             m->spec);
+    r->width = w;
+    r->height = h;
+}
+
+void bench_fill_timing(bench_row *r, const bench_timing *t,
+                       const bench_stat *floor)
+{
+    r->ao = t->ao;
+    r->blur = t->blur;
+    r->total = t->total;
+    r->frame = t->frame;
+    r->gbuffer = t->gbuffer;
+    r->floor = *floor;
+    r->ratio_to_floor = floor->median > 0 ? t->ao.median / floor->median : 0;
+    r->fps_frame = t->frame.median > 0 ? 1e3 / t->frame.median : 0;
+    r->gl_timer_ms = t->gl_timer_ms;
+}
+
+bool bench_measure(bench_env *e, const bench_scene *sd, const pipe_view *v,
+                   const pipe_method *m, float radius_scale, int slot,
+                   bench_timing *t, float **ao_out)
+{
+    char err[512];
+    scene s = sd->s; /* shallow: only the radius changes */
+    s.ao_radius *= radius_scale;
+    cao_context *ao = NULL;
+    if (pipe_create_ao(m, &s, v, e->c, &ao) != CAO_OK) {
+        bench_log("bench: %s: %s", m->spec, cao_last_error(ao));
+        cao_destroy(ao);
+        return false;
+    }
+    if (e->o->report_resources)
+        pipe_print_resources(m->spec, ao, v);
+    *t = bench_time_method(e, ao, v, e->targets[slot]);
+    if (ao_out) {
+        *ao_out = bench_alloc_image(v->width, v->height, 1);
+        /* Every timed frame renders the same image (and there are more
+           than two), so either target holds it. */
+        if (*ao_out)
+            comp_read(e->targets[slot][0], GL_RED, v->width, v->height, 1,
+                      *ao_out);
+    }
+    cao_destroy(ao);
+    if (ctx_check(m->spec, err, sizeof err))
+        return true;
+    bench_log("bench: %s", err);
+    return false;
+}
+
+/* One main row: the method on the scene's view (or its per-vertex one),
+ * with error and images; the AO image goes to the sheet if it fills a
+ * panel there. */
+static void run_method(bench_env *e, bench_scene *sd, const pipe_method *m,
+                       bench_sheet_set *si)
+{
+    bench_timing t;
+    if (m->mesh_source && !bench_scene_mesh_view(sd, m->smooth))
+        return;
+    float *ao = NULL;
+    if (!bench_measure(e, sd, m->mesh_source ? &sd->mesh_view : &sd->view, m,
+                       1, 0, &t, &ao))
+        return;
+    bench_row *r = bench_add_row(&e->run);
+    bench_init_row(r, BENCH_KIND_MAIN, sd, m, sd->w, sd->h);
+    r->radius_world = sd->s.ao_radius;
+    r->radius_px = sd->radius_px;
+    bench_fill_timing(r, &t, &sd->floor);
+    bench_fill_error(r, ao, sd);
+    if (m->mesh_source)
+        r->precompute_ms = 1e3 * sd->mesh_view.vcurv_s;
+    bench_log("bench: %-10s %-28s %8.2f ms (x%.1f floor)  RMSE %.4f  edge "
+              "RMSE %.4f",
+              sd->name, m->spec, r->total.median, r->ratio_to_floor,
+              r->all.rmse, r->edge.rmse);
+    bench_write_method_images(e, sd, m->spec, ao);
+    int k = bench_sheet_panel(m);
+    if (k >= 0 && !si->ao[k]) {
+        si->ao[k] = ao;
+        si->spec[k] = m->spec;
+    } else {
+        free(ao);
+    }
+}
+
+void bench_run_scene(bench_env *e, bench_scene *sd)
+{
+    const bench_opts *o = e->o;
+    bench_timing t;
+    pipe_method floor;
+    bench_make_targets(e, 0, sd->w, sd->h, GL_R16F);
+    if (!bench_parse("floor", &floor) ||
+        !bench_measure(e, sd, &sd->view, &floor, 1, 0, &t, NULL))
+        return;
+    sd->floor = t.ao;
+    bench_row *r = bench_add_row(&e->run);
+    bench_init_row(r, BENCH_KIND_MAIN, sd, &floor, sd->w, sd->h);
+    r->radius_world = sd->s.ao_radius;
+    r->radius_px = sd->radius_px;
+    bench_fill_timing(r, &t, &sd->floor);
+    /* The parsed methods outlive the loop: the sheet's titles are theirs. */
+    pipe_method *methods = calloc((size_t)o->method_count, sizeof *methods);
+    bench_sheet_set si = {0};
+    si.lambert = bench_lambert_image(sd);
+    for (int i = 0; methods && i < o->method_count; i++)
+        if (bench_parse(o->methods[i], &methods[i]))
+            run_method(e, sd, &methods[i], &si);
+    bench_write_scene_inputs(e, sd);
+    bench_write_scene_sheet(e, sd, &si);
+    free(si.lambert);
+    for (int k = 0; k < BENCH_SHEET_PANELS; k++)
+        free(si.ao[k]);
+    free(methods);
+}

@@ -1,0 +1,110 @@
+/* bench_scene.c - a scene as the benchmark measures it: loaded at one size
+ * with its ray-traced reference, the raster G-buffer, and the masks and
+ * radius in pixels every row's error and label use. */
+#include "bench_internal.h"
+#include "composite.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void bench_scene_stem(const char *path, char *out, size_t n)
+{
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    snprintf(out, n, "%s", base);
+    char *dot = strrchr(out, '.');
+    if (dot)
+        *dot = '\0';
+}
+
+float *bench_alloc_image(int w, int h, int c)
+{
+    return calloc((size_t)w * (size_t)h * (size_t)c, sizeof(float));
+}
+
+/* Median depth of the geometry pixels, for the radius in pixels. */
+static double median_depth(const float *depth, size_t n)
+{
+    double *d = malloc(n * sizeof *d);
+    int count = 0;
+    for (size_t i = 0; d && i < n; i++)
+        if (depth[i] > 0)
+            d[count++] = depth[i];
+    bench_stat s = count ? bench_stat_of(d, count) : (bench_stat){1, 1, 1, 0};
+    free(d);
+    return s.median;
+}
+
+bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
+                      float target_stderr, bench_scene *sd)
+{
+    char err[1024];
+    scene_error se;
+    memset(sd, 0, sizeof *sd);
+    sd->path = path;
+    sd->w = w;
+    sd->h = h;
+    bench_scene_stem(path, sd->name, sizeof sd->name);
+    if (!scene_load(path, &sd->s, &se)) {
+        bench_log("bench: %s", se.msg);
+        return false;
+    }
+    bench_log("bench: %s: %u triangles (mesh load %.2f s)", sd->name,
+              sd->s.mesh.index_count / 3, sd->s.mesh_load_s);
+    ref_desc rd = {0};
+    rd.width = w;
+    rd.height = h;
+    rd.spp = e->o->max_spp;
+    rd.target_stderr = target_stderr;
+    rd.cache_dir = ref_cache_dir();
+    if (!ref_render(&sd->s, &rd, &sd->ref, &sd->ref_stats, err, sizeof err)) {
+        bench_log("bench: %s: reference: %s", sd->name, err);
+        return false;
+    }
+    bench_log("bench: %s: reference %s (key %s, %.2f Mrays/s)", sd->name,
+              sd->ref_stats.from_cache ? "from cache" : "traced",
+              sd->ref_stats.cache_key, sd->ref_stats.mrays_per_s);
+    /* No albedo: the timed frames carry only what AO needs. */
+    if (!pipe_view_create(&sd->s, w, h, false, -1, &sd->view, err,
+                          sizeof err)) {
+        bench_log("bench: %s: %s", sd->name, err);
+        return false;
+    }
+    size_t n = (size_t)w * (size_t)h;
+    sd->depth = bench_alloc_image(w, h, 1);
+    comp_read(sd->view.gbuffer.depth_tex, GL_RED, w, h, 1, sd->depth);
+    sd->geometry = bench_geometry_mask(sd->depth, sd->ref.depth, n);
+    sd->edge = bench_edge_band(sd->depth, w, h, BENCH_EDGE_BAND_PX);
+    sd->radius_px = sd->s.ao_radius * 0.5 * h * sd->view.proj[5] /
+                    median_depth(sd->depth, n);
+    return true;
+}
+
+bool bench_scene_mesh_view(bench_scene *sd, float smooth)
+{
+    if (sd->has_mesh_view)
+        return true;
+    char err[1024];
+    if (!pipe_view_create(&sd->s, sd->w, sd->h, false, smooth, &sd->mesh_view,
+                          err, sizeof err)) {
+        bench_log("bench: %s: %s", sd->name, err);
+        return false;
+    }
+    sd->has_mesh_view = true;
+    bench_log("bench: %s: per-vertex curvature %.3f s for %u vertices",
+              sd->name, sd->mesh_view.vcurv_s, sd->s.mesh.vertex_count);
+    return true;
+}
+
+void bench_scene_free(bench_scene *sd)
+{
+    pipe_view_destroy(&sd->view);
+    if (sd->has_mesh_view)
+        pipe_view_destroy(&sd->mesh_view);
+    ref_image_free(&sd->ref);
+    free(sd->depth);
+    free(sd->geometry);
+    free(sd->edge);
+    scene_free(&sd->s);
+}

@@ -1,0 +1,122 @@
+/* bench_timing.c - timing a method honestly (docs/DESIGN.md sections 5
+ * and 8).
+ *
+ * llvmpipe's GL timer queries lie and it drops full-screen draws that a
+ * later draw overwrites, so every pass is timed with glFinish on both sides
+ * and CLOCK_MONOTONIC, frames alternate between two output textures, and one
+ * texel of each frame is read back. GL_TIME_ELAPSED is recorded only where
+ * it agrees with wall time on a hardware renderer.
+ */
+#include "bench_internal.h"
+#include "util.h"
+
+#include <math.h>
+
+/* Frames: a few to warm caches and compile lazily, then up to the count or
+ * the time budget per measurement, whichever ends first, but never fewer
+ * than BENCH_MIN_FRAMES. */
+#define BENCH_WARMUP_FRAMES 3
+#define BENCH_MIN_FRAMES 5
+/* Two clocks agree when within this share of each other. */
+#define BENCH_TIMER_AGREEMENT 0.25
+
+/* Output targets: R16F (the library's own format) for timing; the stiff
+ * runs use R32F so the table shows the passes' arithmetic, not R16F steps. */
+void bench_make_targets(bench_env *e, int slot, int w, int h, GLenum format)
+{
+    for (int i = 0; i < 2; i++) {
+        if (e->targets[slot][i])
+            glDeleteTextures(1, &e->targets[slot][i]);
+        e->targets[slot][i] = glh_texture(format, w, h);
+    }
+}
+
+/* A 1-texel read of the frame's output: the frame must really have been
+ * drawn (llvmpipe skips overwritten work). */
+static float consume(GLuint tex, int w, int h)
+{
+    float px = 0;
+    glGetTextureSubImage(tex, 0, w / 2, h / 2, 0, 1, 1, 1, GL_RED, GL_FLOAT,
+                         sizeof px, &px);
+    return px;
+}
+
+static double gl_timer_median(cao_context *ao, cao_frame *f, double wall_ms,
+                              const ctx *c)
+{
+    if (ctx_is_software(c))
+        return -1; /* GL_TIME_ELAPSED is not wall time on llvmpipe */
+    double ms[8];
+    GLuint q;
+    glCreateQueries(GL_TIME_ELAPSED, 1, &q);
+    for (int i = 0; i < 8; i++) {
+        glBeginQuery(GL_TIME_ELAPSED, q);
+        cao_render(ao, f);
+        glEndQuery(GL_TIME_ELAPSED);
+        GLuint64 ns = 0;
+        glGetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
+        ms[i] = (double)ns * 1e-6;
+    }
+    glDeleteQueries(1, &q);
+    bench_stat s = bench_stat_of(ms, 8);
+    return fabs(s.median - wall_ms) <= BENCH_TIMER_AGREEMENT * wall_ms
+               ? s.median
+               : -1;
+}
+
+bench_timing bench_time_method(const bench_env *e, cao_context *ao,
+                               const pipe_view *v, const GLuint targets[2])
+{
+    const bench_opts *o = e->o;
+    double ao_ms[BENCH_MAX_FRAMES], blur_ms[BENCH_MAX_FRAMES];
+    double frame_ms[BENCH_MAX_FRAMES], gbuf_ms[BENCH_MAX_FRAMES];
+    double total_ms[BENCH_MAX_FRAMES];
+    int n = 0, passes = cao_pass_count(ao);
+    bool has_blur = false;
+    cao_frame f = pipe_frame(v);
+    volatile float sink = 0;
+    double start = 0;
+    for (int i = 0; n < o->frames; i++) {
+        if (i == BENCH_WARMUP_FRAMES)
+            start = util_now_s();
+        f.output_texture = targets[i & 1];
+        glFinish();
+        double t0 = util_now_s();
+        gbuf_draw(&v->gbuffer, v->view, v->proj);
+        glFinish();
+        double t1 = util_now_s(), a = 0, b = 0;
+        for (int p = 0; p < passes; p++) {
+            double tp = util_now_s();
+            cao_render_passes(ao, &f, p, 1);
+            glFinish();
+            double dt = util_now_s() - tp;
+            if (cao_pass_kind_of(ao, p) == CAO_PASS_BLUR) {
+                b += dt;
+                has_blur = true;
+            } else {
+                a += dt;
+            }
+        }
+        sink += consume(targets[i & 1], v->width, v->height);
+        if (i < BENCH_WARMUP_FRAMES)
+            continue;
+        gbuf_ms[n] = 1e3 * (t1 - t0);
+        ao_ms[n] = 1e3 * a;
+        blur_ms[n] = 1e3 * b;
+        total_ms[n] = 1e3 * (a + b);
+        frame_ms[n] = 1e3 * (t1 - t0 + a + b);
+        n++;
+        if (n >= BENCH_MIN_FRAMES && util_now_s() - start > o->seconds)
+            break;
+    }
+    (void)sink;
+    bench_timing t;
+    t.ao = bench_stat_of(ao_ms, n);
+    t.blur = has_blur ? bench_stat_of(blur_ms, n) : (bench_stat){0, 0, 0, 0};
+    t.total = bench_stat_of(total_ms, n);
+    t.frame = bench_stat_of(frame_ms, n);
+    t.gbuffer = bench_stat_of(gbuf_ms, n);
+    f.output_texture = targets[0];
+    t.gl_timer_ms = gl_timer_median(ao, &f, t.total.median, e->c);
+    return t;
+}
