@@ -28,9 +28,9 @@ function(curvao_wing name)
     $<$<COMPILE_LANGUAGE:CXX>:${CURVAO_WARNINGS}>)
 endfunction()
 
-# common: errors, clock, paths, images.
-curvao_wing(common SOURCES common/util.c common/img.cpp
-            LINKS PkgConfig::OIIO m)
+# common: errors, clock, paths, hashing, images, the thread pool.
+curvao_wing(common SOURCES common/util.c common/img.cpp common/pool.c
+            LINKS PkgConfig::OIIO m Threads::Threads)
 
 # scene: scene files, analytic shapes, meshes through assimp, camera.
 curvao_wing(scene SOURCES scene/scene.c scene/scene_json.c scene/shapes.c
@@ -65,7 +65,8 @@ curvao_wing(vcurv SOURCES vcurv/vcurv.c vcurv/vcurv_face.c vcurv/vcurv_gather.c
             vcurv/vcurv_smooth.c vcurv/vcurv_pool.c vcurv/vcurv_weld.c LINKS curvao_common Threads::Threads)
 
 # reference: Embree ray-traced AO, its sampler and its cache.
-curvao_wing(reference SOURCES reference/reference.c
+curvao_wing(reference SOURCES reference/reference.c reference/ref_sampler.c
+            reference/ref_cache.c
             LINKS curvao_scene embree Threads::Threads)
 target_compile_definitions(curvao_reference PRIVATE CURVAO_CACHE_DIR="${CURVAO_CACHE_DIR}")
 
@@ -73,7 +74,11 @@ target_compile_definitions(curvao_reference PRIVATE CURVAO_CACHE_DIR="${CURVAO_C
 curvao_wing(pipeline SOURCES pipeline/pipeline.c
             LINKS curvao_gpu curvao_vcurv curvao::curvao)
 
-# bench: metrics, reports, plots, sheets.
-curvao_wing(bench SOURCES bench/bench_metrics.c bench/bench_report.c
+# bench: the benchmark's run (presets, timing, scenes, sweeps, suites) and
+# its outputs (metrics, reports, plots, sheets).
+curvao_wing(bench SOURCES bench/bench_exec.c bench/bench_presets.c
+            bench/bench_timing.c bench/bench_scene.c bench/bench_run.c
+            bench/bench_images.c bench/bench_sweep.c bench/bench_suite.c
+            bench/bench_metrics.c bench/bench_report.c
             bench/bench_plot.c bench/bench_sheet.c
             LINKS curvao_pipeline curvao_reference)
