@@ -4,7 +4,8 @@
 //
 // Terms (each switchable for the bench's ablation rows):
 //   - curvature: principal curvatures by the shape-operator fit with taps at
-//     a quarter of R (curvature.glsl), through the ball model (the exact
+//     a quarter of R (curvature.glsl), through the two-curvature quadric
+//     table (CAO_SHAPE 2, below) or the ball model (CAO_SHAPE 1: the exact
 //     occlusion of each normal slice's osculating sphere for rays of length
 //     R, averaged over slices, docs/DESIGN.md 2). Departure: taps across a
 //     crease (normal turning by more than CAO_CREASE_COS) are rejected like
@@ -14,12 +15,16 @@
 //     docs/DESIGN.md 2 from taps that lie on another plane.
 // The two combine as independent occluders: 1 - (1 - o_curv)(1 - o_crease).
 // Deterministic: no noise texture, no blur, the same AO every frame.
-// Knobs: CAO_CREASE (#define 1 on / 2 off), u_tap_step (px or -1 = auto),
+// Knobs: CAO_CREASE (#define 1 on / 2 off), CAO_SHAPE (1 ball, 2 quadric),
+// u_tap_step (px or -1 = auto),
 // u_radius. C oracle: none yet for the whole pass; the wedge form is
 // cao_occlusion_wedge().
 
 #ifndef CAO_CREASE
 #define CAO_CREASE 1
+#endif
+#ifndef CAO_SHAPE
+#define CAO_SHAPE 2
 #endif
 #if CAO_CREASE == 1
 #define CAO_CREASE_REJECT 1
@@ -28,6 +33,24 @@
 #include "common.glsl"
 #include "curvature.glsl"
 #include "crease.glsl"
+
+#if CAO_SHAPE == 2
+// The two-curvature table (cao_quadric_table in src/lib/cao_closed_forms.c,
+// docs/DESIGN.md 2): occlusion of k1 x^2 + k2 y^2 + k1 z^2 = 2z for rays of
+// length R, exact on spheres and cylinders where the slice average is 35 %
+// low on a cylinder at kR = 2. Coordinates: the atan mapping of
+// curvao_math.h, s = 0.5 + atan((kR - C) / W) / pi per axis.
+layout(binding = 3) uniform sampler2D u_quadric;
+
+float cao_occlusion_quadric(float k1, float k2)
+{
+    vec2 kr = vec2(k1, k2) * u_radius;
+    if (any(isnan(kr)))
+        return 0.0;
+    vec2 s = 0.5 + atan((kr - CAO_QUADRIC_TABLE_CENTRE) / CAO_QUADRIC_TABLE_WIDTH) / CAO_PI_F;
+    return clamp(texture(u_quadric, s).r, 0.0, 1.0);
+}
+#endif
 
 void main()
 {
@@ -39,7 +62,11 @@ void main()
     }
     int step = cao_tap_step(d);
     cao_curv k = cao_curvature_fit(p, d, step);
+#if CAO_SHAPE == 2
+    float occ = cao_occlusion_quadric(k.k1, k.k2);
+#else
     float occ = cao_occlusion_ball(k.k1, k.k2, u_radius);
+#endif
 #if CAO_CREASE == 1
     vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
     float oc = cao_crease_occlusion(p, pc, nc, step, cao_crease_tap_distance(p, pc, nc));

@@ -102,6 +102,16 @@ typedef enum cao_curvature_source {
 
 #define CAO_TAP_STEP_AUTO (-1)
 
+/* The shape the curvature term of curv stands for (docs/DESIGN.md 2). */
+typedef enum cao_shape_model {
+    CAO_SHAPE_DEFAULT = 0, /* = CAO_SHAPE_QUADRIC */
+    /* the osculating sphere of each normal slice, averaged over slices */
+    CAO_SHAPE_BALL,
+    /* the surface k1 x^2 + k2 y^2 + k1 z^2 = 2z for rays of length R,
+       exact on spheres and cylinders (a 2-D table built at create time) */
+    CAO_SHAPE_QUADRIC,
+} cao_shape_model;
+
 /* An on/off knob; 0 = the method's default. */
 typedef enum cao_switch {
     CAO_SWITCH_DEFAULT = 0,
@@ -146,6 +156,8 @@ typedef struct cao_desc {
     int tap_step;
     /* curv: the crease and contact term; 0: CAO_ON */
     cao_switch crease;
+    /* curv: the shape of the curvature term; 0: CAO_SHAPE_QUADRIC */
+    cao_shape_model shape;
 
     /* screen-space baselines (0 = the CAO_DEFAULT_* above) */
     int directions;  /* hbao */
@@ -234,6 +246,7 @@ typedef enum cao_knob {
     CAO_KNOB_BLUR_RADIUS, /* "blur" */
     CAO_KNOB_SEED,
     CAO_KNOB_CREASE, /* "crease": on | off */
+    CAO_KNOB_SHAPE,  /* "shape": ball | quadric */
     CAO_KNOB_COUNT_
 } cao_knob;
 

@@ -216,6 +216,8 @@ void cao_destroy(cao_context *ctx)
         delete_targets(ctx);
         if (ctx->noise_tex)
             glDeleteTextures(1, &ctx->noise_tex);
+        if (ctx->quadric_tex)
+            glDeleteTextures(1, &ctx->quadric_tex);
         for (int i = 0; i < ctx->program_count; i++)
             glDeleteProgram(ctx->programs[i]);
         if (ctx->vao)

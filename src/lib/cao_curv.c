@@ -4,15 +4,49 @@
  * blur, no scratch targets. */
 #include "cao_internal.h"
 
+#include "curvao_math.h"
+
 #include <stdio.h>
+#include <stdlib.h>
+
+/* The two-curvature table (cao_quadric_table, docs/DESIGN.md 2) as a
+ * GL_LINEAR texture: built once, size-independent, only for shape=quadric. */
+static cao_result make_quadric_table(cao_context *ctx)
+{
+    const int n = CAO_QUADRIC_TABLE_N;
+    float *table = malloc(sizeof *table * (size_t)n * (size_t)n);
+    if (!table)
+        return cao__fail(ctx, CAO_ERROR_OUT_OF_MEMORY,
+                         "quadric table: out of memory");
+    cao_quadric_table(n, table);
+    GLuint tex = glh_texture(GL_R16F, n, n);
+    if (tex) {
+        glTextureSubImage2D(tex, 0, 0, 0, n, n, GL_RED, GL_FLOAT, table);
+        glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
+    free(table);
+    if (!tex)
+        return cao__fail(ctx, CAO_ERROR_GL, "quadric table: creation failed");
+    ctx->quadric_tex = tex;
+    size_t bytes = glh_texel_bytes(GL_R16F) * (size_t)n * (size_t)n;
+    ctx->texture_bytes += bytes;
+    ctx->noise_bytes += bytes;
+    return CAO_OK;
+}
 
 cao_result cao__setup_curvature(cao_context *ctx)
 {
     const cao_desc *d = &ctx->desc;
-    char defines[160];
+    bool quadric = d->shape == CAO_SHAPE_QUADRIC &&
+                   (ctx->def->info.knobs & (1u << CAO_KNOB_SHAPE));
+    if (quadric && make_quadric_table(ctx) != CAO_OK)
+        return ctx->status;
+    char defines[192];
     snprintf(defines, sizeof defines,
-             "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n%s",
-             (int)d->estimator, (int)d->crease,
+             "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n"
+             "#define CAO_SHAPE %d\n%s",
+             (int)d->estimator, (int)d->crease, (int)d->shape,
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "");
     GLuint p = cao__program(ctx, ctx->def->shader, defines);
@@ -24,6 +58,6 @@ cao_result cao__setup_curvature(cao_context *ctx)
     cao__add_pass(ctx, ctx->def->info.name, CAO_PASS_AO, p,
                   d->source == CAO_SOURCE_TEXTURE ? CAO__SRC_CURVATURE
                                                   : CAO__SRC_NONE,
-                  CAO__SRC_NONE, CAO__DST_OUTPUT);
+                  quadric ? CAO__SRC_QUADRIC : CAO__SRC_NONE, CAO__DST_OUTPUT);
     return ctx->status;
 }

@@ -29,6 +29,7 @@ typedef enum cao__source {
     CAO__SRC_NOISE,     /* ctx->noise_tex */
     CAO__SRC_TEMP0,     /* ctx->temp_tex[0] */
     CAO__SRC_TEMP1,     /* ctx->temp_tex[1] */
+    CAO__SRC_QUADRIC,   /* ctx->quadric_tex: the two-curvature table */
 } cao__source;
 
 typedef enum cao__target {
@@ -95,6 +96,7 @@ struct cao_context {
     GLuint vao;
     GLuint output_tex; /* the library's own output */
     GLuint noise_tex;
+    GLuint quadric_tex; /* curv with shape=quadric only */
     GLuint temp_tex[2];
     /* Framebuffers by (colour texture, depth texture): the output, the
        scratch targets and up to a few caller outputs, each with or without
@@ -111,7 +113,8 @@ struct cao_context {
     cao__pass passes[CAO__MAX_PASSES];
     int pass_count;
     size_t texture_bytes; /* all textures the context owns */
-    size_t noise_bytes;   /* the size-independent part of texture_bytes */
+    size_t noise_bytes;   /* the size-independent part of texture_bytes
+                             (noise tile, quadric table) */
 };
 
 /* Records a creation error (first one wins: the context stays failed) and

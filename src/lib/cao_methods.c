@@ -69,9 +69,10 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                           "floor.frag", cao__setup_floor, CAO__MODEL_NONE,
                           CAO__NOISE_NONE, false, NO_DEFAULTS},
     [CAO_METHOD_CURV] = {{CAO_METHOD_CURV, "curv", CAO_FAMILY_CURVATURE,
-                          "curvature at the scale of R (ball model) + "
-                          "creases and contacts (wedge closed form)",
-                          KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE)},
+                          "curvature at the scale of R (two-curvature "
+                          "quadric) + creases and contacts (wedge closed form)",
+                          KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE) |
+                              KNOB(CAO_KNOB_SHAPE)},
                          "curv.frag", cao__setup_curvature, CAO__MODEL_BALL,
                          CAO__NOISE_NONE, false,
                          {{CAO_KNOB_TAP_STEP, CAO_TAP_STEP_AUTO},
@@ -81,6 +82,7 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
 static const char *const k_estimator_names[] = {"fit", "div", NULL};
 static const char *const k_source_names[] = {"screen", "texture", NULL};
 static const char *const k_switch_names[] = {"on", "off", NULL};
+static const char *const k_shape_names[] = {"ball", "quadric", NULL};
 
 /* Knobs: public info, where the value lives in cao_desc, its default. */
 typedef struct knob_def {
@@ -153,6 +155,12 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                          offsetof(cao_desc, crease),
                          false,
                          CAO_ON},
+    [CAO_KNOB_SHAPE] = {{"shape", "ball or quadric", 1, 2, 1, k_shape_names,
+                         NULL, 0, 0},
+                        "shape",
+                        offsetof(cao_desc, shape),
+                        false,
+                        CAO_SHAPE_QUADRIC},
 };
 
 const cao__method_def *cao__method_def_of(cao_method m)

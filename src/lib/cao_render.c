@@ -58,6 +58,7 @@ static GLuint source_texture(const cao_context *ctx, const cao_frame *f,
     case CAO__SRC_NOISE: return ctx->noise_tex;
     case CAO__SRC_TEMP0: return ctx->temp_tex[0];
     case CAO__SRC_TEMP1: return ctx->temp_tex[1];
+    case CAO__SRC_QUADRIC: return ctx->quadric_tex;
     default: return 0;
     }
 }
