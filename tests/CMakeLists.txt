@@ -48,7 +48,7 @@ function(curvao_test name)
     ENVIRONMENT "${CURVAO_TEST_ENV}")
 endfunction()
 
-foreach(t test_math test_vcurv test_reference test_gbuffer test_scene_errors
+foreach(t test_math test_closed_forms test_vcurv test_reference test_gbuffer test_scene_errors
           test_curvature_gpu test_vertex_source test_ssao test_resources
           test_stiff test_bench_metrics test_sample test_api)
   curvao_test(${t})

@@ -240,6 +240,21 @@ static bool build_bowl(const object_ctx *o)
     return true;
 }
 
+static bool build_wedge(const object_ctx *o)
+{
+    static const char *const k[] = {"size", "angle_deg", NULL};
+    float size[2], angle;
+    if (!shape_keys(o, k) ||
+        !sj_vec(o->c, o->obj, "size", o->path, true, 2, NULL, size) ||
+        !sj_number(o->c, o->obj, "angle_deg", o->path, true, 0, 0, 180, true,
+                   &angle))
+        return false;
+    if (!(size[0] > 0 && size[1] > 0))
+        return sj_fail(o->c, o->path, "size: expected positive numbers");
+    shape_wedge(o->b, size[0], size[1], glm_rad(angle));
+    return true;
+}
+
 static bool build_mesh(const object_ctx *o)
 {
     static const char *const k[] = {"path", "asset", "fit", NULL};
@@ -280,7 +295,7 @@ static const struct {
     {"plane", build_plane},   {"box", build_box},
     {"sphere", build_sphere}, {"cylinder", build_cylinder},
     {"torus", build_torus},   {"bowl", build_bowl},
-    {"mesh", build_mesh},
+    {"wedge", build_wedge},   {"mesh", build_mesh},
 };
 
 static bool parse_object(const sj_ctx *c, const cJSON *obj, int index,
@@ -320,8 +335,8 @@ static bool parse_object(const sj_ctx *c, const cJSON *obj, int index,
     char type_path[300];
     sj_join_path(type_path, sizeof type_path, path, "type");
     return sj_fail(c, type_path,
-                   "expected plane, box, sphere, cylinder, torus, bowl or "
-                   "mesh, got \"%s\"",
+                   "expected plane, box, sphere, cylinder, torus, bowl, wedge "
+                   "or mesh, got \"%s\"",
                    type);
 }
 

@@ -225,3 +225,43 @@ void shape_bowl(shape_builder *b, float radius, float depth, int segments)
     sphere_params s = {radius, -1.0, acos(c < -1 ? -1 : c)};
     grid(b, bowl_point, &s, segments, segments / 2, false);
 }
+
+/* An nu x nv grid of flat quads o + (i/nu) du + (j/nv) dv, du x dv along n. */
+static void flat_grid(shape_builder *b, const float o[3], const float du[3],
+                      const float dv[3], const float n[3], int nu, int nv)
+{
+    uint32_t base = b->mesh.vertex_count;
+    for (int j = 0; j <= nv; j++)
+        for (int i = 0; i <= nu; i++) {
+            float p[3], fu = (float)i / (float)nu, fv = (float)j / (float)nv;
+            for (int k = 0; k < 3; k++)
+                p[k] = o[k] + fu * du[k] + fv * dv[k];
+            shape_vertex(b, p, n);
+        }
+    uint32_t row = (uint32_t)nu + 1;
+    for (uint32_t j = 0; j < (uint32_t)nv; j++)
+        for (uint32_t i = 0; i < (uint32_t)nu; i++) {
+            uint32_t a = base + j * row + i, c = a + row;
+            shape_triangle(b, a, a + 1, c + 1);
+            shape_triangle(b, a, c + 1, c);
+        }
+}
+
+/* Cells per face side: vertices near the crease for per-vertex methods;
+ * the faces are flat whatever the count. */
+#define WEDGE_CELLS 8
+
+void shape_wedge(shape_builder *b, float length, float extent, float angle)
+{
+    const float ca = (float)cos((double)angle), sa = (float)sin((double)angle);
+    /* both faces reach the edge at u = 1 (floor) and u = 0 (second face)
+     * with the same z expression, so the edge vertices coincide exactly */
+    const float floor_o[3] = {-extent, 0, length / 2},
+                floor_du[3] = {extent, 0, 0}, dv[3] = {0, 0, -length},
+                floor_n[3] = {0, 1, 0};
+    flat_grid(b, floor_o, floor_du, dv, floor_n, WEDGE_CELLS, WEDGE_CELLS);
+    const float face_o[3] = {0, 0, length / 2},
+                face_du[3] = {-ca * extent, sa * extent, 0},
+                face_n[3] = {-sa, -ca, 0};
+    flat_grid(b, face_o, face_du, dv, face_n, WEDGE_CELLS, WEDGE_CELLS);
+}

@@ -25,5 +25,12 @@ void shape_torus(shape_builder *b, float major, float minor, int segments);
 /* The part of a sphere of `radius` below a cut `depth` above its lowest
  * point, which sits at the origin; normals point into the sphere (up). */
 void shape_bowl(shape_builder *b, float radius, float depth, int segments);
+/* A crease: two flat rectangular faces `length` long along the edge (the z
+ * axis, centred on the origin) and `extent` wide. The first lies on y = 0,
+ * x in [-extent, 0], normal +y; the second rises from the edge toward
+ * (-cos a, sin a, 0) at the interior opening angle a (radians, (0, pi]),
+ * normal (-sin a, -cos a, 0), into the wedge. Flat normals, no vertex shared
+ * between the faces (the edge vertices coincide exactly). */
+void shape_wedge(shape_builder *b, float length, float extent, float angle);
 
 #endif
