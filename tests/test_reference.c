@@ -5,9 +5,11 @@
  * (1 - d/(2 rho) for rays longer than the bowl), a plane alone (exactly 1), a
  * floor in front of a wall ((arccos c - c sqrt(1-c^2))/pi), the same answers
  * at scales 1e-4 and 1e4, error shrinking at least like 1/sqrt(spp),
- * adaptive sampling, determinism across seeds and thread counts, linear
- * depth and view normals of a plane against the camera's own geometry, and
- * the on-disk cache. Expected values never come from the code under test.
+ * the floor of the wedge scenes (bench/scenes/wedge_*.json) against the
+ * crease closed form (cao_occlusion_wedge, itself checked against Monte
+ * Carlo in test_closed_forms), adaptive sampling, determinism across seeds
+ * and thread counts, linear depth and view normals of a plane against the
+ * camera's own geometry, and the on-disk cache. Expected values never come from the code under test.
  *
  * What it does not: timing (see the dragon driver in the report).
  */
@@ -29,6 +31,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "curvao_math.h"
 #include "reference.h"
 #include "scene.h"
 
@@ -357,6 +360,81 @@ static void test_wall(void **state)
     scene_free(&s);
 }
 
+/* The wedge scenes: floor-face pixels (y = 0, x < 0; the edge is the z
+ * axis) at distance s = -x from the edge, from the pixel's world position
+ * (G-buffer depth along the camera ray), against 1 - wedge(s/R, beta).
+ * Pixels closer to the edge than WEDGE_MIN_C * R are left out: there the
+ * reference's ray offset (1e-4 of the camera distance, reference.c) is no
+ * longer small against s (it even crosses an overhanging face). */
+#define WEDGE_MIN_C 0.02
+
+static void test_wedge_scenes(void **state)
+{
+    (void)state;
+    static const int angles[4] = {45, 90, 120, 150};
+    const int w = 160, h = 90, border = 2;
+    for (int a = 0; a < 4; a++) {
+        char path[1024], what[64];
+        snprintf(path, sizeof path, "%s/bench/scenes/wedge_%d.json",
+                 CURVAO_SOURCE_DIR, angles[a]);
+        scene s;
+        scene_error e;
+        if (!scene_load(path, &s, &e))
+            fail_msg("scene: %s", e.msg);
+        ref_image img = render(&s, w, h, 1024, 0.0f, 17, 0, NULL);
+        const double R = (double)s.ao_radius, beta = angles[a] * PI / 180.0;
+        const double length = 12.0, extent = 6.0; /* the files' "size" */
+        err_acc acc = {0};
+        double sum_abs = 0.0, max_abs = 0.0, s_min = 1e30, s_max = 0.0,
+               max_at = 0.0;
+        int floor_px = 0;
+        for (int y = border; y < h - border; y++)
+            for (int x = border; x < w - border; x++) {
+                size_t i = (size_t)y * (size_t)w + (size_t)x;
+                double t = (double)img.depth[i];
+                if (!(t > 0.0))
+                    continue;
+                double d[3], p[3];
+                camera_ray(&s.camera, x, y, w, h, d);
+                for (int k = 0; k < 3; k++)
+                    p[k] = (double)s.camera.eye[k] + t * d[k];
+                /* the floor face, not the other face, away from its rims */
+                if (fabs(p[1]) > 1e-4 * t || p[0] >= 0.0 ||
+                    p[0] < -extent + R || fabs(p[2]) > length / 2 - R)
+                    continue;
+                double dist = -p[0];
+                if (dist < WEDGE_MIN_C * R)
+                    continue;
+                double truth = 1.0 - (double)cao_occlusion_wedge(
+                                         (float)(dist / R), (float)beta);
+                double err = (double)img.ao[i] - truth;
+                acc_add(&acc, img.ao[i], img.stderr_[i], truth);
+                sum_abs += fabs(err);
+                if (fabs(err) > max_abs) {
+                    max_abs = fabs(err);
+                    max_at = dist / R;
+                }
+                s_min = fmin(s_min, dist);
+                s_max = fmax(s_max, dist);
+                floor_px++;
+            }
+        snprintf(what, sizeof what, "wedge %d deg", angles[a]);
+        print_message("%s: %d floor px, s/R %.3f..%.2f, mean |e| %.5f, max "
+                      "|e| %.4f at s/R %.3f\n",
+                      what, floor_px, s_min / R, s_max / R, sum_abs / floor_px,
+                      max_abs, max_at);
+        /* the floor covers most of the image, from the edge out past R */
+        assert_true(floor_px > w * h / 2);
+        assert_true(s_min < 0.05 * R);
+        assert_true(s_max > 2.0 * R);
+        assert_true(sum_abs / floor_px <= 0.02);
+        assert_true(max_abs <= 0.05);
+        acc_check(&acc, what, w * h / 2);
+        ref_image_free(&img);
+        scene_free(&s);
+    }
+}
+
 /* ------------------------------------------------------------------ */
 /* scale, convergence, adaptivity, determinism                          */
 
@@ -678,6 +756,7 @@ int main(void)
         cmocka_unit_test(test_bowl_bottom),
         cmocka_unit_test(test_plane_alone_is_open),
         cmocka_unit_test(test_wall),
+        cmocka_unit_test(test_wedge_scenes),
         cmocka_unit_test(test_scale_invariance),
         cmocka_unit_test(test_error_falls_with_spp),
         cmocka_unit_test(test_adaptive),
