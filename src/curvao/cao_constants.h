@@ -49,6 +49,14 @@
    long before, and m^2, d^2 and their sums stay below FLT_MAX. */
 #define CAO_SLICE_LIMIT 1e18f
 
+/* The two-curvature table (curvao_math.h, cao_quadric_table): texture
+   coordinate s = 0.5 + atan((kR - CENTRE) / WIDTH) / pi per axis, which
+   covers the real line and crowds texels about kR = 2, where the family's
+   apex reaches R and the occlusion turns sharply; N x N texels. */
+#define CAO_QUADRIC_TABLE_CENTRE 2.0f
+#define CAO_QUADRIC_TABLE_WIDTH 0.75f
+#define CAO_QUADRIC_TABLE_N 256
+
 /* ---- Crease and contact term (curv, shaders/ao/crease.glsl) ----------- */
 
 /* A tap whose normal is within acos(CAO_CREASE_COS) of the pixel's lies on

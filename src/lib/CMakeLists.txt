@@ -17,6 +17,7 @@ curvao_check_shaders(TARGET curvao_ao_shader_check DIRS ${ao_dir} ${api_dir}
            "${ao_dir}/curv_cap.frag|CAO_ESTIMATOR=2"
            "${ao_dir}/curv_ball.frag|CAO_SOURCE_TEXTURE=1"
            "${ao_dir}/curv.frag|CAO_CREASE=2"
+           "${ao_dir}/curv.frag|CAO_SHAPE=1"
            "${ao_dir}/hbao.frag|CAO_DIRECTIONS=4,CAO_STEPS=3"
            "${ao_dir}/crytek.frag|CAO_SAMPLES=64"
            "${ao_dir}/gtao.frag|CAO_SLICES=8,CAO_STEPS=16"
@@ -36,7 +37,7 @@ target_include_directories(curvao_gl_api INTERFACE ${PROJECT_SOURCE_DIR}/src/gl)
 
 add_library(curvao_lib
   cao_context.c cao_methods.c cao_render.c cao_curv.c cao_ssao.c
-  curvao_math.c $<TARGET_OBJECTS:curvao_gl> ${embedded})
+  curvao_math.c cao_closed_forms.c $<TARGET_OBJECTS:curvao_gl> ${embedded})
 add_library(curvao::curvao ALIAS curvao_lib)
 # Nothing is embedded before every pass has been validated.
 add_dependencies(curvao_lib curvao_ao_shader_check)
