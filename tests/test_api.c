@@ -290,11 +290,17 @@ static void test_zero_desc_means_documented_defaults(void **state)
     (void)state;
     cao_desc zero = {0};
     cao_desc d = cao_desc_defaults(&zero);
-    assert_int_equal(d.method, CAO_METHOD_CURV_BALL);
+    assert_int_equal(d.method, CAO_METHOD_CURV);
     assert_true(d.radius == 1.0f && d.t_h == d.radius);
     assert_int_equal(d.estimator, CAO_ESTIMATOR_FIT);
     assert_int_equal(d.source, CAO_SOURCE_SCREEN);
-    assert_int_equal(d.tap_step, 1);
+    /* curv measures curvature at the scale of R; the other curvature
+       methods keep 1-px taps by default */
+    assert_int_equal(d.tap_step, CAO_TAP_STEP_AUTO);
+    assert_int_equal(d.crease, CAO_ON);
+    assert_int_equal(d.shape, CAO_SHAPE_BALL);
+    cao_desc b = {.method = CAO_METHOD_CURV_BALL};
+    assert_int_equal(cao_desc_defaults(&b).tap_step, 1);
     assert_int_equal(d.directions, 16); /* NVIDIA SDK 10 HBAO */
     assert_int_equal(d.steps, 8);
     assert_true(d.bias_deg == 30.0f);

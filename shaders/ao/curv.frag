@@ -24,7 +24,7 @@
 #define CAO_CREASE 1
 #endif
 #ifndef CAO_SHAPE
-#define CAO_SHAPE 2
+#define CAO_SHAPE 1
 #endif
 #if CAO_CREASE == 1
 #define CAO_CREASE_REJECT 1

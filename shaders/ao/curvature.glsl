@@ -176,25 +176,21 @@ vec3 cao_solve_fit_system(float m00, float m01, float m11, float m12, float m22,
 // frame. Each axis gives S e = -g / |dP| (unit direction e), so the fit is
 // independent of footprint and foreshortening; g is scaled by h = the
 // shortest |dP| and the eigenvalues divided by h, so no square overflows.
-cao_curv cao_curvature_fit(ivec2 p, float dc, int step)
+// The fit from the two screen axes' differences (dp, dn per axis, have:
+// the axis has a usable difference).
+cao_curv cao_curvature_fit_axes(vec3 nc, bool have0, vec3 dp0, vec3 dn0, bool have1, vec3 dp1, vec3 dn1)
 {
-    vec3 pc = cao_view_pos_at(p, dc);
-    vec3 nc = cao_normal(p);
     vec3 t1, t2;
     cao_tangent_frame(nc, t1, t2);
-
     vec2 e[2], g[2];
     float len[2];
     bool have[2];
     for (int i = 0; i < 2; ++i) {
-        vec3 dp, dn;
-        have[i] = false;
         e[i] = vec2(0.0);
         g[i] = vec2(0.0);
         len[i] = 1.0;
-        ivec2 s = i == 0 ? ivec2(step, 0) : ivec2(0, step);
-        if (cao_axis_difference(p, s, dc, pc, nc, true, dp, dn))
-            have[i] = cao_to_tangent(dp, dn, t1, t2, e[i], len[i], g[i]);
+        have[i] = (i == 0 ? have0 : have1)
+                  && cao_to_tangent(i == 0 ? dp0 : dp1, i == 0 ? dn0 : dn1, t1, t2, e[i], len[i], g[i]);
     }
     if (!have[0] && !have[1])
         return cao_curv_flat();
@@ -223,6 +219,16 @@ cao_curv cao_curvature_fit(ivec2 p, float dc, int step)
     float half_diff = 0.5 * (abc.x - abc.z);
     float radius = sqrt(half_diff * half_diff + abc.y * abc.y);
     return cao_curv((mean + radius) / h, (mean - radius) / h, true);
+}
+
+cao_curv cao_curvature_fit(ivec2 p, float dc, int step)
+{
+    vec3 pc = cao_view_pos_at(p, dc);
+    vec3 nc = cao_normal(p);
+    vec3 dp0, dn0, dp1, dn1;
+    bool have0 = cao_axis_difference(p, ivec2(step, 0), dc, pc, nc, true, dp0, dn0);
+    bool have1 = cao_axis_difference(p, ivec2(0, step), dc, pc, nc, true, dp1, dn1);
+    return cao_curvature_fit_axes(nc, have0, dp0, dn0, have1, dp1, dn1);
 }
 
 // Mean curvature from the normal curvature -(dN . dPt)/|dPt|^2 along each

@@ -4,6 +4,10 @@
  *   Given a deferred G-buffer (linear view depth and view-space normals, as
  *   GL textures you own) and the projection, writes ambient occlusion (AO,
  *   cosine-weighted visibility in [0,1], 1 = open) into a GL texture:
+ *     - CAO_METHOD_CURV (the default): curvature at the scale of R plus the
+ *       creases and contacts that curvature cannot see, each in closed form
+ *       (docs/DESIGN.md sections 2 and 10). One full-screen pass, no noise,
+ *       no blur.
  *     - CAO_METHOD_CURV_BALL / _CAP / _PAPER: per pixel, principal curvatures
  *       from the G-buffer by a least-squares fit of the shape operator, then
  *       the occlusion of the local shape in closed form (Hattori, Kubo,
@@ -20,7 +24,7 @@
  *
  * HOW TO USE
  *     cao_desc desc = {0};                  // zero = documented defaults
- *     desc.method = CAO_METHOD_CURV_BALL;
+ *     desc.method = CAO_METHOD_CURV;       // 0 would mean the same
  *     desc.radius = 0.5f;                   // AO radius R, world units
  *     desc.width = w; desc.height = h;
  *     cao_context *ao = NULL;
@@ -67,7 +71,7 @@ typedef enum cao_result {
 } cao_result;
 
 typedef enum cao_method {
-    CAO_METHOD_DEFAULT = 0, /* = CAO_METHOD_CURV_BALL */
+    CAO_METHOD_DEFAULT = 0, /* = CAO_METHOD_CURV */
     /* exact for rays of length R against the osculating sphere */
     CAO_METHOD_CURV_BALL,
     /* exact for the paper's cut sphere: T_h * kappa / 2 per slice */
@@ -104,7 +108,7 @@ typedef enum cao_curvature_source {
 
 /* The shape the curvature term of curv stands for (docs/DESIGN.md 2). */
 typedef enum cao_shape_model {
-    CAO_SHAPE_DEFAULT = 0, /* = CAO_SHAPE_QUADRIC */
+    CAO_SHAPE_DEFAULT = 0, /* = CAO_SHAPE_BALL */
     /* the osculating sphere of each normal slice, averaged over slices */
     CAO_SHAPE_BALL,
     /* the surface k1 x^2 + k2 y^2 + k1 z^2 = 2z for rays of length R,
@@ -142,7 +146,7 @@ typedef enum cao_switch {
 #define CAO_MAX_SIZE 16384 /* width and height */
 
 typedef struct cao_desc {
-    cao_method method; /* 0: CAO_METHOD_CURV_BALL */
+    cao_method method; /* 0: CAO_METHOD_CURV */
     float radius;      /* AO radius R, world units; 0: CAO_DEFAULT_RADIUS */
     int width, height; /* output size in pixels, 1..CAO_MAX_SIZE; required */
 
@@ -156,7 +160,9 @@ typedef struct cao_desc {
     int tap_step;
     /* curv: the crease and contact term; 0: CAO_ON */
     cao_switch crease;
-    /* curv: the shape of the curvature term; 0: CAO_SHAPE_QUADRIC */
+    /* curv: the shape of the curvature term; 0: CAO_SHAPE_BALL (measured:
+       the quadric table gives the same RMSE within 0.0005 on the built-in
+       scenes once creases are left to the crease term, and costs a table) */
     cao_shape_model shape;
 
     /* screen-space baselines (0 = the CAO_DEFAULT_* above) */

@@ -69,8 +69,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                           "floor.frag", cao__setup_floor, CAO__MODEL_NONE,
                           CAO__NOISE_NONE, false, NO_DEFAULTS},
     [CAO_METHOD_CURV] = {{CAO_METHOD_CURV, "curv", CAO_FAMILY_CURVATURE,
-                          "curvature at the scale of R (two-curvature "
-                          "quadric) + creases and contacts (wedge closed form)",
+                          "curvature at the scale of R (ball model) + "
+                          "creases and contacts (wedge closed form)",
                           KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE) |
                               KNOB(CAO_KNOB_SHAPE)},
                          "curv.frag", cao__setup_curvature, CAO__MODEL_BALL,
@@ -160,7 +160,7 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                         "shape",
                         offsetof(cao_desc, shape),
                         false,
-                        CAO_SHAPE_QUADRIC},
+                        CAO_SHAPE_BALL},
 };
 
 const cao__method_def *cao__method_def_of(cao_method m)
@@ -293,7 +293,7 @@ cao_desc cao_desc_defaults(const cao_desc *desc)
 {
     cao_desc d = desc ? *desc : (cao_desc){0};
     if (d.method == CAO_METHOD_DEFAULT)
-        d.method = CAO_METHOD_CURV_BALL;
+        d.method = CAO_METHOD_CURV;
     if (d.radius == 0)
         d.radius = CAO_DEFAULT_RADIUS;
     for (int k = 0; k < CAO_KNOB_COUNT_; k++)
