@@ -120,16 +120,23 @@ float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, int near_px, int far_
 {
     plane = vec4(0.0, 0.0, 0.0, -1e30);
     float contact = 0.0;
+    bool bending = false;
     ivec2 qn = p + dir * near_px;
     float dn = cao_depth(qn); // 0 outside the image
-    if (!cao_is_background(dn))
+    if (!cao_is_background(dn)) {
         contact = cao_contact_from_tap(pc, nc, cao_view_pos_at(qn, dn));
+        // The surface already turns at the near tap, gently (normal within
+        // the curvature term's range): a smooth bend, which the curvature
+        // term sees; the far tap's turn is the same bend, not a crease.
+        float cn = dot(nc, cao_normal(qn));
+        bending = cn < CAO_CREASE_BEND_COS && cn >= CAO_CREASE_COS;
+    }
     ivec2 q = p + dir * far_px;
     float dq = cao_depth(q);
     if (cao_is_background(dq))
         return contact;
     vec3 pq = cao_view_pos_at(q, dq), nq = cao_normal(q);
-    float occ = cao_wedge_from_tap(pc, nc, pq, nq);
+    float occ = bending ? -1.0 : cao_wedge_from_tap(pc, nc, pq, nq);
     if (occ >= 0.0) {
         plane = vec4(nq, dot(nq, pq));
         return max(occ, contact);

@@ -63,6 +63,11 @@
    the pixel's own (gently curved) surface, left to the curvature term;
    beyond it, on another plane. cos 20 degrees. */
 #define CAO_CREASE_COS 0.9397f
+/* A near tap whose normal has turned by more than acos(CAO_CREASE_BEND_COS)
+   (5 degrees) but less than the crease angle marks a smooth bend: its far
+   tap is no crease (the curvature term has it). Flat faces before a crease
+   turn by 0. */
+#define CAO_CREASE_BEND_COS 0.9962f
 /* The crease tap's distance along the pixel's tangent plane, as a share of
    R: a crease nearer than this is found (a tap on its far face gives the
    edge's exact distance); the wedge's occlusion beyond it is small (0.12 at

@@ -12,13 +12,15 @@ static const char *const k_default_scenes[] = {
     "bench/scenes/suzanne.json", "bench/scenes/dragon.json"};
 
 /* Presets: the first of each method is its default, shown in the sheets. */
-static const char *const k_full_methods[] = {"curv-ball",
+/* curv's ablation rows switch off one term each (docs/DESIGN.md 10). */
+static const char *const k_full_methods[] = {"curv",
+                                             "curv:crease=off",
+                                             "curv:shape=quadric",
+                                             "curv-ball",
                                              "curv-ball:est=div",
-                                             "curv-ball:step=4",
                                              "curv-ball:step=auto",
                                              "curv-ball:source=mesh",
                                              "curv-cap",
-                                             "curv-cap:step=auto",
                                              "curv-paper",
                                              "hbao",
                                              "hbao:dirs=8,steps=6",
@@ -28,7 +30,8 @@ static const char *const k_full_methods[] = {"curv-ball",
                                              "gtao",
                                              "gtao:slices=4,steps=6",
                                              "gtao:slices=1,steps=2"};
-static const char *const k_quick_methods[] = {"curv-ball",
+static const char *const k_quick_methods[] = {"curv",
+                                              "curv-ball",
                                               "curv-ball:est=div",
                                               "curv-ball:step=auto",
                                               "curv-ball:source=mesh",
@@ -38,16 +41,15 @@ static const char *const k_quick_methods[] = {"curv-ball",
                                               "crytek:samples=8",
                                               "gtao"};
 static const char *const k_sweep_methods[] = {"floor",
+                                              "curv",
                                               "curv-ball",
                                               "curv-ball:step=auto",
                                               "hbao:dirs=8,steps=6",
                                               "crytek:samples=8",
                                               "gtao"};
 static const char *const k_sheet_methods[] = {
-    "curv-ball", "curv-ball:step=auto",
-    "curv-cap",  "curv-paper",
-    "hbao",      "crytek",
-    "gtao"};
+    "curv", "curv-ball", "curv-ball:step=auto", "curv-paper",
+    "hbao", "crytek",    "gtao"};
 _Static_assert(sizeof k_sheet_methods / sizeof *k_sheet_methods ==
                    BENCH_SHEET_PANELS,
                "BENCH_SHEET_PANELS counts k_sheet_methods");
