@@ -12,9 +12,9 @@
 // the AO being blurred). Fixed bindings keep the C side free of lookups.
 layout(binding = 0) uniform sampler2D u_depth;  // R32F linear view depth
 layout(binding = 1) uniform sampler2D u_normal; // RGBA16F normal in .xyz
-uniform vec4 u_proj;        // projection (P[0][0], P[1][1], P[2][0], P[2][1])
-uniform ivec2 u_size;       // G-buffer size in pixels
-uniform float u_radius;     // AO radius R, world units
+uniform vec4 u_proj;    // projection (P[0][0], P[1][1], P[2][0], P[2][1])
+uniform ivec2 u_size;   // G-buffer size in pixels
+uniform float u_radius; // AO radius R, world units
 
 layout(location = 0) out vec4 o_color;
 

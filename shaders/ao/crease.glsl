@@ -49,7 +49,8 @@ float cao_occlusion_wedge_cs(float c, float cg, float sg)
     if (!(q2 > 0.0))
         return 0.0;
     float q = sqrt(q2);
-    float o = (cao_segment(min(c, 1.0)) - cg * q2 * cao_segment(c * cg / q)) / CAO_PI_F;
+    float o = (cao_segment(min(c, 1.0)) - cg * q2 * cao_segment(c * cg / q)) /
+              CAO_PI_F;
     return clamp(o, 0.0, 1.0);
 }
 
@@ -89,17 +90,18 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
     // the wall's foot, the tap on the wall). Elsewhere the tap's plane is
     // no face of a crease - a sphere's tangent plane meets the floor beyond
     // the tap - and extrapolating it would darken what it does not reach.
-    if (!(s >= -CAO_CREASE_SLACK_R * u_radius && s <= along + CAO_CREASE_SLACK_R * u_radius))
+    if (!(s >= -CAO_CREASE_SLACK_R * u_radius &&
+          s <= along + CAO_CREASE_SLACK_R * u_radius))
         return -1.0;
     return cao_occlusion_wedge_cs(max(s, 0.0) / u_radius, cg, sg);
 }
 
 // Contact: a tap on another surface (no crease between it and the pixel)
 // is not extrapolated - an object's tangent plane reaches far past the
-// object - but read as a horizon, as GTAO reads its samples: a point at elevation h above the pixel's plane within reach
-// blocks the directions below h across the quarter of azimuths the tap
-// stands for, a cosine-weighted share sin^2(h) / 4 (rays are R long: only
-// points nearer than R count).
+// object - but read as a horizon, as GTAO reads its samples: a point at
+// elevation h above the pixel's plane within reach blocks the directions below
+// h across the quarter of azimuths the tap stands for, a cosine-weighted share
+// sin^2(h) / 4 (rays are R long: only points nearer than R count).
 float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
 {
     vec3 v = pq - pc;
@@ -116,7 +118,8 @@ float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
 // occluder nearer than the far tap's reach, which rays of length R meet
 // first. Returns the occlusion; plane receives the crease's plane (w =
 // -1e30 for contacts, which never merge).
-float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, int near_px, int far_px, out vec4 plane)
+float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, int near_px,
+                     int far_px, out vec4 plane)
 {
     plane = vec4(0.0, 0.0, 0.0, -1e30);
     float contact = 0.0;
@@ -146,7 +149,8 @@ float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, int near_px, int far_
 
 bool cao_same_plane(vec4 a, vec4 b)
 {
-    return dot(a.xyz, b.xyz) > CAO_CREASE_SAME_PLANE_COS && abs(a.w - b.w) < CAO_CREASE_SAME_PLANE_R * u_radius;
+    return dot(a.xyz, b.xyz) > CAO_CREASE_SAME_PLANE_COS &&
+           abs(a.w - b.w) < CAO_CREASE_SAME_PLANE_R * u_radius;
 }
 
 // Pixels along each screen axis from the pixel to where its tangent plane
@@ -157,10 +161,13 @@ ivec2 cao_crease_tap_distance(ivec2 p, vec3 pc, vec3 nc)
 {
     ivec2 px;
     for (int a = 0; a < 2; ++a) {
-        vec3 ray = cao_view_pos(vec2(p) + 0.5 + (a == 0 ? vec2(1.0, 0.0) : vec2(0.0, 1.0)), 1.0);
-        float t = dot(nc, pc) / dot(nc, ray); // the plane through pc along that ray
+        vec3 ray = cao_view_pos(
+            vec2(p) + 0.5 + (a == 0 ? vec2(1.0, 0.0) : vec2(0.0, 1.0)), 1.0);
+        float t =
+            dot(nc, pc) / dot(nc, ray); // the plane through pc along that ray
         float len = t > 0.0 ? length(ray * t - pc) : 0.0;
-        float n = len > 0.0 ? CAO_CREASE_FAR * u_radius / len : float(CAO_CREASE_MAX_PX);
+        float n = len > 0.0 ? CAO_CREASE_FAR * u_radius / len
+                            : float(CAO_CREASE_MAX_PX);
         px[a] = int(clamp(n, 1.0, float(CAO_CREASE_MAX_PX)) + 0.5);
     }
     return px;
@@ -174,16 +181,20 @@ float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, int near_px, ivec2 far_px)
 {
     vec4 planes[4] = vec4[4](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
     float occs[4] = float[4](0.0, 0.0, 0.0, 0.0);
-    const ivec2 dirs[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
+    const ivec2 dirs[4] =
+        ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
     for (int i = 0; i < 4; ++i)
-        occs[i] = cao_crease_tap(p, dirs[i], pc, nc, near_px, i < 2 ? far_px.x : far_px.y, planes[i]);
+        occs[i] = cao_crease_tap(p, dirs[i], pc, nc, near_px,
+                                 i < 2 ? far_px.x : far_px.y, planes[i]);
     for (int i = 1; i < CAO_MERGE_N; ++i) {
         for (int j = 0; j < i; ++j) {
-            if (occs[i] > 0.0 && occs[j] > 0.0 && cao_same_plane(planes[i], planes[j])) {
+            if (occs[i] > 0.0 && occs[j] > 0.0 &&
+                cao_same_plane(planes[i], planes[j])) {
                 occs[j] = max(occs[i], occs[j]);
                 occs[i] = 0.0;
             }
         }
     }
-    return 1.0 - (1.0 - occs[0]) * (1.0 - occs[1]) * (1.0 - occs[2]) * (1.0 - occs[3]);
+    return 1.0 - (1.0 - occs[0]) * (1.0 - occs[1]) * (1.0 - occs[2]) *
+                     (1.0 - occs[3]);
 }

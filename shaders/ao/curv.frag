@@ -47,7 +47,9 @@ float cao_occlusion_quadric(float k1, float k2)
     vec2 kr = vec2(k1, k2) * u_radius;
     if (any(isnan(kr)))
         return 0.0;
-    vec2 s = 0.5 + atan((kr - CAO_QUADRIC_TABLE_CENTRE) / CAO_QUADRIC_TABLE_WIDTH) / CAO_PI_F;
+    vec2 s =
+        0.5 + atan((kr - CAO_QUADRIC_TABLE_CENTRE) / CAO_QUADRIC_TABLE_WIDTH) /
+                  CAO_PI_F;
     return clamp(texture(u_quadric, s).r, 0.0, 1.0);
 }
 #endif
@@ -69,7 +71,8 @@ void main()
 #endif
 #if CAO_CREASE == 1
     vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
-    float oc = cao_crease_occlusion(p, pc, nc, step, cao_crease_tap_distance(p, pc, nc));
+    float oc = cao_crease_occlusion(p, pc, nc, step,
+                                    cao_crease_tap_distance(p, pc, nc));
     occ = 1.0 - (1.0 - occ) * (1.0 - oc);
 #endif
     cao_write_ao(1.0 - occ);

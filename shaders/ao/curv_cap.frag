@@ -2,13 +2,13 @@
 //
 // Cap model: the paper's sphere cut at depth T_h (section 3, figure 3),
 // solved exactly: kappa T_h / 2 per normal slice, averaged over slices
-// (docs/DESIGN.md 2). Departs from the paper's eq. (5), which is not this share.
-// Curvature per pixel by CAO_ESTIMATOR, or read from the caller's texture
-// with CAO_SOURCE_TEXTURE (curvature.glsl). Background pixels:
-// AO = 1 and no taps. Invalid curvature (no usable neighbour) is flat: AO = 1.
-// The library prepends #version and the #defines and expands the includes
-// (one level), as cmake/check_shader.cmake does to validate it.
-// C oracle: cao_oracle_ao() in src/curvao_math.c.
+// (docs/DESIGN.md 2). Departs from the paper's eq. (5), which is not this
+// share. Curvature per pixel by CAO_ESTIMATOR, or read from the caller's
+// texture with CAO_SOURCE_TEXTURE (curvature.glsl). Background pixels: AO = 1
+// and no taps. Invalid curvature (no usable neighbour) is flat: AO = 1. The
+// library prepends #version and the #defines and expands the includes (one
+// level), as cmake/check_shader.cmake does to validate it. C oracle:
+// cao_oracle_ao() in src/curvao_math.c.
 
 #include "common.glsl"
 #include "curvature.glsl"

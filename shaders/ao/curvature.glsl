@@ -36,7 +36,8 @@
 #define CAO_ESTIMATOR 1
 #endif
 
-uniform int u_tap_step; // tap distance in pixels; -1: auto (below); else < 1 is 1
+uniform int
+    u_tap_step; // tap distance in pixels; -1: auto (below); else < 1 is 1
 
 // u_tap_step = -1 (CAO_TAP_STEP_AUTO): taps a quarter of R projected at the
 // pixel's depth apart (curvature at the scale of the AO, docs/DESIGN.md 3),
@@ -53,7 +54,7 @@ int cao_tap_step(float d)
         return 1;
     return int(min(px, float(CAO_AUTO_TAP_MAX)) + 0.5);
 }
-uniform float u_t_h;    // the paper's threshold T_h, world units
+uniform float u_t_h; // the paper's threshold T_h, world units
 #ifdef CAO_SOURCE_TEXTURE
 layout(binding = 2) uniform sampler2D u_curvature; // RG32F kappa1, kappa2
 #endif
@@ -113,8 +114,8 @@ bool cao_fit_tap_usable(ivec2 q, float dc, vec3 nc, out float dq)
 // centre's surface. central: P+ - P- if both qualify, else one-sided toward
 // the one that does (fit). !central: forward P+ - Pc, else backward Pc - P-
 // (div; the backward tap is read only when needed).
-bool cao_axis_difference(ivec2 p, ivec2 s, float dc, vec3 pc, vec3 nc, bool central,
-                         out vec3 dp, out vec3 dn)
+bool cao_axis_difference(ivec2 p, ivec2 s, float dc, vec3 pc, vec3 nc,
+                         bool central, out vec3 dp, out vec3 dn)
 {
     float dplus, dminus = 0.0;
     bool ok_plus = cao_fit_tap_usable(p + s, dc, nc, dplus);
@@ -136,7 +137,8 @@ bool cao_axis_difference(ivec2 p, ivec2 s, float dc, vec3 pc, vec3 nc, bool cent
 }
 
 // Tangent-plane components: unit direction e and length of dP, and dN as g.
-bool cao_to_tangent(vec3 dp, vec3 dn, vec3 t1, vec3 t2, out vec2 e, out float len, out vec2 g)
+bool cao_to_tangent(vec3 dp, vec3 dn, vec3 t1, vec3 t2, out vec2 e,
+                    out float len, out vec2 g)
 {
     float px = dot(dp, t1), py = dot(dp, t2);
     len = sqrt(px * px + py * py);
@@ -154,7 +156,8 @@ bool cao_to_tangent(vec3 dp, vec3 dn, vec3 t1, vec3 t2, out vec2 e, out float le
 // c^2) is frame-invariant, so with one usable axis the curvature across it
 // is 0 (flat) in any frame - lambda I made false concavities on silhouettes.
 // lambda > 0 keeps it positive definite.
-vec3 cao_solve_fit_system(float m00, float m01, float m11, float m12, float m22, vec3 r)
+vec3 cao_solve_fit_system(float m00, float m01, float m11, float m12, float m22,
+                          vec3 r)
 {
     float lambda = CAO_FIT_REG * (m00 + m11 + m22) + CAO_FIT_REG_FLOOR;
     m00 += lambda;
@@ -169,7 +172,8 @@ vec3 cao_solve_fit_system(float m00, float m01, float m11, float m12, float m22,
     float det = m00 * c00 + m01 * c01;
     return vec3(c00 * r.x + c01 * r.y + c02 * r.z,
                 c01 * r.x + c11 * r.y + c12 * r.z,
-                c02 * r.x + c12 * r.y + c22 * r.z) / det;
+                c02 * r.x + c12 * r.y + c22 * r.z) /
+           det;
 }
 
 // Least-squares shape operator S = [[a,b],[b,c]], dN = -S dP in the tangent
@@ -178,7 +182,8 @@ vec3 cao_solve_fit_system(float m00, float m01, float m11, float m12, float m22,
 // shortest |dP| and the eigenvalues divided by h, so no square overflows.
 // The fit from the two screen axes' differences (dp, dn per axis, have:
 // the axis has a usable difference).
-cao_curv cao_curvature_fit_axes(vec3 nc, bool have0, vec3 dp0, vec3 dn0, bool have1, vec3 dp1, vec3 dn1)
+cao_curv cao_curvature_fit_axes(vec3 nc, bool have0, vec3 dp0, vec3 dn0,
+                                bool have1, vec3 dp1, vec3 dn1)
 {
     vec3 t1, t2;
     cao_tangent_frame(nc, t1, t2);
@@ -189,12 +194,14 @@ cao_curv cao_curvature_fit_axes(vec3 nc, bool have0, vec3 dp0, vec3 dn0, bool ha
         e[i] = vec2(0.0);
         g[i] = vec2(0.0);
         len[i] = 1.0;
-        have[i] = (i == 0 ? have0 : have1)
-                  && cao_to_tangent(i == 0 ? dp0 : dp1, i == 0 ? dn0 : dn1, t1, t2, e[i], len[i], g[i]);
+        have[i] = (i == 0 ? have0 : have1) &&
+                  cao_to_tangent(i == 0 ? dp0 : dp1, i == 0 ? dn0 : dn1, t1, t2,
+                                 e[i], len[i], g[i]);
     }
     if (!have[0] && !have[1])
         return cao_curv_flat();
-    float h = have[0] && have[1] ? min(len[0], len[1]) : (have[0] ? len[0] : len[1]);
+    float h =
+        have[0] && have[1] ? min(len[0], len[1]) : (have[0] ? len[0] : len[1]);
 
     float m00 = 0.0, m01 = 0.0, m11 = 0.0, m12 = 0.0, m22 = 0.0;
     vec3 r = vec3(0.0);
@@ -226,8 +233,10 @@ cao_curv cao_curvature_fit(ivec2 p, float dc, int step)
     vec3 pc = cao_view_pos_at(p, dc);
     vec3 nc = cao_normal(p);
     vec3 dp0, dn0, dp1, dn1;
-    bool have0 = cao_axis_difference(p, ivec2(step, 0), dc, pc, nc, true, dp0, dn0);
-    bool have1 = cao_axis_difference(p, ivec2(0, step), dc, pc, nc, true, dp1, dn1);
+    bool have0 =
+        cao_axis_difference(p, ivec2(step, 0), dc, pc, nc, true, dp0, dn0);
+    bool have1 =
+        cao_axis_difference(p, ivec2(0, step), dc, pc, nc, true, dp1, dn1);
     return cao_curvature_fit_axes(nc, have0, dp0, dn0, have1, dp1, dn1);
 }
 
@@ -247,8 +256,8 @@ cao_curv cao_curvature_div(ivec2 p, float dc, int step)
         vec2 e, g;
         float len;
         ivec2 s = i == 0 ? ivec2(step, 0) : ivec2(0, step);
-        if (cao_axis_difference(p, s, dc, pc, nc, false, dp, dn)
-            && cao_to_tangent(dp, dn, t1, t2, e, len, g)) {
+        if (cao_axis_difference(p, s, dc, pc, nc, false, dp, dn) &&
+            cao_to_tangent(dp, dn, t1, t2, e, len, g)) {
             sum -= (g.x * e.x + g.y * e.y) / len;
             count += 1;
         }
@@ -300,7 +309,9 @@ float cao_t_minus_sin(float t)
 {
     if (t < 0.5) {
         float t2 = t * t;
-        return t * t2 * (1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0 - t2 * (1.0 / 362880.0))));
+        return t * t2 *
+               (1.0 / 6.0 - t2 * (1.0 / 120.0 -
+                                  t2 * (1.0 / 5040.0 - t2 * (1.0 / 362880.0))));
     }
     return t - sin(t);
 }
@@ -311,7 +322,10 @@ float cao_one_minus_cos_sq_integral(float t)
 {
     if (t < 0.5) {
         float t2 = t * t;
-        return t2 * t2 * t * (1.0 / 20.0 - t2 * (1.0 / 168.0 - t2 * (1.0 / 2880.0 - t2 * (17.0 / 1330560.0))));
+        return t2 * t2 * t *
+               (1.0 / 20.0 -
+                t2 * (1.0 / 168.0 -
+                      t2 * (1.0 / 2880.0 - t2 * (17.0 / 1330560.0))));
     }
     return 1.5 * t - 2.0 * sin(t) + 0.25 * sin(2.0 * t);
 }
@@ -322,9 +336,10 @@ float cao_one_minus_cos_sq_integral(float t)
 // On [u_a,u_b] the integrand is written about its far end, x = x_b + d w,
 // x_b = x(u_b) in [0,1], w = cos u - cos u_b = -c_b (1 - cos v) + s_b sin v,
 // v = u_b - u in [0,D], D = u_b - u_a:
-//   int x   = x_b D + d J1,                   J1 = s_b (1 - cos D) - c_b (D - sin D)
-//   int x^2 = x_b^2 D + 2 x_b d J1 + d^2 J2,  J2 = c_b^2 int(1-cos v)^2
-//                                               - c_b s_b (1-cos D)^2 + s_b^2 (2D - sin 2D)/4
+//   int x   = x_b D + d J1,                   J1 = s_b (1 - cos D) - c_b (D -
+//   sin D) int x^2 = x_b^2 D + 2 x_b d J1 + d^2 J2,  J2 = c_b^2 int(1-cos v)^2
+//                                               - c_b s_b (1-cos D)^2 + s_b^2
+//                                               (2D - sin 2D)/4
 // - the textbook antiderivatives without their cancellation (error ~ eps d^2).
 float cao_slice_average(float x1, float x2, int power)
 {
@@ -340,14 +355,16 @@ float cao_slice_average(float x1, float x2, int power)
     float ua = acos(ca), ub = acos(cb);
     float sb = sqrt(max(1.0 - cb * cb, 0.0));
     float du = max(ub - ua, 0.0);
-    float xb = clamp(lo, 0.0, 1.0); // x(u_b): 0 where x crosses 0, else x(pi) = lo
+    float xb =
+        clamp(lo, 0.0, 1.0); // x(u_b): 0 where x crosses 0, else x(pi) = lo
     float half_sin = sin(0.5 * du);
     float one_minus_cos = 2.0 * half_sin * half_sin;
     float j1 = sb * one_minus_cos - cb * cao_t_minus_sin(du);
     float integral;
     if (power == 2) {
-        float j2 = cb * cb * cao_one_minus_cos_sq_integral(du) - cb * sb * one_minus_cos * one_minus_cos
-                   + 0.25 * sb * sb * cao_t_minus_sin(2.0 * du);
+        float j2 = cb * cb * cao_one_minus_cos_sq_integral(du) -
+                   cb * sb * one_minus_cos * one_minus_cos +
+                   0.25 * sb * sb * cao_t_minus_sin(2.0 * du);
         integral = xb * xb * du + 2.0 * xb * d * j1 + d * d * j2;
     } else {
         integral = xb * du + d * j1;
@@ -359,13 +376,15 @@ float cao_slice_average(float x1, float x2, int power)
 
 float cao_occlusion_ball_1d(float k, float radius)
 {
-    float f = clamp(cao_scaled_curvature(k, 0.5 * cao_sanitize_length(radius)), 0.0, 1.0);
+    float f = clamp(cao_scaled_curvature(k, 0.5 * cao_sanitize_length(radius)),
+                    0.0, 1.0);
     return f * f;
 }
 
 float cao_occlusion_cap_1d(float k, float t_h)
 {
-    return clamp(cao_scaled_curvature(k, 0.5 * cao_sanitize_length(t_h)), 0.0, 1.0);
+    return clamp(cao_scaled_curvature(k, 0.5 * cao_sanitize_length(t_h)), 0.0,
+                 1.0);
 }
 
 // Ball: rays of length R against the osculating sphere of every normal
@@ -375,7 +394,8 @@ float cao_occlusion_ball(float k1, float k2, float radius)
     if (isnan(k1) || isnan(k2))
         return 0.0;
     float s = 0.5 * cao_sanitize_length(radius);
-    return cao_slice_average(cao_scaled_curvature(k1, s), cao_scaled_curvature(k2, s), 2);
+    return cao_slice_average(cao_scaled_curvature(k1, s),
+                             cao_scaled_curvature(k2, s), 2);
 }
 
 // Cap: the paper's cut sphere, solved exactly: kappa T_h / 2 per slice.
@@ -384,7 +404,8 @@ float cao_occlusion_cap(float k1, float k2, float t_h)
     if (isnan(k1) || isnan(k2))
         return 0.0;
     float s = 0.5 * cao_sanitize_length(t_h);
-    return cao_slice_average(cao_scaled_curvature(k1, s), cao_scaled_curvature(k2, s), 1);
+    return cao_slice_average(cao_scaled_curvature(k1, s),
+                             cao_scaled_curvature(k2, s), 1);
 }
 
 // Paper, eq. (2) with a = T_h and r = 1/kappa, x = kappa T_h:

@@ -65,8 +65,8 @@ float horizon_cos(ivec2 p, vec3 P, vec3 V, vec2 dir, float radius_px,
     vec2 centre = vec2(p) + 0.5;
     for (int s = 0; s < CAO_STEPS; s++) {
         // From 1 px (never the pixel itself) out to the radius.
-        float t = 1.0 + (radius_px - 1.0) * (float(s) + jitter) /
-                            float(CAO_STEPS);
+        float t =
+            1.0 + (radius_px - 1.0) * (float(s) + jitter) / float(CAO_STEPS);
         ivec2 q = ivec2(floor(centre + dir * t));
         float dq = cao_depth(q);
         if (cao_is_background(dq))
@@ -107,10 +107,10 @@ vec2 slice_visibility(ivec2 p, vec3 P, vec3 N, vec3 V, vec2 dir,
     float cos_n = clamp(dot(np, V) / np_len, -1.0, 1.0);
     float n = (dot(np, ortho) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
     // Each side starts at its hemisphere boundary, n +- pi/2.
-    float c2 = horizon_cos(p, P, V, dir, radius_px, jitter,
-                           cos(n + CAO_HALF_PI));
-    float c1 = horizon_cos(p, P, V, -dir, radius_px, jitter,
-                           cos(n - CAO_HALF_PI));
+    float c2 =
+        horizon_cos(p, P, V, dir, radius_px, jitter, cos(n + CAO_HALF_PI));
+    float c1 =
+        horizon_cos(p, P, V, -dir, radius_px, jitter, cos(n - CAO_HALF_PI));
     float h1 = -acos(clamp(c1, -1.0, 1.0));
     float h2 = acos(clamp(c2, -1.0, 1.0));
     h1 = n + max(h1 - n, -CAO_HALF_PI);

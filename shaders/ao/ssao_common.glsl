@@ -15,7 +15,6 @@
 // 9-tap blur cannot remove. (HBAO+ interleaves a 4x4 pattern too.) The size,
 // CAO_NOISE_SIZE, is in cao_constants.h, read by the C side that fills it.
 
-
 layout(binding = 2) uniform sampler2D u_noise;
 
 vec4 cao_noise(ivec2 p)

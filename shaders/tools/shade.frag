@@ -29,5 +29,6 @@ void main()
     ao = texelFetch(u_ao, p, 0).r;
 #endif
     vec3 albedo = texelFetch(u_albedo, p, 0).rgb;
-    o_color = vec4(albedo * (SHADE_AMBIENT + (1.0 - SHADE_AMBIENT) * lambert) * ao, 1.0);
+    o_color = vec4(
+        albedo * (SHADE_AMBIENT + (1.0 - SHADE_AMBIENT) * lambert) * ao, 1.0);
 }
