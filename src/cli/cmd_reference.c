@@ -109,8 +109,8 @@ int cli_cmd_reference(int argc, char **argv)
     if (ok) {
         ok = util_make_dirs(out, err, sizeof err) &&
              ref_write_dir(&img, out, err, sizeof err) &&
-             img_write_in(out, "ao.png", img.width, img.height, 1, img.ao,
-                             err, sizeof err);
+             img_write_in(out, "ao.png", img.width, img.height, 1, img.ao, err,
+                          sizeof err);
         if (!d.quiet)
             fprintf(stderr, "reference %s: cache key %s%s\n", scene_path,
                     st.cache_key, st.from_cache ? " (from cache)" : "");

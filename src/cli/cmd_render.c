@@ -152,8 +152,9 @@ static bool read_gbuffer(const pipe_view *v, render_images *im)
 }
 
 /* AO through the library; the AO texture stays alive for shading. */
-static bool run_library(const render_opts *o, const scene *s, const pipe_view *v,
-                        const ctx *c, render_images *im, char *err, size_t n)
+static bool run_library(const render_opts *o, const scene *s,
+                        const pipe_view *v, const ctx *c, render_images *im,
+                        char *err, size_t n)
 {
     cao_context *ao = NULL;
     if (pipe_create_ao(&o->method, s, v, c, &ao) != CAO_OK) {
@@ -264,7 +265,7 @@ static int render(const render_opts *o, const scene *s)
     render_images im = {o->width, o->height, NULL, NULL,
                         NULL,     NULL,      NULL, NULL};
     bool ok = pipe_view_create(s, o->width, o->height, true, smooth, &v, err,
-                              sizeof err);
+                               sizeof err);
     if (ok) {
         if (!o->has_method) {
             im.shaded = alloc_px(&im, 3);

@@ -276,7 +276,7 @@ typedef struct cao_knob_info {
 
 typedef struct cao_method_info {
     cao_method method;
-    const char *name;    /* "curv-ball" */
+    const char *name; /* "curv-ball" */
     cao_family family;
     const char *summary; /* one line */
     uint32_t knobs;      /* bit (1u << cao_knob) for each knob it reads */

@@ -3,8 +3,8 @@
  *
  * WHAT IT DOES
  *   The same algorithm, with the same constants and in the same float
- *   arithmetic, as shaders/ao/curvature.glsl (+ common.glsl), so that GPU output
- *   can be compared with it pixel by pixel (within 1e-3):
+ *   arithmetic, as shaders/ao/curvature.glsl (+ common.glsl), so that GPU
+ * output can be compared with it pixel by pixel (within 1e-3):
  *     - cao_curvature_at: principal curvatures kappa1 >= kappa2 of the surface
  *       seen through a pixel, from linear depth and view-space normals, by the
  *       5-tap shape-operator fit or the 3-tap normal-divergence estimate;

@@ -96,8 +96,8 @@ GLuint glh_program(glh_shader_find find, const char *vert_file,
         compile_stage(find, GL_VERTEX_SHADER, vert_file, defines, err, errlen);
     if (!vs)
         return 0;
-    GLuint fs =
-        compile_stage(find, GL_FRAGMENT_SHADER, frag_file, defines, err, errlen);
+    GLuint fs = compile_stage(find, GL_FRAGMENT_SHADER, frag_file, defines, err,
+                              errlen);
     if (!fs) {
         glDeleteShader(vs);
         return 0;

@@ -40,9 +40,8 @@ GLuint cao__program(cao_context *ctx, const char *frag_file,
         return 0;
     }
     char err[2048];
-    GLuint p =
-        glh_program(cao__shader_find, "fullscreen.vert", frag_file, defines,
-                    err, sizeof err);
+    GLuint p = glh_program(cao__shader_find, "fullscreen.vert", frag_file,
+                           defines, err, sizeof err);
     if (!p) {
         cao__fail(ctx, CAO_ERROR_SHADER, "%s", err);
         return 0;
@@ -69,8 +68,12 @@ bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
         return cao__fail(ctx, CAO_ERROR_INVALID_ARGUMENT, "too many passes"),
                false;
     ctx->passes[ctx->pass_count++] =
-        (cao__pass){name,   kind,   program,
-                    unit2,  unit3,  target,
+        (cao__pass){name,
+                    kind,
+                    program,
+                    unit2,
+                    unit3,
+                    target,
                     glGetUniformLocation(program, "u_proj")};
     set_size_uniform(ctx, program);
     return true;
@@ -254,4 +257,3 @@ cao_result cao_get_resources(const cao_context *ctx, cao_resources *out)
     out->blur_targets = (ctx->temp_tex[0] != 0) + (ctx->temp_tex[1] != 0);
     return ctx->status;
 }
-

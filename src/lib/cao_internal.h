@@ -89,8 +89,8 @@ typedef struct cao__pass {
 
 struct cao_context {
     const cao__method_def *def; /* the method's row of the table */
-    cao_desc desc;     /* defaults filled in */
-    cao_result status; /* CAO_OK unless creation failed */
+    cao_desc desc;              /* defaults filled in */
+    cao_result status;          /* CAO_OK unless creation failed */
     char error[1024];
 
     GLuint vao;

@@ -13,7 +13,13 @@
 #include <string.h>
 
 #define KNOB(k) (1u << (k))
-#define NO_DEFAULTS {{CAO_KNOB_COUNT_, 0}, {CAO_KNOB_COUNT_, 0}}
+#define NO_DEFAULTS                                                            \
+    {                                                                          \
+        {CAO_KNOB_COUNT_, 0},                                                  \
+        {                                                                      \
+            CAO_KNOB_COUNT_, 0                                                 \
+        }                                                                      \
+    }
 #define CURV_KNOBS                                                             \
     (KNOB(CAO_KNOB_ESTIMATOR) | KNOB(CAO_KNOB_SOURCE) | KNOB(CAO_KNOB_T_H) |   \
      KNOB(CAO_KNOB_TAP_STEP))
@@ -24,57 +30,87 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                                "osculating sphere, rays of length R: "
                                "(kappa R / 2)^2 per slice",
                                CURV_KNOBS},
-                              "curv_ball.frag", cao__setup_curvature,
-                              CAO__MODEL_BALL, CAO__NOISE_NONE, false, NO_DEFAULTS},
+                              "curv_ball.frag",
+                              cao__setup_curvature,
+                              CAO__MODEL_BALL,
+                              CAO__NOISE_NONE,
+                              false,
+                              NO_DEFAULTS},
     [CAO_METHOD_CURV_CAP] = {{CAO_METHOD_CURV_CAP, "curv-cap",
                               CAO_FAMILY_CURVATURE,
                               "the paper's cut sphere, exact: kappa T_h / 2 "
                               "per slice",
                               CURV_KNOBS},
-                             "curv_cap.frag", cao__setup_curvature,
-                             CAO__MODEL_CAP, CAO__NOISE_NONE, false, NO_DEFAULTS},
+                             "curv_cap.frag",
+                             cao__setup_curvature,
+                             CAO__MODEL_CAP,
+                             CAO__NOISE_NONE,
+                             false,
+                             NO_DEFAULTS},
     [CAO_METHOD_CURV_PAPER] = {{CAO_METHOD_CURV_PAPER, "curv-paper",
                                 CAO_FAMILY_CURVATURE,
                                 "the paper's eq. (2)+(5) as printed, clamped",
                                 CURV_KNOBS},
-                               "curv_paper.frag", cao__setup_curvature,
-                               CAO__MODEL_PAPER, CAO__NOISE_NONE, false, NO_DEFAULTS},
+                               "curv_paper.frag",
+                               cao__setup_curvature,
+                               CAO__MODEL_PAPER,
+                               CAO__NOISE_NONE,
+                               false,
+                               NO_DEFAULTS},
     [CAO_METHOD_HBAO] = {{CAO_METHOD_HBAO, "hbao", CAO_FAMILY_SSAO,
                           "Bavoil/Sainz horizon-based AO + bilateral blur",
                           KNOB(CAO_KNOB_DIRECTIONS) | KNOB(CAO_KNOB_STEPS) |
                               KNOB(CAO_KNOB_BIAS_DEG) |
                               KNOB(CAO_KNOB_BLUR_RADIUS) | KNOB(CAO_KNOB_SEED)},
-                         "hbao.frag", cao__setup_ssao, CAO__MODEL_NONE,
-                         CAO__NOISE_ROTATION_DIRECTIONS, true,
+                         "hbao.frag",
+                         cao__setup_ssao,
+                         CAO__MODEL_NONE,
+                         CAO__NOISE_ROTATION_DIRECTIONS,
+                         true,
                          {{CAO_KNOB_STEPS, CAO_DEFAULT_HBAO_STEPS},
                           {CAO_KNOB_COUNT_, 0}}},
     [CAO_METHOD_CRYTEK] = {{CAO_METHOD_CRYTEK, "crytek", CAO_FAMILY_SSAO,
                             "Mittring 2007 sphere-sampling SSAO + blur",
-                            KNOB(CAO_KNOB_SAMPLES) | KNOB(CAO_KNOB_BLUR_RADIUS) |
+                            KNOB(CAO_KNOB_SAMPLES) |
+                                KNOB(CAO_KNOB_BLUR_RADIUS) |
                                 KNOB(CAO_KNOB_SEED)},
-                           "crytek.frag", cao__setup_ssao, CAO__MODEL_NONE,
-                           CAO__NOISE_PLANES, true, NO_DEFAULTS},
+                           "crytek.frag",
+                           cao__setup_ssao,
+                           CAO__MODEL_NONE,
+                           CAO__NOISE_PLANES,
+                           true,
+                           NO_DEFAULTS},
     [CAO_METHOD_GTAO] = {{CAO_METHOD_GTAO, "gtao", CAO_FAMILY_SSAO,
                           "Jimenez et al. 2016 ground-truth-based AO",
                           KNOB(CAO_KNOB_SLICES) | KNOB(CAO_KNOB_STEPS) |
                               KNOB(CAO_KNOB_SEED)},
-                         "gtao.frag", cao__setup_ssao, CAO__MODEL_NONE,
-                         CAO__NOISE_ROTATION_SLICES, false,
+                         "gtao.frag",
+                         cao__setup_ssao,
+                         CAO__MODEL_NONE,
+                         CAO__NOISE_ROTATION_SLICES,
+                         false,
                          {{CAO_KNOB_STEPS, CAO_DEFAULT_GTAO_STEPS},
                           {CAO_KNOB_COUNT_, 0}}},
     [CAO_METHOD_FLOOR] = {{CAO_METHOD_FLOOR, "floor", CAO_FAMILY_FLOOR,
                            "not AO: reads the G-buffer once, writes 1 (the "
                            "cost floor)",
                            0},
-                          "floor.frag", cao__setup_floor, CAO__MODEL_NONE,
-                          CAO__NOISE_NONE, false, NO_DEFAULTS},
+                          "floor.frag",
+                          cao__setup_floor,
+                          CAO__MODEL_NONE,
+                          CAO__NOISE_NONE,
+                          false,
+                          NO_DEFAULTS},
     [CAO_METHOD_CURV] = {{CAO_METHOD_CURV, "curv", CAO_FAMILY_CURVATURE,
                           "curvature at the scale of R (ball model) + "
                           "creases and contacts (wedge closed form)",
                           KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE) |
                               KNOB(CAO_KNOB_SHAPE)},
-                         "curv.frag", cao__setup_curvature, CAO__MODEL_BALL,
-                         CAO__NOISE_NONE, false,
+                         "curv.frag",
+                         cao__setup_curvature,
+                         CAO__MODEL_BALL,
+                         CAO__NOISE_NONE,
+                         false,
                          {{CAO_KNOB_TAP_STEP, CAO_TAP_STEP_AUTO},
                           {CAO_KNOB_COUNT_, 0}}},
 };
@@ -94,11 +130,10 @@ typedef struct knob_def {
 } knob_def;
 
 #define INT_KNOB(field, key, expected, lo, hi, def)                            \
-    {{key, expected, lo, hi, 1, NULL, NULL, 0, 0},                             \
-     #field,                                                                   \
-     offsetof(cao_desc, field),                                                \
-     false,                                                                    \
-     def}
+    {                                                                          \
+        {key, expected, lo, hi, 1, NULL, NULL, 0, 0}, #field,                  \
+            offsetof(cao_desc, field), false, def                              \
+    }
 
 static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
     [CAO_KNOB_ESTIMATOR] = {{"est", "fit or div", 1, 2, 1, k_estimator_names,
@@ -113,8 +148,8 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                          offsetof(cao_desc, source),
                          false,
                          CAO_SOURCE_SCREEN},
-    [CAO_KNOB_T_H] = {{"t_h", "a positive number (world units)", 1e-30, 1e30,
-                       0, NULL, NULL, 0, 0},
+    [CAO_KNOB_T_H] = {{"t_h", "a positive number (world units)", 1e-30, 1e30, 0,
+                       NULL, NULL, 0, 0},
                       "t_h",
                       offsetof(cao_desc, t_h),
                       true,
@@ -126,11 +161,11 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                            offsetof(cao_desc, tap_step),
                            false,
                            CAO_DEFAULT_TAP_STEP},
-    [CAO_KNOB_DIRECTIONS] = INT_KNOB(directions, "dirs", "an integer 1..64", 1,
-                                     CAO_MAX_DIRECTIONS,
-                                     CAO_DEFAULT_DIRECTIONS),
-    [CAO_KNOB_STEPS] = INT_KNOB(steps, "steps", "an integer 1..64", 1,
-                                CAO_MAX_STEPS, NAN),
+    [CAO_KNOB_DIRECTIONS] =
+        INT_KNOB(directions, "dirs", "an integer 1..64", 1, CAO_MAX_DIRECTIONS,
+                 CAO_DEFAULT_DIRECTIONS),
+    [CAO_KNOB_STEPS] =
+        INT_KNOB(steps, "steps", "an integer 1..64", 1, CAO_MAX_STEPS, NAN),
     [CAO_KNOB_BIAS_DEG] = {{"bias", "degrees in [0, 89.9] (0 = none)", 0,
                             CAO_MAX_BIAS_DEG, 0, NULL, NULL, 0, -1},
                            "bias_deg",
@@ -147,8 +182,8 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                               offsetof(cao_desc, blur_radius),
                               false,
                               CAO_DEFAULT_BLUR_RADIUS},
-    [CAO_KNOB_SEED] = INT_KNOB(seed, "seed", "an integer 0..2^30", 0,
-                               1 << 30, CAO_DEFAULT_SEED),
+    [CAO_KNOB_SEED] = INT_KNOB(seed, "seed", "an integer 0..2^30", 0, 1 << 30,
+                               CAO_DEFAULT_SEED),
     [CAO_KNOB_CREASE] = {{"crease", "on or off", 1, 2, 1, k_switch_names, NULL,
                           0, 0},
                          "crease",
@@ -298,7 +333,8 @@ cao_desc cao_desc_defaults(const cao_desc *desc)
         d.radius = CAO_DEFAULT_RADIUS;
     for (int k = 0; k < CAO_KNOB_COUNT_; k++)
         if (cao_knob_get(&d, (cao_knob)k) == 0)
-            knob_store(&d, (cao_knob)k, knob_default((cao_knob)k, d.method, &d));
+            knob_store(&d, (cao_knob)k,
+                       knob_default((cao_knob)k, d.method, &d));
     return d;
 }
 
@@ -337,8 +373,7 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n)
         double v = cao_knob_get(d, (cao_knob)k);
         if (!knob_in_range(&k_knobs[k], v)) {
             snprintf(why, n, "desc.%s (%s): expected %s, got %g",
-                     k_knobs[k].field,
-                     mi->name, k_knobs[k].info.expected, v);
+                     k_knobs[k].field, mi->name, k_knobs[k].info.expected, v);
             return false;
         }
     }

@@ -125,8 +125,8 @@ static cao_result make_noise_texture(cao_context *ctx,
     ctx->noise_tex = glh_texture(GL_RGBA16F, CAO_NOISE_SIZE, CAO_NOISE_SIZE);
     if (!ctx->noise_tex)
         return cao__fail(ctx, CAO_ERROR_GL, "noise texture: creation failed");
-    glTextureSubImage2D(ctx->noise_tex, 0, 0, 0, CAO_NOISE_SIZE,
-                        CAO_NOISE_SIZE, GL_RGBA, GL_FLOAT, texels);
+    glTextureSubImage2D(ctx->noise_tex, 0, 0, 0, CAO_NOISE_SIZE, CAO_NOISE_SIZE,
+                        GL_RGBA, GL_FLOAT, texels);
     size_t bytes = glh_texel_bytes(GL_RGBA16F) * SSAO_NOISE_TEXELS;
     ctx->texture_bytes += bytes;
     ctx->noise_bytes += bytes;
@@ -224,9 +224,9 @@ cao_result cao__setup_ssao(cao_context *ctx)
         return ctx->status;
     cao__add_pass(ctx, name, CAO_PASS_AO, ao, CAO__SRC_NOISE, CAO__SRC_NONE,
                   CAO__DST_TEMP0);
-    cao__add_pass(ctx, "blur-h", CAO_PASS_BLUR, blur_h, CAO__SRC_TEMP0, CAO__SRC_NONE,
-                  CAO__DST_TEMP1);
-    cao__add_pass(ctx, "blur-v", CAO_PASS_BLUR, blur_v, CAO__SRC_TEMP1, CAO__SRC_NONE,
-                  CAO__DST_OUTPUT);
+    cao__add_pass(ctx, "blur-h", CAO_PASS_BLUR, blur_h, CAO__SRC_TEMP0,
+                  CAO__SRC_NONE, CAO__DST_TEMP1);
+    cao__add_pass(ctx, "blur-v", CAO_PASS_BLUR, blur_v, CAO__SRC_TEMP1,
+                  CAO__SRC_NONE, CAO__DST_OUTPUT);
     return ctx->status;
 }

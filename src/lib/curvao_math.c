@@ -2,23 +2,22 @@
  * curvatures from a G-buffer and the ball / cap / paper occlusion models.
  *
  * What it does: the algorithm of docs/DESIGN.md sections 2-3, line for line the
- * same as the GLSL (same function split, the same constants (cao_constants.h), float arithmetic and
- * float math functions), so the shaders can be tested against it.
- * What it does not: no GL, no allocation; it does not fill in the library's
- * defaults. Departures from the paper are documented where they happen (the
- * paper model at the bottom) and in shaders/curvature.glsl.
- * Inputs as in the GLSL: NaN/Inf/<= 0 depth is background, never a tap;
- * NaN, Inf or zero normals are +Z; back-facing normals are used as given
- * (not flipped - flipping a slightly back-facing interpolated normal at a
- * silhouette would be a |dN| ~ 2 spike; a wholly back-facing G-buffer reads
- * with the sign inverted).
+ * same as the GLSL (same function split, the same constants (cao_constants.h),
+ * float arithmetic and float math functions), so the shaders can be tested
+ * against it. What it does not: no GL, no allocation; it does not fill in the
+ * library's defaults. Departures from the paper are documented where they
+ * happen (the paper model at the bottom) and in shaders/curvature.glsl. Inputs
+ * as in the GLSL: NaN/Inf/<= 0 depth is background, never a tap; NaN, Inf or
+ * zero normals are +Z; back-facing normals are used as given (not flipped -
+ * flipping a slightly back-facing interpolated normal at a silhouette would be
+ * a |dN| ~ 2 spike; a wholly back-facing G-buffer reads with the sign
+ * inverted).
  */
 #include "curvao_math.h"
 
 #include "cao_internal.h"
 
 #include <math.h>
-
 
 typedef struct vec3f {
     float x, y, z;
@@ -87,7 +86,8 @@ static vec3f view_pos_at(const cao_gbuffer_view *g, int x, int y, float d)
               (ndc_y + g->proj[3]) * d / g->proj[1], -d);
 }
 
-/* ---- curvature estimation (docs/DESIGN.md 3) ------------------------------ */
+/* ---- curvature estimation (docs/DESIGN.md 3) ------------------------------
+ */
 
 /* Orthonormal tangent frame of a unit normal without a branch on a
    near-parallel axis (Duff et al. 2017, "Building an orthonormal basis,
@@ -304,7 +304,8 @@ cao_curv cao_curvature_at(const cao_gbuffer_view *g, int x, int y,
     return curvature_fit(g, x, y, dc, step);
 }
 
-/* ---- occlusion models (docs/DESIGN.md 2) ---------------------------------- */
+/* ---- occlusion models (docs/DESIGN.md 2) ----------------------------------
+ */
 
 /* R or T_h as used: NaN, negative or zero -> 0 (nothing is reached). */
 static float sanitize_length(float v)
@@ -488,9 +489,9 @@ int cao_oracle_ao(const cao_gbuffer_view *g, int method, int estimator,
     if (!g || !ao_out || !g->depth || !g->normal || g->width <= 0 ||
         g->height <= 0 || g->normal_stride < 3)
         return -1;
-    const cao__method_def *def = cao__method_def_of(
-        method == CAO_METHOD_DEFAULT ? CAO_METHOD_CURV_BALL
-                                     : (cao_method)method);
+    const cao__method_def *def =
+        cao__method_def_of(method == CAO_METHOD_DEFAULT ? CAO_METHOD_CURV_BALL
+                                                        : (cao_method)method);
     if (!def || def->model == CAO__MODEL_NONE)
         return -1;
     for (int y = 0; y < g->height; ++y) {
@@ -502,7 +503,8 @@ int cao_oracle_ao(const cao_gbuffer_view *g, int method, int estimator,
             }
             int step = cao_tap_step_for(g, tap_step, radius, g->depth[i]);
             cao_curv k = cao_curvature_at(g, x, y, estimator, step);
-            ao_out[i] = write_ao(1.0f - occlusion_for(def->model, k, radius, t_h));
+            ao_out[i] =
+                write_ao(1.0f - occlusion_for(def->model, k, radius, t_h));
         }
     }
     return 0;

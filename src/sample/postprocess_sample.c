@@ -4,7 +4,8 @@
  * headless EGL context, draws a minimal deferred G-buffer of a box standing
  * on a floor (view-space normals RGBA16F + linear depth R32F), hands both
  * textures and the projection to cao_render, and writes the AO as a PGM.
- *   usage: curvao_sample [OUT.pgm] [METHOD]   (default ao.pgm, the library's default method, curv)
+ *   usage: curvao_sample [OUT.pgm] [METHOD]   (default ao.pgm, the library's
+ * default method, curv)
  */
 #define GL_GLEXT_PROTOTYPES
 #include <EGL/egl.h>
@@ -189,8 +190,7 @@ int main(int argc, char **argv)
 
     /* The post-process: everything curvao needs is in these two structs. */
     cao_desc desc = {0};
-    desc.method =
-        argc > 2 ? cao_method_from_name(argv[2]) : CAO_METHOD_DEFAULT;
+    desc.method = argc > 2 ? cao_method_from_name(argv[2]) : CAO_METHOD_DEFAULT;
     desc.radius = 0.5f;
     desc.width = W;
     desc.height = H;

@@ -83,8 +83,7 @@ static void name_run(bench_env *e)
     if (o->run_id)
         snprintf(e->run.id, sizeof e->run.id, "%s", o->run_id);
     else
-        strftime(e->run.id, sizeof e->run.id, "%Y%m%d-%H%M%S",
-                 localtime(&now));
+        strftime(e->run.id, sizeof e->run.id, "%Y%m%d-%H%M%S", localtime(&now));
     if (o->out_dir)
         snprintf(e->run.dir, sizeof e->run.dir, "%s", o->out_dir);
     else

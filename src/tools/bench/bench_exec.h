@@ -26,10 +26,10 @@ typedef struct bench_opts {
     const char *methods[BENCH_MAX_METHODS]; /* specs that pipe_parse_method
                                                accepts, of kind AO */
     int method_count;
-    const char *stiff_dir; /* NULL: no stability table */
+    const char *stiff_dir;            /* NULL: no stability table */
     const char *out_dir, *images_dir; /* NULL: bench/results/<id>, OUT/images */
-    const char *run_id; /* NULL: the start time */
-    int width, height;  /* the main resolution */
+    const char *run_id;               /* NULL: the start time */
+    int width, height;                /* the main resolution */
     int sizes[BENCH_MAX_SIZES][2];
     int size_count;
     bool quick, report_resources, sweeps, precompute;

@@ -49,8 +49,8 @@ void bench_write_scene_inputs(const bench_env *e, const bench_scene *sd)
     snprintf(dir, sizeof dir, "%s/%s/reference", e->run.dir, sd->name);
     if (!util_make_dirs(dir, err, sizeof err) ||
         !ref_write_dir(&sd->ref, dir, err, sizeof err) ||
-        !img_write_in(dir, "raster_depth.exr", sd->w, sd->h, 1, sd->depth,
-                      err, sizeof err))
+        !img_write_in(dir, "raster_depth.exr", sd->w, sd->h, 1, sd->depth, err,
+                      sizeof err))
         bench_log("bench: %s", err);
 }
 

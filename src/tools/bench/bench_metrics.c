@@ -17,8 +17,8 @@
 #include <string.h>
 
 /* A depth step larger than this share of the nearer depth is a
- * discontinuity (docs/DESIGN.md section 5: where screen-space halos live). Smooth
- * surfaces at grazing angles change depth per pixel by less than this at
+ * discontinuity (docs/DESIGN.md section 5: where screen-space halos live).
+ * Smooth surfaces at grazing angles change depth per pixel by less than this at
  * bench resolutions. */
 #define BENCH_EDGE_REL_JUMP 0.05
 /* The reference is "dark" (it has contact occlusion to reproduce) below this.

@@ -129,9 +129,9 @@ static int family_point_type(const char *method)
     if (mi && mi->family == CAO_FAMILY_CURVATURE)
         return 7; /* filled circle */
     switch (m) {
-    case CAO_METHOD_HBAO: return 5;    /* filled square */
-    case CAO_METHOD_CRYTEK: return 9;  /* filled triangle */
-    case CAO_METHOD_GTAO: return 13;   /* filled diamond */
+    case CAO_METHOD_HBAO: return 5;   /* filled square */
+    case CAO_METHOD_CRYTEK: return 9; /* filled triangle */
+    case CAO_METHOD_GTAO: return 13;  /* filled diamond */
     default: return 11;
     }
 }

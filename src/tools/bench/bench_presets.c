@@ -48,8 +48,8 @@ static const char *const k_sweep_methods[] = {"floor",
                                               "crytek:samples=8",
                                               "gtao"};
 static const char *const k_sheet_methods[] = {
-    "curv", "curv-ball", "curv-ball:step=auto", "curv-paper",
-    "hbao", "crytek",    "gtao"};
+    "curv",   "curv-ball", "curv-ball:step=auto", "curv-paper", "hbao",
+    "crytek", "gtao"};
 _Static_assert(sizeof k_sheet_methods / sizeof *k_sheet_methods ==
                    BENCH_SHEET_PANELS,
                "BENCH_SHEET_PANELS counts k_sheet_methods");
@@ -66,9 +66,9 @@ const int bench_radius_factor_count = COUNT(bench_radius_factors);
 
 /* scale_1 is the base that the scaled copies must match. */
 const bench_stiff_scene bench_stiff_scenes[] = {
-    {"scale_1", BENCH_STIFF_BASE},  {"scale_1e-4", BENCH_STIFF_SCALED},
+    {"scale_1", BENCH_STIFF_BASE},     {"scale_1e-4", BENCH_STIFF_SCALED},
     {"scale_1e4", BENCH_STIFF_SCALED}, {"near_far", BENCH_STIFF_OTHER},
-    {"plane_80", BENCH_STIFF_OTHER}, {"plane_89", BENCH_STIFF_OTHER},
+    {"plane_80", BENCH_STIFF_OTHER},   {"plane_89", BENCH_STIFF_OTHER},
     {"plane_89_9", BENCH_STIFF_OTHER}, {"thin", BENCH_STIFF_OTHER},
     {"coincident", BENCH_STIFF_OTHER}, {"degenerate", BENCH_STIFF_OTHER}};
 const int bench_stiff_scene_count = COUNT(bench_stiff_scenes);

@@ -105,8 +105,8 @@ static void run_method(bench_env *e, bench_scene *sd, const pipe_method *m,
     if (m->mesh_source && !bench_scene_mesh_view(sd, m->smooth))
         return;
     float *ao = NULL;
-    if (!bench_measure(e, sd, m->mesh_source ? &sd->mesh_view : &sd->view, m,
-                       1, 0, &t, &ao))
+    if (!bench_measure(e, sd, m->mesh_source ? &sd->mesh_view : &sd->view, m, 1,
+                       0, &t, &ao))
         return;
     bench_row *r = bench_add_row(&e->run);
     bench_init_row(r, BENCH_KIND_MAIN, sd, m, sd->w, sd->h);

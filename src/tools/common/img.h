@@ -20,8 +20,7 @@ bool img_write(const char *path, int width, int height, int channels,
                const float *pixels, char *err, size_t errlen);
 /* img_write of dir/name. */
 bool img_write_in(const char *dir, const char *name, int width, int height,
-                  int channels, const float *pixels, char *err,
-                  size_t errlen);
+                  int channels, const float *pixels, char *err, size_t errlen);
 /* Reads any format OIIO reads as float; *pixels is malloc'd, caller frees. */
 bool img_read(const char *path, int *width, int *height, int *channels,
               float **pixels, char *err, size_t errlen);

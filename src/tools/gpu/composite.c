@@ -84,8 +84,8 @@ bool comp_curvature(const gbuf *g, const float proj[16], int estimator,
 {
     char defines[64];
     snprintf(defines, sizeof defines, "#define CAO_ESTIMATOR %d\n", estimator);
-    GLuint p =
-        glh_program(gpu_shader_find, "fullscreen.vert", "curv_debug.frag", defines, err, errlen);
+    GLuint p = glh_program(gpu_shader_find, "fullscreen.vert",
+                           "curv_debug.frag", defines, err, errlen);
     if (!p)
         return false;
     const float pp[4] = {proj[0], proj[5], proj[8], proj[9]};

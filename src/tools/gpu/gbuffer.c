@@ -82,8 +82,8 @@ bool gbuf_create(const gbuf_desc *desc, const scene *s, gbuf *out, char *err,
     g->attachments = n;
     g->zbuffer_tex = add_texture(g, GL_DEPTH_COMPONENT32F);
     g->fbo = glh_framebuffer(colors, n, g->zbuffer_tex, err, errlen);
-    g->program =
-        glh_program(gpu_shader_find, "gbuffer.vert", "gbuffer.frag", defines, err, errlen);
+    g->program = glh_program(gpu_shader_find, "gbuffer.vert", "gbuffer.frag",
+                             defines, err, errlen);
     if (!g->fbo || !g->program) {
         gbuf_destroy(g);
         return false;

@@ -140,9 +140,8 @@ static bool apply_param(pipe_method *m, char *kv, char *err, size_t errlen)
                  m->spec, kv, t->expected, value);
         return false;
     }
-    cao_knob k = m->kind == PIPE_KIND_AO
-                     ? cao_knob_from_key(m->desc.method, kv)
-                     : CAO_KNOB_COUNT_;
+    cao_knob k = m->kind == PIPE_KIND_AO ? cao_knob_from_key(m->desc.method, kv)
+                                         : CAO_KNOB_COUNT_;
     if (k != CAO_KNOB_COUNT_) {
         char why[160];
         if (cao_knob_set(&m->desc, k, value, why, sizeof why) == CAO_OK)
@@ -261,7 +260,8 @@ static bool compute_vertex_curvature(const scene *s, float smooth, pipe_view *v,
 }
 
 bool pipe_view_create(const scene *s, int width, int height, bool albedo,
-                     float mesh_smooth, pipe_view *out, char *err, size_t errlen)
+                      float mesh_smooth, pipe_view *out, char *err,
+                      size_t errlen)
 {
     memset(out, 0, sizeof *out);
     out->width = width;
@@ -288,8 +288,8 @@ void pipe_view_destroy(pipe_view *v)
     memset(v, 0, sizeof *v);
 }
 
-cao_result pipe_create_ao(const pipe_method *m, const scene *s, const pipe_view *v,
-                         const ctx *c, cao_context **out)
+cao_result pipe_create_ao(const pipe_method *m, const scene *s,
+                          const pipe_view *v, const ctx *c, cao_context **out)
 {
     cao_desc d = m->desc;
     d.width = v->width;
@@ -311,7 +311,7 @@ cao_frame pipe_frame(const pipe_view *v)
 }
 
 void pipe_print_resources(const char *label, const cao_context *ao,
-                         const pipe_view *v)
+                          const pipe_view *v)
 {
     cao_resources r;
     cao_get_resources(ao, &r);

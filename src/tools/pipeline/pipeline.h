@@ -31,7 +31,7 @@ typedef struct pipe_method {
 } pipe_method;
 
 bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
-                      size_t errlen);
+                       size_t errlen);
 /* What pipe_parse_method accepts, for usage texts: every method of the
  * library's table with its summary and knobs, the keys the tools add
  * (source, smooth) and raytrace with its own. */
@@ -48,20 +48,20 @@ typedef struct pipe_view {
 } pipe_view;
 
 bool pipe_view_create(const scene *s, int width, int height, bool albedo,
-                     float mesh_smooth, pipe_view *out, char *err,
-                     size_t errlen);
+                      float mesh_smooth, pipe_view *out, char *err,
+                      size_t errlen);
 void pipe_view_destroy(pipe_view *v);
 
 /* The method is of the curvature family (the library's method table). */
 bool pipe_is_curvature(const pipe_method *m);
 
 /* Fills desc's size, radius and loader for this view and creates it. */
-cao_result pipe_create_ao(const pipe_method *m, const scene *s, const pipe_view *v,
-                         const ctx *c, cao_context **out);
+cao_result pipe_create_ao(const pipe_method *m, const scene *s,
+                          const pipe_view *v, const ctx *c, cao_context **out);
 /* cao_frame for the view's G-buffer. */
 cao_frame pipe_frame(const pipe_view *v);
 
 void pipe_print_resources(const char *label, const cao_context *ao,
-                         const pipe_view *v);
+                          const pipe_view *v);
 
 #endif

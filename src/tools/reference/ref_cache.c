@@ -195,7 +195,6 @@ bool ref_cache_load(const char *cache_dir, const char *key, int w, int h,
     return read_dir(dir, w, h, out);
 }
 
-
 #ifndef CURVAO_CACHE_DIR
 #define CURVAO_CACHE_DIR ".cache/reference"
 #endif

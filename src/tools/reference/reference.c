@@ -320,8 +320,8 @@ static int shade_pixel(const ref_job *job,
 
     uint32_t seed = ref_pixel_seed(x, y, job->seed);
     int n = 0, open = 0;
-    for (int count; (count = ref_next_batch(job->spp, job->target_stderr, n,
-                                            open)) > 0;
+    for (int count;
+         (count = ref_next_batch(job->spp, job->target_stderr, n, open)) > 0;
          n += count)
         open += trace_ao_batch(job, ctx_ao, org, hit.ns, t, b, seed,
                                (uint32_t)n, count);
@@ -659,4 +659,3 @@ bool ref_render(const scene *s, const ref_desc *d, ref_image *out,
         *st_out = st;
     return true;
 }
-

@@ -4,8 +4,8 @@
  * the pixel centre finds the visible surface point; from there cosine-
  * distributed rays of length R (scene->ao_radius) test binary visibility
  * (Landis 2002, the paper's eq. 1, no falloff) about the interpolated shading
- * normal facing the camera; AO = the unoccluded share (docs/DESIGN.md section 1).
- * It also writes the linear view depth, the view-space shading normal and a
+ * normal facing the camera; AO = the unoccluded share (docs/DESIGN.md section
+ * 1). It also writes the linear view depth, the view-space shading normal and a
  * per-pixel standard error, and keeps finished renders in an on-disk cache.
  *
  * What it does not: no GL, no falloff variants, no anti-aliasing (one primary

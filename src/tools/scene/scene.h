@@ -11,9 +11,9 @@
  * the JSON path and what was expected (scene_error); nothing is allocated on
  * failure.
  *
- * Conventions (docs/DESIGN.md section 1): world space is right-handed, y up. Image
- * rows are top row first everywhere in the tools; pixel (x, y) has its centre
- * at NDC ((2x+1)/W - 1, 1 - (2y+1)/H).
+ * Conventions (docs/DESIGN.md section 1): world space is right-handed, y up.
+ * Image rows are top row first everywhere in the tools; pixel (x, y) has its
+ * centre at NDC ((2x+1)/W - 1, 1 - (2y+1)/H).
  */
 #ifndef CURVAO_SCENE_H
 #define CURVAO_SCENE_H
