@@ -70,6 +70,9 @@ float cao_occlusion_wedge(float c, float beta)
 // pc, nc: the pixel's view position and normal; pq, nq: the tap's.
 float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
 {
+#if CAO_CREASE != 1
+    return -1.0; // crease=off: every tap is at most a contact
+#endif
     vec3 v = pq - pc;
     float reach = CAO_CREASE_REACH_R * u_radius;
     if (!(dot(v, v) <= reach * reach))
@@ -104,6 +107,9 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
 // sin^2(h) / 4 (rays are R long: only points nearer than R count).
 float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
 {
+#if CAO_CONTACT != 1
+    return 0.0; // contact=off
+#endif
     vec3 v = pq - pc;
     float dist = length(v);
     if (!(dist > 0.0 && dist < u_radius))

@@ -15,13 +15,17 @@
 //     docs/DESIGN.md 2 from taps that lie on another plane.
 // The two combine as independent occluders: 1 - (1 - o_curv)(1 - o_crease).
 // Deterministic: no noise texture, no blur, the same AO every frame.
-// Knobs: CAO_CREASE (#define 1 on / 2 off), CAO_SHAPE (1 ball, 2 quadric),
+// Knobs: CAO_CREASE and CAO_CONTACT (#defines, 1 on / 2 off: the crease
+// and contact halves of crease.glsl), CAO_SHAPE (1 ball, 2 quadric),
 // u_tap_step (px or -1 = auto),
 // u_radius. C oracle: none yet for the whole pass; the wedge form is
 // cao_occlusion_wedge().
 
 #ifndef CAO_CREASE
 #define CAO_CREASE 1
+#endif
+#ifndef CAO_CONTACT
+#define CAO_CONTACT 1
 #endif
 #ifndef CAO_SHAPE
 #define CAO_SHAPE 1
@@ -69,7 +73,7 @@ void main()
 #else
     float occ = cao_occlusion_ball(k.k1, k.k2, u_radius);
 #endif
-#if CAO_CREASE == 1
+#if CAO_CREASE == 1 || CAO_CONTACT == 1
     vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
     float oc = cao_crease_occlusion(p, pc, nc, step,
                                     cao_crease_tap_distance(p, pc, nc));

@@ -158,8 +158,10 @@ typedef struct cao_desc {
      * CAO_TAP_STEP_AUTO: a quarter of R projected at each pixel's depth
      * (curvature at the scale of the AO) */
     int tap_step;
-    /* curv: the crease and contact term; 0: CAO_ON */
+    /* curv: the crease term (wedge closed form); 0: CAO_ON */
     cao_switch crease;
+    /* curv: the contact term (horizon of another object); 0: CAO_ON */
+    cao_switch contact;
     /* curv: the shape of the curvature term; 0: CAO_SHAPE_BALL (measured:
        the quadric table gives the same RMSE within 0.0005 on the built-in
        scenes once creases are left to the crease term, and costs a table) */
@@ -251,8 +253,9 @@ typedef enum cao_knob {
     CAO_KNOB_SLICES,
     CAO_KNOB_BLUR_RADIUS, /* "blur" */
     CAO_KNOB_SEED,
-    CAO_KNOB_CREASE, /* "crease": on | off */
-    CAO_KNOB_SHAPE,  /* "shape": ball | quadric */
+    CAO_KNOB_CREASE,  /* "crease": on | off */
+    CAO_KNOB_SHAPE,   /* "shape": ball | quadric */
+    CAO_KNOB_CONTACT, /* "contact": on | off */
     CAO_KNOB_COUNT_
 } cao_knob;
 

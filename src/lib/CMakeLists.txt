@@ -17,6 +17,8 @@ curvao_check_shaders(TARGET curvao_ao_shader_check DIRS ${ao_dir} ${api_dir}
            "${ao_dir}/curv_cap.frag|CAO_ESTIMATOR=2"
            "${ao_dir}/curv_ball.frag|CAO_SOURCE_TEXTURE=1"
            "${ao_dir}/curv.frag|CAO_CREASE=2"
+           "${ao_dir}/curv.frag|CAO_CONTACT=2"
+           "${ao_dir}/curv.frag|CAO_CREASE=2,CAO_CONTACT=2"
            "${ao_dir}/curv.frag|CAO_SHAPE=1"
            "${ao_dir}/hbao.frag|CAO_DIRECTIONS=4,CAO_STEPS=3"
            "${ao_dir}/crytek.frag|CAO_SAMPLES=64"

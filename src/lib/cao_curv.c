@@ -45,8 +45,8 @@ cao_result cao__setup_curvature(cao_context *ctx)
     char defines[192];
     snprintf(defines, sizeof defines,
              "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n"
-             "#define CAO_SHAPE %d\n%s",
-             (int)d->estimator, (int)d->crease, (int)d->shape,
+             "#define CAO_CONTACT %d\n#define CAO_SHAPE %d\n%s",
+             (int)d->estimator, (int)d->crease, (int)d->contact, (int)d->shape,
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "");
     GLuint p = cao__program(ctx, ctx->def->shader, defines);

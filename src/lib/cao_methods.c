@@ -105,7 +105,7 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                           "curvature at the scale of R (ball model) + "
                           "creases and contacts (wedge closed form)",
                           KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE) |
-                              KNOB(CAO_KNOB_SHAPE)},
+                              KNOB(CAO_KNOB_CONTACT) | KNOB(CAO_KNOB_SHAPE)},
                          "curv.frag",
                          cao__setup_curvature,
                          CAO__MODEL_BALL,
@@ -196,6 +196,12 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                         offsetof(cao_desc, shape),
                         false,
                         CAO_SHAPE_BALL},
+    [CAO_KNOB_CONTACT] = {{"contact", "on or off", 1, 2, 1, k_switch_names,
+                           NULL, 0, 0},
+                          "contact",
+                          offsetof(cao_desc, contact),
+                          false,
+                          CAO_ON},
 };
 
 const cao__method_def *cao__method_def_of(cao_method m)

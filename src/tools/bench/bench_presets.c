@@ -15,6 +15,8 @@ static const char *const k_default_scenes[] = {
 /* curv's ablation rows switch off one term each (docs/DESIGN.md 10). */
 static const char *const k_full_methods[] = {"curv",
                                              "curv:crease=off",
+                                             "curv:contact=off",
+                                             "curv:crease=off,contact=off",
                                              "curv:shape=quadric",
                                              "curv-ball",
                                              "curv-ball:est=div",
