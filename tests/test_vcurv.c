@@ -85,18 +85,19 @@ static vcurv_mesh view_of(const test_mesh *t)
     return m;
 }
 
-/* Runs vcurv_compute_ex, asserting success; returns a malloc'ed k1k2 array.
- * weld NULL = the default (welded). */
+/* Runs vcurv_compute, asserting success; returns a malloc'ed k1k2 array.
+ * no_weld false = the default (welded). */
 static float *curvatures_weld(const test_mesh *t, float smooth_radius,
-                              int threads, const vcurv_weld_desc *weld,
-                              vcurv_stats *st)
+                              int threads, bool no_weld, vcurv_stats *st)
 {
     vcurv_mesh m = view_of(t);
-    vcurv_desc d = {.smooth_radius = smooth_radius, .threads = threads};
+    vcurv_desc d = {.smooth_radius = smooth_radius,
+                    .threads = threads,
+                    .no_weld = no_weld};
     float *k = malloc(sizeof(float) * 2 * (t->vertex_count + 1u));
     assert_non_null(k);
     char err[256] = "";
-    bool ok = vcurv_compute_ex(&m, &d, weld, k, st, err, sizeof err);
+    bool ok = vcurv_compute(&m, &d, k, st, err, sizeof err);
     if (!ok)
         print_error("vcurv_compute: %s\n", err);
     assert_true(ok);
@@ -106,10 +107,8 @@ static float *curvatures_weld(const test_mesh *t, float smooth_radius,
 static float *curvatures(const test_mesh *t, float smooth_radius, int threads,
                          vcurv_stats *st)
 {
-    return curvatures_weld(t, smooth_radius, threads, NULL, st);
+    return curvatures_weld(t, smooth_radius, threads, false, st);
 }
-
-static const vcurv_weld_desc k_no_weld = {.off = true};
 
 static void assert_all_finite_and_ordered(const float *k, uint32_t n)
 {
@@ -552,10 +551,10 @@ static void test_invalid_arguments_are_refused(void **state)
     t.indices[4] = 1;
     vcurv_desc d = {.smooth_radius = -1.0f};
     assert_false(vcurv_compute(&m, &d, k, NULL, NULL, 0));
-    vcurv_weld_desc wd = {.tolerance = -1.0f};
-    assert_false(vcurv_compute_ex(&m, NULL, &wd, k, NULL, NULL, 0));
-    wd.tolerance = NAN;
-    assert_false(vcurv_compute_ex(&m, NULL, &wd, k, NULL, NULL, 0));
+    d = (vcurv_desc){.weld_tolerance = -1.0f};
+    assert_false(vcurv_compute(&m, &d, k, NULL, NULL, 0));
+    d.weld_tolerance = NAN;
+    assert_false(vcurv_compute(&m, &d, k, NULL, NULL, 0));
     assert_false(vcurv_compute(NULL, NULL, k, NULL, err, sizeof err));
     assert_true(vcurv_compute(&m, NULL, k, NULL, err, sizeof err));
     vcurv_mesh empty = {0};
@@ -638,7 +637,7 @@ static void test_flat_cube_needs_welding(void **state)
     test_mesh t = make_flat_cube();
     assert_int_equal(t.vertex_count, 24);
     vcurv_stats st;
-    float *split = curvatures_weld(&t, 0.0f, 0, &k_no_weld, &st);
+    float *split = curvatures_weld(&t, 0.0f, 0, true, &st);
     assert_int_equal(st.welded_vertices, 0);
     for (uint32_t i = 0; i < 2 * t.vertex_count; i++)
         assert_true(split[i] == 0.0f);
@@ -722,7 +721,7 @@ static void test_flat_icosphere_welded_is_a_sphere(void **state)
     test_mesh smooth = make_icosphere(rho, 3);
     test_mesh t = flat_shaded(&smooth);
     vcurv_stats st;
-    float *split = curvatures_weld(&t, 0.0f, 0, &k_no_weld, &st);
+    float *split = curvatures_weld(&t, 0.0f, 0, true, &st);
     for (uint32_t i = 0; i < 2 * t.vertex_count; i++)
         assert_true(fabsf(split[i]) < 1e-4f);
     float *k = curvatures(&t, 0.0f, 0, &st);
@@ -758,7 +757,7 @@ static void test_weld_keeps_smooth_meshes(void **state)
     for (int pass = 0; pass < 2; pass++) {
         float r = pass ? 0.2f : 0.0f;
         vcurv_stats st;
-        float *a = curvatures_weld(&t, r, 0, &k_no_weld, NULL);
+        float *a = curvatures_weld(&t, r, 0, true, NULL);
         float *b = curvatures(&t, r, 0, &st);
         assert_int_equal(st.welded_vertices, 0);
         assert_memory_equal(a, b, sizeof(float) * 2 * t.vertex_count);
@@ -801,7 +800,7 @@ static void test_weld_keeps_smooth_meshes(void **state)
         add_triangle(&seam, idx[0], idx[1], idx[2]);
     }
     vcurv_stats st;
-    float *split = curvatures_weld(&seam, 0.0f, 0, &k_no_weld, &st);
+    float *split = curvatures_weld(&seam, 0.0f, 0, true, &st);
     /* split: both seam columns and the two poles are on the boundary */
     assert_int_equal(st.boundary_vertices, 2 * (nv - 1) + 2);
     float *a = curvatures(&shared, 0.0f, 0, NULL);

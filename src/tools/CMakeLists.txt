@@ -62,7 +62,7 @@ add_dependencies(curvao_gpu curvao_tools_shader_check)
 
 # vcurv: per-vertex principal curvatures (the paper's own path).
 curvao_wing(vcurv SOURCES vcurv/vcurv.c vcurv/vcurv_face.c vcurv/vcurv_gather.c
-            vcurv/vcurv_smooth.c vcurv/vcurv_pool.c vcurv/vcurv_weld.c LINKS curvao_common Threads::Threads)
+            vcurv/vcurv_smooth.c vcurv/vcurv_weld.c LINKS curvao_common)
 
 # reference: Embree ray-traced AO, its sampler and its cache.
 curvao_wing(reference SOURCES reference/reference.c reference/ref_sampler.c

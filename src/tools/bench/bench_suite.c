@@ -89,7 +89,7 @@ static double time_vcurv(const scene *s, float smooth, float *k)
     const scene_mesh *m = &s->mesh;
     vcurv_mesh vm = {m->positions, m->normals, m->indices, m->vertex_count,
                      m->index_count};
-    vcurv_desc d = {smooth, 0};
+    vcurv_desc d = {.smooth_radius = smooth};
     vcurv_stats st;
     char err[256];
     if (!vcurv_compute(&vm, &d, k, &st, err, sizeof err)) {

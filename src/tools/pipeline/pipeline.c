@@ -251,8 +251,7 @@ static bool compute_vertex_curvature(const scene *s, float smooth, pipe_view *v,
     }
     vcurv_mesh vm = {m->positions, m->normals, m->indices, m->vertex_count,
                      m->index_count};
-    vcurv_desc d = {0};
-    d.smooth_radius = smooth * s->ao_radius;
+    vcurv_desc d = {.smooth_radius = smooth * s->ao_radius};
     vcurv_stats st;
     double t0 = util_now_s();
     bool ok = vcurv_compute(&vm, &d, v->vertex_curvature, &st, err, errlen);

@@ -2,13 +2,13 @@
  * the entry point, argument checks, the adjacency and the order of passes.
  *
  * WHAT IT DOES
- *   Unless weld.off (vcurv_compute_ex), the mesh is first welded by position
+ *   Unless desc.no_weld, the mesh is first welded by position
  *   (vcurv_weld.c): split copies of a vertex (flat shading, texture seams,
  *   hard edges) become one, the estimate below runs on the welded copy and
  *   every original vertex gets its welded vertex's result. A mesh with
  *   nothing to merge goes through unchanged, so the result is the same.
- *   Then four passes, the last three over all cores with pthreads
- *   (vcurv_pool.c); work is handed out in chunks from one atomic counter,
+ *   Then four passes, the last three over all cores with the tools' thread
+ *   pool (pool.h); work is handed out in chunks from one atomic counter,
  *   and every pass writes only to its own elements, so no accumulation
  *   needs atomics or locks:
  *     1. vertex -> corner adjacency (CSR), built once, serially, after the
@@ -47,11 +47,53 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "vcurv_internal.h"
+#include "pool.h"
 #include "util.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* ---- threads ----------------------------------------------------------- */
+
+/* A pool worker: takes chunks of the current pass from the job's counter. */
+static void *worker_main(void *arg)
+{
+    worker *w = arg;
+    job *j = w->j;
+    for (;;) {
+        uint32_t begin = atomic_fetch_add(&j->next_item, VCURV_CHUNK);
+        if (begin >= j->item_count)
+            break;
+        uint32_t end = j->item_count - begin < VCURV_CHUNK
+                           ? j->item_count
+                           : begin + VCURV_CHUNK;
+        j->range_fn(j, w, begin, end);
+    }
+    return NULL;
+}
+
+/* Runs range_fn over [0, count) on nthreads workers, the caller being one;
+ * a thread that fails to start just leaves its share to the others. */
+static void run_pass(job *j, worker *workers, int nthreads,
+                     vcurv_range_fn range_fn, uint32_t count)
+{
+    j->range_fn = range_fn;
+    j->item_count = count;
+    atomic_store(&j->next_item, 0u);
+    pool_run(nthreads, worker_main, workers, sizeof *workers);
+}
+
+static int thread_count(const vcurv_desc *d, uint32_t face_count)
+{
+    long n = d && d->threads > 0 ? d->threads : pool_default_workers();
+    long useful = 1 + (long)(face_count / VCURV_MIN_FACES_PER_THREAD);
+    if (n > useful)
+        n = useful;
+    if (n > VCURV_MAX_THREADS)
+        n = VCURV_MAX_THREADS;
+    return (int)n;
+}
 
 /* ---- pass 1: adjacency ------------------------------------------------- */
 
@@ -82,7 +124,7 @@ static bool estimate(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
 {
     uint32_t face_count = m->index_count / 3;
     float radius = d ? d->smooth_radius : 0.0f;
-    int nthreads = vcurv_thread_count(d, face_count);
+    int nthreads = thread_count(d, face_count);
 
     uint32_t *offsets = malloc(sizeof *offsets * ((size_t)m->vertex_count + 1));
     uint32_t *corners = malloc(sizeof *corners * ((size_t)m->index_count + 1));
@@ -119,12 +161,11 @@ static bool estimate(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
         }
     }
     if (ok) {
-        vcurv_run_pass(&j, workers, nthreads, vcurv_face_range, face_count);
-        vcurv_run_pass(&j, workers, nthreads, vcurv_gather_range,
-                       m->vertex_count);
-        vcurv_run_pass(&j, workers, nthreads,
-                       radius > 0.0f ? vcurv_smooth_range : vcurv_eigen_range,
-                       m->vertex_count);
+        run_pass(&j, workers, nthreads, vcurv_face_range, face_count);
+        run_pass(&j, workers, nthreads, vcurv_gather_range, m->vertex_count);
+        run_pass(&j, workers, nthreads,
+                 radius > 0.0f ? vcurv_smooth_range : vcurv_eigen_range,
+                 m->vertex_count);
         for (int t = 0; t < nthreads; t++)
             ok = ok && !workers[t].out_of_memory;
     }
@@ -150,8 +191,7 @@ static bool estimate(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
 /* ---- entry point ------------------------------------------------------- */
 
 static bool check_arguments(const vcurv_mesh *m, const vcurv_desc *d,
-                            const vcurv_weld_desc *weld, const float *k1k2_out,
-                            char *err, size_t errlen)
+                            const float *k1k2_out, char *err, size_t errlen)
 {
     if (!m || !k1k2_out) {
         util_set_error(err, errlen, "vcurv: mesh and output must not be NULL");
@@ -177,9 +217,9 @@ static bool check_arguments(const vcurv_mesh *m, const vcurv_desc *d,
                        "vcurv: smooth_radius must be finite and >= 0");
         return false;
     }
-    if (weld && (!isfinite(weld->tolerance) || weld->tolerance < 0.0f)) {
+    if (d && (!isfinite(d->weld_tolerance) || d->weld_tolerance < 0.0f)) {
         util_set_error(err, errlen,
-                       "vcurv: weld tolerance must be finite and >= 0");
+                       "vcurv: weld_tolerance must be finite and >= 0");
         return false;
     }
     for (uint32_t i = 0; i < m->index_count; i++)
@@ -223,17 +263,16 @@ static bool estimate_welded(const vcurv_mesh *m, const vcurv_desc *d,
     return ok;
 }
 
-bool vcurv_compute_ex(const vcurv_mesh *m, const vcurv_desc *d,
-                      const vcurv_weld_desc *weld, float *k1k2_out,
-                      vcurv_stats *stats, char *err, size_t errlen)
+bool vcurv_compute(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
+                   vcurv_stats *stats, char *err, size_t errlen)
 {
     double t0 = util_now_s();
-    if (!check_arguments(m, d, weld, k1k2_out, err, errlen))
+    if (!check_arguments(m, d, k1k2_out, err, errlen))
         return false;
     vcurv_stats st = {0};
-    bool ok = weld && weld->off
+    bool ok = d && d->no_weld
                   ? estimate(m, d, k1k2_out, NULL, &st)
-                  : estimate_welded(m, d, weld ? weld->tolerance : 0.0f,
+                  : estimate_welded(m, d, d ? d->weld_tolerance : 0.0f,
                                     k1k2_out, &st);
     if (!ok) {
         util_set_error(err, errlen, "vcurv: out of memory");
@@ -243,10 +282,4 @@ bool vcurv_compute_ex(const vcurv_mesh *m, const vcurv_desc *d,
     if (stats)
         *stats = st;
     return true;
-}
-
-bool vcurv_compute(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
-                   vcurv_stats *stats, char *err, size_t errlen)
-{
-    return vcurv_compute_ex(m, d, NULL, k1k2_out, stats, err, errlen);
 }

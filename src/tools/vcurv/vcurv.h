@@ -35,13 +35,13 @@
  *
  * HOW TO USE
  *     vcurv_mesh m = {positions, normals, indices, vertex_count, index_count};
- *     vcurv_desc d = {0};            // no smoothing, all cores
+ *     vcurv_desc d = {0};            // no smoothing, all cores, welded
  *     float *k = malloc(2 * sizeof(float) * vertex_count);
  *     char err[256];
  *     if (!vcurv_compute(&m, &d, k, NULL, err, sizeof err)) puts(err);
  *     // k[2*i] = k1 (larger), k[2*i+1] = k2 of vertex i
- *     vcurv_weld_desc w = {.off = true};  // curvature on the split vertices
- *     vcurv_compute_ex(&m, &d, &w, k, NULL, err, sizeof err);
+ *     d = (vcurv_desc){.no_weld = true};  // curvature on the split vertices
+ *     vcurv_compute(&m, &d, k, NULL, err, sizeof err);
  */
 #ifndef VCURV_H
 #define VCURV_H
@@ -62,6 +62,9 @@ typedef struct vcurv_mesh {
     uint32_t index_count; /* multiple of 3 */
 } vcurv_mesh;
 
+/* All zero (or desc NULL) = the defaults: no smoothing, all cores, welded
+ * with the default tolerance. Initialise it with designated initialisers
+ * ({.smooth_radius = r}); fields may be added. */
 typedef struct vcurv_desc {
     /* 0 = no smoothing. Otherwise each vertex's tensor is replaced by the
      * Gaussian-weighted (sigma = smooth_radius / 2) and area-weighted mean
@@ -71,22 +74,16 @@ typedef struct vcurv_desc {
      * vertex's frame first. World units. */
     float smooth_radius;
     int threads; /* 0 = all online cores */
-} vcurv_desc;
-
-/* Welding (see vcurv_compute_ex). Its own struct, not fields of vcurv_desc,
- * because callers initialise vcurv_desc positionally ({radius, threads})
- * under -Werror=missing-field-initializers. All zero = the default. */
-typedef struct vcurv_weld_desc {
     /* false (the default): estimate on the mesh welded by position; a
      * welded vertex's normal is the mean of its copies' normals where they
      * agree (a texture seam), else the area-weighted mean of its faces'
      * normals (a crease). true: on the vertices as given, where a vertex
      * split per face sees only its own face and gets (0, 0). */
-    bool off;
+    bool no_weld;
     /* Weld distance in world units; 0 = 1e-5 of the bounding-box diagonal
-     * of the referenced vertices. */
-    float tolerance;
-} vcurv_weld_desc;
+     * of the referenced vertices. Ignored when no_weld. */
+    float weld_tolerance;
+} vcurv_desc;
 
 typedef struct vcurv_stats {
     double seconds; /* wall time of vcurv_compute */
@@ -101,17 +98,11 @@ typedef struct vcurv_stats {
 /* Writes 2 floats per vertex (k1 >= k2) to k1k2_out. desc and stats may be
  * NULL. Returns false (and a message in err, if err is not NULL) on invalid
  * arguments (NULL arrays, index_count not a multiple of 3, an index out of
- * range, negative or non-finite smooth_radius), with k1k2_out untouched,
- * or when out of memory, with k1k2_out possibly partly written. */
+ * range, negative or non-finite smooth_radius or weld_tolerance), with
+ * k1k2_out untouched, or when out of memory, with k1k2_out possibly partly
+ * written. */
 bool vcurv_compute(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
                    vcurv_stats *stats, char *err, size_t errlen);
-
-/* vcurv_compute with welding options; weld NULL = the default (welded,
- * default tolerance), which is what vcurv_compute does. A negative or
- * non-finite tolerance is an invalid argument. */
-bool vcurv_compute_ex(const vcurv_mesh *m, const vcurv_desc *d,
-                      const vcurv_weld_desc *weld, float *k1k2_out,
-                      vcurv_stats *stats, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }

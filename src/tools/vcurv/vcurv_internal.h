@@ -29,6 +29,7 @@
 /* Below this many faces per extra thread, starting it costs more than it
  * saves. */
 #define VCURV_MIN_FACES_PER_THREAD 20000u
+/* A cap on desc.threads: more would only cost memory (a worker record each). */
 #define VCURV_MAX_THREADS 256
 /* A vertex's neighbour list is sorted by insertion up to this length,
  * by qsort above it. */
@@ -224,10 +225,5 @@ typedef struct vcurv_welded {
  * must be in range. False when out of memory. */
 bool vcurv_weld(const vcurv_mesh *m, float tolerance, vcurv_welded *out);
 void vcurv_welded_free(vcurv_welded *w);
-
-/* vcurv_pool.c: threads. */
-int vcurv_thread_count(const vcurv_desc *d, uint32_t face_count);
-void vcurv_run_pass(job *j, worker *workers, int nthreads, vcurv_range_fn fn,
-                    uint32_t count);
 
 #endif
