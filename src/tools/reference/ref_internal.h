@@ -1,11 +1,13 @@
-/* ref_internal.h - what the reference's three files share, for them alone:
- * reference.c traces, ref_sampler.c picks the rays and decides when a pixel
- * has enough, ref_cache.c holds the images' files and the cache. */
+/* ref_internal.h - what the reference's four files share, for them alone:
+ * reference.c traces, ref_embree.c builds the Embree device and scene it
+ * traces, ref_sampler.c picks the rays and decides when a pixel has enough,
+ * ref_cache.c holds the images' files and the cache. */
 #ifndef CURVAO_REF_INTERNAL_H
 #define CURVAO_REF_INTERNAL_H
 
 #include "reference.h"
 
+#include <embree3/rtcore.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -42,5 +44,24 @@ bool ref_cache_load(const char *cache_dir, const char *key, int w, int h,
  * stored the key first is success. */
 bool ref_cache_store(const char *cache_dir, const char *key,
                      const ref_image *img, char *err, size_t n);
+
+/* --- ref_embree.c ------------------------------------------------------- */
+
+typedef struct ref_embree {
+    RTCDevice dev;
+    RTCScene scene;
+    char msg[256]; /* the first error Embree reported; "" while none */
+} ref_embree;
+
+/* Opens a device with `threads` threads (0 = Embree's default) whose errors
+ * land in e->msg, so e must stay where it is until ref_embree_close. False
+ * (a message in err, e zeroed) when Embree refuses. */
+bool ref_embree_open(ref_embree *e, int threads, char *err, size_t n);
+/* Builds e->scene from exactly m's triangles (copied; indices must be in
+ * range) with BVH quality bvh_quality (REF_BVH_*; REF_BVH_DEFAULT = the
+ * measured best). False with the reason in e->msg. */
+bool ref_embree_build(ref_embree *e, const scene_mesh *m, int bvh_quality);
+/* Releases the scene and the device; e is zeroed. */
+void ref_embree_close(ref_embree *e);
 
 #endif

@@ -26,20 +26,9 @@
  *   t is the linear view depth.
  * - Samples and the adaptive stop: ref_sampler.c; files and the cache:
  *   ref_cache.c.
- * - Robust intersection (RTC_SCENE_FLAG_ROBUST): without it rays slipped
- *   out of a closed 256-segment sphere through its edges (8 of 4.2M rays;
- *   the ground truth must give exactly 0 there). It costs ~12 % of trace time.
- * - Rays: rtcOccluded16, one origin per packet. BVH quality by measurement on
- *   the full Stanford dragon (871k triangles, 768x768, 64 spp, 34 % of pixels
- *   covered, 2 threads, this 2-core AVX-512 Xeon shared with other jobs;
- *   median of 5, build s / trace s / total s / Mrays/s (best)):
- *     LOW     0.08 / 1.94 / 2.11 / 6.95 (7.58)
- *     MEDIUM  0.26 / 1.61 / 1.87 / 8.41 (9.04)   <- kept
- *     HIGH    0.24 / 1.60 / 1.90 / 8.42 (8.76)
- *   (not robust, MEDIUM: trace 1.41 s, 9.59 Mrays/s). HIGH ties MEDIUM on
- *   trace time and never beat it on total; LOW's 0.18 s shorter build pays
- *   for its 20 % slower trace only below ~7 M rays (512x512 at 64 spp here;
- *   a 1080p reference is 5x that).
+ * - Rays: rtcOccluded16, one origin per packet. The Embree device and scene
+ *   (robust intersection, the BVH quality and its measurements):
+ *   ref_embree.c.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -78,9 +67,6 @@
  * tests stay quiet even when not asked to. */
 #define REF_PROGRESS_DELAY_S 1.0
 #define REF_PROGRESS_TTY_PERIOD_S 0.25
-
-/* Measured (see the top comment): MEDIUM won on total time. */
-#define REF_BVH_QUALITY_DEFAULT RTC_BUILD_QUALITY_MEDIUM
 
 /* small helpers: in double, as the hit point and its frame are rebuilt
  * in double before rounding the ray origins to float (cglm is float only) */
@@ -443,66 +429,6 @@ static void *worker(void *arg)
 }
 
 /* ------------------------------------------------------------------ */
-/* Embree scene                                                         */
-
-typedef struct ref_embree_error {
-    char msg[256];
-} ref_embree_error;
-
-static void on_embree_error(void *user, enum RTCError code, const char *str)
-{
-    ref_embree_error *e = user;
-    if (e->msg[0] == '\0')
-        snprintf(e->msg, sizeof e->msg, "embree error %d: %s", (int)code,
-                 str ? str : "");
-}
-
-static enum RTCBuildQuality build_quality(int q)
-{
-    switch (q) {
-    case REF_BVH_LOW: return RTC_BUILD_QUALITY_LOW;
-    case REF_BVH_MEDIUM: return RTC_BUILD_QUALITY_MEDIUM;
-    case REF_BVH_HIGH: return RTC_BUILD_QUALITY_HIGH;
-    default: return REF_BVH_QUALITY_DEFAULT;
-    }
-}
-
-/* Copies (not shares) the buffers: Embree reads vertex buffers with 16-byte
- * loads, past the end of the scene's tightly packed float3 array. */
-static RTCScene build_scene(RTCDevice dev, const scene_mesh *m,
-                            enum RTCBuildQuality q)
-{
-    RTCScene rs = rtcNewScene(dev);
-    if (!rs)
-        return NULL;
-    rtcSetSceneFlags(rs, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(rs, q);
-    if (m->index_count == 0) { /* an empty scene: every pixel is background */
-        rtcCommitScene(rs);
-        return rs;
-    }
-    RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
-    if (!g)
-        return rs;
-    float *v =
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                3 * sizeof(float), m->vertex_count);
-    uint32_t *ix =
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                3 * sizeof(uint32_t), m->index_count / 3);
-    if (v && ix) {
-        memcpy(v, m->positions, (size_t)m->vertex_count * 3 * sizeof(float));
-        memcpy(ix, m->indices,
-               (size_t)(m->index_count / 3) * 3 * sizeof(uint32_t));
-    }
-    rtcSetGeometryBuildQuality(g, q);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(rs, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(rs);
-    return rs;
-}
-/* ------------------------------------------------------------------ */
 /* ref_render                                                           */
 
 static bool validate(const scene *s, const ref_desc *d, char *err, size_t n)
@@ -547,33 +473,25 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
                         ref_stats *st, char *err, size_t n)
 {
     int threads = d->threads > 0 ? d->threads : pool_default_workers();
-    char config[64] = "";
-    if (d->threads > 0)
-        snprintf(config, sizeof config, "threads=%d", threads);
-    ref_embree_error eerr = {{0}};
-    RTCDevice dev = rtcNewDevice(config);
-    if (!dev) {
-        util_set_error(err, n, "ref_render: rtcNewDevice failed (error %d)",
-                       (int)rtcGetDeviceError(NULL));
+    ref_embree e;
+    if (!ref_embree_open(&e, d->threads, err, n))
         return false;
-    }
-    rtcSetDeviceErrorFunction(dev, on_embree_error, &eerr);
 
     unsigned int csr = _mm_getcsr(); /* the build runs partly on this thread */
     set_ftz_daz();
     double t0 = util_now_s();
-    RTCScene rs = build_scene(dev, &s->mesh, build_quality(d->bvh_quality));
+    bool ok = ref_embree_build(&e, &s->mesh, d->bvh_quality);
     double t1 = util_now_s();
-    bool ok =
-        rs && eerr.msg[0] == '\0' && ref_image_alloc(out, d->width, d->height);
     if (!ok) {
-        util_set_error(err, n, "ref_render: %s",
-                       eerr.msg[0] ? eerr.msg : "out of memory");
+        util_set_error(err, n, "ref_render: %s", e.msg);
+    } else if (!ref_image_alloc(out, d->width, d->height)) {
+        util_set_error(err, n, "ref_render: out of memory");
+        ok = false;
     } else {
         ref_job job;
         memset(&job, 0, sizeof job);
         job.s = s;
-        job.rtc = rs;
+        job.rtc = e.scene;
         job.img = out;
         job.spp = ref_resolved_spp(d);
         job.target_stderr = d->target_stderr;
@@ -599,8 +517,8 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
         pthread_mutex_destroy(&job.progress_lock);
         if (job.tty && job.printed)
             fputc('\n', stderr);
-        if (eerr.msg[0]) {
-            util_set_error(err, n, "ref_render: %s", eerr.msg);
+        if (e.msg[0]) {
+            util_set_error(err, n, "ref_render: %s", e.msg);
             ok = false;
         }
         st->bvh_build_s = t1 - t0;
@@ -613,9 +531,7 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
             ref_image_free(out);
     }
     _mm_setcsr(csr);
-    if (rs)
-        rtcReleaseScene(rs);
-    rtcReleaseDevice(dev);
+    ref_embree_close(&e);
     return ok;
 }
 
