@@ -30,8 +30,11 @@ if(CURVAO_SANITIZE)
 endif()
 
 # The harness sees what the tools see: the public header, the GL layer and
-# the wings (it links them all through the bench wing).
-add_library(curvao_test_harness STATIC support/harness.c)
+# the wings (it links them all through the bench wing). support/synth.c: the
+# closed forms and ray-cast G-buffers of the oracle's tests (no GL);
+# support/ref_fixtures.c: what the reference tracer's tests share.
+add_library(curvao_test_harness STATIC support/harness.c support/synth.c
+            support/ref_fixtures.c)
 target_link_libraries(curvao_test_harness PUBLIC curvao_bench curvao_reference
                       curvao_gl_api ${CMOCKA_LIBRARIES})
 target_include_directories(curvao_test_harness PUBLIC ${CMOCKA_INCLUDE_DIR}
@@ -48,8 +51,9 @@ function(curvao_test name)
     ENVIRONMENT "${CURVAO_TEST_ENV}")
 endfunction()
 
-foreach(t test_math test_vcurv test_reference test_gbuffer test_scene_errors
-          test_curvature_gpu test_vertex_source test_ssao test_resources
+foreach(t test_math_models test_math_estimator test_vcurv test_reference_ao
+          test_reference_io test_gbuffer test_scene_errors test_curvature_gpu_shapes
+          test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
           test_stiff test_bench_metrics test_sample)
   curvao_test(${t})
 endforeach()

@@ -2,7 +2,7 @@
  * plane, normals of a sphere, and agreement of the EGL and OSMesa backends. */
 #include "harness.h"
 
-#include "reference.h"
+#include "ref_fixtures.h"
 
 #include <cglm/cglm.h>
 #include <math.h>
@@ -194,11 +194,7 @@ static void test_raster_and_ray_tracer_see_the_same_surface(void **state)
     pipe_view v;
     th_view(&s, W, H, &v);
     float *depth = th_read_depth(&v);
-    ref_desc d = {.width = W, .height = H, .spp = 16, .quiet = true};
-    ref_image r;
-    char err[512];
-    if (!ref_render(&s, &d, &r, NULL, err, sizeof err))
-        fail_msg("%s", err);
+    ref_image r = th_ref_render(&s, W, H, 16, 0.0f, 0, 0, NULL);
     int mismatched = 0, interior = 0, silhouette_mismatch = 0;
     double worst = 0;
     for (int y = 0; y < H; y++)

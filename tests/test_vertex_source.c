@@ -43,7 +43,8 @@ enum { W = 160, H = 128 };
 #define MESH_VS_TRUTH_TOLERANCE 0.01
 /* The screen estimate reads fp16 normals: two taps must turn the normal by
    this much for the rounding (<= 5e-4 per difference) to stay near 1 % (see
-   test_curvature_gpu.c); a larger tap step gets there on gentle curvature. */
+   test_curvature_gpu_shapes.c); a larger tap step gets there on gentle
+   curvature. */
 #define TAP_TURN_MIN 0.05
 #define FOV_Y_DEG 45.0
 
