@@ -46,20 +46,9 @@ static float *flip_rows(const float *img, int w, int h, int c, int c_out)
     return out;
 }
 
-/* ---- vectors --------------------------------------------------------- */
-
-typedef struct vec3d {
-    double x, y, z;
-} vec3d;
-
-static vec3d v3d(double x, double y, double z)
+static double dot3d(const double a[3], const double b[3])
 {
-    vec3d v = {x, y, z};
-    return v;
-}
-static double v3d_dot(vec3d a, vec3d b)
-{
-    return a.x * b.x + a.y * b.y + a.z * b.z;
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 /* ---- GPU against the C oracle ---------------------------------------- */
@@ -228,17 +217,16 @@ static void corrupted_gbuffer(const float proj[16], float *depth, float *normal)
             size_t i = (size_t)y * SW + (size_t)x;
             double ndc_x = (x + 0.5) / SW * 2 - 1,
                    ndc_y = (y + 0.5) / SH * 2 - 1;
-            vec3d dir = v3d(ndc_x / proj[0], ndc_y / proj[5], -1),
-                  c = v3d(0, 0, -3);
-            double a = v3d_dot(dir, dir), b = v3d_dot(dir, c),
-                   disc = b * b - a * (v3d_dot(c, c) - 1);
+            double dir[3] = {ndc_x / proj[0], ndc_y / proj[5], -1},
+                   c[3] = {0, 0, -3};
+            double a = dot3d(dir, dir), b = dot3d(dir, c),
+                   disc = b * b - a * (dot3d(c, c) - 1);
             float d = 0, n[3] = {0, 0, 1};
             if (disc > 0) {
                 double t = (b - sqrt(disc)) / a;
                 d = (float)t;
-                n[0] = (float)(t * dir.x - c.x);
-                n[1] = (float)(t * dir.y - c.y);
-                n[2] = (float)(t * dir.z - c.z);
+                for (int k = 0; k < 3; k++)
+                    n[k] = (float)(t * dir[k] - c[k]);
             } else {
                 d = (x + y) % 3 == 0 ? 2.0f
                                      : 0.0f; /* some flat geometry around */
@@ -327,7 +315,5 @@ int main(void)
         cmocka_unit_test(test_gpu_matches_oracle),
         cmocka_unit_test(test_corrupted_gbuffer_is_finite),
     };
-    int rc = cmocka_run_group_tests(tests, NULL, NULL);
-    th_context_release();
-    return rc;
+    return cmocka_run_group_tests(tests, NULL, th_group_teardown);
 }

@@ -494,7 +494,5 @@ int main(void)
         cmocka_unit_test(test_curvature_of_analytic_shapes),
         cmocka_unit_test(test_ao_inside_sphere),
     };
-    int rc = cmocka_run_group_tests(tests, NULL, NULL);
-    th_context_release();
-    return rc;
+    return cmocka_run_group_tests(tests, NULL, th_group_teardown);
 }

@@ -99,6 +99,12 @@ static const char *sphere_json(char *buf, size_t n, double scale, double radius)
     return buf;
 }
 
+static void sphere_scene(double scale, double radius, scene *out)
+{
+    char json[1024];
+    th_scene(sphere_json(json, sizeof json, scale, radius), out);
+}
+
 static double wall_occlusion(double s, double R)
 {
     double c = fmin(1.0, s / R);
@@ -143,9 +149,8 @@ static void check_wall(const scene *s, const ref_image *img, double scale,
 static void test_sphere_interior(void **state)
 {
     (void)state;
-    char json[1024];
     scene s;
-    th_scene(sphere_json(json, sizeof json, 1.0, 0.8), &s);
+    sphere_scene(1.0, 0.8, &s);
     ref_image img = th_ref_render(&s, 48, 48, 512, 0.0f, 1, 0, NULL);
     check_uniform(&img, 1.0 - 0.16, "sphere interior R=0.8");
     ref_image_free(&img);
@@ -214,9 +219,8 @@ static void test_sphere_far_from_origin(void **state)
 static void test_sphere_interior_fully_occluded(void **state)
 {
     (void)state;
-    char json[1024];
     scene s;
-    th_scene(sphere_json(json, sizeof json, 1.0, 2.5), &s);
+    sphere_scene(1.0, 2.5, &s);
     ref_image img = th_ref_render(&s, 32, 32, 64, 0.0f, 1, 0, NULL);
     for (int i = 0; i < 32 * 32; i++)
         assert_near(img.ao[i], 0.0f, 0.0f); /* every chord is shorter than R */
@@ -269,9 +273,8 @@ static void test_plane_alone_is_open(void **state)
 static void test_wall(void **state)
 {
     (void)state;
-    char json[1024];
     scene s;
-    th_scene(th_wall_json(json, sizeof json, 1.0), &s);
+    th_wall_scene(1.0, &s);
     ref_image img = th_ref_render(&s, 64, 64, 1024, 0.0f, 5, 0, NULL);
     check_wall(&s, &img, 1.0, "wall");
     ref_image_free(&img);
@@ -284,14 +287,13 @@ static void test_wall(void **state)
 static void test_scale_invariance(void **state)
 {
     (void)state;
-    char json[1024];
     const double scales[2] = {1e-4, 1e4};
     scene s1;
-    th_scene(sphere_json(json, sizeof json, 1.0, 0.8), &s1);
+    sphere_scene(1.0, 0.8, &s1);
     ref_image base = th_ref_render(&s1, 32, 32, 256, 0.0f, 9, 0, NULL);
     for (int k = 0; k < 2; k++) {
         scene s;
-        th_scene(sphere_json(json, sizeof json, scales[k], 0.8), &s);
+        sphere_scene(scales[k], 0.8, &s);
         ref_image img = th_ref_render(&s, 32, 32, 256, 0.0f, 9, 0, NULL);
         check_uniform(&img, 0.84,
                       scales[k] < 1.0 ? "sphere at 1e-4" : "sphere at 1e4");
@@ -306,7 +308,7 @@ static void test_scale_invariance(void **state)
         ref_image_free(&img);
         scene_free(&s);
 
-        th_scene(th_wall_json(json, sizeof json, scales[k]), &s);
+        th_wall_scene(scales[k], &s);
         img = th_ref_render(&s, 48, 48, 512, 0.0f, 5, 0, NULL);
         check_wall(&s, &img, scales[k],
                    scales[k] < 1.0 ? "wall at 1e-4" : "wall at 1e4");
@@ -328,9 +330,8 @@ static double rms_error(const ref_image *img, double truth)
 static void test_error_falls_with_spp(void **state)
 {
     (void)state;
-    char json[1024];
     scene s;
-    th_scene(sphere_json(json, sizeof json, 1.0, 0.8), &s);
+    sphere_scene(1.0, 0.8, &s);
     ref_image lo = th_ref_render(&s, 64, 64, 16, 0.0f, 2, 0, NULL);
     ref_image hi = th_ref_render(&s, 64, 64, 256, 0.0f, 2, 0, NULL);
     double e16 = rms_error(&lo, 0.84), e256 = rms_error(&hi, 0.84);
@@ -346,9 +347,8 @@ static void test_error_falls_with_spp(void **state)
 static void test_adaptive(void **state)
 {
     (void)state;
-    char json[1024];
     scene s;
-    th_scene(th_wall_json(json, sizeof json, 1.0), &s);
+    th_wall_scene(1.0, &s);
     const int spp = 2048;
     const float target = 0.02f;
     ref_stats st;

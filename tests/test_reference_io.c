@@ -33,9 +33,8 @@
 static void test_deterministic(void **state)
 {
     (void)state;
-    char json[1024];
     scene s;
-    th_scene(th_wall_json(json, sizeof json, 1.0), &s);
+    th_wall_scene(1.0, &s);
     ref_image a = th_ref_render(&s, 40, 24, 64, 0.0f, 11, 1, NULL);
     ref_image b = th_ref_render(&s, 40, 24, 64, 0.0f, 11, 2, NULL);
     ref_image c = th_ref_render(&s, 40, 24, 64, 0.0f, 11, 2, NULL);
@@ -176,10 +175,10 @@ static void test_invalid_arguments(void **state)
 static void test_cache(void **state)
 {
     (void)state;
-    char dir[] = "/tmp/test_reference_cache.XXXXXX", json[1024], sub[600];
+    char dir[] = "/tmp/test_reference_cache.XXXXXX", sub[600];
     assert_non_null(mkdtemp(dir));
     scene s;
-    th_scene(th_wall_json(json, sizeof json, 1.0), &s);
+    th_wall_scene(1.0, &s);
     ref_desc d;
     memset(&d, 0, sizeof d);
     d.width = 24;

@@ -582,7 +582,5 @@ int main(void)
     };
     if (getenv("CURVAO_TEST_ONLY")) /* e.g. "test_wall*" */
         cmocka_set_test_filter(getenv("CURVAO_TEST_ONLY"));
-    int rc = cmocka_run_group_tests(tests, NULL, NULL);
-    th_context_release();
-    return rc;
+    return cmocka_run_group_tests(tests, NULL, th_group_teardown);
 }

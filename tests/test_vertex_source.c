@@ -487,7 +487,5 @@ int main(void)
         cmocka_unit_test(test_mesh_source_ao_outside_sphere_is_open),
         cmocka_unit_test(test_degenerate_mesh_gives_finite_ao),
     };
-    int rc = cmocka_run_group_tests(tests, NULL, NULL);
-    th_context_release();
-    return rc;
+    return cmocka_run_group_tests(tests, NULL, th_group_teardown);
 }

@@ -43,6 +43,13 @@ void th_context_release(void)
     g_ctx = NULL;
 }
 
+int th_group_teardown(void **state)
+{
+    (void)state;
+    th_context_release();
+    return 0;
+}
+
 void th_scene(const char *json, scene *out)
 {
     scene_error e;

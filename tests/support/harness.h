@@ -18,6 +18,9 @@ ctx *th_context(void);
 /* A second context of another backend replaces the current one. */
 ctx *th_context_backend(ctx_backend b);
 void th_context_release(void);
+/* A cmocka group teardown that releases the context:
+ * cmocka_run_group_tests(tests, NULL, th_group_teardown). */
+int th_group_teardown(void **state);
 
 /* Loads a scene from JSON, failing the test on error. */
 void th_scene(const char *json, scene *out);

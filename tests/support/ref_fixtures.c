@@ -5,6 +5,7 @@
 #include <cmocka.h>
 
 #include "ref_fixtures.h"
+#include "harness.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -59,7 +60,7 @@ void th_camera_ray(const scene_camera *c, int x, int y, int w, int h,
         d[i] = f[i] + nx * th * aspect * r[i] + ny * th * u[i];
 }
 
-const char *th_wall_json(char *buf, size_t n, double scale)
+static const char *wall_json(char *buf, size_t n, double scale)
 {
     snprintf(buf, n,
              "{\"camera\": {\"eye\": [0,%g,%g], \"target\": [0,0,%g], "
@@ -72,6 +73,12 @@ const char *th_wall_json(char *buf, size_t n, double scale)
              1.0 * scale, 20.0 * scale, 20.0 * scale, 6.0 * scale, 3.0 * scale,
              0.2 * scale, 1.5 * scale, -0.1 * scale);
     return buf;
+}
+
+void th_wall_scene(double scale, scene *out)
+{
+    char json[1024];
+    th_scene(wall_json(json, sizeof json, scale), out);
 }
 
 bool th_ref_same_image(const ref_image *a, const ref_image *b)

@@ -27,9 +27,9 @@ ref_image th_ref_render(const scene *s, int w, int h, int spp, float target,
 void th_camera_ray(const scene_camera *c, int x, int y, int w, int h,
                    double d[3]);
 
-/* Floor (y = 0) with a wall whose face is the plane z = 0, 3 high and 6
- * wide (R = 1), seen from the front and above; lengths times scale. */
-const char *th_wall_json(char *buf, size_t n, double scale);
+/* Loads a floor (y = 0) with a wall whose face is the plane z = 0, 3 high
+ * and 6 wide (R = 1), seen from the front and above; lengths times scale. */
+void th_wall_scene(double scale, scene *out);
 
 /* The same size and bit for bit the same planes. */
 bool th_ref_same_image(const ref_image *a, const ref_image *b);
