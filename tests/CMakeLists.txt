@@ -50,7 +50,7 @@ endfunction()
 
 foreach(t test_math test_closed_forms test_vcurv test_reference test_gbuffer test_scene_errors
           test_curvature_gpu test_vertex_source test_ssao test_resources
-          test_stiff test_bench_metrics test_sample)
+          test_stiff test_bench_metrics test_sample test_curv)
   curvao_test(${t})
 endforeach()
 

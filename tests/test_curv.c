@@ -1,0 +1,537 @@
+/* test_curv.c - the combined method `curv` (CAO_METHOD_CURV: curvature plus
+ * the crease/contact term, docs/DESIGN.md section 10) on the GPU (or
+ * llvmpipe):
+ *   - across the wedge scenes (bench/scenes/wedge_*.json), floor-face AO
+ *     against the wedge closed form 1 - cao_occlusion_wedge(s/R, beta) of
+ *     docs/DESIGN.md section 2.4, where the crease tap can see the edge
+ *     (s < CAO_CREASE_FAR x R); farther out, reported only; the 45-degree
+ *     overhang is measured and reported, not asserted (curv misses it);
+ *   - deterministic and noise-free: two renders of one context, and two
+ *     contexts from one desc, are bit-identical;
+ *   - closed-form sanity: inside a sphere (ball model, 1 - (R/2rho)^2), an
+ *     open plane (1), the flat wedge far from its edge (1);
+ *   - resources: one program, one pass, no noise, no blur, and for
+ *     shape=quadric exactly the 256x256 R16F table on top.
+ * Ground truth comes from the scene's own geometry (the pixel's world
+ * position from its linear depth along the camera ray) and closed forms,
+ * never from the shaders. The stiff set and scale invariance of curv are in
+ * test_stiff.c.
+ */
+#include "harness.h"
+
+#include "cao_constants.h"
+#include "curvao_math.h"
+#include "glh.h"
+
+#include <cglm/cglm.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI_D 3.14159265358979323846
+
+/* ---- geometry of a view ---------------------------------------------- */
+
+/* World-space ray through the centre of pixel (x, y), top row first, with
+   forward component 1: eye + depth * ray is the pixel's world position. */
+static void pixel_ray_world(const pipe_view *v, int x, int y, double out[3])
+{
+    float ndc_x = (2.0f * (float)x + 1.0f) / (float)v->width - 1.0f;
+    float ndc_y = 1.0f - (2.0f * (float)y + 1.0f) / (float)v->height;
+    vec4 dv = {(ndc_x + v->proj[8]) / v->proj[0],
+               (ndc_y + v->proj[9]) / v->proj[5], -1, 0},
+         dw;
+    mat4 view, inv;
+    memcpy(view, v->view, sizeof view);
+    glm_mat4_inv(view, inv);
+    glm_mat4_mulv(inv, dv, dw);
+    for (int k = 0; k < 3; k++)
+        out[k] = dw[k];
+}
+
+/* Camera position in world space (the view matrix's inverse translation). */
+static void eye_world(const pipe_view *v, double out[3])
+{
+    mat4 view, inv;
+    memcpy(view, v->view, sizeof view);
+    glm_mat4_inv(view, inv);
+    for (int k = 0; k < 3; k++)
+        out[k] = inv[3][k];
+}
+
+/* Window position (top row first, pixel units, centres at +0.5) of world
+   point p; false if it is behind the camera. */
+static bool project(const pipe_view *v, const double p[3], double *px,
+                    double *py)
+{
+    mat4 view, proj, vp;
+    memcpy(view, v->view, sizeof view);
+    memcpy(proj, v->proj, sizeof proj);
+    glm_mat4_mul(proj, view, vp);
+    vec4 pw = {(float)p[0], (float)p[1], (float)p[2], 1}, c;
+    glm_mat4_mulv(vp, pw, c);
+    if (!(c[3] > 0))
+        return false;
+    *px = (c[0] / c[3] + 1.0) * 0.5 * v->width;
+    *py = (1.0 - c[1] / c[3]) * 0.5 * v->height;
+    return true;
+}
+
+/* The floor point p (plane y = 0) is "away from the image border" when the
+   whole circle of radius r about it on the floor projects at least margin
+   px inside the image: the crease taps (at most CAO_CREASE_FAR x R along
+   the pixel's plane, cao_crease_tap_distance) then land in the image. */
+static bool floor_circle_inside(const pipe_view *v, const double p[3],
+                                double r, double margin)
+{
+    for (int k = 0; k < 16; k++) {
+        double a = 2.0 * PI_D * k / 16.0, q[3] = {p[0] + r * cos(a), p[1],
+                                                  p[2] + r * sin(a)};
+        double x, y;
+        if (!project(v, q, &x, &y) || x < margin || y < margin ||
+            x > v->width - margin || y > v->height - margin)
+            return false;
+    }
+    return true;
+}
+
+static void load_bench_scene(const char *name, scene *s)
+{
+    char path[1024];
+    scene_error e;
+    snprintf(path, sizeof path, "%s/bench/scenes/%s.json", CURVAO_SOURCE_DIR,
+             name);
+    if (!scene_load(path, s, &e))
+        fail_msg("%s", e.msg);
+}
+
+/* ---- 1. across a wedge: GPU against the closed form ------------------- */
+
+enum { WW = 320, WH = 180 };
+/* The wedge files' "size": [length along the edge (z), extent of each face]. */
+#define WEDGE_LENGTH 12.0
+#define WEDGE_EXTENT 6.0
+/* The asserted band of c = s/R: inside CAO_CREASE_FAR (0.7), where a tap on
+   the far face exists; above 0.05 R, where the tap's quantised position and
+   normal (CAO_CREASE_SLACK_R) still resolve the edge's distance. */
+#define WEDGE_C_LO 0.05
+#define WEDGE_C_HI 0.45
+/* The reported band: creases beyond the tap are missed by design. */
+#define WEDGE_C_FAR 1.0
+#define WEDGE_MEAN_TOL 0.02
+/* Image-border margin beyond the tap circle, px. */
+#define WEDGE_BORDER_PX 2.0
+
+typedef struct band {
+    long n;
+    double sum_abs, sum, max_abs, max_at;
+} band;
+
+static void band_add(band *b, double err, double c)
+{
+    b->n++;
+    b->sum += err;
+    b->sum_abs += fabs(err);
+    if (fabs(err) > b->max_abs) {
+        b->max_abs = fabs(err);
+        b->max_at = c;
+    }
+}
+
+static double band_mean_abs(const band *b)
+{
+    return b->n ? b->sum_abs / (double)b->n : 0.0;
+}
+
+typedef struct wedge_result {
+    band near_, far_, flat; /* c in (LO, HI), (HI, FAR), > 1.5 */
+    double min_flat_ao;
+} wedge_result;
+
+/* Floor-face pixels of wedge_<angle> (y = 0, x < 0; the edge is the z axis)
+ * at distance s = -x from the edge, against 1 - wedge(s/R, beta); pixels
+ * within R of the floor's outer rims, or whose tap circle leaves the image,
+ * are left out. */
+static wedge_result measure_wedge(int angle, const char *spec)
+{
+    char name[32];
+    snprintf(name, sizeof name, "wedge_%d", angle);
+    scene s;
+    load_bench_scene(name, &s);
+    pipe_view v;
+    th_view(&s, WW, WH, &v);
+    float *depth = th_read_depth(&v), *normal = th_read_normals(&v);
+    float *ao = th_run(&s, &v, spec);
+    const double R = (double)s.ao_radius, beta = angle * PI_D / 180.0;
+    /* the floor's normal (0, 1, 0) in view space: the view's column 1 */
+    const double nf[3] = {v.view[4], v.view[5], v.view[6]};
+    double eye[3];
+    eye_world(&v, eye);
+    wedge_result r;
+    memset(&r, 0, sizeof r);
+    r.min_flat_ao = 1.0;
+    for (int y = 0; y < WH; y++)
+        for (int x = 0; x < WW; x++) {
+            size_t i = (size_t)y * WW + (size_t)x;
+            double t = (double)depth[i];
+            if (!(t > 0.0))
+                continue;
+            const float *n = normal + 3 * i;
+            if (n[0] * nf[0] + n[1] * nf[1] + n[2] * nf[2] < 0.9999)
+                continue; /* not the floor face */
+            double d[3], p[3];
+            pixel_ray_world(&v, x, y, d);
+            for (int k = 0; k < 3; k++)
+                p[k] = eye[k] + t * d[k];
+            if (fabs(p[1]) > 1e-3 * t || p[0] >= 0.0 ||
+                p[0] < -WEDGE_EXTENT + R ||
+                fabs(p[2]) > WEDGE_LENGTH / 2 - R)
+                continue;
+            if (!floor_circle_inside(&v, p, CAO_CREASE_FAR * R,
+                                     WEDGE_BORDER_PX))
+                continue;
+            double c = -p[0] / R;
+            double truth =
+                1.0 - (double)cao_occlusion_wedge((float)c, (float)beta);
+            double err = (double)ao[i] - truth;
+            if (c > WEDGE_C_LO && c < WEDGE_C_HI)
+                band_add(&r.near_, err, c);
+            else if (c >= WEDGE_C_HI && c < WEDGE_C_FAR)
+                band_add(&r.far_, err, c);
+            else if (c > 1.5) {
+                band_add(&r.flat, err, c);
+                r.min_flat_ao = fmin(r.min_flat_ao, (double)ao[i]);
+            }
+        }
+    free(ao);
+    free(normal);
+    free(depth);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+    return r;
+}
+
+static void print_band(int angle, const band *b, double lo, double hi,
+                       const char *note)
+{
+    printf("curv wedge %3d deg: s/R in (%.2f, %.2f): %ld px, mean |e| %.4f "
+           "(signed %+.4f), max |e| %.4f at s/R %.3f%s\n",
+           angle, lo, hi, b->n, band_mean_abs(b),
+           b->n ? b->sum / (double)b->n : 0.0, b->max_abs, b->max_at, note);
+}
+
+static void test_wedge_against_closed_form(void **state)
+{
+    (void)state;
+    static const int angles[] = {90, 120, 150};
+    for (size_t a = 0; a < sizeof angles / sizeof *angles; a++) {
+        wedge_result r = measure_wedge(angles[a], "curv");
+        print_band(angles[a], &r.near_, WEDGE_C_LO, WEDGE_C_HI, "");
+        print_band(angles[a], &r.far_, WEDGE_C_HI, WEDGE_C_FAR,
+                   " [reported only]");
+        /* the band is populated: the check is not vacuous */
+        assert_true(r.near_.n >= 200);
+        assert_true(band_mean_abs(&r.near_) <= WEDGE_MEAN_TOL);
+    }
+}
+
+/* The overhang (45 degrees), measured and reported, not asserted: curv
+ * misses it (measured mean |e| 0.51 in the asserted band, AO too high). In
+ * cao_wedge_from_tap the test "the edge lies between the pixel and the tap"
+ * (s <= along + slack) holds only for beta >= 90 degrees: a tap on an
+ * overhanging face projects back over the pixel's own plane (along = s -
+ * a cos(beta) < s for a tap a from the edge), so the tap falls through to
+ * the contact term. Turn this into an assertion (move 45 into the list
+ * above) once the shader handles acute wedges. */
+static void test_wedge_45_reported(void **state)
+{
+    (void)state;
+    wedge_result r = measure_wedge(45, "curv");
+    print_band(45, &r.near_, WEDGE_C_LO, WEDGE_C_HI,
+               band_mean_abs(&r.near_) <= WEDGE_MEAN_TOL
+                   ? " [reported only: within the bar]"
+                   : " [reported only: FAILS the bar]");
+    print_band(45, &r.far_, WEDGE_C_HI, WEDGE_C_FAR, " [reported only]");
+    assert_true(r.near_.n >= 200);
+}
+
+/* ---- 2. deterministic, noise-free ------------------------------------ */
+
+/* Planes, spheres, a box (creases), a torus and contacts between them. */
+static const char *k_mixed_scene =
+    "{\"camera\": {\"eye\": [0.3, 2.6, 5.2], \"target\": [0, 0.4, 0], "
+    "\"fov_y_deg\": 50,"
+    " \"near\": 0.05, \"far\": 100}, \"ao\": {\"radius\": 0.6},"
+    " \"objects\": ["
+    "  {\"type\": \"plane\", \"size\": [12, 12]},"
+    "  {\"type\": \"sphere\", \"radius\": 1, \"segments\": 64,"
+    "   \"transform\": {\"translate\": [-1.6, 1, 0]}},"
+    "  {\"type\": \"sphere\", \"radius\": 0.35, \"segments\": 32,"
+    "   \"transform\": {\"translate\": [-0.3, 0.35, 1.2]}},"
+    "  {\"type\": \"torus\", \"major\": 0.8, \"minor\": 0.3, \"segments\": 64,"
+    "   \"transform\": {\"translate\": [1.5, 0.7, 0.2], \"rotate_deg\": [60, "
+    "20, 0]}},"
+    "  {\"type\": \"box\", \"size\": [1, 1.2, 0.8],"
+    "   \"transform\": {\"translate\": [0.2, 0.6, -1.4], \"rotate_deg\": [0, "
+    "35, 0]}}]}";
+
+enum { DW = 192, DH = 144 };
+
+static float *render_into(cao_context *ao, const pipe_view *v, GLuint tex)
+{
+    cao_frame f = pipe_frame(v);
+    f.output_texture = tex;
+    if (cao_render(ao, &f) != CAO_OK)
+        fail_msg("cao_render: %s", cao_last_error(ao));
+    char err[512];
+    if (!ctx_check("curv render", err, sizeof err))
+        fail_msg("%s", err);
+    float *out = malloc((size_t)v->width * (size_t)v->height * sizeof(float));
+    assert_non_null(out);
+    glh_read_texture(tex, GL_RED, v->width, v->height, 1, out);
+    return out;
+}
+
+static size_t count_different(const float *a, const float *b, size_t n)
+{
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++)
+        k += memcmp(&a[i], &b[i], sizeof(float)) != 0;
+    return k;
+}
+
+static void test_deterministic(void **state)
+{
+    (void)state;
+    static const char *const specs[] = {"curv", "curv:crease=off",
+                                        "curv:shape=quadric"};
+    scene s;
+    th_scene(k_mixed_scene, &s);
+    pipe_view v;
+    th_view(&s, DW, DH, &v);
+    const size_t n = (size_t)DW * DH;
+    float *first[3];
+    for (size_t m = 0; m < 3; m++) {
+        cao_context *a = th_create(specs[m], &s, &v);
+        GLuint t0 = glh_texture(GL_R32F, DW, DH),
+               t1 = glh_texture(GL_R32F, DW, DH);
+        float *f0 = render_into(a, &v, t0);
+        float *f1 = render_into(a, &v, t1); /* another output */
+        float *f2 = render_into(a, &v, t0); /* the same output again */
+        cao_context *b = th_create(specs[m], &s, &v);
+        float *g0 = render_into(b, &v, t1);
+        size_t d01 = count_different(f0, f1, n), d02 = count_different(f0, f2, n),
+               dab = count_different(f0, g0, n);
+        double occluded = 0, lo = 1;
+        for (size_t i = 0; i < n; i++) {
+            occluded += 1.0 - f0[i];
+            lo = fmin(lo, f0[i]);
+        }
+        printf("%-20s differing px: frame 2 %zu, frame 3 %zu, second context "
+               "%zu; mean occlusion %.4f, min AO %.3f\n",
+               specs[m], d01, d02, dab, occluded / (double)n, lo);
+        assert_int_equal(d01, 0);
+        assert_int_equal(d02, 0);
+        assert_int_equal(dab, 0);
+        assert_true(occluded / (double)n > 1e-3); /* something to compare */
+        first[m] = f0;
+        free(f1);
+        free(f2);
+        free(g0);
+        glDeleteTextures(1, &t0);
+        glDeleteTextures(1, &t1);
+        cao_destroy(b);
+        cao_destroy(a);
+    }
+    /* the crease term does something on this scene (creases, contacts) */
+    size_t crease_px = count_different(first[0], first[1], n);
+    printf("curv vs curv:crease=off: %zu px differ\n", crease_px);
+    assert_true(crease_px > n / 100);
+    for (size_t m = 0; m < 3; m++)
+        free(first[m]);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
+/* ---- 4. sanity against closed forms ---------------------------------- */
+
+/* The inside of a sphere of radius rho, R = 0.8 rho: the ball model's
+   1 - (R/(2 rho))^2 = 0.84 (docs/DESIGN.md 2.3; test_curvature_gpu.c's
+   scene). A smooth sphere has no crease, so curv should stay near it. */
+#define SPHERE_TOL 0.03
+/* Pixels this share of the image size from each border are left out: the
+   taps of those near it leave the image (background: nothing found). */
+#define SPHERE_BORDER_SHARE 0.125
+
+static void test_inside_sphere(void **state)
+{
+    (void)state;
+    enum { SW = 160, SH = 128 };
+    const double rho = 2.0, radius = 0.8 * rho, x = radius / (2 * rho),
+                 expect = 1 - x * x;
+    static const char *const eyes[2] = {"[0, 0, 0]", "[0.8, 0.3, 0]"};
+    static const char *const targets[2] = {"[1, 0, 0]", "[-1, 0.2, 0.5]"};
+    static const char *const specs[] = {"curv", "curv:shape=quadric",
+                                        "curv:crease=off"};
+    for (int cam = 0; cam < 2; cam++) {
+        char json[1024];
+        snprintf(json, sizeof json,
+                 "{\"camera\": {\"eye\": %s, \"target\": %s,"
+                 " \"fov_y_deg\": 45, \"near\": 0.05, \"far\": 100},"
+                 " \"ao\": {\"radius\": %.9g},"
+                 " \"objects\": [{\"type\": \"sphere\", \"radius\": %g,"
+                 " \"segments\": 256, \"inside\": true}]}",
+                 eyes[cam], targets[cam], radius, rho);
+        scene s;
+        th_scene(json, &s);
+        pipe_view v;
+        th_view(&s, SW, SH, &v);
+        const int bx = (int)(SW * SPHERE_BORDER_SHARE),
+                  by = (int)(SH * SPHERE_BORDER_SHARE);
+        for (size_t m = 0; m < sizeof specs / sizeof *specs; m++) {
+            float *ao = th_run(&s, &v, specs[m]);
+            double sum = 0, worst = 0, all_sum = 0;
+            long n = 0;
+            for (int y = 0; y < SH; y++)
+                for (int xx = 0; xx < SW; xx++) {
+                    double a = ao[y * SW + xx];
+                    all_sum += a;
+                    if (y < by || y >= SH - by || xx < bx || xx >= SW - bx)
+                        continue;
+                    sum += a;
+                    worst = fmax(worst, fabs(a - expect));
+                    n++;
+                }
+            double mean = sum / (double)n;
+            printf("inside sphere cam %d %-20s expected %.4f: interior mean "
+                   "%.4f (|e| %.4f), worst |e| %.4f; whole image mean %.4f\n",
+                   cam, specs[m], expect, mean, fabs(mean - expect), worst,
+                   all_sum / (SW * SH));
+            if (strcmp(specs[m], "curv") == 0)
+                assert_true(fabs(mean - expect) <= SPHERE_TOL);
+            free(ao);
+        }
+        pipe_view_destroy(&v);
+        scene_free(&s);
+    }
+}
+
+static void test_open_plane(void **state)
+{
+    (void)state;
+    enum { PW = 192, PH = 144 };
+    scene s;
+    th_scene("{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0]}, \"ao\": "
+             "{\"radius\": 0.5},"
+             " \"objects\": [{\"type\": \"plane\", \"size\": [4,4]}]}",
+             &s);
+    pipe_view v;
+    th_view(&s, PW, PH, &v);
+    float *depth = th_read_depth(&v);
+    static const char *const specs[] = {"curv", "curv:shape=quadric"};
+    for (size_t m = 0; m < 2; m++) {
+        float *ao = th_run(&s, &v, specs[m]);
+        double lo = 1;
+        long hits = 0, background_dark = 0;
+        for (int i = 0; i < PW * PH; i++) {
+            if (depth[i] > 0) {
+                hits++;
+                lo = fmin(lo, ao[i]);
+            } else {
+                background_dark += ao[i] != 1.0f;
+            }
+        }
+        printf("open plane %-20s %ld px, min AO %.5f\n", specs[m], hits, lo);
+        assert_true(hits > PW * PH / 4);
+        assert_true(lo >= 0.99);
+        assert_int_equal(background_dark, 0);
+        free(ao);
+    }
+    free(depth);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
+/* The flat-ish wedge (150 degrees) far from its edge (s/R > 1.5): no tap
+   reaches the other face, the floor is a plane, AO is 1 up to rounding. */
+static void test_flat_wedge_far_from_edge(void **state)
+{
+    (void)state;
+    wedge_result r = measure_wedge(150, "curv");
+    printf("curv wedge 150 deg, s/R > 1.5: %ld px, min AO %.5f, mean |e| "
+           "%.5f\n",
+           r.flat.n, r.min_flat_ao, band_mean_abs(&r.flat));
+    assert_true(r.flat.n >= 200);
+    assert_true(r.min_flat_ao > 0.995);
+}
+
+/* ---- 5. resources ---------------------------------------------------- */
+
+enum { RW = 384, RH = 256 };
+
+static cao_resources resources_of(const char *spec)
+{
+    pipe_method m;
+    char err[256];
+    if (!pipe_parse_method(spec, &m, err, sizeof err))
+        fail_msg("%s: %s", spec, err);
+    m.desc.width = RW;
+    m.desc.height = RH;
+    m.desc.radius = 0.5f;
+    m.desc.get_proc_address = ctx_loader(th_context());
+    cao_context *ao = NULL;
+    if (cao_create(&m.desc, &ao) != CAO_OK)
+        fail_msg("%s: %s", spec, cao_last_error(ao));
+    cao_resources r;
+    assert_int_equal(cao_get_resources(ao, &r), CAO_OK);
+    printf("%-20s %d program(s), %d pass(es), %zu texture bytes, %d noise, "
+           "%d blur\n",
+           spec, r.programs, r.passes, r.texture_bytes, r.noise_textures,
+           r.blur_targets);
+    cao_destroy(ao);
+    return r;
+}
+
+static void test_resources(void **state)
+{
+    (void)state;
+    static const char *const specs[] = {"curv", "curv:crease=off",
+                                        "curv:shape=quadric"};
+    cao_resources r[3];
+    for (int i = 0; i < 3; i++) {
+        r[i] = resources_of(specs[i]);
+        assert_int_equal(r[i].programs, 1);
+        assert_int_equal(r[i].passes, 1);
+        assert_int_equal(r[i].noise_textures, 0);
+        assert_int_equal(r[i].blur_targets, 0);
+    }
+    /* the ball model owns only the R16F output */
+    assert_int_equal(r[0].texture_bytes, (size_t)RW * RH * 2);
+    assert_int_equal(r[1].texture_bytes, r[0].texture_bytes);
+    /* the quadric table: one CAO_QUADRIC_TABLE_N^2 R16F texture on top */
+    assert_int_equal(r[2].texture_bytes - r[0].texture_bytes,
+                     (size_t)CAO_QUADRIC_TABLE_N * CAO_QUADRIC_TABLE_N * 2);
+    assert_int_equal(CAO_QUADRIC_TABLE_N, 256);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_wedge_against_closed_form),
+        cmocka_unit_test(test_wedge_45_reported),
+        cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_inside_sphere),
+        cmocka_unit_test(test_open_plane),
+        cmocka_unit_test(test_flat_wedge_far_from_edge),
+        cmocka_unit_test(test_resources),
+    };
+    int rc = cmocka_run_group_tests(tests, NULL, NULL);
+    th_context_release();
+    return rc;
+}
