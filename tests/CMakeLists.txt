@@ -54,7 +54,7 @@ endfunction()
 foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test_reference_ao
           test_reference_io test_gbuffer test_scene_errors test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
-          test_stiff test_bench_metrics test_sample)
+          test_stiff test_bench_metrics test_sample test_curv)
   curvao_test(${t})
 endforeach()
 
