@@ -69,10 +69,11 @@
    turn by 0. */
 #define CAO_CREASE_BEND_COS 0.9962f
 /* The crease tap's distance along the pixel's tangent plane, as a share of
-   R: a crease nearer than this is found (a tap on its far face gives the
-   edge's exact distance); the wedge's occlusion beyond it is small (0.12 at
-   0.6 R, 0.07 at 0.75 R for a right angle). */
-#define CAO_CREASE_FAR 0.7f
+   R: a crease nearer than this is found exactly (a tap on its far face gives
+   the edge's distance), and one beyond cannot occlude rays of length R.
+   Swept over the seven built-in and real scenes (mean RMSE of curv): 0.55 R
+   0.103, 0.7 R 0.096, 0.85 R 0.093, 1.0 R 0.092, 1.2 R 0.093. */
+#define CAO_CREASE_FAR 1.0f
 #define CAO_CREASE_MAX_PX 128
 /* Taps farther than this many R from the pixel cannot reveal an occluder
    within reach. */
