@@ -14,6 +14,7 @@
 #include <GL/glcorearb.h>
 #include <curvao.h>
 
+#include <limits.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -71,6 +72,9 @@ static EGLDisplay surfaceless_display(void)
                                  EGL_DEFAULT_DISPLAY, NULL);
 }
 
+static EGLDisplay g_display = EGL_NO_DISPLAY;
+static EGLContext g_context = EGL_NO_CONTEXT;
+
 static void context(void)
 {
     static bool made;
@@ -94,6 +98,8 @@ static void context(void)
     if (c == EGL_NO_CONTEXT ||
         !eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c))
         fail_msg("EGL: no GL 4.5 core context (0x%x)", eglGetError());
+    g_display = d;
+    g_context = c;
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
     glDebugMessageCallback(on_gl_message, NULL);
@@ -706,6 +712,308 @@ static void test_gl_errors_become_failures(void **state)
     assert_true(gl_check("after", err, sizeof err)); /* reported once */
 }
 
+/* Every function takes NULL (and out-of-range counts) without crashing, as
+ * curvao.h's NULL AND BAD ARGUMENTS lists. */
+static void test_null_arguments(void **state)
+{
+    (void)state;
+    gbuffer g = gbuffer_make(32, 32);
+    cao_desc d = {.width = 32, .height = 32, .get_proc_address = loader};
+    assert_int_equal(cao_create(&d, NULL), CAO_ERROR_INVALID_ARGUMENT);
+    cao_context *ao = create_ao("hbao", 32, 32);
+    cao_resources res;
+    memset(&res, 0xff, sizeof res);
+    assert_int_equal(cao_get_resources(NULL, &res),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(res.programs, 0);
+    assert_int_equal(cao_get_resources(ao, NULL), CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(cao_get_resources(ao, &res), CAO_OK);
+    assert_int_equal(cao_resize(NULL, 16, 16), CAO_ERROR_INVALID_ARGUMENT);
+    cao_frame f = frame_of(&g);
+    assert_int_equal(cao_render(NULL, &f), CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(cao_render_passes(NULL, &f, 0, 1),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(cao_render(ao, NULL), CAO_ERROR_INVALID_ARGUMENT);
+    assert_non_null(strstr(cao_last_error(ao), "frame is NULL"));
+    /* first + count overflows int: refused, not run as an empty range */
+    const int ranges[][2] = {{INT_MAX, 1}, {1, INT_MAX}, {INT_MAX, INT_MAX},
+                             {3, 0},       {4, 0},       {INT_MIN, 1},
+                             {0, -1},      {2, 2}};
+    for (size_t i = 0; i < sizeof ranges / sizeof *ranges; i++) {
+        cao_result r = cao_render_passes(ao, &f, ranges[i][0], ranges[i][1]);
+        printf("passes (%d, %d): %d %s\n", ranges[i][0], ranges[i][1], r,
+               cao_last_error(ao));
+        /* hbao has 3 passes: (3, 0) is the empty range at the end */
+        if (ranges[i][0] == 3 && ranges[i][1] == 0)
+            assert_int_equal(r, CAO_OK);
+        else
+            assert_int_equal(r, CAO_ERROR_INVALID_ARGUMENT);
+    }
+    assert_int_equal(cao_render_passes(ao, &f, 1, 2), CAO_OK);
+    assert_int_equal(cao_render(ao, &f), CAO_OK);
+    assert_string_equal(cao_last_error(NULL), "no context");
+    assert_int_equal(cao_output_texture(NULL), 0);
+    assert_int_equal(cao_pass_count(NULL), 0);
+    assert_string_equal(cao_pass_name(NULL, 0), "");
+    assert_string_equal(cao_pass_name(ao, INT_MAX), "");
+    assert_string_equal(cao_pass_name(ao, -1), "");
+    assert_int_equal(cao_pass_kind_of(NULL, 0), 0);
+    assert_int_equal(cao_method_from_name(NULL), CAO_METHOD_DEFAULT);
+    assert_string_equal(cao_method_name((cao_method)99), "unknown");
+    assert_true(cao_knob_get(NULL, CAO_KNOB_SEED) == 0);
+    assert_int_equal(
+        cao_knob_set(&d, CAO_KNOB_DIRECTIONS, "99", NULL, 0),
+        CAO_ERROR_INVALID_ARGUMENT);
+    cao_desc n = cao_desc_defaults(NULL);
+    assert_int_equal(n.method, CAO_METHOD_CURV);
+    char err[1024];
+    assert_true(gl_check("NULL arguments", err, sizeof err));
+    cao_destroy(ao);
+    gbuffer_free(&g);
+}
+
+/* With no context current, cao_create says so (not a shader error with an
+ * empty log), and the failed context is safe to destroy. */
+static void test_no_context_current(void **state)
+{
+    (void)state;
+    context();
+    assert_true(eglMakeCurrent(g_display, EGL_NO_SURFACE, EGL_NO_SURFACE,
+                               EGL_NO_CONTEXT));
+    cao_desc d = {.width = 16, .height = 16, .get_proc_address = loader};
+    cao_context *ao = NULL;
+    cao_result r = cao_create(&d, &ao);
+    char msg[1024];
+    snprintf(msg, sizeof msg, "%s", cao_last_error(ao));
+    cao_destroy(ao);
+    /* the default loader (eglGetProcAddress through dlsym) too */
+    d.get_proc_address = NULL;
+    cao_result r2 = cao_create(&d, &ao);
+    cao_destroy(ao);
+    assert_true(eglMakeCurrent(g_display, EGL_NO_SURFACE, EGL_NO_SURFACE,
+                               g_context));
+    printf("no context: %d %s\n", r, msg);
+    assert_int_equal(r, CAO_ERROR_NO_CONTEXT);
+    assert_int_equal(r2, CAO_ERROR_NO_CONTEXT);
+    assert_non_null(strstr(msg, "no OpenGL context is current"));
+    /* and with the context back, creation works */
+    ao = create_ao("curv", 16, 16);
+    cao_destroy(ao);
+    char err[1024];
+    assert_true(gl_check("no context", err, sizeof err));
+}
+
+/* A caller texture made with a target other than GL_TEXTURE_2D. */
+static GLuint texture_of_target(GLenum target, GLenum format, int w, int h)
+{
+    GLuint t = 0;
+    glCreateTextures(target, 1, &t);
+    if (target == GL_TEXTURE_2D_ARRAY)
+        glTextureStorage3D(t, 1, format, w, h, 1);
+    else if (target == GL_TEXTURE_2D_MULTISAMPLE)
+        glTextureStorage2DMultisample(t, 4, format, w, h, GL_TRUE);
+    return t;
+}
+
+/* cao_render with f, expecting a refusal whose message has each of want. */
+static void expect_refused(cao_context *ao, const cao_frame *f,
+                           const char *what, const char *want1,
+                           const char *want2)
+{
+    cao_result r = cao_render(ao, f);
+    printf("%s: %s\n", what, cao_last_error(ao));
+    if (r != CAO_ERROR_INVALID_ARGUMENT)
+        fail_msg("%s: accepted (%d)", what, r);
+    if (!strstr(cao_last_error(ao), want1) ||
+        (want2 && !strstr(cao_last_error(ao), want2)))
+        fail_msg("%s: message \"%s\" lacks \"%s\" / \"%s\"", what,
+                 cao_last_error(ao), want1, want2 ? want2 : "");
+}
+
+/* Input and output textures: target, internal format, sample count and
+ * aliasing, each refused with the field and what was expected. */
+static void test_frame_textures_are_checked(void **state)
+{
+    (void)state;
+    enum { W = 48, H = 40 };
+    gbuffer g = gbuffer_make(W, H);
+    char err[1024];
+    cao_context *ao = create_ao("curv-ball", W, H);
+    const cao_frame good = frame_of(&g);
+    cao_frame f = good;
+
+    GLuint rgba8 = texture(GL_RGBA8, W, H), r32ui = texture(GL_R32UI, W, H),
+           r8 = texture(GL_R8, W, H), rg16f = texture(GL_RG16F, W, H),
+           zbuf = texture(GL_DEPTH_COMPONENT32F, W, H),
+           r32f = texture(GL_R32F, W, H), r16f = texture(GL_R16F, W, H),
+           rgba32f = texture(GL_RGBA32F, W, H);
+    GLuint array = texture_of_target(GL_TEXTURE_2D_ARRAY, GL_R32F, W, H);
+    GLuint msaa = texture_of_target(GL_TEXTURE_2D_MULTISAMPLE, GL_R32F, W, H);
+    assert_true(gl_check("making textures", err, sizeof err));
+
+    f.depth_texture = rgba8;
+    expect_refused(ao, &f, "depth RGBA8", "frame.depth_texture", "GL_R32F");
+    f.depth_texture = r32ui;
+    expect_refused(ao, &f, "depth R32UI", "frame.depth_texture", "GL_R32F");
+    f.depth_texture = zbuf;
+    expect_refused(ao, &f, "depth as a depth texture", "frame.depth_texture",
+                   "GL_DEPTH_COMPONENT32F");
+    f.depth_texture = array;
+    expect_refused(ao, &f, "depth array", "frame.depth_texture",
+                   "GL_TEXTURE_2D_ARRAY");
+    f.depth_texture = msaa;
+    expect_refused(ao, &f, "depth multisample", "frame.depth_texture",
+                   "GL_TEXTURE_2D_MULTISAMPLE");
+    f = good;
+    f.normal_texture = r8;
+    expect_refused(ao, &f, "normals R8", "frame.normal_texture", "GL_RGB16F");
+    f.normal_texture = rg16f;
+    expect_refused(ao, &f, "normals RG16F", "frame.normal_texture", "GL_R");
+    f = good;
+    f.output_texture = r32ui;
+    expect_refused(ao, &f, "output R32UI", "frame.output_texture", "GL_R16F");
+    f.output_texture = rgba8;
+    expect_refused(ao, &f, "output RGBA8", "frame.output_texture", "GL_R16F");
+    f = good;
+    f.zbuffer_texture = r32f;
+    expect_refused(ao, &f, "zbuffer R32F", "frame.zbuffer_texture",
+                   "GL_DEPTH_COMPONENT");
+    /* Feedback loops: an input that is also the output (R32F depth is a
+       valid output format, the library's R16F output a valid depth). */
+    f = good;
+    f.output_texture = g.depth;
+    expect_refused(ao, &f, "output = depth", "frame.depth_texture",
+                   "feedback");
+    f.output_texture = g.normal;
+    expect_refused(ao, &f, "output = normals", "frame.normal_texture",
+                   "feedback");
+    f = good;
+    f.depth_texture = cao_output_texture(ao);
+    expect_refused(ao, &f, "depth = the library's output",
+                   "frame.depth_texture", "feedback");
+    assert_true(gl_check("refused textures", err, sizeof err));
+
+    /* What is accepted: every documented format, and the same textures
+       frame after frame (checked once, remembered). */
+    f = good;
+    assert_int_equal(cao_render(ao, &f), CAO_OK);
+    f.depth_texture = r16f;
+    f.normal_texture = rgba32f;
+    f.zbuffer_texture = zbuf;
+    f.output_texture = r32f;
+    for (int i = 0; i < 3; i++)
+        assert_int_equal(cao_render(ao, &f), CAO_OK);
+    f.output_texture = cao_output_texture(ao); /* its own output, named */
+    assert_int_equal(cao_render(ao, &f), CAO_OK);
+    /* After a resize the remembered textures are checked again. */
+    assert_int_equal(cao_resize(ao, W / 2, H / 2), CAO_OK);
+    f = good;
+    expect_refused(ao, &f, "after resize", "frame.depth_texture is 48x40",
+                   NULL);
+    assert_int_equal(cao_resize(ao, W, H), CAO_OK);
+    assert_int_equal(cao_render(ao, &f), CAO_OK);
+    assert_true(gl_check("accepted textures", err, sizeof err));
+    cao_destroy(ao);
+
+    /* The curvature texture of source=texture. */
+    ao = create_ao("curv-ball:source=texture", W, H);
+    f = good;
+    f.curvature_texture = rgba8;
+    expect_refused(ao, &f, "curvature RGBA8", "frame.curvature_texture",
+                   "GL_RG32F");
+    GLuint rg32f = texture(GL_RG32F, W, H);
+    f.curvature_texture = rg32f;
+    assert_int_equal(cao_render(ao, &f), CAO_OK);
+    assert_true(gl_check("curvature texture", err, sizeof err));
+    cao_destroy(ao);
+
+    GLuint all[] = {rgba8, r32ui, r8, rg16f, zbuf, r32f, r16f, rgba32f, array,
+                    msaa, rg32f};
+    glDeleteTextures((GLsizei)(sizeof all / sizeof *all), all);
+    gbuffer_free(&g);
+}
+
+/* cao_create with d, expecting a refusal naming field. */
+static void expect_desc_refused(cao_desc d, const char *what,
+                                const char *field)
+{
+    d.get_proc_address = loader;
+    if (!d.width)
+        d.width = d.height = 16;
+    cao_context *ao = NULL;
+    cao_result r = cao_create(&d, &ao);
+    printf("%s: %s\n", what, cao_last_error(ao));
+    if (r != CAO_ERROR_INVALID_ARGUMENT || !strstr(cao_last_error(ao), field))
+        fail_msg("%s: %d \"%s\", expected a refusal naming %s", what, r,
+                 cao_last_error(ao), field);
+    cao_destroy(ao);
+}
+
+/* Every desc field is range-checked, for every method: knobs a method does
+ * not read are ignored when in range, refused when not. */
+static void test_every_desc_field_is_checked(void **state)
+{
+    (void)state;
+    context();
+    expect_desc_refused((cao_desc){.estimator = (cao_estimator)99},
+                        "estimator=99", "desc.estimator");
+    expect_desc_refused((cao_desc){.source = (cao_curvature_source)99},
+                        "source=99", "desc.source");
+    expect_desc_refused((cao_desc){.tap_step = -5}, "tap_step=-5",
+                        "desc.tap_step");
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV_BALL,
+                                   .tap_step = -5},
+                        "curv-ball tap_step=-5", "desc.tap_step");
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_HBAO, .tap_step = -5},
+                        "hbao tap_step=-5", "desc.tap_step");
+    expect_desc_refused((cao_desc){.radius = INFINITY}, "radius=inf",
+                        "desc.radius");
+    expect_desc_refused((cao_desc){.radius = NAN}, "radius=nan",
+                        "desc.radius");
+    expect_desc_refused((cao_desc){.radius = 1e-40f}, "radius=1e-40",
+                        "desc.radius");
+    expect_desc_refused((cao_desc){.t_h = INFINITY}, "t_h=inf", "desc.t_h");
+    expect_desc_refused((cao_desc){.t_h = NAN}, "t_h=nan", "desc.t_h");
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV_CAP,
+                                   .t_h = NAN},
+                        "curv-cap t_h=nan", "desc.t_h");
+    expect_desc_refused((cao_desc){.t_h = -1}, "t_h=-1", "desc.t_h");
+    expect_desc_refused((cao_desc){.crease = (cao_switch)7}, "crease=7",
+                        "desc.crease");
+    expect_desc_refused((cao_desc){.shape = (cao_shape_model)-3}, "shape=-3",
+                        "desc.shape");
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_HBAO,
+                                   .estimator = (cao_estimator)99},
+                        "hbao estimator=99", "desc.estimator");
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV,
+                                   .directions = 1000},
+                        "curv directions=1000", "desc.directions");
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_FLOOR,
+                                   .samples = -2},
+                        "floor samples=-2", "desc.samples");
+    expect_desc_refused((cao_desc){.method = (cao_method)99}, "method=99",
+                        "desc.method");
+
+    /* In range but not read by the method: ignored. */
+    cao_desc ok = {.method = CAO_METHOD_HBAO,
+                   .width = 16,
+                   .height = 16,
+                   .estimator = CAO_ESTIMATOR_DIV,
+                   .tap_step = 3,
+                   .t_h = 0.5f,
+                   .shape = CAO_SHAPE_QUADRIC,
+                   .get_proc_address = loader};
+    cao_context *ao = NULL;
+    assert_int_equal(cao_create(&ok, &ao), CAO_OK);
+    /* cao_resize checks the same desc */
+    assert_int_equal(cao_resize(ao, 16, CAO_MAX_SIZE + 1),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_non_null(strstr(cao_last_error(ao), "desc.width/height"));
+    cao_destroy(ao);
+    char err[1024];
+    assert_true(gl_check("desc checks", err, sizeof err));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -718,6 +1026,10 @@ int main(void)
         cmocka_unit_test(test_bad_frames_are_refused),
         cmocka_unit_test(test_pass_kinds),
         cmocka_unit_test(test_gl_errors_become_failures),
+        cmocka_unit_test(test_null_arguments),
+        cmocka_unit_test(test_no_context_current),
+        cmocka_unit_test(test_frame_textures_are_checked),
+        cmocka_unit_test(test_every_desc_field_is_checked),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -20,7 +20,9 @@
  * WHAT IT DOES NOT
  *   It never creates a GL context or window, never loads files, and never
  *   touches your framebuffers or textures except the output you pass. It
- *   needs an OpenGL 4.5 core context current on the calling thread.
+ *   needs an OpenGL 4.5 core context current on the calling thread:
+ *   cao_create returns CAO_ERROR_NO_CONTEXT when none is current (or it is
+ *   older than 4.5, or a function is missing).
  *
  * HOW TO USE
  *     cao_desc desc = {0};                  // zero = documented defaults
@@ -40,6 +42,67 @@
  *   A failed cao_create still returns a context that is safe to pass to
  *   every function (they do nothing and return the stored error), so
  *   cao_last_error() always has a message.
+ *
+ * NULL AND BAD ARGUMENTS
+ *   No function crashes on a NULL pointer or an out-of-range number:
+ *     cao_create(NULL, &out)      CAO_ERROR_INVALID_ARGUMENT, *out a failed
+ *                                 context with the message "desc is NULL"
+ *     cao_create(&desc, NULL)     CAO_ERROR_INVALID_ARGUMENT, nothing made
+ *                                 (nowhere to return a context)
+ *     cao_resize(NULL, ...)       CAO_ERROR_INVALID_ARGUMENT
+ *     cao_render(NULL, ...), cao_render_passes(NULL, ...)
+ *                                 CAO_ERROR_INVALID_ARGUMENT
+ *     cao_render(ctx, NULL)       CAO_ERROR_INVALID_ARGUMENT, "frame is NULL"
+ *     cao_render_passes           first < 0, count < 0 or a range past the
+ *                                 last pass (no overflow for INT_MAX):
+ *                                 CAO_ERROR_INVALID_ARGUMENT
+ *     cao_get_resources(NULL, out)  CAO_ERROR_INVALID_ARGUMENT, *out zeroed
+ *     cao_get_resources(ctx, NULL)  CAO_ERROR_INVALID_ARGUMENT
+ *     cao_destroy(NULL)           nothing
+ *     cao_output_texture(NULL)    0
+ *     cao_last_error(NULL)        "no context"
+ *     cao_pass_count(NULL)        0; cao_pass_name(NULL or bad index) "";
+ *                                 cao_pass_kind_of(NULL or bad index) 0
+ *     cao_desc_defaults(NULL)     the defaults of the zero desc
+ *     cao_method_name(unknown)    "unknown"; cao_method_from_name(NULL or
+ *                                 unknown) CAO_METHOD_DEFAULT (0)
+ *     cao_method_info_of, cao_knob_info_of (unknown)   NULL
+ *     cao_knob_from_key(m, NULL)  CAO_KNOB_COUNT_; cao_knob_get(NULL, k) 0
+ *     cao_knob_set(NULL desc or value, unknown knob)
+ *                                 CAO_ERROR_INVALID_ARGUMENT (why may be
+ *                                 NULL)
+ *   A refused call (CAO_ERROR_INVALID_ARGUMENT on a valid context) leaves
+ *   the context usable, with the reason in cao_last_error.
+ *
+ * THE DESC
+ *   cao_create (and cao_resize) check every field after the defaults are
+ *   filled in: method a known one; width, height 1..CAO_MAX_SIZE; radius a
+ *   finite number in [1e-30, 1e30] (t_h's range); and every knob, also the
+ *   ones the method does not read, must be 0 (the default) or in its
+ *   documented range (cao_knob_info_of(k)->min..max, or its special value:
+ *   CAO_TAP_STEP_AUTO, bias_deg / blur_radius < 0). So estimator = 99,
+ *   source = 99, tap_step = -5, t_h = inf or NaN are refused with the
+ *   field's name, whatever the method. A knob in range that the method
+ *   does not read is ignored (its value has no effect).
+ *
+ * THE FRAME'S TEXTURES
+ *   cao_render refuses (CAO_ERROR_INVALID_ARGUMENT, the field and what was
+ *   expected in cao_last_error) a texture that is not a GL_TEXTURE_2D
+ *   (arrays, cube maps, rectangles and multisample textures are refused),
+ *   has another size than the context, or another internal format than:
+ *     depth_texture      GL_R32F or GL_R16F
+ *     normal_texture     GL_RGB16F, GL_RGB32F, GL_RGBA16F or GL_RGBA32F
+ *     curvature_texture  GL_RG32F or GL_RG16F
+ *     zbuffer_texture    GL_DEPTH_COMPONENT16/24/32/32F, GL_DEPTH24_STENCIL8
+ *                        or GL_DEPTH32F_STENCIL8
+ *     output_texture     GL_R16F or GL_R32F
+ *   An input that is also the output (frame.output_texture, or
+ *   cao_output_texture when that is 0) is refused: a feedback loop. A
+ *   texture is checked when a frame names it for the first time (per role,
+ *   a few names remembered; cao_resize forgets them), so steady-state
+ *   frames make no GL queries: if you delete a texture and create another
+ *   under the same name, call cao_resize (even to the same size) so that
+ *   the new one is checked.
  *
  * GL STATE
  *   cao_render binds its own program, framebuffer, VAO, textures (units 0-3)
@@ -67,7 +130,9 @@ typedef enum cao_result {
     CAO_ERROR_GL,     /* a GL call failed; message says which */
     CAO_ERROR_SHADER, /* a program failed to compile or link */
     CAO_ERROR_OUT_OF_MEMORY,
-    CAO_ERROR_NO_CONTEXT, /* no GL 4.5 context current, or functions missing */
+    /* cao_create: no GL context current on this thread, one older than
+       4.5, or functions missing; the message says which */
+    CAO_ERROR_NO_CONTEXT,
 } cao_result;
 
 typedef enum cao_method {
@@ -209,8 +274,13 @@ typedef struct cao_resources {
 
 typedef struct cao_context cao_context;
 
+/* NULL desc: a failed context in *out; NULL out: INVALID_ARGUMENT, nothing
+ * made. Every desc field is range-checked (THE DESC above). */
 cao_result cao_create(const cao_desc *desc, cao_context **out);
+/* NULL ctx: INVALID_ARGUMENT. A bad size is refused, the context kept. */
 cao_result cao_resize(cao_context *ctx, int width, int height);
+/* NULL ctx or frame: INVALID_ARGUMENT. Textures are checked as in THE
+ * FRAME'S TEXTURES above. */
 cao_result cao_render(cao_context *ctx, const cao_frame *frame);
 /* Profiling: the passes cao_render runs, and running a range of them
  * (later passes read what earlier ones wrote, so run them in order). */
@@ -225,12 +295,14 @@ uint32_t cao_output_texture(const cao_context *ctx); /* GL_R16F AO */
  * (the context then refuses everything) or a refused call (bad frame,
  * texture of the wrong size; the context stays usable). */
 const char *cao_last_error(const cao_context *ctx);
+/* NULL out: INVALID_ARGUMENT; NULL ctx: INVALID_ARGUMENT, *out zeroed. */
 cao_result cao_get_resources(const cao_context *ctx, cao_resources *out);
-/* Fills desc's zeroes with the documented defaults (what cao_create uses). */
+/* Fills desc's zeroes with the documented defaults (what cao_create uses);
+ * NULL: the defaults of the zero desc. Values are copied, not checked. */
 cao_desc cao_desc_defaults(const cao_desc *desc);
 
 const char *cao_method_name(cao_method m); /* "curv-ball", "hbao", ... */
-cao_method cao_method_from_name(const char *name); /* 0 if unknown */
+cao_method cao_method_from_name(const char *name); /* 0 if unknown or NULL */
 
 /* ---- The method table ---------------------------------------------------
  * What each method is and which knobs it reads, with their defaults and

@@ -66,6 +66,7 @@
     X(PFNGLTEXTUREPARAMETERIPROC, TextureParameteri)                           \
     X(PFNGLGETTEXTUREIMAGEPROC, GetTextureImage)                               \
     X(PFNGLGETTEXTURELEVELPARAMETERIVPROC, GetTextureLevelParameteriv)         \
+    X(PFNGLGETTEXTUREPARAMETERIVPROC, GetTextureParameteriv)                   \
     X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                   \
     X(PFNGLCREATEFRAMEBUFFERSPROC, CreateFramebuffers)                         \
     X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                         \
@@ -158,6 +159,7 @@ bool cao__gl_load(void *(*get_proc)(const char *name), const char **missing);
 #define glTextureParameteri cao__gl.TextureParameteri
 #define glGetTextureImage cao__gl.GetTextureImage
 #define glGetTextureLevelParameteriv cao__gl.GetTextureLevelParameteriv
+#define glGetTextureParameteriv cao__gl.GetTextureParameteriv
 #define glActiveTexture cao__gl.ActiveTexture
 #define glCreateFramebuffers cao__gl.CreateFramebuffers
 #define glDeleteFramebuffers cao__gl.DeleteFramebuffers

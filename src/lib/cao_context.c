@@ -154,6 +154,8 @@ cao_result cao_create(const cao_desc *desc, cao_context **out)
 {
     static cao_context oom = {.status = CAO_ERROR_OUT_OF_MEMORY,
                               .error = "out of memory"};
+    if (!out)
+        return CAO_ERROR_INVALID_ARGUMENT; /* nowhere to return a context */
     cao_context *ctx = calloc(1, sizeof *ctx);
     *out = ctx ? ctx : &oom;
     if (!ctx)
@@ -174,6 +176,22 @@ cao_result cao_create(const cao_desc *desc, cao_context **out)
                          "context current (and the right get_proc_address "
                          "given)?",
                          missing);
+    /* The functions of a GL library load without any context current (they
+       are dispatch stubs); the context itself must answer. */
+    const GLubyte *version = glGetString(GL_VERSION);
+    if (!version)
+        return cao__fail(ctx, CAO_ERROR_NO_CONTEXT,
+                         "no OpenGL context is current on this thread "
+                         "(glGetString(GL_VERSION) returned NULL): make a "
+                         "4.5 core context current before cao_create");
+    GLint major = 0, minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    if (major < 4 || (major == 4 && minor < 5))
+        return cao__fail(ctx, CAO_ERROR_NO_CONTEXT,
+                         "the current context is \"%s\" (GL %d.%d): "
+                         "expected OpenGL 4.5 or later",
+                         (const char *)version, (int)major, (int)minor);
     ctx->vao = glh_empty_vao();
     make_target(ctx, &ctx->output_tex);
     return ctx->def->setup(ctx);
@@ -189,6 +207,8 @@ static void delete_targets(cao_context *ctx)
 
 cao_result cao_resize(cao_context *ctx, int width, int height)
 {
+    if (!ctx)
+        return CAO_ERROR_INVALID_ARGUMENT;
     if (ctx->status != CAO_OK)
         return ctx->status;
     cao_desc d = ctx->desc;
@@ -199,6 +219,7 @@ cao_result cao_resize(cao_context *ctx, int width, int height)
         return cao__refuse(ctx, "cao_resize: %s", why);
     bool temp[2] = {ctx->temp_tex[0] != 0, ctx->temp_tex[1] != 0};
     delete_targets(ctx);
+    cao__forget_checked(ctx); /* sizes are checked against the new ones */
     ctx->desc = d;
     /* Size-independent textures (noise) stay; targets are made anew. */
     ctx->texture_bytes = ctx->noise_bytes;
@@ -215,7 +236,9 @@ void cao_destroy(cao_context *ctx)
 {
     if (!ctx || ctx->status == CAO_ERROR_OUT_OF_MEMORY)
         return;
-    if (cao__gl.loaded) {
+    /* A context refused with NO_CONTEXT made no GL object, and there may be
+       no GL context to call. */
+    if (cao__gl.loaded && ctx->status != CAO_ERROR_NO_CONTEXT) {
         delete_targets(ctx);
         if (ctx->noise_tex)
             glDeleteTextures(1, &ctx->noise_tex);
@@ -243,6 +266,8 @@ const char *cao_last_error(const cao_context *ctx)
 
 cao_result cao_get_resources(const cao_context *ctx, cao_resources *out)
 {
+    if (!out)
+        return CAO_ERROR_INVALID_ARGUMENT;
     memset(out, 0, sizeof *out);
     if (!ctx)
         return CAO_ERROR_INVALID_ARGUMENT;

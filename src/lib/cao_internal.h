@@ -22,6 +22,7 @@ const char *cao__shader_find(const char *name);
 #define CAO__MAX_PASSES 4
 #define CAO__MAX_PROGRAMS 8
 #define CAO__MAX_FBOS 8
+#define CAO__MAX_CHECKED 8
 
 typedef enum cao__source {
     CAO__SRC_NONE = 0,
@@ -115,6 +116,14 @@ struct cao_context {
     size_t texture_bytes; /* all textures the context owns */
     size_t noise_bytes;   /* the size-independent part of texture_bytes
                              (noise tile, quadric table) */
+    /* Caller textures whose target, format and size cao_render has checked
+       (name, role), so steady-state frames query nothing; emptied by
+       cao_resize (cao_render.c). */
+    struct cao__checked_tex {
+        GLuint name;
+        int role;
+    } checked[CAO__MAX_CHECKED];
+    int checked_next;
 };
 
 /* Records a creation error (first one wins: the context stays failed) and
@@ -152,5 +161,7 @@ cao_result cao__setup_floor(cao_context *ctx);
  * now; 0 after refusing the call (cao_render.c). */
 GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth);
 void cao__delete_framebuffers(cao_context *ctx);
+/* Forgets which caller textures were checked (cao_render.c). */
+void cao__forget_checked(cao_context *ctx);
 
 #endif

@@ -369,17 +369,25 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n)
                  CAO_MAX_SIZE, d->width, d->height);
         return false;
     }
-    if (!(d->radius > 0) || !isfinite(d->radius)) {
-        snprintf(why, n, "desc.radius: expected a finite number > 0");
+    /* The range of t_h (which defaults to R): a float R below it is a
+       denormal or 0 for the shaders, above it overflows R^2 terms. */
+    const cao_knob_info *th = &k_knobs[CAO_KNOB_T_H].info;
+    if (!(d->radius >= th->min && d->radius <= th->max)) {
+        snprintf(why, n, "desc.radius: expected a finite number in [%g, %g], "
+                         "got %g",
+                 th->min, th->max, (double)d->radius);
         return false;
     }
+    /* Every knob, read or not: a knob the method does not read is ignored,
+       but it must still be 0 (the default) or a value in its range, so that
+       garbage in a desc is refused rather than carried silently. */
     for (int k = 0; k < CAO_KNOB_COUNT_; k++) {
-        if (!(mi->knobs & KNOB(k)))
-            continue;
         double v = cao_knob_get(d, (cao_knob)k);
         if (!knob_in_range(&k_knobs[k], v)) {
-            snprintf(why, n, "desc.%s (%s): expected %s, got %g",
-                     k_knobs[k].field, mi->name, k_knobs[k].info.expected, v);
+            snprintf(why, n, "desc.%s (%s%s): expected %s, got %g",
+                     k_knobs[k].field, mi->name,
+                     mi->knobs & KNOB(k) ? "" : ", which ignores it",
+                     k_knobs[k].info.expected, v);
             return false;
         }
     }

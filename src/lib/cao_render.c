@@ -4,6 +4,7 @@
  * (curvao.h, GL STATE). */
 #include "cao_internal.h"
 
+#include <stdio.h>
 #include <string.h>
 
 /* The GL state cao_render changes and puts back (see curvao.h). */
@@ -124,22 +125,177 @@ cao_pass_kind cao_pass_kind_of(const cao_context *ctx, int index)
                : (cao_pass_kind)0;
 }
 
-/* Texture names that exist and have the context's size; a wrong size would
- * read or write outside what the passes assume. */
-static cao_result check_texture(cao_context *ctx, GLuint tex, const char *name,
+/* ---- Frame validation ----------------------------------------------------
+ * Each caller texture is checked for what its role needs: a GL_TEXTURE_2D
+ * (no array, cube map, rectangle or multisample texture), an internal format
+ * the passes read correctly, and the context's size. A texture that passed
+ * is remembered by (name, role) in ctx->checked, so steady-state frames make
+ * no GL query; a name not seen before (or any after cao_resize) is checked
+ * anew. Aliasing (an input that is also the output) is checked every frame,
+ * by name only. */
+typedef enum tex_role {
+    ROLE_DEPTH = 1,
+    ROLE_NORMAL,
+    ROLE_CURVATURE,
+    ROLE_ZBUFFER,
+    ROLE_OUTPUT,
+} tex_role;
+
+typedef struct role_def {
+    const char *field;    /* "depth_texture" */
+    const char *expected; /* for messages */
+    GLenum formats[6];    /* accepted internal formats, 0-terminated */
+} role_def;
+
+static const role_def k_roles[] = {
+    [ROLE_DEPTH] = {"depth_texture", "GL_R32F or GL_R16F", {GL_R32F, GL_R16F}},
+    [ROLE_NORMAL] = {"normal_texture",
+                     "GL_RGB16F, GL_RGB32F, GL_RGBA16F or GL_RGBA32F",
+                     {GL_RGB16F, GL_RGB32F, GL_RGBA16F, GL_RGBA32F}},
+    [ROLE_CURVATURE] = {"curvature_texture",
+                        "GL_RG32F or GL_RG16F",
+                        {GL_RG32F, GL_RG16F}},
+    [ROLE_ZBUFFER] = {"zbuffer_texture",
+                      "a GL_DEPTH_COMPONENT* or GL_DEPTH*_STENCIL8 format",
+                      {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24,
+                       GL_DEPTH_COMPONENT32, GL_DEPTH_COMPONENT32F,
+                       GL_DEPTH24_STENCIL8, GL_DEPTH32F_STENCIL8}},
+    [ROLE_OUTPUT] = {"output_texture", "GL_R16F or GL_R32F", {GL_R16F, GL_R32F}},
+};
+
+/* A few names for messages; others are printed in hex. */
+static const char *enum_name(GLenum e)
+{
+    switch (e) {
+    case GL_TEXTURE_1D: return "GL_TEXTURE_1D";
+    case GL_TEXTURE_2D: return "GL_TEXTURE_2D";
+    case GL_TEXTURE_3D: return "GL_TEXTURE_3D";
+    case GL_TEXTURE_1D_ARRAY: return "GL_TEXTURE_1D_ARRAY";
+    case GL_TEXTURE_2D_ARRAY: return "GL_TEXTURE_2D_ARRAY";
+    case GL_TEXTURE_RECTANGLE: return "GL_TEXTURE_RECTANGLE";
+    case GL_TEXTURE_CUBE_MAP: return "GL_TEXTURE_CUBE_MAP";
+    case GL_TEXTURE_CUBE_MAP_ARRAY: return "GL_TEXTURE_CUBE_MAP_ARRAY";
+    case GL_TEXTURE_BUFFER: return "GL_TEXTURE_BUFFER";
+    case GL_TEXTURE_2D_MULTISAMPLE: return "GL_TEXTURE_2D_MULTISAMPLE";
+    case GL_TEXTURE_2D_MULTISAMPLE_ARRAY:
+        return "GL_TEXTURE_2D_MULTISAMPLE_ARRAY";
+    case GL_R8: return "GL_R8";
+    case GL_RGBA8: return "GL_RGBA8";
+    case GL_RGB8: return "GL_RGB8";
+    case GL_RG8: return "GL_RG8";
+    case GL_R16F: return "GL_R16F";
+    case GL_R32F: return "GL_R32F";
+    case GL_RG16F: return "GL_RG16F";
+    case GL_RG32F: return "GL_RG32F";
+    case GL_RGB16F: return "GL_RGB16F";
+    case GL_RGB32F: return "GL_RGB32F";
+    case GL_RGBA16F: return "GL_RGBA16F";
+    case GL_RGBA32F: return "GL_RGBA32F";
+    case GL_R32UI: return "GL_R32UI";
+    case GL_R32I: return "GL_R32I";
+    case GL_R11F_G11F_B10F: return "GL_R11F_G11F_B10F";
+    case GL_RGB10_A2: return "GL_RGB10_A2";
+    case GL_DEPTH_COMPONENT16: return "GL_DEPTH_COMPONENT16";
+    case GL_DEPTH_COMPONENT24: return "GL_DEPTH_COMPONENT24";
+    case GL_DEPTH_COMPONENT32: return "GL_DEPTH_COMPONENT32";
+    case GL_DEPTH_COMPONENT32F: return "GL_DEPTH_COMPONENT32F";
+    case GL_DEPTH24_STENCIL8: return "GL_DEPTH24_STENCIL8";
+    case GL_DEPTH32F_STENCIL8: return "GL_DEPTH32F_STENCIL8";
+    default: return NULL;
+    }
+}
+
+static const char *describe(GLenum e, char *buf, size_t n)
+{
+    const char *name = enum_name(e);
+    if (name)
+        return name;
+    snprintf(buf, n, "0x%04x", (unsigned)e);
+    return buf;
+}
+
+static bool was_checked(const cao_context *ctx, GLuint tex, tex_role role)
+{
+    for (int i = 0; i < CAO__MAX_CHECKED; i++)
+        if (ctx->checked[i].name == tex && ctx->checked[i].role == (int)role)
+            return true;
+    return false;
+}
+
+static void remember_checked(cao_context *ctx, GLuint tex, tex_role role)
+{
+    ctx->checked[ctx->checked_next] = (struct cao__checked_tex){tex, role};
+    ctx->checked_next = (ctx->checked_next + 1) % CAO__MAX_CHECKED;
+}
+
+void cao__forget_checked(cao_context *ctx)
+{
+    memset(ctx->checked, 0, sizeof ctx->checked);
+    ctx->checked_next = 0;
+}
+
+/* A caller texture for role: required or 0, a texture, 2-D, the role's
+ * format, the context's size. */
+static cao_result check_texture(cao_context *ctx, GLuint tex, tex_role role,
                                 bool required)
 {
+    const role_def *r = &k_roles[role];
     if (!tex)
-        return required ? cao__refuse(ctx, "frame.%s is required", name)
+        return required ? cao__refuse(ctx, "frame.%s is required", r->field)
                         : CAO_OK;
+    if (was_checked(ctx, tex, role))
+        return CAO_OK;
     if (!glIsTexture(tex))
-        return cao__refuse(ctx, "frame.%s: %u is not a texture", name, tex);
+        return cao__refuse(ctx, "frame.%s: %u is not a texture", r->field,
+                           tex);
+    char buf[16];
+    GLint target = 0;
+    glGetTextureParameteriv(tex, GL_TEXTURE_TARGET, &target);
+    if (target != GL_TEXTURE_2D)
+        return cao__refuse(ctx,
+                           "frame.%s: expected a GL_TEXTURE_2D (no array, "
+                           "cube map, rectangle or multisample texture), got "
+                           "%s",
+                           r->field, describe((GLenum)target, buf, sizeof buf));
+    GLint format = 0;
+    glGetTextureLevelParameteriv(tex, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
+    bool known = false;
+    for (int i = 0; i < 6 && r->formats[i]; i++)
+        known = known || (GLint)r->formats[i] == format;
+    if (!known)
+        return cao__refuse(ctx, "frame.%s: expected %s, got %s", r->field,
+                           r->expected,
+                           describe((GLenum)format, buf, sizeof buf));
     GLint w = 0, h = 0;
     glGetTextureLevelParameteriv(tex, 0, GL_TEXTURE_WIDTH, &w);
     glGetTextureLevelParameteriv(tex, 0, GL_TEXTURE_HEIGHT, &h);
     if (w != ctx->desc.width || h != ctx->desc.height)
-        return cao__refuse(ctx, "frame.%s is %dx%d, the context %dx%d", name, w,
-                           h, ctx->desc.width, ctx->desc.height);
+        return cao__refuse(ctx, "frame.%s is %dx%d, the context %dx%d",
+                           r->field, w, h, ctx->desc.width, ctx->desc.height);
+    remember_checked(ctx, tex, role);
+    return CAO_OK;
+}
+
+/* An input that the passes also write: a feedback loop (undefined reads). */
+static cao_result check_not_written(cao_context *ctx, const cao_frame *f,
+                                    GLuint tex, const char *field)
+{
+    if (!tex)
+        return CAO_OK;
+    GLuint out = f->output_texture ? f->output_texture : ctx->output_tex;
+    if (tex == out)
+        return cao__refuse(ctx,
+                           "frame.%s: texture %u is also the output%s (a "
+                           "feedback loop): expected a texture the passes do "
+                           "not write",
+                           field, tex,
+                           f->output_texture ? " (frame.output_texture)"
+                                             : " (cao_output_texture)");
+    if (tex == ctx->temp_tex[0] || tex == ctx->temp_tex[1])
+        return cao__refuse(ctx,
+                           "frame.%s: texture %u is the library's scratch "
+                           "target (a feedback loop)",
+                           field, tex);
     return CAO_OK;
 }
 
@@ -147,12 +303,24 @@ static cao_result validate_frame(cao_context *ctx, const cao_frame *f)
 {
     if (!f)
         return cao__refuse(ctx, "frame is NULL");
+    if (check_not_written(ctx, f, f->depth_texture, "depth_texture") ||
+        check_not_written(ctx, f, f->normal_texture, "normal_texture") ||
+        check_not_written(ctx, f, f->curvature_texture, "curvature_texture") ||
+        check_not_written(ctx, f, f->zbuffer_texture, "zbuffer_texture"))
+        return CAO_ERROR_INVALID_ARGUMENT;
+    if (f->output_texture &&
+        (f->output_texture == ctx->temp_tex[0] ||
+         f->output_texture == ctx->temp_tex[1]))
+        return cao__refuse(ctx,
+                           "frame.output_texture: texture %u is the "
+                           "library's scratch target (a feedback loop)",
+                           f->output_texture);
     bool curv = ctx->desc.source == CAO_SOURCE_TEXTURE;
-    if (check_texture(ctx, f->depth_texture, "depth_texture", true) ||
-        check_texture(ctx, f->normal_texture, "normal_texture", true) ||
-        check_texture(ctx, f->curvature_texture, "curvature_texture", curv) ||
-        check_texture(ctx, f->zbuffer_texture, "zbuffer_texture", false) ||
-        check_texture(ctx, f->output_texture, "output_texture", false))
+    if (check_texture(ctx, f->depth_texture, ROLE_DEPTH, true) ||
+        check_texture(ctx, f->normal_texture, ROLE_NORMAL, true) ||
+        check_texture(ctx, f->curvature_texture, ROLE_CURVATURE, curv) ||
+        check_texture(ctx, f->zbuffer_texture, ROLE_ZBUFFER, false) ||
+        check_texture(ctx, f->output_texture, ROLE_OUTPUT, false))
         return CAO_ERROR_INVALID_ARGUMENT;
     return CAO_OK;
 }
@@ -169,9 +337,14 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
         return CAO_ERROR_INVALID_ARGUMENT;
     if (ctx->status != CAO_OK)
         return ctx->status;
-    if (first < 0 || count < 0 || first + count > ctx->pass_count)
-        return cao__refuse(ctx, "passes [%d, %d) outside [0, %d)", first,
-                           first + count, ctx->pass_count);
+    /* count > pass_count - first, not first + count > pass_count: the
+       sum can overflow (first = INT_MAX). */
+    if (first < 0 || count < 0 || first > ctx->pass_count ||
+        count > ctx->pass_count - first)
+        return cao__refuse(ctx,
+                           "passes: first %d, count %d: expected a range "
+                           "within [0, %d)",
+                           first, count, ctx->pass_count);
     if (validate_frame(ctx, frame) != CAO_OK)
         return CAO_ERROR_INVALID_ARGUMENT;
     saved_state saved = save_state();
