@@ -1,7 +1,8 @@
 /* cmd_bench.c - `curvao bench`: the command line of the benchmark. The
  * options become a bench_opts (bench_exec.h); the bench wing runs it
  * (src/tools/bench: presets, timing, measuring, sweeps, suites, reports) and
- * this file turns its status into the exit code.
+ * this file turns its status into the exit code: 0 ok, 1 a run failed, 2 bad
+ * usage or a bad scene or output directory (checked before any work).
  */
 #include "bench.h"
 #include "bench_exec.h"
@@ -33,7 +34,8 @@ static const char k_usage[] =
     "  --no-sweeps         skip the resolution and radius sweeps\n"
     "  --no-precompute     skip timing the per-vertex curvature precompute\n"
     "                      (each scene, and the full dragon unless --quick)\n"
-    "  --stiff DIR         stiff scenes (default bench/scenes/stiff)\n"
+    "  --stiff DIR         stiff scenes (default bench/scenes/stiff of the\n"
+    "                      source tree)\n"
     "  --no-stiff          skip the stability table\n"
     "  --id ID             run id in every row (default: the start time,\n"
     "                      YYYYmmdd-HHMMSS)\n"
@@ -158,10 +160,14 @@ int cli_cmd_bench(int argc, char **argv)
     char err[1024] = "";
     switch (bench_execute(&o, err, sizeof err)) {
     case BENCH_STATUS_OK: return CLI_OK;
+    case BENCH_STATUS_BAD_INPUT:
+        fprintf(stderr, "curvao bench: %s\n", err);
+        return CLI_USAGE;
     case BENCH_STATUS_SETUP_FAILED:
         fprintf(stderr, "curvao bench: %s\n", err);
         return CLI_FAILED;
-    case BENCH_STATUS_REPORT_FAILED: break;
+    case BENCH_STATUS_REPORT_FAILED:
+    case BENCH_STATUS_RUN_FAILED: break;
     }
     return CLI_FAILED;
 }

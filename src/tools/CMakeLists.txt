@@ -30,6 +30,7 @@ endfunction()
 
 # common: errors, clock, paths, hashing, images, the thread pool.
 curvao_wing(common SOURCES common/util.c common/img.cpp common/pool.c
+            common/outdir.c
             LINKS PkgConfig::OIIO m Threads::Threads)
 
 # scene: scene files, analytic shapes, meshes through assimp, camera.
@@ -83,3 +84,6 @@ curvao_wing(bench SOURCES bench/bench_exec.c bench/bench_presets.c
             bench/bench_metrics.c bench/bench_report.c
             bench/bench_plot.c bench/bench_sheet.c
             LINKS curvao_pipeline curvao_reference)
+# The default scenes and stiff set are found in the source tree, not the
+# working directory.
+target_compile_definitions(curvao_bench PRIVATE CURVAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,9 +3,12 @@
  * precompute timings, then the reports (bench_report.c, bench_plot.c). */
 #include "bench_internal.h"
 #include "bench_plot.h"
+#include "outdir.h"
+#include "scene.h"
 #include "util.h"
 
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/utsname.h>
@@ -59,10 +62,21 @@ static bool write_report(const bench_run *run, const char *name,
     return false;
 }
 
+/* results.json names the run's final directory, not the temporary one. */
+static bool write_json_final(const bench_run *run, const char *path, char *err,
+                             size_t errlen)
+{
+    const bench_env *e = (const bench_env *)((const char *)run -
+                                             offsetof(bench_env, run));
+    bench_run shown = *run;
+    snprintf(shown.dir, sizeof shown.dir, "%s", e->final_dir);
+    return bench_write_json(&shown, path, err, errlen);
+}
+
 static bool write_reports(bench_env *e)
 {
     bool ok = write_report(&e->run, "results.csv", bench_write_csv);
-    ok = write_report(&e->run, "results.json", bench_write_json) && ok;
+    ok = write_report(&e->run, "results.json", write_json_final) && ok;
     ok = write_report(&e->run, "results.md", bench_write_markdown) && ok;
     char err[512];
     if (!bench_plot_all(&e->run, e->images_dir, err, sizeof err)) {
@@ -70,8 +84,6 @@ static bool write_reports(bench_env *e)
         ok = false;
     }
     bench_print_markdown(&e->run, stdout);
-    bench_log("bench: results in %s, plots and sheets in %s", e->run.dir,
-              e->images_dir);
     return ok;
 }
 
@@ -94,16 +106,110 @@ static void name_run(bench_env *e)
         snprintf(e->images_dir, sizeof e->images_dir, "%s/images", e->run.dir);
 }
 
+static bool validate_scene(const char *path, char *err, size_t errlen)
+{
+    scene s;
+    scene_error se;
+    if (!scene_load(path, &s, &se)) {
+        util_set_error(err, errlen, "%s", se.msg);
+        return false;
+    }
+    scene_free(&s);
+    return true;
+}
+
+bool bench_validate(const bench_opts *o, char *err, size_t errlen)
+{
+    if (o->scene_count < 1) {
+        util_set_error(err, errlen, "no scene to run");
+        return false;
+    }
+    for (int i = 0; i < o->scene_count; i++)
+        if (!validate_scene(o->scenes[i], err, errlen))
+            return false;
+    if (o->stiff_dir)
+        for (int i = 0; i < bench_stiff_scene_count; i++) {
+            char path[4096];
+            snprintf(path, sizeof path, "%s/%s.json", o->stiff_dir,
+                     bench_stiff_scenes[i].name);
+            if (!validate_scene(path, err, errlen)) {
+                size_t len = strlen(err);
+                util_set_error(err + len, errlen - len, " (--stiff %s)",
+                               o->stiff_dir);
+                return false;
+            }
+        }
+    return true;
+}
+
+/* A path under dir ("dir/x" or dir itself) gets its rest in *rest. */
+static bool path_under(const char *path, const char *dir, const char **rest)
+{
+    size_t n = strlen(dir);
+    while (n > 1 && dir[n - 1] == '/')
+        n--;
+    if (strncmp(path, dir, n) != 0 || (path[n] != '/' && path[n] != '\0'))
+        return false;
+    *rest = path + n;
+    return true;
+}
+
+/* The run directory (and the images directory when it lies elsewhere)
+ * become temporaries that bench_execute renames into place at the end. */
+static bool begin_outputs(bench_env *e, outdir *od, outdir *oi, bool *own_images,
+                          char *err, size_t errlen)
+{
+    snprintf(e->final_dir, sizeof e->final_dir, "%s", e->run.dir);
+    snprintf(e->final_images, sizeof e->final_images, "%s", e->images_dir);
+    const char *rest = NULL;
+    *own_images = !path_under(e->final_images, e->final_dir, &rest);
+    if (!outdir_begin(od, e->final_dir, err, errlen))
+        return false;
+    bool ok = strlen(od->tmp) < sizeof e->run.dir;
+    if (ok)
+        snprintf(e->run.dir, sizeof e->run.dir, "%s", od->tmp);
+    if (ok && *own_images) {
+        ok = outdir_begin(oi, e->final_images, err, errlen);
+        if (ok && strlen(oi->tmp) >= sizeof e->images_dir) {
+            outdir_abort(oi);
+            ok = false;
+        }
+        if (ok)
+            snprintf(e->images_dir, sizeof e->images_dir, "%s", oi->tmp);
+    } else if (ok) {
+        int len = snprintf(e->images_dir, sizeof e->images_dir, "%s%s",
+                           od->tmp, rest);
+        ok = len > 0 && (size_t)len < sizeof e->images_dir &&
+             util_make_dirs(e->images_dir, err, errlen);
+    }
+    if (!ok) {
+        if (!err[0])
+            util_set_error(err, errlen, "%s: path too long", e->final_dir);
+        outdir_abort(od);
+    }
+    return ok;
+}
+
 bench_status bench_execute(const bench_opts *o, char *err, size_t errlen)
 {
     bench_env e;
     memset(&e, 0, sizeof e);
     e.o = o;
     name_run(&e);
-    if (!util_make_dirs(e.run.dir, err, errlen) ||
-        !util_make_dirs(e.images_dir, err, errlen) ||
-        !ctx_create(o->backend, &e.c, err, errlen))
+    if (errlen)
+        err[0] = '\0';
+    if (!bench_validate(o, err, errlen))
+        return BENCH_STATUS_BAD_INPUT;
+    outdir od, oi;
+    bool own_images = false;
+    if (!begin_outputs(&e, &od, &oi, &own_images, err, errlen))
+        return BENCH_STATUS_BAD_INPUT;
+    if (!ctx_create(o->backend, &e.c, err, errlen)) {
+        outdir_abort(&od);
+        if (own_images)
+            outdir_abort(&oi);
         return BENCH_STATUS_SETUP_FAILED;
+    }
     describe_machine(&e.run, e.c, o->backend);
     bench_log("bench: %s on %s (%s backend)", e.run.machine, e.run.renderer,
               e.run.backend);
@@ -117,6 +223,8 @@ bench_status bench_execute(const bench_opts *o, char *err, size_t errlen)
                 bench_run_resolution_sweep(&e, &sd);
                 bench_run_radius_sweep(&e, &sd);
             }
+        } else {
+            e.failures++;
         }
         bench_scene_free(&sd);
     }
@@ -125,10 +233,25 @@ bench_status bench_execute(const bench_opts *o, char *err, size_t errlen)
     if (o->precompute)
         bench_run_precompute_all(&e);
     bool ok = write_reports(&e);
+    char msg[1024];
+    if (!outdir_commit(&od, msg, sizeof msg) ||
+        (own_images && !outdir_commit(&oi, msg, sizeof msg))) {
+        bench_log("bench: %s", msg);
+        ok = false;
+    }
+    outdir_abort(&od); /* what did not go into place */
+    if (own_images)
+        outdir_abort(&oi);
+    bench_log("bench: results in %s, plots and sheets in %s", e.final_dir,
+              e.final_images);
     bench_log("bench: %zu rows in %.0f s", e.run.count, util_now_s() - t0);
+    if (e.failures)
+        bench_log("bench: %d scene(s) failed", e.failures);
     for (int s = 0; s < 2; s++)
         glDeleteTextures(2, e.targets[s]);
     bench_run_free(&e.run);
     ctx_destroy(e.c);
-    return ok ? BENCH_STATUS_OK : BENCH_STATUS_REPORT_FAILED;
+    if (!ok)
+        return BENCH_STATUS_REPORT_FAILED;
+    return e.failures ? BENCH_STATUS_RUN_FAILED : BENCH_STATUS_OK;
 }

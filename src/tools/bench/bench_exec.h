@@ -40,25 +40,44 @@ typedef struct bench_opts {
     ctx_backend backend;
 } bench_opts;
 
-/* Zeroes o, then: the stiff set on, sweeps and precompute on. */
+/* Zeroes o, then: the stiff set on (its default directory), sweeps and
+ * precompute on. */
 void bench_opts_init(bench_opts *o);
 /* Fills what is still 0 or empty with the defaults, quick or full (the
- * scenes, the method presets, sizes, frames, seconds, accuracy). */
+ * scenes, the method presets, sizes, frames, seconds, accuracy). The
+ * default scenes and stiff directory are found in the source tree the build
+ * came from, else beside the executable (bench_resolve_default), never
+ * relative to the working directory alone. */
 void bench_opts_defaults(bench_opts *o);
 /* "WxH,WxH,...": at most BENCH_MAX_SIZES sizes into o->sizes; false (and
  * o->size_count 0 or partial) on a bad list. */
 bool bench_parse_sizes(const char *list, bench_opts *o);
+/* rel (e.g. "bench/scenes/stiff") under the build's CURVAO_SOURCE_DIR if it
+ * exists there, else under the executable's folder or one of its four
+ * parents, else rel itself. */
+void bench_resolve_default(const char *rel, char *out, size_t n);
+/* Loads every scene and stiff scene o names (bench_execute does so before
+ * any work): false with the first bad one's one-line message
+ * ("FILE: JSON.PATH: expected ..."). */
+bool bench_validate(const bench_opts *o, char *err, size_t errlen);
 
 typedef enum bench_status {
     BENCH_STATUS_OK = 0,
     BENCH_STATUS_SETUP_FAILED,  /* nothing run: err says why */
     BENCH_STATUS_REPORT_FAILED, /* ran, but a report or plot failed (logged) */
+    BENCH_STATUS_BAD_INPUT,     /* a bad scene or output directory: nothing
+                                   run or written, err says which */
+    BENCH_STATUS_RUN_FAILED,    /* ran, but a scene failed (logged) */
 } bench_status;
 
-/* Runs every scene x method, the sweeps, the stiff set and the precompute
- * timings that o asks for, logging progress on stderr; writes the reports
- * into the run directory and prints the Markdown table on stdout. A scene or
- * a method that fails is logged and skipped, not fatal. */
+/* Validates o (bench_validate), then runs every scene x method, the
+ * sweeps, the stiff set and the precompute timings that o asks for, logging
+ * progress on stderr; writes the reports into a temporary sibling of the run
+ * directory (and of the images directory when it is not inside it) and
+ * renames it into place at the end (outdir.h), so a killed run leaves no
+ * partial results (the next run removes its temporary). A scene or a method
+ * that fails is logged and skipped, not fatal; a failed scene makes the
+ * status BENCH_STATUS_RUN_FAILED. */
 bench_status bench_execute(const bench_opts *o, char *err, size_t errlen);
 
 #endif

@@ -18,7 +18,10 @@ typedef struct bench_env {
     const bench_opts *o;
     ctx *c;
     bench_run run;
-    char images_dir[1024]; /* o->images_dir, or OUT/images */
+    char images_dir[1024]; /* o->images_dir, or OUT/images: while running,
+                              the temporary one (outdir.h) */
+    char final_dir[512], final_images[1024]; /* where they end up */
+    int failures; /* scenes that failed to load or render */
     GLuint targets[2][2];  /* [size slot][alternate] */
 } bench_env;
 

@@ -4,8 +4,15 @@
 #include "bench_internal.h"
 #include "util.h"
 
+#include <limits.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
+
+/* The source tree the build came from (src/tools/CMakeLists.txt). */
+#ifndef CURVAO_SOURCE_DIR
+#define CURVAO_SOURCE_DIR ""
+#endif
 
 static const char *const k_default_scenes[] = {
     "bench/scenes/spheres.json", "bench/scenes/room.json",
@@ -58,6 +65,39 @@ _Static_assert(sizeof k_sheet_methods / sizeof *k_sheet_methods ==
 
 #define COUNT(a) ((int)(sizeof(a) / sizeof *(a)))
 
+/* The default stiff directory, relative to the source tree. */
+static const char k_default_stiff[] = "bench/scenes/stiff";
+/* Where the resolved defaults live (the options point into it). */
+static char k_resolved[COUNT(k_default_scenes) + 1][4096];
+
+static bool exists_in(const char *dir, const char *rel, char *out, size_t n)
+{
+    int len = snprintf(out, n, "%s/%s", dir, rel);
+    return len > 0 && (size_t)len < n && access(out, F_OK) == 0;
+}
+
+void bench_resolve_default(const char *rel, char *out, size_t n)
+{
+    if (CURVAO_SOURCE_DIR[0] && exists_in(CURVAO_SOURCE_DIR, rel, out, n))
+        return;
+    char exe[4096];
+    ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (len > 0) {
+        exe[len] = '\0';
+        /* The executable's folder and up to four above it (build/src/cli,
+           an install's bin, ...). */
+        for (int up = 0; up <= 4; up++) {
+            char *slash = strrchr(exe, '/');
+            if (!slash || slash == exe)
+                break;
+            *slash = '\0';
+            if (exists_in(exe, rel, out, n))
+                return;
+        }
+    }
+    snprintf(out, n, "%s", rel);
+}
+
 const bench_list bench_sweep_methods = {k_sweep_methods,
                                         COUNT(k_sweep_methods)};
 const bench_list bench_sheet_methods = {k_sheet_methods,
@@ -98,7 +138,7 @@ int bench_sheet_panel(const pipe_method *m)
 void bench_opts_init(bench_opts *o)
 {
     memset(o, 0, sizeof *o);
-    o->stiff_dir = "bench/scenes/stiff";
+    o->stiff_dir = k_default_stiff; /* resolved by bench_opts_defaults */
     o->sweeps = true;
     o->precompute = true;
 }
@@ -121,8 +161,16 @@ bool bench_parse_sizes(const char *list, bench_opts *o)
 void bench_opts_defaults(bench_opts *o)
 {
     if (o->scene_count == 0)
-        for (int i = 0; i < COUNT(k_default_scenes); i++)
-            o->scenes[o->scene_count++] = k_default_scenes[i];
+        for (int i = 0; i < COUNT(k_default_scenes); i++) {
+            bench_resolve_default(k_default_scenes[i], k_resolved[i],
+                                  sizeof k_resolved[i]);
+            o->scenes[o->scene_count++] = k_resolved[i];
+        }
+    if (o->stiff_dir == k_default_stiff) {
+        char *d = k_resolved[COUNT(k_default_scenes)];
+        bench_resolve_default(k_default_stiff, d, sizeof k_resolved[0]);
+        o->stiff_dir = d;
+    }
     if (o->method_count == 0) {
         const char *const *m = o->quick ? k_quick_methods : k_full_methods;
         int n = o->quick ? COUNT(k_quick_methods) : COUNT(k_full_methods);

@@ -42,6 +42,7 @@ void bench_run_stiff(bench_env *e)
         snprintf(path, sizeof path, "%s/%s.json", e->o->stiff_dir, ss->name);
         bench_scene sd;
         if (!bench_scene_load(e, path, w, h, 0.02f, &sd)) {
+            e->failures++;
             bench_scene_free(&sd);
             continue;
         }
@@ -82,7 +83,7 @@ void bench_run_stiff(bench_env *e)
 
 /* The full Stanford dragon (871k triangles) is timed for the precompute
  * alone: rendering it in every timing loop would only slow the run. */
-#define BENCH_FULL_DRAGON_SCENE "bench/scenes/dragon_full.json"
+#define BENCH_FULL_DRAGON_SCENE "bench/scenes/dragon_full.json" /* source tree */
 
 static double time_vcurv(const scene *s, float smooth, float *k)
 {
@@ -136,6 +137,8 @@ void bench_run_precompute_all(bench_env *e)
 {
     for (int i = 0; i < e->o->scene_count; i++)
         run_precompute(e, e->o->scenes[i]);
-    if (!e->o->quick && access(BENCH_FULL_DRAGON_SCENE, R_OK) == 0)
-        run_precompute(e, BENCH_FULL_DRAGON_SCENE);
+    char full[4096];
+    bench_resolve_default(BENCH_FULL_DRAGON_SCENE, full, sizeof full);
+    if (!e->o->quick && access(full, R_OK) == 0)
+        run_precompute(e, full);
 }

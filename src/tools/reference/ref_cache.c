@@ -4,16 +4,26 @@
  * An entry is cache_dir/<key>/ holding ao.exr, stderr.exr, depth.exr and
  * normal.exr; the key hashes everything the image depends on (the scene's
  * content hash, size, spp, target_stderr, seed and REF_CACHE_VERSION), so a
- * lookup never needs to check what made an entry.
+ * lookup never needs to check what made an entry. Beside the images,
+ * entry.json holds the size and an FNV-1a checksum of each plane's floats;
+ * a lookup whose files disagree with it (or lack it) is a miss, and the
+ * store that follows replaces the entry. Temporaries <key>.tmp.<pid> of
+ * killed runs are removed by the next lookup or store.
  */
-#define _POSIX_C_SOURCE 200809L
+#ifndef _GNU_SOURCE
+#define _GNU_SOURCE /* renameat2 */
+#endif
 
 #include "ref_internal.h"
 #include "util.h"
 
 #include "img.h"
+#include "outdir.h"
+
+#include <cjson/cJSON.h>
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,6 +36,11 @@
 
 static const char *const ref_file_names[4] = {"ao.exr", "stderr.exr",
                                               "depth.exr", "normal.exr"};
+static const char *const ref_plane_keys[4] = {"ao", "stderr", "depth",
+                                              "normal"};
+#define REF_ENTRY_META "entry.json"
+/* A temporary entry older than this is a leftover even if its pid lives. */
+#define REF_STALE_AGE_S 600.0
 
 static float **image_plane(ref_image *img, int k)
 {
@@ -93,6 +108,81 @@ bool ref_write_dir(const ref_image *img, const char *dir, char *err, size_t n)
     return true;
 }
 
+static uint64_t plane_checksum(const ref_image *img, int k)
+{
+    size_t count = (size_t)img->width * (size_t)img->height *
+                   (size_t)plane_channels(k);
+    const float *px = *image_plane((ref_image *)img, k);
+    return util_fnv1a(UTIL_FNV1A_BASIS, px, count * sizeof(float));
+}
+
+/* entry.json: {"version", "width", "height", "fnv1a": {"ao": "hex", ...}}. */
+static bool write_meta(const ref_image *img, const char *dir, char *err,
+                       size_t n)
+{
+    char path[4096];
+    if (!join_path(path, sizeof path, dir, REF_ENTRY_META)) {
+        util_set_error(err, n, "%s: path too long", dir);
+        return false;
+    }
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        util_set_error(err, n, "%s: cannot write: %s", path, strerror(errno));
+        return false;
+    }
+    fprintf(f, "{\"version\": %u, \"width\": %d, \"height\": %d, "
+               "\"fnv1a\": {",
+            REF_CACHE_VERSION, img->width, img->height);
+    for (int k = 0; k < 4; k++)
+        fprintf(f, "%s\"%s\": \"%016llx\"", k ? ", " : "", ref_plane_keys[k],
+                (unsigned long long)plane_checksum(img, k));
+    fputs("}}\n", f);
+    if (ferror(f) | (fclose(f) != 0)) {
+        util_set_error(err, n, "%s: cannot write: %s", path, strerror(errno));
+        return false;
+    }
+    return true;
+}
+
+/* Whether dir's entry.json describes img (size and every checksum); why not
+ * in why. */
+static bool check_meta(const ref_image *img, const char *dir, char *why,
+                       size_t n)
+{
+    char path[4096], text[1024];
+    FILE *f = join_path(path, sizeof path, dir, REF_ENTRY_META)
+                  ? fopen(path, "rb")
+                  : NULL;
+    if (!f) {
+        util_set_error(why, n, "no %s", REF_ENTRY_META);
+        return false;
+    }
+    size_t len = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[len] = '\0';
+    cJSON *root = cJSON_Parse(text);
+    const cJSON *sums = cJSON_GetObjectItemCaseSensitive(root, "fnv1a");
+    const cJSON *jw = cJSON_GetObjectItemCaseSensitive(root, "width");
+    const cJSON *jh = cJSON_GetObjectItemCaseSensitive(root, "height");
+    bool ok = cJSON_IsObject(sums) && cJSON_IsNumber(jw) &&
+              cJSON_IsNumber(jh) && jw->valuedouble == img->width &&
+              jh->valuedouble == img->height;
+    if (!ok)
+        util_set_error(why, n, "%s unreadable or of another size",
+                       REF_ENTRY_META);
+    for (int k = 0; ok && k < 4; k++) {
+        const cJSON *v = cJSON_GetObjectItemCaseSensitive(sums, ref_plane_keys[k]);
+        char want[17];
+        snprintf(want, sizeof want, "%016llx",
+                 (unsigned long long)plane_checksum(img, k));
+        ok = cJSON_IsString(v) && strcmp(v->valuestring, want) == 0;
+        if (!ok)
+            util_set_error(why, n, "%s: checksum mismatch", ref_file_names[k]);
+    }
+    cJSON_Delete(root);
+    return ok;
+}
+
 /* All four files, each of the expected size; anything else is a miss. */
 static bool read_dir(const char *dir, int w, int h, ref_image *out)
 {
@@ -138,16 +228,6 @@ void ref_cache_key(const scene *s, const ref_desc *d, char key[17])
     snprintf(key, 17, "%016llx", (unsigned long long)k);
 }
 
-static void remove_entry_dir(const char *dir)
-{
-    for (int k = 0; k < 4; k++) {
-        char path[4096];
-        if (join_path(path, sizeof path, dir, ref_file_names[k]))
-            unlink(path);
-    }
-    rmdir(dir);
-}
-
 /* Writes the entry beside its final name and renames it into place, so an
  * interrupted run leaves only a .tmp.<pid> directory that no lookup reads. */
 bool ref_cache_store(const char *cache_dir, const char *key,
@@ -162,26 +242,39 @@ bool ref_cache_store(const char *cache_dir, const char *key,
         util_set_error(err, n, "%s: path too long", cache_dir);
         return false;
     }
-    remove_entry_dir(tmp); /* a leftover of an earlier failure in this pid */
+    outdir_sweep_in(cache_dir, NULL, REF_STALE_AGE_S); /* killed runs' */
+    outdir_remove_tree(tmp); /* a leftover of an earlier failure in this pid */
     if (mkdir(tmp, 0777) != 0) {
         util_set_error(err, n, "%s: cannot create directory: %s", tmp,
                        strerror(errno));
         return false;
     }
-    if (!ref_write_dir(img, tmp, err, n)) {
-        remove_entry_dir(tmp);
+    if (!ref_write_dir(img, tmp, err, n) || !write_meta(img, tmp, err, n)) {
+        outdir_remove_tree(tmp);
         return false;
     }
-    if (rename(tmp, final) != 0) {
-        int e = errno;
-        remove_entry_dir(tmp);
-        if (e == EEXIST || e == ENOTEMPTY)
-            return true; /* another run stored the same key first */
-        util_set_error(err, n, "%s: cannot rename into place: %s", final,
-                       strerror(e));
-        return false;
+    if (rename(tmp, final) == 0)
+        return true;
+    int e = errno;
+    if (e == EEXIST || e == ENOTEMPTY) {
+        /* Another run stored the key first (a valid entry: keep it), or the
+           entry is corrupt: swap ours in, in one step, and drop the old. */
+        ref_image have;
+        if (ref_cache_load(cache_dir, key, img->width, img->height, &have)) {
+            ref_image_free(&have);
+            outdir_remove_tree(tmp);
+            return true;
+        }
+        if (renameat2(AT_FDCWD, tmp, AT_FDCWD, final, RENAME_EXCHANGE) == 0) {
+            outdir_remove_tree(tmp); /* the corrupt entry, now at tmp */
+            return true;
+        }
+        e = errno;
     }
-    return true;
+    outdir_remove_tree(tmp);
+    util_set_error(err, n, "%s: cannot rename into place: %s", final,
+                   strerror(e));
+    return false;
 }
 
 bool ref_cache_load(const char *cache_dir, const char *key, int w, int h,
@@ -189,10 +282,17 @@ bool ref_cache_load(const char *cache_dir, const char *key, int w, int h,
 {
     char dir[4096];
     struct stat sb;
+    outdir_sweep_in(cache_dir, NULL, REF_STALE_AGE_S); /* killed runs' */
     if (!join_path(dir, sizeof dir, cache_dir, key) || stat(dir, &sb) != 0 ||
         !S_ISDIR(sb.st_mode))
         return false;
-    return read_dir(dir, w, h, out);
+    char why[256] = "files missing, unreadable or of another size";
+    if (read_dir(dir, w, h, out) && check_meta(out, dir, why, sizeof why))
+        return true;
+    ref_image_free(out);
+    fprintf(stderr, "reference: cache entry %s is corrupt (%s): recomputing\n",
+            dir, why);
+    return false;
 }
 
 #ifndef CURVAO_CACHE_DIR

@@ -36,12 +36,15 @@ int ref_resolved_spp(const ref_desc *d);
 /* Allocates the four planes, uninitialised; false (img zeroed) when memory
  * runs out. */
 bool ref_image_alloc(ref_image *img, int w, int h);
-/* The entry cache_dir/key if it holds four images of w x h; any other
- * content is a miss (false, out zeroed). */
+/* The entry cache_dir/key if it holds four images of w x h whose FNV-1a
+ * checksums match its entry.json; any other content is a miss (false, out
+ * zeroed), reported on stderr when the entry exists. Removes stale
+ * temporaries (<key>.tmp.<pid> of dead pids, or older than 10 minutes). */
 bool ref_cache_load(const char *cache_dir, const char *key, int w, int h,
                     ref_image *out);
-/* Stores img under cache_dir/key atomically (a rename); another run having
- * stored the key first is success. */
+/* Stores img (with entry.json) under cache_dir/key atomically (a rename);
+ * another run having stored a valid entry first is success; an invalid
+ * entry in the way is replaced in one step (renameat2 RENAME_EXCHANGE). */
 bool ref_cache_store(const char *cache_dir, const char *key,
                      const ref_image *img, char *err, size_t n);
 
