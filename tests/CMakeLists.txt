@@ -54,7 +54,7 @@ endfunction()
 foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test_reference_ao
           test_reference_io test_gbuffer test_scene_errors test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
-          test_stiff test_bench_metrics test_sample)
+          test_stiff test_bench_metrics test_sample test_hostile_outputs)
   curvao_test(${t})
 endforeach()
 
@@ -80,6 +80,11 @@ endif()
 if(TARGET test_scene_errors AND TARGET curvao_cli)
   target_compile_definitions(test_scene_errors PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
   add_dependencies(test_scene_errors curvao_cli)
+endif()
+
+if(TARGET test_hostile_outputs AND TARGET curvao_cli)
+  target_compile_definitions(test_hostile_outputs PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
+  add_dependencies(test_hostile_outputs curvao_cli)
 endif()
 
 # The benchmark end to end (quick mode, one scene).

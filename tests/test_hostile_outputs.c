@@ -1,0 +1,375 @@
+/* test_hostile_outputs.c - what a hostile or unlucky user does to the
+ * outputs (issue 15): the benchmark's exit codes and default paths, the
+ * reference cache's corrupt and wrong-content entries and the temporaries of
+ * killed runs, and whole-directory atomic output directories (outdir.h).
+ *
+ * What it does not: scene-file errors (test_scene_errors.c); the cache key
+ * (test_reference_io.c).
+ */
+#ifndef _GNU_SOURCE
+#define _GNU_SOURCE
+#endif
+
+/* cmocka needs these first, in this order */
+// clang-format off
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+// clang-format on
+
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "bench_exec.h"
+#include "img.h"
+#include "outdir.h"
+#include "ref_internal.h"
+
+static bool exists(const char *path)
+{
+    struct stat sb;
+    return lstat(path, &sb) == 0;
+}
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* A pid that no process has: a child that has been reaped. */
+static long dead_pid(void)
+{
+    pid_t p = fork();
+    assert_true(p >= 0);
+    if (p == 0)
+        _exit(0);
+    int st;
+    waitpid(p, &st, 0);
+    return (long)p;
+}
+
+/* How many entries of dir hold ".tmp." in their name. */
+static int count_tmp(const char *dir)
+{
+    DIR *d = opendir(dir);
+    assert_non_null(d);
+    int n = 0;
+    struct dirent *de;
+    while ((de = readdir(d)) != NULL)
+        n += strstr(de->d_name, ".tmp") != NULL;
+    closedir(d);
+    return n;
+}
+
+static void make_scratch(char *dir)
+{
+    assert_non_null(mkdtemp(dir));
+}
+
+/* ------------------------------------------------------------------ */
+/* outdir                                                              */
+
+static void test_outdir_commit_abort_refuse(void **state)
+{
+    (void)state;
+    char root[] = "/tmp/curvao-outdir-XXXXXX", final[256], path[4200];
+    char err[512];
+    make_scratch(root);
+    snprintf(final, sizeof final, "%s/out", root);
+    outdir d;
+    assert_true(outdir_begin(&d, final, err, sizeof err));
+    assert_false(exists(final)); /* nothing in place while running */
+    snprintf(path, sizeof path, "%s/a.txt", d.tmp);
+    write_text(path, "first");
+    assert_true(outdir_commit(&d, err, sizeof err));
+    snprintf(path, sizeof path, "%s/a.txt", final);
+    assert_true(exists(path));
+    snprintf(path, sizeof path, "%s/%s", final, OUTDIR_MARKER);
+    assert_true(exists(path));
+
+    /* A second run replaces the earlier output as a whole. */
+    assert_true(outdir_begin(&d, final, err, sizeof err));
+    snprintf(path, sizeof path, "%s/b.txt", d.tmp);
+    write_text(path, "second");
+    assert_true(outdir_commit(&d, err, sizeof err));
+    snprintf(path, sizeof path, "%s/a.txt", final);
+    assert_false(exists(path));
+    snprintf(path, sizeof path, "%s/b.txt", final);
+    assert_true(exists(path));
+    assert_int_equal(count_tmp(root), 0);
+
+    /* Abort leaves the final as it was. */
+    assert_true(outdir_begin(&d, final, err, sizeof err));
+    outdir_abort(&d);
+    assert_true(exists(path));
+    assert_int_equal(count_tmp(root), 0);
+
+    /* A directory of the user's own is refused, never replaced. */
+    char mine[256];
+    snprintf(mine, sizeof mine, "%s/mine", root);
+    assert_int_equal(mkdir(mine, 0755), 0);
+    snprintf(path, sizeof path, "%s/keep.txt", mine);
+    write_text(path, "keep");
+    assert_false(outdir_begin(&d, mine, err, sizeof err));
+    assert_non_null(strstr(err, "refusing"));
+    assert_true(exists(path));
+    assert_false(outdir_begin(&d, "/", err, sizeof err));
+    assert_false(outdir_begin(&d, ".", err, sizeof err));
+    assert_false(outdir_begin(&d, "a/..", err, sizeof err));
+    assert_false(outdir_begin(&d, "", err, sizeof err));
+    assert_true(outdir_remove_tree(root));
+}
+
+static void test_outdir_sweeps_stale(void **state)
+{
+    (void)state;
+    char root[] = "/tmp/curvao-outdir-XXXXXX", path[512], file[600];
+    make_scratch(root);
+    long dead = dead_pid();
+    /* A killed run's temporary, with a file-level temporary inside. */
+    snprintf(path, sizeof path, "%s/out.tmp.%ld", root, dead);
+    assert_int_equal(mkdir(path, 0755), 0);
+    snprintf(file, sizeof file, "%s/stderr.tmp%ld.exr", path, dead);
+    write_text(file, "partial");
+    /* A live run's (our parent's) is left alone. */
+    char live[512];
+    snprintf(live, sizeof live, "%s/out.tmp.%ld", root, (long)getppid());
+    assert_int_equal(mkdir(live, 0755), 0);
+    char final[256], err[256];
+    snprintf(final, sizeof final, "%s/out", root);
+    outdir d;
+    assert_true(outdir_begin(&d, final, err, sizeof err));
+    assert_false(exists(path));
+    assert_true(exists(live));
+    outdir_abort(&d);
+    assert_true(outdir_remove_tree(root));
+}
+
+/* ------------------------------------------------------------------ */
+/* the reference cache                                                 */
+
+enum { CW = 8, CH = 4 };
+
+static void fill_image(ref_image *img, float ao)
+{
+    assert_true(ref_image_alloc(img, CW, CH));
+    for (int i = 0; i < CW * CH; i++) {
+        img->ao[i] = ao + 0.001f * (float)i;
+        img->stderr_[i] = 0.01f;
+        img->depth[i] = 2.0f + 0.1f * (float)i;
+        img->normal[3 * i] = 0, img->normal[3 * i + 1] = 0;
+        img->normal[3 * i + 2] = 1;
+    }
+}
+
+static void test_cache_wrong_content_refused_and_replaced(void **state)
+{
+    (void)state;
+    char cache[] = "/tmp/curvao-cache-XXXXXX", err[512], path[512];
+    make_scratch(cache);
+    const char *key = "00000000deadbeef";
+    ref_image good, got;
+    fill_image(&good, 0.5f);
+    assert_true(ref_cache_store(cache, key, &good, err, sizeof err));
+    assert_true(ref_cache_load(cache, key, CW, CH, &got));
+    assert_memory_equal(got.ao, good.ao, sizeof(float) * CW * CH);
+    ref_image_free(&got);
+
+    /* A valid EXR of the right size with wrong content (AO 6.2). */
+    float wrong[CW * CH];
+    for (int i = 0; i < CW * CH; i++)
+        wrong[i] = 6.2f;
+    snprintf(path, sizeof path, "%s/%s/ao.exr", cache, key);
+    assert_true(img_write(path, CW, CH, 1, wrong, err, sizeof err));
+    assert_false(ref_cache_load(cache, key, CW, CH, &got));
+
+    /* The recomputed entry replaces it: the next run hits. */
+    assert_true(ref_cache_store(cache, key, &good, err, sizeof err));
+    assert_true(ref_cache_load(cache, key, CW, CH, &got));
+    assert_memory_equal(got.ao, good.ao, sizeof(float) * CW * CH);
+    ref_image_free(&got);
+    assert_int_equal(count_tmp(cache), 0);
+    ref_image_free(&good);
+    assert_true(outdir_remove_tree(cache));
+}
+
+static void test_cache_corrupt_entry_replaced(void **state)
+{
+    (void)state;
+    char cache[] = "/tmp/curvao-cache-XXXXXX", err[512], path[512];
+    make_scratch(cache);
+    const char *key = "0123456789abcdef";
+    ref_image good, got;
+    fill_image(&good, 0.25f);
+    assert_true(ref_cache_store(cache, key, &good, err, sizeof err));
+    /* Truncate one file: a corrupt entry. */
+    snprintf(path, sizeof path, "%s/%s/depth.exr", cache, key);
+    write_text(path, "not an exr");
+    assert_false(ref_cache_load(cache, key, CW, CH, &got));
+    assert_true(ref_cache_store(cache, key, &good, err, sizeof err));
+    assert_true(ref_cache_load(cache, key, CW, CH, &got));
+    assert_memory_equal(got.depth, good.depth, sizeof(float) * CW * CH);
+    ref_image_free(&got);
+    ref_image_free(&good);
+    assert_true(outdir_remove_tree(cache));
+}
+
+static void test_cache_stale_temporaries_removed(void **state)
+{
+    (void)state;
+    char cache[] = "/tmp/curvao-cache-XXXXXX", stale[512], live[512];
+    char file[600];
+    make_scratch(cache);
+    snprintf(stale, sizeof stale, "%s/00000000000000aa.tmp.%ld", cache,
+             dead_pid());
+    assert_int_equal(mkdir(stale, 0755), 0);
+    snprintf(file, sizeof file, "%s/ao.exr", stale);
+    write_text(file, "half");
+    snprintf(live, sizeof live, "%s/00000000000000bb.tmp.%ld", cache,
+             (long)getppid());
+    assert_int_equal(mkdir(live, 0755), 0);
+    ref_image got;
+    assert_false(ref_cache_load(cache, "00000000000000cc", CW, CH, &got));
+    assert_false(exists(stale));
+    assert_true(exists(live)); /* a run still writing it */
+    assert_true(outdir_remove_tree(cache));
+}
+
+/* ------------------------------------------------------------------ */
+/* the benchmark                                                       */
+
+static void test_bench_defaults_found_from_elsewhere(void **state)
+{
+    (void)state;
+    char cwd[4096];
+    assert_non_null(getcwd(cwd, sizeof cwd));
+    assert_int_equal(chdir("/"), 0);
+    bench_opts o;
+    bench_opts_init(&o);
+    bench_opts_defaults(&o);
+    assert_true(o.scene_count >= 1);
+    for (int i = 0; i < o.scene_count; i++) {
+        assert_int_equal(access(o.scenes[i], R_OK), 0);
+    }
+    assert_non_null(o.stiff_dir);
+    char path[4200];
+    snprintf(path, sizeof path, "%s/scale_1.json", o.stiff_dir);
+    assert_int_equal(access(path, R_OK), 0);
+    assert_int_equal(chdir(cwd), 0);
+}
+
+/* curvao bench ARGS run from /tmp; its exit status. */
+static int run_bench(const char *args)
+{
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd, "cd /tmp && '%s' bench %s >/dev/null 2>&1",
+             CURVAO_CLI_PATH, args);
+    int status = system(cmd);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+#define SMALL_RUN                                                              \
+    "--quick --no-stiff --no-sweeps --no-precompute --size 96x54 "            \
+    "--method curv --frames 2 --seconds 0.02"
+
+static void test_bench_bad_scene_exits_2_before_work(void **state)
+{
+    (void)state;
+    char root[] = "/tmp/curvao-bench-XXXXXX", bad[512], out[512], args[4096];
+    make_scratch(root);
+    const char *good = CURVAO_SOURCE_DIR "/bench/scenes/spheres.json";
+    snprintf(bad, sizeof bad, "%s/bad.json", root);
+    write_text(bad, "{\"camera\": ");
+    snprintf(out, sizeof out, "%s/out", root);
+    const char *scenes[][2] = {{"/nonexistent/scene.json", NULL},
+                               {bad, NULL},
+                               {good, bad},
+                               {good, "/nonexistent/scene.json"}};
+    for (size_t i = 0; i < sizeof scenes / sizeof *scenes; i++) {
+        int n = snprintf(args, sizeof args, SMALL_RUN " --out '%s'", out);
+        for (int k = 0; k < 2 && scenes[i][k]; k++)
+            n += snprintf(args + n, sizeof args - (size_t)n, " --scene '%s'",
+                          scenes[i][k]);
+        assert_int_equal(run_bench(args), 2);
+        assert_false(exists(out)); /* nothing written */
+        assert_int_equal(count_tmp(root), 0);
+    }
+    /* A bad stiff directory is bad input too. */
+    snprintf(args, sizeof args,
+             "--quick --no-sweeps --no-precompute --size 96x54 --method curv "
+             "--scene '%s' --stiff /nonexistent --out '%s'",
+             good, out);
+    assert_int_equal(run_bench(args), 2);
+    assert_false(exists(out));
+    /* So is an output directory of the user's own, or "/". */
+    snprintf(args, sizeof args, SMALL_RUN " --scene '%s' --out /", good);
+    assert_int_equal(run_bench(args), 2);
+    assert_true(outdir_remove_tree(root));
+}
+
+static void test_bench_output_atomic_from_tmp(void **state)
+{
+    (void)state;
+    char root[] = "/tmp/curvao-bench-XXXXXX", out[512], stale[600];
+    char args[4096], path[700];
+    make_scratch(root);
+    snprintf(out, sizeof out, "%s/out", root);
+    /* What a killed run left: a partial temporary. */
+    snprintf(stale, sizeof stale, "%s.tmp.%ld", out, dead_pid());
+    assert_int_equal(mkdir(stale, 0755), 0);
+    snprintf(path, sizeof path, "%s/results.csv", stale);
+    write_text(path, "partial");
+    snprintf(args, sizeof args,
+             SMALL_RUN " --scene '%s/bench/scenes/spheres.json' --out '%s'",
+             CURVAO_SOURCE_DIR, out);
+    assert_int_equal(run_bench(args), 0);
+    assert_false(exists(stale));
+    snprintf(path, sizeof path, "%s/results.csv", out);
+    assert_true(exists(path));
+    snprintf(path, sizeof path, "%s/images", out);
+    assert_true(exists(path));
+    assert_int_equal(count_tmp(root), 0);
+    assert_int_equal(count_tmp(out), 0);
+    /* Running again into the same directory replaces it. */
+    assert_int_equal(run_bench(args), 0);
+    snprintf(path, sizeof path, "%s/results.json", out);
+    assert_true(exists(path));
+    assert_int_equal(count_tmp(root), 0);
+    /* A non-empty directory that is no earlier output is refused. */
+    char mine[600];
+    snprintf(mine, sizeof mine, "%s/mine", root);
+    assert_int_equal(mkdir(mine, 0755), 0);
+    snprintf(path, sizeof path, "%s/keep.txt", mine);
+    write_text(path, "keep");
+    snprintf(args, sizeof args,
+             SMALL_RUN " --scene '%s/bench/scenes/spheres.json' --out '%s'",
+             CURVAO_SOURCE_DIR, mine);
+    assert_int_equal(run_bench(args), 2);
+    assert_true(exists(path));
+    assert_true(outdir_remove_tree(root));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_outdir_commit_abort_refuse),
+        cmocka_unit_test(test_outdir_sweeps_stale),
+        cmocka_unit_test(test_cache_wrong_content_refused_and_replaced),
+        cmocka_unit_test(test_cache_corrupt_entry_replaced),
+        cmocka_unit_test(test_cache_stale_temporaries_removed),
+        cmocka_unit_test(test_bench_defaults_found_from_elsewhere),
+        cmocka_unit_test(test_bench_bad_scene_exits_2_before_work),
+        cmocka_unit_test(test_bench_output_atomic_from_tmp),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
