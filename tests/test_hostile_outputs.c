@@ -114,15 +114,25 @@ static void test_outdir_commit_abort_refuse(void **state)
     assert_true(exists(path));
     assert_int_equal(count_tmp(root), 0);
 
-    /* A directory of the user's own is refused, never replaced. */
+    /* A directory of the user's own is never deleted: the output is moved
+       into it entry by entry. */
     char mine[256];
     snprintf(mine, sizeof mine, "%s/mine", root);
     assert_int_equal(mkdir(mine, 0755), 0);
     snprintf(path, sizeof path, "%s/keep.txt", mine);
     write_text(path, "keep");
-    assert_false(outdir_begin(&d, mine, err, sizeof err));
-    assert_non_null(strstr(err, "refusing"));
+    assert_true(outdir_begin(&d, mine, err, sizeof err));
+    snprintf(path, sizeof path, "%s/sub", d.tmp);
+    assert_int_equal(mkdir(path, 0755), 0);
+    assert_true(outdir_commit(&d, err, sizeof err));
+    snprintf(path, sizeof path, "%s/keep.txt", mine);
     assert_true(exists(path));
+    snprintf(path, sizeof path, "%s/sub", mine);
+    assert_true(exists(path));
+    assert_int_equal(count_tmp(root), 0);
+    /* A file is no output directory; nor are "/", "." and "..". */
+    snprintf(path, sizeof path, "%s/keep.txt", mine);
+    assert_false(outdir_begin(&d, path, err, sizeof err));
     assert_false(outdir_begin(&d, "/", err, sizeof err));
     assert_false(outdir_begin(&d, ".", err, sizeof err));
     assert_false(outdir_begin(&d, "a/..", err, sizeof err));
@@ -311,7 +321,7 @@ static void test_bench_bad_scene_exits_2_before_work(void **state)
              good, out);
     assert_int_equal(run_bench(args), 2);
     assert_false(exists(out));
-    /* So is an output directory of the user's own, or "/". */
+    /* So is "/" as the output directory. */
     snprintf(args, sizeof args, SMALL_RUN " --scene '%s' --out /", good);
     assert_int_equal(run_bench(args), 2);
     assert_true(outdir_remove_tree(root));
@@ -345,7 +355,8 @@ static void test_bench_output_atomic_from_tmp(void **state)
     snprintf(path, sizeof path, "%s/results.json", out);
     assert_true(exists(path));
     assert_int_equal(count_tmp(root), 0);
-    /* A non-empty directory that is no earlier output is refused. */
+    /* A directory of the user's own (here holding the run's log, as
+       bench_smoke.sh has it) keeps what it had, and gets the results. */
     char mine[600];
     snprintf(mine, sizeof mine, "%s/mine", root);
     assert_int_equal(mkdir(mine, 0755), 0);
@@ -354,8 +365,11 @@ static void test_bench_output_atomic_from_tmp(void **state)
     snprintf(args, sizeof args,
              SMALL_RUN " --scene '%s/bench/scenes/spheres.json' --out '%s'",
              CURVAO_SOURCE_DIR, mine);
-    assert_int_equal(run_bench(args), 2);
+    assert_int_equal(run_bench(args), 0);
     assert_true(exists(path));
+    snprintf(path, sizeof path, "%s/results.csv", mine);
+    assert_true(exists(path));
+    assert_int_equal(count_tmp(root), 0);
     assert_true(outdir_remove_tree(root));
 }
 

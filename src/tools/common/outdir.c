@@ -146,37 +146,73 @@ static bool bad_final(const char *final)
            (blen == 1 && b[0] == '/');
 }
 
-/* An existing final may be replaced when it is empty or an earlier output. */
-static bool replaceable(const char *final, char *err, size_t errlen)
+/* What stands at final: nothing (or an empty directory), an earlier output
+ * (it has the marker), a directory of someone else's, or no directory. */
+typedef enum { FINAL_FREE, FINAL_OURS, FINAL_FOREIGN, FINAL_BAD } final_kind;
+
+static final_kind classify(const char *final, char *err, size_t errlen)
 {
     struct stat sb;
     if (lstat(final, &sb) != 0)
-        return true;
+        return FINAL_FREE;
     if (!S_ISDIR(sb.st_mode)) {
         util_set_error(err, errlen, "%s: exists and is not a directory", final);
-        return false;
+        return FINAL_BAD;
     }
     char marker[4200];
     snprintf(marker, sizeof marker, "%s/%s", final, OUTDIR_MARKER);
     if (access(marker, F_OK) == 0)
-        return true;
+        return FINAL_OURS;
     DIR *dir = opendir(final);
     if (!dir) {
         util_set_error(err, errlen, "%s: cannot read directory: %s", final,
                        strerror(errno));
-        return false;
+        return FINAL_BAD;
     }
     struct dirent *de;
     bool empty = true;
     while (empty && (de = readdir(dir)) != NULL)
         empty = strcmp(de->d_name, ".") == 0 || strcmp(de->d_name, "..") == 0;
     closedir(dir);
-    if (!empty)
-        util_set_error(err, errlen,
-                       "%s: exists, is not empty and is no earlier output "
-                       "(no %s): refusing to replace it",
-                       final, OUTDIR_MARKER);
-    return empty;
+    return empty ? FINAL_FREE : FINAL_FOREIGN;
+}
+
+/* Moves each entry of from (the marker aside) into to, replacing an entry
+ * of the same name (a directory in one exchange); then removes from. */
+static bool merge_into(const char *from, const char *to, char *err,
+                       size_t errlen)
+{
+    DIR *dir = opendir(from);
+    if (!dir) {
+        util_set_error(err, errlen, "%s: cannot read directory: %s", from,
+                       strerror(errno));
+        return false;
+    }
+    bool ok = true;
+    struct dirent *de;
+    while (ok && (de = readdir(dir)) != NULL) {
+        if (strcmp(de->d_name, ".") == 0 || strcmp(de->d_name, "..") == 0 ||
+            strcmp(de->d_name, OUTDIR_MARKER) == 0)
+            continue;
+        char src[8192], dst[8192];
+        snprintf(src, sizeof src, "%s/%s", from, de->d_name);
+        snprintf(dst, sizeof dst, "%s/%s", to, de->d_name);
+        if (rename(src, dst) == 0)
+            continue;
+        int e = errno;
+        if ((e == ENOTEMPTY || e == EEXIST || e == EISDIR || e == ENOTDIR) &&
+            renameat2(AT_FDCWD, src, AT_FDCWD, dst, RENAME_EXCHANGE) == 0) {
+            outdir_remove_tree(src); /* the entry it replaced */
+            continue;
+        }
+        util_set_error(err, errlen, "%s: cannot rename into place: %s", dst,
+                       strerror(errno));
+        ok = false;
+    }
+    closedir(dir);
+    if (ok)
+        outdir_remove_tree(from);
+    return ok;
 }
 
 bool outdir_begin(outdir *d, const char *final, char *err, size_t errlen)
@@ -203,7 +239,7 @@ bool outdir_begin(outdir *d, const char *final, char *err, size_t errlen)
     }
     memcpy(d->final, final, len);
     d->final[len] = '\0';
-    if (!replaceable(d->final, err, errlen) ||
+    if (classify(d->final, err, errlen) == FINAL_BAD ||
         !util_make_dirs(parent, err, errlen)) {
         d->tmp[0] = '\0';
         return false;
@@ -241,13 +277,25 @@ bool outdir_commit(outdir *d, char *err, size_t errlen)
     }
     int e = errno;
     if (e == ENOTEMPTY || e == EEXIST) {
-        if (!replaceable(d->final, err, errlen))
-            return false;
-        if (renameat2(AT_FDCWD, d->tmp, AT_FDCWD, d->final, RENAME_EXCHANGE) ==
-            0) {
-            outdir_remove_tree(d->tmp); /* now the old contents */
+        switch (classify(d->final, err, errlen)) {
+        case FINAL_OURS:
+            if (renameat2(AT_FDCWD, d->tmp, AT_FDCWD, d->final,
+                          RENAME_EXCHANGE) != 0)
+                break;
+            outdir_remove_tree(d->tmp); /* now the old output */
             d->tmp[0] = '\0';
             return true;
+        case FINAL_FOREIGN:
+            if (!merge_into(d->tmp, d->final, err, errlen))
+                return false;
+            d->tmp[0] = '\0';
+            return true;
+        case FINAL_FREE: /* emptied meanwhile: try once more */
+            if (rename(d->tmp, d->final) != 0)
+                break;
+            d->tmp[0] = '\0';
+            return true;
+        case FINAL_BAD: return false;
         }
         e = errno;
     }

@@ -9,10 +9,14 @@
  *   if (!outdir_commit(&d, err, n)) ...   // d.tmp is now "bench/results/x"
  *   (or outdir_abort(&d) on failure: d.tmp removed, the final untouched)
  *
- * The temporary is FINAL.tmp.<pid>; it holds a marker file (OUTDIR_MARKER)
- * that the commit keeps, so an existing FINAL is replaced only when it is
- * empty or carries the marker (an earlier output): a directory of the
- * user's own is refused, never deleted. */
+ * The temporary is FINAL.tmp.<pid>, with a marker file (OUTDIR_MARKER).
+ * The commit is one rename when FINAL is absent or empty, and one exchange
+ * (renameat2 RENAME_EXCHANGE) when FINAL carries the marker (an earlier
+ * output, whose contents are then removed). A FINAL that is a directory of
+ * someone else's (non-empty, no marker: a shared images/ folder, a folder
+ * holding a log) is never deleted: each top-level entry of the temporary is
+ * moved into it whole, replacing one of the same name, and other entries
+ * stay. */
 #ifndef CURVAO_OUTDIR_H
 #define CURVAO_OUTDIR_H
 
@@ -30,12 +34,12 @@ typedef struct outdir {
 } outdir;
 
 /* Checks final (not "", "/", ".", "..", nor ending in them; an existing
- * final must be a directory that is empty or holds OUTDIR_MARKER), makes
- * its parent, removes stale temporaries of final (outdir_sweep_stale) and
- * creates d->tmp with the marker. False with a message (nothing created). */
+ * final must be a directory), makes its parent, removes stale temporaries
+ * of final (outdir_sweep_stale) and creates d->tmp with the marker. False
+ * with a message (nothing created). */
 bool outdir_begin(outdir *d, const char *final, char *err, size_t errlen);
-/* Puts d->tmp in final's place in one rename (renameat2 RENAME_EXCHANGE when
- * final exists; the old contents are then removed). */
+/* Puts d->tmp in final's place (above); false with a message, d->tmp then
+ * left for outdir_abort. */
 bool outdir_commit(outdir *d, char *err, size_t errlen);
 /* Removes d->tmp and everything in it; final is untouched. */
 void outdir_abort(outdir *d);
