@@ -321,9 +321,23 @@ static void test_bench_bad_scene_exits_2_before_work(void **state)
              good, out);
     assert_int_equal(run_bench(args), 2);
     assert_false(exists(out));
-    /* So is "/" as the output directory. */
+    /* So is "/" as the output directory, or one too long to hold (not
+       truncated into a partial tree). */
     snprintf(args, sizeof args, SMALL_RUN " --scene '%s' --out /", good);
     assert_int_equal(run_bench(args), 2);
+    char longdir[1200];
+    int n = snprintf(longdir, sizeof longdir, "%s", root);
+    for (int i = 0; i < 10; i++)
+        n += snprintf(longdir + n, sizeof longdir - (size_t)n,
+                      "/%s", "dddddddddddddddddddddddddddddddddddddddddddddddddd"
+                             "ddddddddddddddddddddddddddddddddddddddddddddddddd");
+    snprintf(args, sizeof args, SMALL_RUN " --scene '%s' --out '%s'", good,
+             longdir);
+    assert_int_equal(run_bench(args), 2);
+    assert_int_equal(count_tmp(root), 0);
+    char first[700];
+    snprintf(first, sizeof first, "%.*s", (int)(strlen(root) + 101), longdir);
+    assert_false(exists(first));
     assert_true(outdir_remove_tree(root));
 }
 

@@ -62,7 +62,8 @@ static bool write_report(const bench_run *run, const char *name,
     return false;
 }
 
-/* results.json names the run's final directory, not the temporary one. */
+/* results.json names the run's final directory, not the temporary one (the
+ * run written is always the bench_env's own). */
 static bool write_json_final(const bench_run *run, const char *path, char *err,
                              size_t errlen)
 {
@@ -133,9 +134,10 @@ bool bench_validate(const bench_opts *o, char *err, size_t errlen)
             snprintf(path, sizeof path, "%s/%s.json", o->stiff_dir,
                      bench_stiff_scenes[i].name);
             if (!validate_scene(path, err, errlen)) {
-                size_t len = strlen(err);
-                util_set_error(err + len, errlen - len, " (--stiff %s)",
-                               o->stiff_dir);
+                size_t len = errlen ? strlen(err) : 0;
+                if (len + 1 < errlen)
+                    util_set_error(err + len, errlen - len, " (--stiff %s)",
+                                   o->stiff_dir);
                 return false;
             }
         }
@@ -159,6 +161,19 @@ static bool path_under(const char *path, const char *dir, const char **rest)
 static bool begin_outputs(bench_env *e, outdir *od, outdir *oi, bool *own_images,
                           char *err, size_t errlen)
 {
+    /* Room for ".tmp.<pid>" and "/images" after the names given. */
+    const bench_opts *o = e->o;
+    size_t out_max = sizeof e->run.dir - 33, img_max = sizeof e->images_dir - 33;
+    if (o->out_dir && strlen(o->out_dir) > out_max) {
+        util_set_error(err, errlen, "--out: path too long (at most %zu bytes)",
+                       out_max);
+        return false;
+    }
+    if (o->images_dir && strlen(o->images_dir) > img_max) {
+        util_set_error(err, errlen,
+                       "--images: path too long (at most %zu bytes)", img_max);
+        return false;
+    }
     snprintf(e->final_dir, sizeof e->final_dir, "%s", e->run.dir);
     snprintf(e->final_images, sizeof e->final_images, "%s", e->images_dir);
     const char *rest = NULL;
