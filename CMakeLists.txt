@@ -9,6 +9,7 @@ endif()
 option(CURVAO_BUILD_TOOLS "Build the curvao CLI (render, reference, bench)" ${CURVAO_TOP_LEVEL})
 option(CURVAO_BUILD_TESTS "Build the tests" ${CURVAO_TOP_LEVEL})
 option(CURVAO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CURVAO_FUZZ "Build the libFuzzer targets (fuzz/; clang only, ASan+UBSan)" OFF)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -29,6 +30,19 @@ if(CURVAO_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(CURVAO_FUZZ)
+  # The fuzz targets (fuzz/, .ci/fuzz.sh): everything they link is built with
+  # the fuzzer's coverage and ASan+UBSan, float-cast-overflow named (GCC's
+  # UBSan lacks it); the targets themselves add -fsanitize=fuzzer at link.
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CURVAO_FUZZ needs clang (CC=clang CXX=clang++)")
+  endif()
+  set(CURVAO_FUZZ_SANITIZERS address,undefined,float-cast-overflow)
+  add_compile_options(-fsanitize=fuzzer-no-link,${CURVAO_FUZZ_SANITIZERS}
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${CURVAO_FUZZ_SANITIZERS})
+endif()
+
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 include(cmake/curvao_shaders.cmake)
@@ -47,6 +61,13 @@ add_subdirectory(src/lib)
 
 if(CURVAO_BUILD_TOOLS OR CURVAO_BUILD_TESTS)
   add_subdirectory(src/tools)
+endif()
+
+if(CURVAO_FUZZ)
+  if(NOT (CURVAO_BUILD_TOOLS OR CURVAO_BUILD_TESTS))
+    message(FATAL_ERROR "CURVAO_FUZZ needs the tool wings (CURVAO_BUILD_TOOLS)")
+  endif()
+  add_subdirectory(fuzz)
 endif()
 
 if(CURVAO_BUILD_TOOLS)
