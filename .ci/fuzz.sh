@@ -64,14 +64,20 @@ for t in "${targets[@]}"; do
 done
 
 # The suite under clang's sanitizers (catches float->int overflow GCC's
-# UBSan misses). Off by default: measured on 2 cores it does not fit the
-# CI budget (see fuzz/README.md).
+# UBSan misses). Opt-in: measured on 2 shared cores, the build alone took
+# 372 s and the unit tests 251 s, well past the budget (fuzz/README.md).
+# tests/CMakeLists.txt preloads `$CC -print-file-name=libasan.so`, which for
+# clang is GCC's runtime ("incompatible ASan runtimes" in every unit test):
+# CURVAO_MESA_SWRAST=OFF drops that preload, and with it the Mesa leak
+# workaround, so leaks are not checked here (the GCC ASan run checks them).
 if [ "${CURVAO_FUZZ_CLANG_TESTS:-0}" = 1 ]; then
   cab=$root/build-clang-asan
   CC=clang CXX=clang++ cmake -S "$root" -B "$cab" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCURVAO_SANITIZE=ON -DCMAKE_C_FLAGS=-fsanitize=float-cast-overflow >/dev/null
+    -DCURVAO_SANITIZE=ON -DCMAKE_C_FLAGS=-fsanitize=float-cast-overflow \
+    -DCURVAO_MESA_SWRAST=OFF >/dev/null
   cmake --build "$cab" -j"$(nproc)"
-  (cd "$cab" && ctest --output-on-failure -j1) || failed+=(clang-asan-tests)
+  (cd "$cab" && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j1) ||
+    failed+=(clang-asan-tests)
 fi
 
 echo "fuzz: $((SECONDS - start))s" >&2
