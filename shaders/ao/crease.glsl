@@ -94,11 +94,14 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
     // no face of a crease - a sphere's tangent plane meets the floor beyond
     // the tap - and extrapolating it would darken what it does not reach.
     float slack = CAO_CREASE_SLACK_R * u_radius;
-    // An overhang (beta < pi/2, cos gamma < 0) leans back over the pixel's
-    // plane: its taps project behind the edge (along < s), so only s >= 0
-    // and a tap above the plane are asked of it. (Measured over the built-in
-    // and real scenes: RMSE lower on all seven, mean 0.100 -> 0.096.)
-    bool between = cg < 0.0 ? dot(nc, v) > 0.0 : s <= along + slack;
+    // Departure: an overhang (beta < pi/2) leans back over the pixel's
+    // plane and its taps project behind the edge (along < s), so it fails
+    // this test and reads as a contact. Accepting it when the tap is above
+    // the plane lowered RMSE on all seven scenes swept (mean 0.100 -> 0.096)
+    // but broke scale invariance on the stiff set (821 floor pixels by the
+    // spheres' undersides moved by up to 0.55 under 1e-4 scaling), so it is
+    // not done.
+    bool between = s <= along + slack;
     if (!(s >= -slack && between))
         return -1.0;
     return cao_occlusion_wedge_cs(max(s, 0.0) / u_radius, cg, sg);
