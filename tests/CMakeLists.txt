@@ -52,7 +52,8 @@ function(curvao_test name)
 endfunction()
 
 foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test_reference_ao
-          test_reference_io test_gbuffer test_scene_errors test_curvature_gpu_shapes
+          test_reference_io test_gbuffer test_scene_errors test_hostile_scene
+          test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
           test_stiff test_bench_metrics test_sample)
   curvao_test(${t})
@@ -77,10 +78,12 @@ if(CURVAO_BUILD_TOOLS)
   add_subdirectory(rules)
 endif()
 
-if(TARGET test_scene_errors AND TARGET curvao_cli)
-  target_compile_definitions(test_scene_errors PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
-  add_dependencies(test_scene_errors curvao_cli)
-endif()
+foreach(t test_scene_errors test_hostile_scene)
+  if(TARGET ${t} AND TARGET curvao_cli)
+    target_compile_definitions(${t} PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
+    add_dependencies(${t} curvao_cli)
+  endif()
+endforeach()
 
 # The benchmark end to end (quick mode, one scene).
 if(TARGET curvao_cli)

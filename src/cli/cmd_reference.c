@@ -6,9 +6,15 @@
 #include "reference.h"
 
 #include <getopt.h>
+#include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* Bounds on what scales the work (the usage text says them too). */
+#define REF_CLI_MAX_SPP 1048576
+#define REF_CLI_MAX_THREADS 4096
 
 static const char k_usage[] =
     "usage: curvao reference --scene FILE --out DIR [options]\n"
@@ -21,12 +27,12 @@ static const char k_usage[] =
     "\n"
     "  --scene FILE         scene file (JSON)\n"
     "  --out DIR            output directory (created)\n"
-    "  --size WxH           image size (default 1280x720)\n"
-    "  --spp N              AO rays per pixel (max when adaptive; default "
-    "256)\n"
+    "  --size WxH           image size, 1..16384 each (default 1280x720)\n"
+    "  --spp N              AO rays per pixel, 1..1048576 (max when adaptive;\n"
+    "                       default 256)\n"
     "  --target-stderr E    stop a pixel once its standard error is below E\n"
-    "  --seed S             sample seed (default 0)\n"
-    "  --threads N          0 = all cores (default)\n"
+    "  --seed S             sample seed, 0..4294967295 (default 0)\n"
+    "  --threads N          0..4096, 0 = all cores (default)\n"
     "  --cache DIR          cache directory (default $CURVAO_CACHE_DIR, else\n"
     "                       the source tree's .cache/reference); --no-cache\n"
     "                       to bypass\n"
@@ -54,30 +60,48 @@ int cli_cmd_reference(int argc, char **argv)
     d.height = 720;
     d.cache_dir = ref_cache_dir();
     int c;
-    char *end;
+    char *end, err[1024];
     optind = 1;
     int idx = 0;
     while ((c = getopt_long(argc, argv, "", longs, &idx)) != -1) {
-        bool bad = false;
+        const char *expected = NULL;
+        long v;
         switch (c) {
         case 's': scene_path = optarg; break;
-        case 'o': out = optarg; break;
-        case 'z': bad = !util_parse_size(optarg, &d.width, &d.height); break;
+        case 'o':
+            if (!util_check_out_dir(optarg, err, sizeof err)) {
+                fprintf(stderr, "curvao reference: --out: %s\n", err);
+                return CLI_USAGE;
+            }
+            out = optarg;
+            break;
+        case 'z':
+            if (!util_parse_size(optarg, &d.width, &d.height))
+                expected = "WxH with W and H integers in [1, 16384]";
+            break;
         case 'n':
-            d.spp = (int)strtol(optarg, &end, 10);
-            bad = *end || d.spp < 1;
+            if (util_parse_long(optarg, 1, REF_CLI_MAX_SPP, &v))
+                d.spp = (int)v;
+            else
+                expected = "an integer in [1, 1048576]";
             break;
         case 'e':
             d.target_stderr = strtof(optarg, &end);
-            bad = *end || !(d.target_stderr > 0);
+            if (end == optarg || *end || !isfinite(d.target_stderr) ||
+                !(d.target_stderr > 0))
+                expected = "a finite number > 0";
             break;
         case 'd':
-            d.seed = (uint32_t)strtoul(optarg, &end, 10);
-            bad = *end != '\0';
+            if (util_parse_long(optarg, 0, (long)UINT32_MAX, &v))
+                d.seed = (uint32_t)v;
+            else
+                expected = "an integer in [0, 4294967295]";
             break;
         case 't':
-            d.threads = (int)strtol(optarg, &end, 10);
-            bad = *end || d.threads < 0;
+            if (util_parse_long(optarg, 0, REF_CLI_MAX_THREADS, &v))
+                d.threads = (int)v;
+            else
+                expected = "an integer in [0, 4096] (0 = all cores)";
             break;
         case 'c': d.cache_dir = optarg; break;
         case 'C': d.cache_dir = NULL; break;
@@ -85,9 +109,9 @@ int cli_cmd_reference(int argc, char **argv)
         case 'h': fputs(k_usage, stdout); return CLI_OK;
         default: fputs(k_usage, stderr); return CLI_USAGE;
         }
-        if (bad) {
-            fprintf(stderr, "curvao reference: --%s: bad value \"%s\"\n%s",
-                    longs[idx].name, optarg, k_usage);
+        if (expected) {
+            fprintf(stderr, "curvao reference: --%s: expected %s, got \"%s\"\n",
+                    longs[idx].name, expected, optarg);
             return CLI_USAGE;
         }
     }
@@ -102,7 +126,6 @@ int cli_cmd_reference(int argc, char **argv)
         fprintf(stderr, "curvao reference: %s\n", se.msg);
         return CLI_USAGE;
     }
-    char err[1024];
     ref_image img;
     ref_stats st;
     bool ok = ref_render(&s, &d, &img, &st, err, sizeof err);

@@ -64,15 +64,22 @@ static int parse_args(int argc, char **argv, render_opts *o)
     while ((c = getopt_long(argc, argv, "", longs, NULL)) != -1) {
         switch (c) {
         case 's': o->scene = optarg; break;
-        case 'o': o->out = optarg; break;
+        case 'o':
+            if (!util_check_out_dir(optarg, err, sizeof err)) {
+                fprintf(stderr, "curvao render: --out: %s\n", err);
+                return CLI_USAGE;
+            }
+            o->out = optarg;
+            break;
         case 'g': o->gbuffer = true; break;
         case 'r': o->report = true; break;
         case 'h': print_usage(stdout); return -1;
         case 'z':
             if (!util_parse_size(optarg, &o->width, &o->height)) {
                 fprintf(stderr,
-                        "curvao render: --size: expected WxH, got \"%s\"\n",
-                        optarg);
+                        "curvao render: --size: expected WxH with W and H "
+                        "integers in [1, %d], got \"%s\"\n",
+                        UTIL_MAX_SIZE, optarg);
                 return CLI_USAGE;
             }
             break;

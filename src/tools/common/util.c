@@ -2,9 +2,11 @@
 #include "util.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
@@ -52,16 +54,102 @@ bool util_make_dirs(const char *dir, char *err, size_t errlen)
     return true;
 }
 
+bool util_parse_long(const char *text, long lo, long hi, long *out)
+{
+    /* Decimal only, the whole string, no leading blanks or '+'; strtol's
+       overflow (ERANGE) and values outside [lo, hi] are refused. */
+    if (!text || !((text[0] >= '0' && text[0] <= '9') ||
+                   (text[0] == '-' && text[1] >= '0' && text[1] <= '9')))
+        return false;
+    char *end;
+    errno = 0;
+    long v = strtol(text, &end, 10);
+    if (errno == ERANGE || *end != '\0' || v < lo || v > hi)
+        return false;
+    *out = v;
+    return true;
+}
+
 bool util_parse_size(const char *text, int *width, int *height)
 {
-    char x;
-    int w, h;
-    if (sscanf(text, "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w <= 0 ||
-        h <= 0 || w > 16384 || h > 16384)
+    const char *x = text ? strchr(text, 'x') : NULL;
+    char wbuf[32];
+    long w, h;
+    if (!x || (size_t)(x - text) >= sizeof wbuf)
         return false;
-    *width = w;
-    *height = h;
+    memcpy(wbuf, text, (size_t)(x - text));
+    wbuf[x - text] = '\0';
+    if (!util_parse_long(wbuf, 1, UTIL_MAX_SIZE, &w) ||
+        !util_parse_long(x + 1, 1, UTIL_MAX_SIZE, &h))
+        return false;
+    *width = (int)w;
+    *height = (int)h;
     return true;
+}
+
+bool util_check_out_dir(const char *dir, char *err, size_t errlen)
+{
+    size_t len = dir ? strlen(dir) : 0;
+    if (len == 0) {
+        util_set_error(err, errlen, "expected a directory name, got \"\"");
+        return false;
+    }
+    if (len > UTIL_MAX_OUT_PATH) {
+        util_set_error(err, errlen,
+                       "expected a path of at most %d bytes, got %zu bytes",
+                       UTIL_MAX_OUT_PATH, len);
+        return false;
+    }
+    /* Each component must fit a file name; checked before anything is
+       created, so a refusal leaves no partial tree. */
+    for (const char *p = dir; *p;) {
+        size_t n = strcspn(p, "/");
+        if (n > UTIL_MAX_NAME) {
+            util_set_error(err, errlen,
+                           "expected path components of at most %d bytes, "
+                           "got one of %zu bytes",
+                           UTIL_MAX_NAME, n);
+            return false;
+        }
+        p += n;
+        p += strspn(p, "/");
+    }
+    /* The root (however spelt: "/", "//", "/./..") is never an output
+       directory. */
+    char real[PATH_MAX];
+    bool root = strspn(dir, "/") == len;
+    if (!root && realpath(dir, real))
+        root = strcmp(real, "/") == 0;
+    if (root) {
+        util_set_error(err, errlen,
+                       "expected a directory other than the root, got \"%s\"",
+                       dir);
+        return false;
+    }
+    return true;
+}
+
+void util_escape_controls(char *msg, size_t cap)
+{
+    if (!msg || cap == 0)
+        return;
+    char out[4096];
+    size_t o = 0;
+    for (const unsigned char *p = (const unsigned char *)msg;
+         *p && o + 7 < sizeof out; p++) {
+        if (*p >= 0x20 && *p != 0x7f) {
+            out[o++] = (char)*p;
+            continue;
+        }
+        const char *e = *p == '\n' ? "\\n" : *p == '\t' ? "\\t"
+                      : *p == '\r' ? "\\r" : NULL;
+        if (e)
+            o += (size_t)snprintf(out + o, sizeof out - o, "%s", e);
+        else
+            o += (size_t)snprintf(out + o, sizeof out - o, "\\x%02x", *p);
+    }
+    out[o] = '\0';
+    snprintf(msg, cap, "%s", out);
 }
 
 uint64_t util_fnv1a(uint64_t h, const void *data, size_t n)

@@ -17,8 +17,26 @@ double util_now_s(void);
  * existing directory is fine. False with a message for "" or a name too
  * long. */
 bool util_make_dirs(const char *dir, char *err, size_t errlen);
-/* "WxH" with 1 <= W, H <= 16384. */
+/* The largest image side the tools accept (--size, presets). */
+#define UTIL_MAX_SIZE 16384
+/* An output directory's longest path and component, checked up front so
+ * nothing is truncated and no partial tree is made: room is left for the
+ * file names and temporary suffixes written inside it. */
+#define UTIL_MAX_OUT_PATH 1000
+#define UTIL_MAX_NAME 255
+/* "WxH" with 1 <= W, H <= UTIL_MAX_SIZE, decimal digits only, nothing
+ * after the height. */
 bool util_parse_size(const char *text, int *width, int *height);
+/* A decimal integer in [lo, hi], the whole string (no blanks, no '+', no
+ * trailing text); false on overflow or out of range. */
+bool util_parse_long(const char *text, long lo, long hi, long *out);
+/* An --out directory: not empty, at most UTIL_MAX_OUT_PATH bytes with
+ * components of at most UTIL_MAX_NAME, not the root. False with a message
+ * (what was expected). Creates nothing. */
+bool util_check_out_dir(const char *dir, char *err, size_t errlen);
+/* Rewrites control characters in msg (in place, at most cap bytes) as
+ * \n, \t, \r or \xHH, so a message is always one printable line. */
+void util_escape_controls(char *msg, size_t cap);
 
 /* 64-bit FNV-1a, chainable: h = util_fnv1a(UTIL_FNV1A_BASIS, a, na), then
  * h = util_fnv1a(h, b, nb). Cheap and stable across runs and machines (the

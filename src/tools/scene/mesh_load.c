@@ -4,7 +4,9 @@
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <limits.h>
 #include <math.h>
+#include <sys/stat.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,10 +44,33 @@ static bool inflate_file(const char *path, char **out, size_t *len, char *why,
         }
     }
     int errnum = 0;
-    const char *gzmsg = gzerror(f, &errnum);
-    gzclose(f);
+    char gzmsg[256] = "";
+    if (buf) {
+        /* gzerror's string belongs to f: copy it before gzclose frees it. */
+        const char *m = gzerror(f, &errnum);
+        snprintf(gzmsg, sizeof gzmsg, "%s", m ? m : "read error");
+    }
+    int closed = gzclose(f);
+    if (buf && errnum >= 0 && closed != Z_OK) {
+        errnum = closed;
+        snprintf(gzmsg, sizeof gzmsg, "%s",
+                 closed == Z_BUF_ERROR ? "unexpected end of file"
+                                       : "read error");
+    }
     if (!buf || errnum < 0) {
-        snprintf(why, whylen, "gzip: %s", buf ? gzmsg : "out of memory");
+        snprintf(why, whylen, "gzip: %s (truncated or corrupt file?)",
+                 buf ? gzmsg : "out of memory");
+        free(buf);
+        return false;
+    }
+    if (n == 0) {
+        snprintf(why, whylen, "empty file (nothing after decompression)");
+        free(buf);
+        return false;
+    }
+    if (n > UINT_MAX) {
+        snprintf(why, whylen, "expected at most %u bytes after decompression",
+                 UINT_MAX);
         free(buf);
         return false;
     }
@@ -54,13 +79,77 @@ static bool inflate_file(const char *path, char **out, size_t *len, char *why,
     return true;
 }
 
+static bool finite3(struct aiVector3D v)
+{
+    return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
+}
+
+/* What the importer's own validation may let through: every triangle's
+ * indices within its mesh, positions and normals finite. */
+static bool check_imported(const struct aiScene *sc, bool triangles_only,
+                           char *why, size_t whylen)
+{
+    for (unsigned m = 0; m < sc->mNumMeshes; m++) {
+        const struct aiMesh *am = sc->mMeshes[m];
+        if (!am ||
+            (triangles_only && !(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)))
+            continue;
+        if (am->mNumVertices && !am->mVertices) {
+            snprintf(why, whylen, "mesh %u has no positions", m);
+            return false;
+        }
+        for (unsigned v = 0; v < am->mNumVertices; v++) {
+            if (!finite3(am->mVertices[v])) {
+                snprintf(why, whylen,
+                         "mesh %u, vertex %u: expected a finite position", m,
+                         v);
+                return false;
+            }
+            if (am->mNormals && !finite3(am->mNormals[v])) {
+                snprintf(why, whylen,
+                         "mesh %u, vertex %u: expected a finite normal", m, v);
+                return false;
+            }
+        }
+        for (unsigned f = 0; f < am->mNumFaces; f++) {
+            const struct aiFace *face = &am->mFaces[f];
+            for (unsigned k = 0; k < face->mNumIndices; k++)
+                if (face->mIndices[k] >= am->mNumVertices) {
+                    snprintf(why, whylen,
+                             "mesh %u, face %u: index %u out of range (expected "
+                             "< %u vertices)",
+                             m, f, face->mIndices[k], am->mNumVertices);
+                    return false;
+                }
+        }
+    }
+    return true;
+}
+
 static const struct aiScene *import(const char *path, char *why, size_t whylen)
 {
-    const unsigned flags =
+    /* Imported with validation alone (it refuses out-of-range indices and
+       the like), checked as the file gave it (the later steps would merge
+       or drop a NaN vertex silently), then post-processed. */
+    const unsigned flags = aiProcess_ValidateDataStructure;
+    const unsigned post =
         aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
         aiProcess_GenSmoothNormals | aiProcess_PreTransformVertices |
         aiProcess_FindDegenerates | aiProcess_SortByPType;
     const struct aiScene *sc = NULL;
+    struct stat st;
+    if (stat(path, &st) != 0) {
+        snprintf(why, whylen, "cannot open");
+        return NULL;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        snprintf(why, whylen, "expected a regular file");
+        return NULL;
+    }
+    if (st.st_size == 0) {
+        snprintf(why, whylen, "empty file");
+        return NULL;
+    }
     if (ends_with(path, ".gz")) {
         char *data = NULL, hint[16] = "";
         size_t len = 0;
@@ -76,10 +165,22 @@ static const struct aiScene *import(const char *path, char *why, size_t whylen)
     } else {
         sc = aiImportFile(path, flags);
     }
-    if (!sc || !sc->mNumMeshes)
+    if (sc && sc->mNumMeshes && !check_imported(sc, false, why, whylen)) {
+        aiReleaseImport(sc);
+        return NULL;
+    }
+    if (sc && sc->mNumMeshes && !(sc = aiApplyPostProcessing(sc, post))) {
+        snprintf(why, whylen, "assimp: %s", aiGetErrorString());
+        return NULL;
+    }
+    if (!sc || !sc->mNumMeshes) {
         snprintf(why, whylen, "assimp: %s",
                  sc ? "no meshes in file" : aiGetErrorString());
-    return sc && sc->mNumMeshes ? sc : NULL;
+        if (sc)
+            aiReleaseImport(sc);
+        return NULL;
+    }
+    return sc;
 }
 
 static void bounds(const struct aiScene *sc, double lo[3], double hi[3])
@@ -135,6 +236,10 @@ bool mesh_load(shape_builder *b, const char *path, float fit, char *why,
     const struct aiScene *sc = import(path, why, whylen);
     if (!sc)
         return false;
+    if (!check_imported(sc, true, why, whylen)) {
+        aiReleaseImport(sc);
+        return false;
+    }
     double lo[3], hi[3], centre[3], diag2 = 0;
     bounds(sc, lo, hi);
     for (int k = 0; k < 3; k++) {

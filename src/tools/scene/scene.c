@@ -8,11 +8,15 @@
 #include "util.h"
 
 #include <cglm/cglm.h>
+#include <fcntl.h>
 #include <libgen.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #ifndef CURVAO_ASSET_DIR
 #define CURVAO_ASSET_DIR ".cache/meshes"
@@ -29,16 +33,19 @@ static bool parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam)
     const cJSON *o;
     if (!sj_object(c, root, "camera", "", true, &o) ||
         !sj_only_keys(c, o, "camera", keys) ||
-        !sj_vec(c, o, "eye", "camera", true, 3, NULL, cam->eye) ||
-        !sj_vec(c, o, "target", "camera", true, 3, NULL, cam->target) ||
-        !sj_vec(c, o, "up", "camera", false, 3, up, cam->up) ||
+        !sj_vec(c, o, "eye", "camera", true, 3, NULL, -SCENE_MAX_COORD,
+                SCENE_MAX_COORD, cam->eye) ||
+        !sj_vec(c, o, "target", "camera", true, 3, NULL, -SCENE_MAX_COORD,
+                SCENE_MAX_COORD, cam->target) ||
+        !sj_vec(c, o, "up", "camera", false, 3, up, -SCENE_MAX_COORD,
+                SCENE_MAX_COORD, cam->up) ||
         /* its open interval (0, 180) is checked below */
         !sj_number(c, o, "fov_y_deg", "camera", false, 45, -1e30, 1e30, false,
                    &cam->fov_y_deg) ||
-        !sj_number(c, o, "near", "camera", false, 0.05, 0, 1e30, true,
-                   &cam->near_z) ||
-        !sj_number(c, o, "far", "camera", false, 100, 0, 1e30, true,
-                   &cam->far_z))
+        !sj_number(c, o, "near", "camera", false, 0.05, 0, SCENE_MAX_COORD,
+                   true, &cam->near_z) ||
+        !sj_number(c, o, "far", "camera", false, 100, 0, SCENE_MAX_COORD,
+                   true, &cam->far_z))
         return false;
     if (!(cam->fov_y_deg > 0 && cam->fov_y_deg < 180))
         return sj_fail(c, "camera.fov_y_deg",
@@ -48,13 +55,23 @@ static bool parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam)
         return sj_fail(c, "camera.near",
                        "expected near < far, got near %g >= far %g",
                        (double)cam->near_z, (double)cam->far_z);
+    /* Derived quantities, on the floats used: the view direction and the
+       camera basis must be finite and non-degenerate. */
     vec3 fwd, side;
     glm_vec3_sub(cam->target, cam->eye, fwd);
     glm_vec3_cross(fwd, cam->up, side);
-    if (glm_vec3_norm(fwd) <= 0 || glm_vec3_norm(side) <= 0)
+    float nf = glm_vec3_norm(fwd), ns = glm_vec3_norm(side);
+    if (!isfinite(nf) || !isfinite(ns) || !(nf > 0) || !(ns > 0))
         return sj_fail(c, "camera",
-                       "expected eye != target and up not parallel to the "
-                       "view direction");
+                       "expected eye != target (target - eye finite and "
+                       "non-zero) and up not parallel to the view direction");
+    float view[16];
+    scene_view_matrix(cam, view);
+    for (int k = 0; k < 16; k++)
+        if (!isfinite(view[k]))
+            return sj_fail(c, "camera",
+                           "expected a finite camera basis from eye, target "
+                           "and up");
     return true;
 }
 
@@ -65,7 +82,8 @@ static bool parse_ao(const sj_ctx *c, const cJSON *root, float *radius)
     if (!sj_object(c, root, "ao", "", true, &o) ||
         !sj_only_keys(c, o, "ao", keys))
         return false;
-    return sj_number(c, o, "radius", "ao", true, 0, 0, 1e30, true, radius);
+    return sj_number(c, o, "radius", "ao", true, 0, 0, SCENE_MAX_COORD, true,
+                     radius);
 }
 
 /* M = T * Rz * Ry * Rx * S; normals by the inverse transpose. */
@@ -85,15 +103,19 @@ static bool parse_transform(const sj_ctx *c, const cJSON *obj, const char *path,
         return true;
     float t[3], r[3], s[3] = {1, 1, 1};
     if (!sj_only_keys(c, o, p, keys) ||
-        !sj_vec(c, o, "translate", p, false, 3, zero, t) ||
-        !sj_vec(c, o, "rotate_deg", p, false, 3, zero, r))
+        !sj_vec(c, o, "translate", p, false, 3, zero, -SCENE_MAX_COORD,
+                SCENE_MAX_COORD, t) ||
+        !sj_vec(c, o, "rotate_deg", p, false, 3, zero, -SCENE_MAX_ROTATE_DEG,
+                SCENE_MAX_ROTATE_DEG, r))
         return false;
     const cJSON *sc = cJSON_GetObjectItemCaseSensitive(o, "scale");
     if (cJSON_IsNumber(sc)) {
-        if (!sj_number(c, o, "scale", p, true, 1, 0, 1e30, true, &s[0]))
+        if (!sj_number(c, o, "scale", p, true, 1, 0, SCENE_MAX_COORD, true,
+                       &s[0]))
             return false;
         s[1] = s[2] = s[0];
-    } else if (sc && !sj_vec(c, o, "scale", p, true, 3, NULL, s)) {
+    } else if (sc && !sj_vec(c, o, "scale", p, true, 3, NULL, 0,
+                             SCENE_MAX_COORD, s)) {
         return false;
     }
     for (int k = 0; k < 3; k++)
@@ -122,6 +144,30 @@ static void transform_vertices(scene_mesh *mesh, uint32_t first, mat4 m)
     }
 }
 
+/* After the transform, on the floats drawn: positions finite and within
+ * SCENE_MAX_COORD, normals finite. */
+static bool check_vertices(const sj_ctx *c, const char *path,
+                           const scene_mesh *mesh, uint32_t first)
+{
+    for (uint32_t v = first; v < mesh->vertex_count; v++) {
+        const float *p = mesh->positions + 3 * (size_t)v;
+        const float *n = mesh->normals + 3 * (size_t)v;
+        for (int k = 0; k < 3; k++) {
+            if (!isfinite(p[k]) || fabsf(p[k]) > SCENE_MAX_COORD)
+                return sj_fail(c, path,
+                               "expected world positions within +-%g after "
+                               "the transform, got %g (vertex %u)",
+                               SCENE_MAX_COORD, (double)p[k], v - first);
+            if (!isfinite(n[k]))
+                return sj_fail(c, path,
+                               "expected finite normals after the transform "
+                               "(vertex %u; is the scale too extreme?)",
+                               v - first);
+        }
+    }
+    return true;
+}
+
 typedef struct object_ctx {
     const sj_ctx *c;
     const cJSON *obj;
@@ -145,7 +191,8 @@ static bool build_plane(const object_ctx *o)
     static const char *const k[] = {"size", NULL};
     float size[2];
     if (!shape_keys(o, k) ||
-        !sj_vec(o->c, o->obj, "size", o->path, true, 2, NULL, size))
+        !sj_vec(o->c, o->obj, "size", o->path, true, 2, NULL, 0,
+                SCENE_MAX_COORD, size))
         return false;
     if (!(size[0] > 0 && size[1] > 0))
         return sj_fail(o->c, o->path, "size: expected positive numbers");
@@ -158,7 +205,8 @@ static bool build_box(const object_ctx *o)
     static const char *const k[] = {"size", NULL};
     float size[3];
     if (!shape_keys(o, k) ||
-        !sj_vec(o->c, o->obj, "size", o->path, true, 3, NULL, size))
+        !sj_vec(o->c, o->obj, "size", o->path, true, 3, NULL, 0,
+                SCENE_MAX_COORD, size))
         return false;
     if (!(size[0] > 0 && size[1] > 0 && size[2] > 0))
         return sj_fail(o->c, o->path, "size: expected positive numbers");
@@ -173,7 +221,7 @@ static bool build_sphere(const object_ctx *o)
     int seg;
     bool inside;
     if (!shape_keys(o, k) ||
-        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, 1e30, true,
+        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, SCENE_MAX_COORD, true,
                    &r) ||
         !sj_int(o->c, o->obj, "segments", o->path, DEFAULT_SEGMENTS, 4, 4096,
                 &seg) ||
@@ -191,14 +239,21 @@ static bool build_cylinder(const object_ctx *o)
     int seg;
     bool inside;
     if (!shape_keys(o, k) ||
-        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, 1e30, true,
+        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, SCENE_MAX_COORD, true,
                    &r) ||
-        !sj_number(o->c, o->obj, "height", o->path, true, 0, 0, 1e30, true,
+        !sj_number(o->c, o->obj, "height", o->path, true, 0, 0, SCENE_MAX_COORD, true,
                    &h) ||
         !sj_int(o->c, o->obj, "segments", o->path, DEFAULT_SEGMENTS, 3, 4096,
                 &seg) ||
         !sj_bool(o->c, o->obj, "inside", o->path, false, &inside))
         return false;
+    /* rows from the aspect, in double, bounded before any conversion */
+    double tris = 2.0 * seg * shape_cylinder_rows(r, h, seg);
+    if (!(tris <= SCENE_MAX_SHAPE_TRIANGLES))
+        return sj_fail(o->c, o->path,
+                       "expected at most %u triangles (2 x segments x rows, "
+                       "rows = segments x height / (2 pi radius)), got %.3g",
+                       SCENE_MAX_SHAPE_TRIANGLES, tris);
     shape_cylinder(o->b, r, h, seg, inside);
     return true;
 }
@@ -209,9 +264,9 @@ static bool build_torus(const object_ctx *o)
     float major, minor;
     int seg;
     if (!shape_keys(o, k) ||
-        !sj_number(o->c, o->obj, "major", o->path, true, 0, 0, 1e30, true,
+        !sj_number(o->c, o->obj, "major", o->path, true, 0, 0, SCENE_MAX_COORD, true,
                    &major) ||
-        !sj_number(o->c, o->obj, "minor", o->path, true, 0, 0, 1e30, true,
+        !sj_number(o->c, o->obj, "minor", o->path, true, 0, 0, SCENE_MAX_COORD, true,
                    &minor) ||
         !sj_int(o->c, o->obj, "segments", o->path, DEFAULT_SEGMENTS, 3, 4096,
                 &seg))
@@ -228,9 +283,9 @@ static bool build_bowl(const object_ctx *o)
     float r, d;
     int seg;
     if (!shape_keys(o, k) ||
-        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, 1e30, true,
+        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, SCENE_MAX_COORD, true,
                    &r) ||
-        !sj_number(o->c, o->obj, "depth", o->path, true, 0, 0, 1e30, true,
+        !sj_number(o->c, o->obj, "depth", o->path, true, 0, 0, SCENE_MAX_COORD, true,
                    &d) ||
         !sj_int(o->c, o->obj, "segments", o->path, DEFAULT_SEGMENTS, 4, 4096,
                 &seg))
@@ -246,7 +301,8 @@ static bool build_wedge(const object_ctx *o)
     static const char *const k[] = {"size", "angle_deg", NULL};
     float size[2], angle;
     if (!shape_keys(o, k) ||
-        !sj_vec(o->c, o->obj, "size", o->path, true, 2, NULL, size) ||
+        !sj_vec(o->c, o->obj, "size", o->path, true, 2, NULL, 0,
+                SCENE_MAX_COORD, size) ||
         !sj_number(o->c, o->obj, "angle_deg", o->path, true, 0, 0, 180, true,
                    &angle))
         return false;
@@ -265,7 +321,8 @@ static bool build_mesh(const object_ctx *o)
     if (!shape_keys(o, k) ||
         !sj_string(o->c, o->obj, "path", o->path, false, &path) ||
         !sj_string(o->c, o->obj, "asset", o->path, false, &asset) ||
-        !sj_number(o->c, o->obj, "fit", o->path, false, 0, 0, 1e30, false,
+        !sj_number(o->c, o->obj, "fit", o->path, false, 0, 0, SCENE_MAX_COORD,
+                   false,
                    &fit))
         return false;
     if (!path == !asset)
@@ -311,7 +368,7 @@ static bool parse_object(const sj_ctx *c, const cJSON *obj, int index,
     static const float grey[3] = {DEFAULT_ALBEDO, DEFAULT_ALBEDO,
                                   DEFAULT_ALBEDO};
     if (!sj_string(c, obj, "type", path, true, &type) ||
-        !sj_vec(c, obj, "albedo", path, false, 3, grey, out->albedo))
+        !sj_vec(c, obj, "albedo", path, false, 3, grey, 0, 1, out->albedo))
         return false;
     mat4 m;
     if (!parse_transform(c, obj, path, m))
@@ -330,7 +387,14 @@ static bool parse_object(const sj_ctx *c, const cJSON *obj, int index,
         if (b->failed)
             return sj_fail(c, path, "out of memory while tessellating");
         transform_vertices(&b->mesh, first_vertex, m);
+        if (!check_vertices(c, path, &b->mesh, first_vertex))
+            return false;
         out->index_count = b->mesh.index_count - out->first_index;
+        if (b->mesh.index_count / 3 > SCENE_MAX_TRIANGLES)
+            return sj_fail(c, path,
+                           "expected at most %u triangles in the scene, got "
+                           "%u so far",
+                           SCENE_MAX_TRIANGLES, b->mesh.index_count / 3);
         return true;
     }
     char type_path[300];
@@ -383,24 +447,39 @@ bool scene_load_string(const char *name, const char *json, scene *out,
     static const char *const keys[] = {"camera", "ao", "objects", NULL};
     memset(out, 0, sizeof *out);
     sj_ctx c = {name, err};
-    cJSON *root = cJSON_Parse(json);
+    const char *end = NULL;
+    cJSON *root = cJSON_ParseWithOpts(json, &end, false);
+    const char *trailing = NULL;
+    if (root && end) {
+        end += strspn(end, " \t\r\n");
+        if (*end) { /* text after the JSON value */
+            trailing = end;
+            cJSON_Delete(root);
+            root = NULL;
+        }
+    }
     if (!root) {
-        const char *at = cJSON_GetErrorPtr();
+        const char *at = trailing ? trailing : cJSON_GetErrorPtr();
         int line = 1;
         for (const char *p = json; at && p < at; p++)
             line += *p == '\n';
         int col = 1;
         for (const char *p = at; p && p > json && p[-1] != '\n'; p--)
             col++;
-        snprintf(err->msg, sizeof err->msg,
-                 "%s: line %d, column %d: invalid JSON", name, line, col);
+        snprintf(err->msg, sizeof err->msg, "%s: line %d, column %d: %s", name,
+                 line, col,
+                 trailing ? "invalid JSON (expected the end of the file after "
+                            "the JSON value)"
+                          : "invalid JSON");
+        util_escape_controls(err->msg, sizeof err->msg);
         return false;
     }
     char dir_buf[1024];
     snprintf(dir_buf, sizeof dir_buf, "%s", name);
     const char *dir = dirname(dir_buf);
     bool ok = cJSON_IsObject(root)
-                  ? sj_only_keys(&c, root, "", keys)
+                  ? sj_check_tree(&c, root, "") &&
+                        sj_only_keys(&c, root, "", keys)
                   : sj_fail(&c, "(root)", "expected an object");
     ok = ok && parse_camera(&c, root, &out->camera) &&
          parse_ao(&c, root, &out->ao_radius) &&
@@ -415,26 +494,64 @@ bool scene_load_string(const char *name, const char *json, scene *out,
     return true;
 }
 
+static bool load_fail(scene_error *err, const char *path, const char *what)
+{
+    snprintf(err->msg, sizeof err->msg, "%s: %s", path, what);
+    util_escape_controls(err->msg, sizeof err->msg);
+    return false;
+}
+
 bool scene_load(const char *path, scene *out, scene_error *err)
 {
     memset(out, 0, sizeof *out);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err->msg, sizeof err->msg, "%s: cannot open scene file", path);
-        return false;
+    /* O_NONBLOCK: a FIFO must not block the open; then only a regular file
+       is read (fstat on what was opened, no race). */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        return load_fail(err, path, "cannot open scene file");
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        return load_fail(err, path,
+                         "cannot read scene file (expected a regular file)");
     }
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *text = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    bool read_ok = text && fread(text, 1, (size_t)n, f) == (size_t)n;
-    fclose(f);
-    if (!read_ok) {
+    if (st.st_size > SCENE_MAX_FILE_BYTES) {
+        close(fd);
+        char what[128];
+        snprintf(what, sizeof what,
+                 "cannot read scene file (expected at most %ld bytes)",
+                 SCENE_MAX_FILE_BYTES);
+        return load_fail(err, path, what);
+    }
+    size_t n = (size_t)st.st_size, got = 0;
+    char *text = malloc(n + 1);
+    while (text && got < n) {
+        ssize_t r = read(fd, text + got, n - got);
+        if (r <= 0)
+            break;
+        got += (size_t)r;
+    }
+    close(fd);
+    if (!text || got != n) {
         free(text);
-        snprintf(err->msg, sizeof err->msg, "%s: cannot read scene file", path);
-        return false;
+        return load_fail(err, path, "cannot read scene file");
     }
     text[n] = '\0';
+    const char *nul = memchr(text, '\0', n);
+    if (nul) { /* cJSON would stop there and accept what follows */
+        int line = 1, col = 1;
+        for (const char *p = text; p < nul; p++) {
+            col = *p == '\n' ? 1 : col + 1;
+            line += *p == '\n';
+        }
+        snprintf(err->msg, sizeof err->msg,
+                 "%s: line %d, column %d: invalid JSON (NUL byte; expected "
+                 "text)",
+                 path, line, col);
+        util_escape_controls(err->msg, sizeof err->msg);
+        free(text);
+        return false;
+    }
     bool ok = scene_load_string(path, text, out, err);
     free(text);
     return ok;

@@ -22,6 +22,20 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* Documented bounds (README's scene schema), checked on the float stored:
+ * every world coordinate and length (eye, target, translate, sizes, radii,
+ * near/far, ao.radius, and each vertex after its transform) within
+ * +-SCENE_MAX_COORD (far below what a float or Embree's ray checks
+ * overflow); rotations within +-SCENE_MAX_ROTATE_DEG; one analytic shape at
+ * most SCENE_MAX_SHAPE_TRIANGLES triangles (a 4096-segment sphere), the
+ * whole scene at most SCENE_MAX_TRIANGLES. */
+#define SCENE_MAX_COORD 1e12
+#define SCENE_MAX_ROTATE_DEG 1e6
+#define SCENE_MAX_SHAPE_TRIANGLES (1u << 24)
+#define SCENE_MAX_TRIANGLES (1u << 26)
+/* Scene files larger than this are refused before they are read. */
+#define SCENE_MAX_FILE_BYTES (64l << 20)
+
 typedef struct scene_camera {
     float eye[3], target[3], up[3];
     float fov_y_deg;     /* vertical field of view, degrees, in (0, 180) */

@@ -1,6 +1,8 @@
 /* scene_json.c - see scene_json.h. */
 #include "scene_json.h"
 
+#include "util.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -15,6 +17,8 @@ bool sj_fail(const sj_ctx *c, const char *path, const char *fmt, ...)
     va_end(ap);
     snprintf(c->err->msg, sizeof c->err->msg, "%s: %s: %s", c->file, path,
              what);
+    /* keys and strings from the file may hold control characters */
+    util_escape_controls(c->err->msg, sizeof c->err->msg);
     return false;
 }
 
@@ -40,6 +44,28 @@ bool sj_only_keys(const sj_ctx *c, const cJSON *obj, const char *path,
             }
             return sj_fail(c, p, "unknown key (expected one of: %s)", list);
         }
+    }
+    return true;
+}
+
+bool sj_check_tree(const sj_ctx *c, const cJSON *node, const char *path)
+{
+    char p[256];
+    int i = 0;
+    for (const cJSON *it = node->child; it; it = it->next, i++) {
+        if (cJSON_IsObject(node)) {
+            sj_join_path(p, sizeof p, path, it->string);
+            for (const cJSON *prev = node->child; prev != it;
+                 prev = prev->next)
+                if (strcmp(prev->string, it->string) == 0)
+                    return sj_fail(c, p,
+                                   "duplicate key (expected each key once)");
+        } else {
+            snprintf(p, sizeof p, "%s[%d]", path[0] ? path : "(root)", i);
+        }
+        if ((cJSON_IsObject(it) || cJSON_IsArray(it)) &&
+            !sj_check_tree(c, it, p))
+            return false;
     }
     return true;
 }
@@ -80,14 +106,27 @@ bool sj_number(const sj_ctx *c, const cJSON *obj, const char *key,
     if (!cJSON_IsNumber(v))
         return sj_fail(c, p, "expected a number");
     double x = v->valuedouble;
-    if (!isfinite(x) || x < lo || x > hi || (open_lo && x == lo)) {
-        if (hi >= 1e30) /* no upper bound worth printing */
-            return sj_fail(c, p, "expected a finite number %s %g, got %g",
-                           open_lo ? ">" : ">=", lo, x);
-        return sj_fail(c, p, "expected a number in %s%g, %g], got %g",
-                       open_lo ? "(" : "[", lo, hi, x);
+    /* Checked on the value stored: a double that overflows a float, or a
+       non-zero one that underflows to zero or a subnormal, is refused, not
+       rounded into range (1e-46 would become 0, 1e39 inf). */
+    float f = (float)x;
+    bool as_float = isfinite(f) && (x == 0 || fpclassify(f) == FP_NORMAL);
+    if (!isfinite(x) || !as_float || f < lo || f > hi ||
+        (open_lo && f == lo)) {
+        const char *why = isfinite(x) && !as_float
+                              ? " (not representable as a 32-bit float)"
+                              : "";
+        if (hi >= 1e12) { /* a bound for sanity, not part of the meaning */
+            char upper[64] = "";
+            if (f > hi || !isfinite(f))
+                snprintf(upper, sizeof upper, " and at most %g", hi);
+            return sj_fail(c, p, "expected a finite number %s %g%s, got %g%s",
+                           open_lo ? ">" : ">=", lo, upper, x, why);
+        }
+        return sj_fail(c, p, "expected a number in %s%g, %g], got %g%s",
+                       open_lo ? "(" : "[", lo, hi, x, why);
     }
-    *out = (float)x;
+    *out = f;
     return true;
 }
 
@@ -126,7 +165,7 @@ bool sj_bool(const sj_ctx *c, const cJSON *obj, const char *key,
 
 bool sj_vec(const sj_ctx *c, const cJSON *obj, const char *key,
             const char *path, bool required, int n, const float *def,
-            float *out)
+            double lo, double hi, float *out)
 {
     char p[256];
     sj_join_path(p, sizeof p, path, key);
@@ -144,7 +183,16 @@ bool sj_vec(const sj_ctx *c, const cJSON *obj, const char *key,
     for (const cJSON *e = v->child; e; e = e->next, i++) {
         if (!cJSON_IsNumber(e) || !isfinite(e->valuedouble))
             return sj_fail(c, p, "element %d: expected a finite number", i);
-        out[i] = (float)e->valuedouble;
+        double x = e->valuedouble;
+        float f = (float)x;
+        /* on the stored float, like sj_number */
+        if (!isfinite(f) || (x != 0 && fpclassify(f) != FP_NORMAL) || f < lo ||
+            f > hi)
+            return sj_fail(c, p,
+                           "element %d: expected a number in [%g, %g] "
+                           "representable as a 32-bit float, got %g",
+                           i, lo, hi, x);
+        out[i] = f;
     }
     return true;
 }

@@ -24,7 +24,8 @@ bool sj_only_keys(const sj_ctx *c, const cJSON *obj, const char *path,
 bool sj_object(const sj_ctx *c, const cJSON *parent, const char *key,
                const char *path, bool required, const cJSON **out);
 /* A number in [lo, hi] (open ends when the open flag is set); def if absent
- * and not required. */
+ * and not required. The range is checked on the float stored: values that
+ * overflow, or underflow to zero or a subnormal, are refused. */
 bool sj_number(const sj_ctx *c, const cJSON *obj, const char *key,
                const char *path, bool required, double def, double lo,
                double hi, bool open_lo, float *out);
@@ -32,9 +33,14 @@ bool sj_int(const sj_ctx *c, const cJSON *obj, const char *key,
             const char *path, int def, int lo, int hi, int *out);
 bool sj_bool(const sj_ctx *c, const cJSON *obj, const char *key,
              const char *path, bool def, bool *out);
+/* n numbers, each in [lo, hi] as the float stored (non-zero values that
+ * underflow a float are refused too). */
 bool sj_vec(const sj_ctx *c, const cJSON *obj, const char *key,
             const char *path, bool required, int n, const float *def,
-            float *out);
+            double lo, double hi, float *out);
+/* Fails on a key that appears twice in any object of the tree under node
+ * (naming its JSON path). */
+bool sj_check_tree(const sj_ctx *c, const cJSON *node, const char *path);
 bool sj_string(const sj_ctx *c, const cJSON *obj, const char *key,
                const char *path, bool required, const char **out);
 

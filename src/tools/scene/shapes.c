@@ -51,8 +51,9 @@ uint32_t shape_vertex(shape_builder *b, const float p[3], const float n[3])
 void shape_triangle(shape_builder *b, uint32_t i0, uint32_t i1, uint32_t i2)
 {
     scene_mesh *m = &b->mesh;
-    if (b->failed || !grow((void **)&m->indices, &b->index_cap,
-                           m->index_count + 3, sizeof(uint32_t))) {
+    if (b->failed || m->index_count > UINT32_MAX - 3 ||
+        !grow((void **)&m->indices, &b->index_cap, m->index_count + 3,
+              sizeof(uint32_t))) {
         b->failed = true;
         return;
     }
@@ -172,13 +173,24 @@ static void cylinder_point(const void *vp, double u, double v, float p[3],
         n[k] = (float)(c->sign * d[k]);
 }
 
+double shape_cylinder_rows(float radius, float height, int segments)
+{
+    double rows = ceil((double)segments * height / (2 * SHAPE_PI * radius));
+    return rows >= 1 ? rows : isnan(rows) ? INFINITY : 1.0;
+}
+
 void shape_cylinder(shape_builder *b, float radius, float height, int segments,
                     bool inside)
 {
     cylinder_params c = {radius, height, inside ? -1.0 : 1.0};
-    int rows = (int)fmax(
-        1.0, ceil((double)segments * height / (2 * SHAPE_PI * radius)));
-    grid(b, cylinder_point, &c, segments, rows, inside);
+    /* bounded in double before the conversion (the scene refuses counts
+       over SCENE_MAX_SHAPE_TRIANGLES first; this is the backstop) */
+    double rows = shape_cylinder_rows(radius, height, segments);
+    if (!(rows * segments * 2 <= SCENE_MAX_SHAPE_TRIANGLES)) {
+        b->failed = true;
+        return;
+    }
+    grid(b, cylinder_point, &c, segments, (int)rows, inside);
 }
 
 typedef struct torus_params {

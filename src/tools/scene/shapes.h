@@ -19,6 +19,11 @@ void shape_triangle(shape_builder *b, uint32_t i0, uint32_t i1, uint32_t i2);
 void shape_plane(shape_builder *b, float width, float depth);
 void shape_box(shape_builder *b, const float size[3]);
 void shape_sphere(shape_builder *b, float radius, int segments, bool inside);
+/* The cylinder's rows along its height for `segments` around it (square
+ * cells), computed in double: >= 1, +inf where it is not a number. */
+double shape_cylinder_rows(float radius, float height, int segments);
+/* Sets b->failed (and draws nothing) when the count would exceed
+ * SCENE_MAX_SHAPE_TRIANGLES. */
 void shape_cylinder(shape_builder *b, float radius, float height, int segments,
                     bool inside);
 void shape_torus(shape_builder *b, float major, float minor, int segments);
