@@ -246,6 +246,18 @@ static void test_json_strictness(void **state)
     expect_refused(SCENE_WITH("{\"type\": \"plane\", \"size\": [4,4], "
                               "\"transform\": {\"scale\": 1, \"scale\": 2}}"),
                    "objects[0].transform.scale", "duplicate key");
+    /* a huge object is refused quickly (no quadratic duplicate scan) */
+    size_t cap = 4u << 20, n = 0;
+    char *big = malloc(cap);
+    assert_non_null(big);
+    n += (size_t)snprintf(big, cap, "{" CAMERA ", " AO ", \"objects\": [" PLANE
+                          "], \"x\": {");
+    for (int i = 0; i < 200000; i++)
+        n += (size_t)snprintf(big + n, cap - n, "%s\"k%d\": 0",
+                              i ? ", " : "", i);
+    snprintf(big + n, cap - n, "}}");
+    expect_refused(big, "x", "unknown key");
+    free(big);
     /* control characters in keys are printed escaped, never raw */
     expect_refused("{" CAMERA ", " AO ", \"objects\": [" PLANE
                    "], \"a\\nb\": 1}",

@@ -48,6 +48,8 @@ bool sj_only_keys(const sj_ctx *c, const cJSON *obj, const char *path,
     return true;
 }
 
+#define SJ_DUP_SCAN 64
+
 bool sj_check_tree(const sj_ctx *c, const cJSON *node, const char *path)
 {
     char p[256];
@@ -55,7 +57,11 @@ bool sj_check_tree(const sj_ctx *c, const cJSON *node, const char *path)
     for (const cJSON *it = node->child; it; it = it->next, i++) {
         if (cJSON_IsObject(node)) {
             sj_join_path(p, sizeof p, path, it->string);
-            for (const cJSON *prev = node->child; prev != it;
+            /* Quadratic, so only over the first SJ_DUP_SCAN members: no
+               schema object allows more than 16 keys, so an object longer
+               than that has an unknown key (refused by sj_only_keys) or a
+               duplicate among its first 17 members (refused here). */
+            for (const cJSON *prev = node->child; prev != it && i < SJ_DUP_SCAN;
                  prev = prev->next)
                 if (strcmp(prev->string, it->string) == 0)
                     return sj_fail(c, p,
