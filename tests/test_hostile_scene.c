@@ -181,6 +181,32 @@ static void test_mesh_nonfinite_positions(void **state)
     }
 }
 
+/* The same with a NaN normal given by the file (not one assimp makes). */
+static void test_mesh_nonfinite_normals(void **state)
+{
+    (void)state;
+    static const char header[] =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+        "property float x\nproperty float y\nproperty float z\n"
+        "property float nx\nproperty float ny\nproperty float nz\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    unsigned char buf[512];
+    size_t n = strlen(header);
+    memcpy(buf, header, n);
+    float v[18] = {0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1};
+    v[10] = NAN;
+    memcpy(buf + n, v, sizeof v);
+    n += sizeof v;
+    buf[n++] = 3;
+    int32_t idx[3] = {0, 1, 2};
+    memcpy(buf + n, idx, sizeof idx);
+    n += sizeof idx;
+    char path[256];
+    snprintf(path, sizeof path, "%s/nannormal.ply", g_dir);
+    write_file(path, buf, n);
+    expect_mesh_refused(path, "finite normal");
+}
+
 static void test_numbers_checked_as_floats(void **state)
 {
     (void)state;
@@ -391,6 +417,7 @@ int main(void)
         cmocka_unit_test(test_mesh_truncated_and_empty_gz),
         cmocka_unit_test(test_mesh_face_index_out_of_range),
         cmocka_unit_test(test_mesh_nonfinite_positions),
+        cmocka_unit_test(test_mesh_nonfinite_normals),
         cmocka_unit_test(test_numbers_checked_as_floats),
         cmocka_unit_test(test_tessellation_bounded),
         cmocka_unit_test(test_json_strictness),

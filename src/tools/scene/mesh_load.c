@@ -84,15 +84,18 @@ static bool finite3(struct aiVector3D v)
     return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
 }
 
-/* What the importer's own validation may let through: every triangle's
- * indices within its mesh, positions and normals finite. */
-static bool check_imported(const struct aiScene *sc, bool triangles_only,
-                           char *why, size_t whylen)
+/* What the importer's own validation may let through: every face's indices
+ * within its mesh, positions finite and, as the file gave them (raw), normals
+ * finite. After post-processing (!raw) only the triangle meshes drawn are
+ * checked, and normals are not: a degenerate triangle's generated normal may
+ * be NaN, which append_mesh replaces. */
+static bool check_imported(const struct aiScene *sc, bool raw, char *why,
+                           size_t whylen)
 {
     for (unsigned m = 0; m < sc->mNumMeshes; m++) {
         const struct aiMesh *am = sc->mMeshes[m];
         if (!am ||
-            (triangles_only && !(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)))
+            (!raw && !(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)))
             continue;
         if (am->mNumVertices && !am->mVertices) {
             snprintf(why, whylen, "mesh %u has no positions", m);
@@ -105,7 +108,7 @@ static bool check_imported(const struct aiScene *sc, bool triangles_only,
                          v);
                 return false;
             }
-            if (am->mNormals && !finite3(am->mNormals[v])) {
+            if (raw && am->mNormals && !finite3(am->mNormals[v])) {
                 snprintf(why, whylen,
                          "mesh %u, vertex %u: expected a finite normal", m, v);
                 return false;
@@ -165,7 +168,7 @@ static const struct aiScene *import(const char *path, char *why, size_t whylen)
     } else {
         sc = aiImportFile(path, flags);
     }
-    if (sc && sc->mNumMeshes && !check_imported(sc, false, why, whylen)) {
+    if (sc && sc->mNumMeshes && !check_imported(sc, true, why, whylen)) {
         aiReleaseImport(sc);
         return NULL;
     }
@@ -236,7 +239,7 @@ bool mesh_load(shape_builder *b, const char *path, float fit, char *why,
     const struct aiScene *sc = import(path, why, whylen);
     if (!sc)
         return false;
-    if (!check_imported(sc, true, why, whylen)) {
+    if (!check_imported(sc, false, why, whylen)) {
         aiReleaseImport(sc);
         return false;
     }
