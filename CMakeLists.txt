@@ -49,6 +49,18 @@ if(CURVAO_BUILD_TOOLS OR CURVAO_BUILD_TESTS)
   add_subdirectory(src/tools)
 endif()
 
+# The interactive viewer: on by default where GLFW is found (pkg-config
+# glfw3), so the library and the headless tools build without X.
+if(CURVAO_BUILD_TOOLS)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(GLFW QUIET IMPORTED_TARGET GLOBAL glfw3)
+  option(CURVAO_VIEWER "Build `curvao view` (GLFW 3 + Dear ImGui)" ${GLFW_FOUND})
+  if(CURVAO_VIEWER)
+    pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET GLOBAL glfw3)
+    add_subdirectory(src/viewer)
+  endif()
+endif()
+
 if(CURVAO_BUILD_TOOLS)
   add_subdirectory(src/cli)
   add_subdirectory(src/sample)

@@ -23,7 +23,8 @@ static const char k_usage[] =
     "  --out DIR           output directory (created)\n"
     "  --size WxH          image size (default 1280x720)\n"
     "  --backend NAME      egl (default) or osmesa\n"
-    "  --method SPEC       an AO method and its settings (methods below)\n"
+    "  --method SPEC       an AO method and its settings (methods below);\n"
+    "                      default: the scene's \"ao.method\" when it has one\n"
     "  --gbuffer           also write normal.exr, depth.exr, gbuffer.png\n"
     "  --report-resources  print passes, programs and GPU bytes allocated\n"
     "  --help              this text\n";
@@ -301,6 +302,16 @@ int cli_cmd_render(int argc, char **argv)
     if (!scene_load(o.scene, &s, &se)) {
         fprintf(stderr, "curvao render: %s\n", se.msg);
         return CLI_USAGE;
+    }
+    if (!o.has_method && s.ao_method[0]) {
+        /* The scene's own method (a state saved by `curvao view`). */
+        char err[512];
+        if (!pipe_parse_method(s.ao_method, &o.method, err, sizeof err)) {
+            fprintf(stderr, "curvao render: %s: ao.method: %s\n", o.scene, err);
+            scene_free(&s);
+            return CLI_USAGE;
+        }
+        o.has_method = true;
     }
     rc = render(&o, &s);
     scene_free(&s);

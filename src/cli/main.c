@@ -1,5 +1,8 @@
 /* main.c - the curvao command line: subcommand dispatch. */
 #include "cli_cmds.h"
+#ifdef CURVAO_HAVE_VIEWER
+#include "viewer.h"
+#endif
 
 #include <stdio.h>
 #include <string.h>
@@ -12,6 +15,10 @@ static const struct {
     {"reference", "ray-traced reference AO (Embree)", cli_cmd_reference},
     {"bench", "timing and error of every method against the reference",
      cli_cmd_bench},
+#ifdef CURVAO_HAVE_VIEWER
+    {"view", "interactive window: orbit, method and knobs, live ms",
+     viewer_main},
+#endif
 };
 
 static void usage(FILE *f)

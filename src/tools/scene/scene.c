@@ -58,14 +58,24 @@ static bool parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam)
     return true;
 }
 
-static bool parse_ao(const sj_ctx *c, const cJSON *root, float *radius)
+static bool parse_ao(const sj_ctx *c, const cJSON *root, float *radius,
+                     char *method, size_t method_len)
 {
-    static const char *const keys[] = {"radius", NULL};
+    static const char *const keys[] = {"radius", "method", NULL};
     const cJSON *o;
+    const char *m = NULL;
     if (!sj_object(c, root, "ao", "", true, &o) ||
-        !sj_only_keys(c, o, "ao", keys))
+        !sj_only_keys(c, o, "ao", keys) ||
+        !sj_number(c, o, "radius", "ao", true, 0, 0, 1e30, true, radius) ||
+        !sj_string(c, o, "method", "ao", false, &m))
         return false;
-    return sj_number(c, o, "radius", "ao", true, 0, 0, 1e30, true, radius);
+    if (m && strlen(m) >= method_len)
+        return sj_fail(c, "ao.method", "expected a method spec of at most %zu "
+                                       "characters",
+                       method_len - 1);
+    if (m)
+        snprintf(method, method_len, "%s", m);
+    return true;
 }
 
 /* M = T * Rz * Ry * Rx * S; normals by the inverse transpose. */
@@ -403,7 +413,8 @@ bool scene_load_string(const char *name, const char *json, scene *out,
                   ? sj_only_keys(&c, root, "", keys)
                   : sj_fail(&c, "(root)", "expected an object");
     ok = ok && parse_camera(&c, root, &out->camera) &&
-         parse_ao(&c, root, &out->ao_radius) &&
+         parse_ao(&c, root, &out->ao_radius, out->ao_method,
+                  sizeof out->ao_method) &&
          parse_objects(&c, root, dir, out);
     cJSON_Delete(root);
     if (!ok) {

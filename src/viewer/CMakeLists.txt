@@ -1,0 +1,12 @@
+# The interactive viewer (`curvao view`): GLFW 3 window, Dear ImGui panel
+# (Debian's libimgui-dev: a static libimgui with the GLFW and OpenGL 3
+# backends, pkg-config imgui). Uses the tool wings and the public header;
+# all C++ is in ui.cpp behind ui.h.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(curvao_viewer STATIC viewer.c ui.cpp)
+target_include_directories(curvao_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(curvao_viewer PUBLIC curvao_pipeline curvao::curvao
+                      PkgConfig::GLFW PkgConfig::IMGUI)
+target_compile_options(curvao_viewer PRIVATE
+  $<$<COMPILE_LANGUAGE:C>:${CURVAO_C_WARNINGS}>
+  $<$<COMPILE_LANGUAGE:CXX>:${CURVAO_WARNINGS}>)
