@@ -105,3 +105,10 @@ if(NOT CURVAO_SANITIZE)
            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
 endif()
+
+# The viewer under Xvfb (skipped with a message where no X server starts).
+if(TARGET curvao_viewer AND TARGET curvao_cli)
+  curvao_test(test_viewer)
+  target_compile_definitions(test_viewer PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
+  add_dependencies(test_viewer curvao_cli)
+endif()

@@ -51,6 +51,8 @@ static const char k_usage[] =
     "  --size WxH          picture size (default 960x540)\n"
     "  --method SPEC       AO method (default: the scene's \"ao.method\", else\n"
     "                      curv); as `curvao render --help` lists\n"
+    "  --display MODE      shaded (default: Lambert x AO, as render's\n"
+    "                      shaded.png) or ao (AO only, as render's ao.png)\n"
     "  --save PREFIX       where F12 / S saves: PREFIX-N.png and PREFIX-N.json\n"
     "                      (default curvao-view)\n"
     "\n"
@@ -72,7 +74,7 @@ typedef enum view_anim { ANIM_NONE, ANIM_KNOB, ANIM_ORBIT } view_anim;
 
 typedef struct view_opts {
     const char *scene, *method, *save_prefix, *screenshot, *save_state;
-    int width, height, frames;
+    int width, height, frames, display;
     view_anim anim;
 } view_opts;
 
@@ -544,6 +546,7 @@ static int parse_args(int argc, char **argv, view_opts *o)
         {"screenshot", required_argument, NULL, 'c'},
         {"save-state", required_argument, NULL, 'j'},
         {"animate", required_argument, NULL, 'a'},
+        {"display", required_argument, NULL, 'd'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
     memset(o, 0, sizeof *o);
@@ -581,6 +584,19 @@ static int parse_args(int argc, char **argv, view_opts *o)
             o->frames = (int)n;
             break;
         }
+        case 'd':
+            if (strcmp(optarg, "shaded") == 0)
+                o->display = UI_DISPLAY_SHADED;
+            else if (strcmp(optarg, "ao") == 0)
+                o->display = UI_DISPLAY_AO;
+            else {
+                fprintf(stderr,
+                        "curvao view: --display: expected shaded or ao, got "
+                        "\"%s\"\n",
+                        optarg);
+                return VIEW_USAGE;
+            }
+            break;
         case 'a':
             if (strcmp(optarg, "knob") == 0)
                 o->anim = ANIM_KNOB;
@@ -814,6 +830,7 @@ int viewer_main(int argc, char **argv)
     }
     vw->ui.desc = vw->method.desc;
     vw->ui.radius = vw->s.ao_radius;
+    vw->ui.display = vw->o.display;
     vw->ui.radius_lo = vw->s.ao_radius / 10.0f;
     vw->ui.radius_hi = vw->s.ao_radius * 4.0f;
     camera_to_orbit(vw);

@@ -1,0 +1,170 @@
+/* test_viewer.c - `curvao view` under Xvfb: the viewer in its test mode
+ * (--frames N: draws, saves and exits without input) on a scene written
+ * here (not one of the repository's), then `curvao render` of the state it
+ * saved must give the same picture within 1/255 per pixel; shaded and AO
+ * only, with the camera as the scene has it and after an orbit. Skipped
+ * with a message where xvfb-run is missing or no X server starts. */
+#include "img.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#define XVFB "xvfb-run -a -s \"-screen 0 1280x1024x24\" "
+
+static char g_dir[256];
+
+static const char k_scene[] =
+    "{\"camera\": {\"eye\": [0.4, 1.1, 2.6], \"target\": [0, 0.4, 0],\n"
+    "            \"up\": [0, 1, 0], \"fov_y_deg\": 45, \"near\": 0.05,\n"
+    "            \"far\": 50},\n"
+    " \"ao\": {\"radius\": 0.3},\n"
+    " \"objects\": [\n"
+    "  {\"type\": \"plane\", \"size\": [6, 6]},\n"
+    "  {\"type\": \"sphere\", \"radius\": 0.4, \"segments\": 48,\n"
+    "   \"transform\": {\"translate\": [-0.5, 0.4, 0]}},\n"
+    "  {\"type\": \"torus\", \"major\": 0.35, \"minor\": 0.12, \"segments\": 48,\n"
+    "   \"albedo\": [0.8, 0.5, 0.3],\n"
+    "   \"transform\": {\"translate\": [0.5, 0.12, 0.2]}},\n"
+    "  {\"type\": \"box\", \"size\": [0.4, 0.6, 0.4],\n"
+    "   \"transform\": {\"translate\": [0.1, 0.3, -0.6], \"rotate_deg\": [0, 30, 0]}}]}\n";
+
+static int run(const char *cmd)
+{
+    int st = system(cmd);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(g_dir, sizeof g_dir, "/tmp/curvao_test_viewer_XXXXXX");
+    if (!mkdtemp(g_dir))
+        return -1;
+    char path[512];
+    snprintf(path, sizeof path, "%s/scene.json", g_dir);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    fputs(k_scene, f);
+    fclose(f);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    return run(cmd) == 0 ? 0 : -1;
+}
+
+static void skip_without_x(void)
+{
+    if (run("command -v xvfb-run >/dev/null 2>&1") != 0) {
+        print_message("SKIP: xvfb-run not installed (Debian: xvfb)\n");
+        skip();
+    }
+    if (run(XVFB "true >/dev/null 2>&1") != 0) {
+        print_message("SKIP: xvfb-run cannot start an X server\n");
+        skip();
+    }
+}
+
+/* Largest |a - b| over the first min(channels) channels. */
+static double max_diff(const char *a_path, const char *b_path)
+{
+    char err[512];
+    int aw, ah, ac, bw, bh, bc;
+    float *a = NULL, *b = NULL;
+    if (!img_read(a_path, &aw, &ah, &ac, &a, err, sizeof err) ||
+        !img_read(b_path, &bw, &bh, &bc, &b, err, sizeof err)) {
+        print_error("%s\n", err);
+        free(a);
+        return 1e9;
+    }
+    double d = 0;
+    int c = ac < bc ? ac : bc;
+    if (aw != bw || ah != bh) {
+        d = 1e9;
+    } else {
+        for (size_t i = 0; i < (size_t)aw * (size_t)ah; i++)
+            for (int k = 0; k < c; k++)
+                d = fmax(d, fabs((double)a[i * (size_t)ac + (size_t)k] -
+                                 (double)b[i * (size_t)bc + (size_t)k]));
+    }
+    free(a);
+    free(b);
+    return d;
+}
+
+/* view -> screenshot + state; render of the state -> the same picture. */
+static void round_trip(const char *tag, const char *method,
+                       const char *display, const char *extra,
+                       const char *render_file)
+{
+    skip_without_x();
+    char cmd[2048], shot[512], state[512], out[512], rendered[600];
+    snprintf(shot, sizeof shot, "%s/%s-view.png", g_dir, tag);
+    snprintf(state, sizeof state, "%s/%s-state.json", g_dir, tag);
+    snprintf(out, sizeof out, "%s/%s-render", g_dir, tag);
+    snprintf(cmd, sizeof cmd,
+             XVFB "%s view --scene %s/scene.json --size 320x180 --method %s "
+                  "--display %s --frames 4 %s --screenshot %s --save-state %s",
+             CURVAO_CLI_PATH, g_dir, method, display, extra, shot, state);
+    assert_int_equal(run(cmd), 0);
+    snprintf(cmd, sizeof cmd, "%s render --scene %s --size 320x180 --out %s",
+             CURVAO_CLI_PATH, state, out);
+    assert_int_equal(run(cmd), 0);
+    snprintf(rendered, sizeof rendered, "%s/%s", out, render_file);
+    double d = max_diff(shot, rendered);
+    print_message("%s: max |view - render| = %.6f (%.2f/255)\n", tag, d,
+                  d * 255);
+    assert_true(d <= 1.0 / 255 + 1e-6);
+}
+
+static void test_view_shaded_round_trip(void **state)
+{
+    (void)state;
+    round_trip("shaded", "curv", "shaded", "", "shaded.png");
+}
+
+static void test_view_ao_round_trip(void **state)
+{
+    (void)state;
+    round_trip("ao", "curv:step=auto", "ao", "", "ao.png");
+}
+
+static void test_view_orbit_round_trip(void **state)
+{
+    (void)state;
+    round_trip("orbit", "gtao:slices=3", "shaded", "--animate orbit",
+               "shaded.png");
+}
+
+static void test_view_knob_round_trip(void **state)
+{
+    (void)state;
+    round_trip("knob", "hbao:dirs=8,blur=0", "ao", "--animate knob",
+               "ao.png");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_view_shaded_round_trip),
+        cmocka_unit_test(test_view_ao_round_trip),
+        cmocka_unit_test(test_view_orbit_round_trip),
+        cmocka_unit_test(test_view_knob_round_trip),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
