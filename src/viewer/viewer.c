@@ -67,16 +67,27 @@ static const char k_usage[] =
     "  --save-state FILE   at exit, write the state (scene JSON)\n"
     "  --animate WHAT      every frame: knob (moves R a little: the AO pass\n"
     "                      and the composite only, as a dragged slider does)\n"
-    "                      or orbit (turns the camera: G-buffer too); prints\n"
+    "                      still (re-runs the AO pass and composite of the\n"
+    "                      same context: the cost a knob change would have\n"
+    "                      without cao_create) or orbit (turns the camera:\n"
+    "                      G-buffer too); prints\n"
     "                      fps and AO-pass ms at exit\n";
 
-typedef enum view_anim { ANIM_NONE, ANIM_KNOB, ANIM_ORBIT } view_anim;
+typedef enum view_anim { ANIM_NONE, ANIM_KNOB, ANIM_STILL, ANIM_ORBIT } view_anim;
 
 typedef struct view_opts {
     const char *scene, *method, *save_prefix, *screenshot, *save_state;
     int width, height, frames, display;
     view_anim anim;
 } view_opts;
+
+#define VIEW_AO_CACHE 8
+
+typedef struct ao_slot {
+    cao_desc desc;
+    cao_context *ao;
+    unsigned long used;
+} ao_slot;
 
 typedef struct viewer {
     view_opts o;
@@ -86,7 +97,10 @@ typedef struct viewer {
     ui_model ui;
     pipe_view v;
     bool have_view;
-    cao_context *ao;
+    cao_context *ao; /* one of cache[] */
+    ao_slot cache[VIEW_AO_CACHE];
+    unsigned long tick;
+    int ao_cache_hits;
     GLuint shade_prog, aoview_prog, vao, pic_tex, pic_fbo;
     /* not in the library's GL table: loaded here */
     void (*blit)(GLuint, GLuint, GLint, GLint, GLint, GLint, GLint, GLint,
@@ -251,25 +265,48 @@ static void *gl_loader(const char *name)
     return (void *)glfwGetProcAddress(name);
 }
 
-/* (Re)creates the AO context for the panel's desc and R. */
+/* The AO context for the panel's desc and R: cao_create (programs built,
+ * and llvmpipe compiles them again at their first draw), or one of the last
+ * VIEW_AO_CACHE contexts when the desc is one seen before (an integer slider
+ * dragged back and forth, a method flipped and back). */
 static bool make_ao(viewer *vw)
 {
-    cao_destroy(vw->ao);
-    vw->ao = NULL;
-    cao_desc d = vw->ui.desc;
+    cao_desc d;
+    memset(&d, 0, sizeof d);
+    d = vw->ui.desc;
     d.width = vw->o.width;
     d.height = vw->o.height;
     d.radius = vw->ui.radius;
     d.get_proc_address = gl_loader;
-    if (cao_create(&d, &vw->ao) != CAO_OK) {
+    vw->tick++;
+    vw->ao_dirty = true;
+    ao_slot *lru = &vw->cache[0];
+    for (int i = 0; i < VIEW_AO_CACHE; i++) {
+        ao_slot *sl = &vw->cache[i];
+        if (sl->ao && memcmp(&sl->desc, &d, sizeof d) == 0) {
+            sl->used = vw->tick;
+            vw->ao = sl->ao;
+            vw->ao_cache_hits++;
+            return true;
+        }
+        if (sl->used < lru->used)
+            lru = sl;
+    }
+    cao_destroy(lru->ao);
+    memset(lru, 0, sizeof *lru);
+    vw->ao = NULL;
+    cao_context *ao = NULL;
+    if (cao_create(&d, &ao) != CAO_OK) {
         snprintf(vw->message, sizeof vw->message, "cao_create: %s",
-                 cao_last_error(vw->ao));
-        cao_destroy(vw->ao);
-        vw->ao = NULL;
+                 cao_last_error(ao));
+        cao_destroy(ao);
         return false;
     }
+    lru->desc = d;
+    lru->ao = ao;
+    lru->used = vw->tick;
+    vw->ao = ao;
     vw->message[0] = '\0';
-    vw->ao_dirty = true;
     return true;
 }
 
@@ -600,11 +637,13 @@ static int parse_args(int argc, char **argv, view_opts *o)
         case 'a':
             if (strcmp(optarg, "knob") == 0)
                 o->anim = ANIM_KNOB;
+            else if (strcmp(optarg, "still") == 0)
+                o->anim = ANIM_STILL;
             else if (strcmp(optarg, "orbit") == 0)
                 o->anim = ANIM_ORBIT;
             else {
                 fprintf(stderr,
-                        "curvao view: --animate: expected knob or orbit, got "
+                        "curvao view: --animate: expected knob, still or orbit, got "
                         "\"%s\"\n",
                         optarg);
                 return VIEW_USAGE;
@@ -654,7 +693,9 @@ static bool gl_setup(viewer *vw, char *err, size_t n)
 
 static void gl_teardown(viewer *vw)
 {
-    cao_destroy(vw->ao);
+    for (int i = 0; i < VIEW_AO_CACHE; i++)
+        cao_destroy(vw->cache[i].ao);
+    memset(vw->cache, 0, sizeof vw->cache);
     vw->ao = NULL;
     if (vw->have_view)
         pipe_view_destroy(&vw->v);
@@ -679,6 +720,8 @@ static void animate(viewer *vw, int frame)
         vw->ui.radius = base * (1.0f + 0.1f * sinf(0.2f * (float)frame));
         vw->s.ao_radius = vw->ui.radius;
         make_ao(vw);
+    } else if (vw->o.anim == ANIM_STILL) {
+        vw->ao_dirty = true; /* same context: the AO pass + composite only */
     } else if (vw->o.anim == ANIM_ORBIT) {
         orbit(vw, 4.0, 0.0);
     }
@@ -689,11 +732,16 @@ static void print_anim_report(const viewer *vw)
     double dt = util_now_s() - vw->anim_t0;
     if (vw->anim_frames < 1 || dt <= 0)
         return;
+    printf("view: renderer %s\n", (const char *)glGetString(GL_RENDERER));
     printf("view: %s at %dx%d: %d frames in %.2f s = %.1f fps; AO pass "
-           "median %.2f ms (last %d); AO runs %d, G-buffer draws %d\n",
-           vw->o.anim == ANIM_KNOB ? "knob" : "orbit", vw->o.width,
-           vw->o.height, vw->anim_frames, dt, vw->anim_frames / dt,
-           vw->ui.ao_ms, vw->ao_n, vw->ui.ao_runs, vw->ui.gbuf_runs);
+           "median %.2f ms (last %d); AO runs %d, G-buffer draws %d, AO "
+           "contexts reused %d\n",
+           vw->o.anim == ANIM_KNOB    ? "knob"
+           : vw->o.anim == ANIM_STILL ? "still"
+                                      : "orbit",
+           vw->o.width, vw->o.height, vw->anim_frames, dt,
+           vw->anim_frames / dt, vw->ui.ao_ms, vw->ao_n, vw->ui.ao_runs,
+           vw->ui.gbuf_runs, vw->ao_cache_hits);
 }
 
 static int run(viewer *vw)
