@@ -65,6 +65,7 @@ static const char k_usage[] =
     "  --frames N          draw N frames, then exit 0\n"
     "  --screenshot FILE   at exit, write the picture (PNG, no panel)\n"
     "  --save-state FILE   at exit, write the state (scene JSON)\n"
+    "  --window-shot FILE  at exit, write the window with the panel (PNG)\n"
     "  --animate WHAT      every frame: knob (moves R a little: the AO pass\n"
     "                      and the composite only, as a dragged slider does)\n"
     "                      still (re-runs the AO pass and composite of the\n"
@@ -76,7 +77,8 @@ static const char k_usage[] =
 typedef enum view_anim { ANIM_NONE, ANIM_KNOB, ANIM_STILL, ANIM_ORBIT } view_anim;
 
 typedef struct view_opts {
-    const char *scene, *method, *save_prefix, *screenshot, *save_state;
+    const char *scene, *method, *save_prefix, *screenshot, *save_state,
+        *window_shot;
     int width, height, frames, display;
     view_anim anim;
 } view_opts;
@@ -553,6 +555,30 @@ static bool save_picture(const viewer *vw, const char *path, char *err,
     return ok;
 }
 
+/* The back buffer (picture and panel), before the swap. */
+static bool save_window(const char *path, int w, int h, char *err, size_t n)
+{
+    float *rgb = malloc((size_t)w * (size_t)h * 3 * sizeof *rgb);
+    if (!rgb) {
+        snprintf(err, n, "out of memory");
+        return false;
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_FLOAT, rgb);
+    size_t row = (size_t)w * 3;
+    for (int y = 0; y < h / 2; y++)
+        for (size_t i = 0; i < row; i++) {
+            float *a = rgb + row * (size_t)y + i,
+                  *b = rgb + row * (size_t)(h - 1 - y) + i;
+            float t = *a;
+            *a = *b;
+            *b = t;
+        }
+    bool ok = img_write(path, w, h, 3, rgb, err, n);
+    free(rgb);
+    return ok;
+}
+
 static void save_numbered(viewer *vw)
 {
     char png[PATH_MAX], json[PATH_MAX], err[1024];
@@ -584,6 +610,7 @@ static int parse_args(int argc, char **argv, view_opts *o)
         {"save-state", required_argument, NULL, 'j'},
         {"animate", required_argument, NULL, 'a'},
         {"display", required_argument, NULL, 'd'},
+        {"window-shot", required_argument, NULL, 'w'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
     memset(o, 0, sizeof *o);
@@ -600,6 +627,7 @@ static int parse_args(int argc, char **argv, view_opts *o)
         case 'p': o->save_prefix = optarg; break;
         case 'c': o->screenshot = optarg; break;
         case 'j': o->save_state = optarg; break;
+        case 'w': o->window_shot = optarg; break;
         case 'h': fputs(k_usage, stdout); return -1;
         case 'z':
             if (!util_parse_size(optarg, &o->width, &o->height)) {
@@ -790,7 +818,7 @@ static int run(viewer *vw)
         unsigned ch = ui_frame(&vw->ui);
         if (ch & (UI_CHANGED_METHOD | UI_CHANGED_RADIUS)) {
             vw->s.ao_radius = vw->ui.radius;
-            if (!make_view(vw, err, sizeof err))
+            if (!(ok = make_view(vw, err, sizeof err)))
                 break;
             make_ao(vw);
         }
@@ -816,6 +844,8 @@ static int run(viewer *vw)
                                vw->o.height, 0, 0, fw, fh,
                                GL_COLOR_BUFFER_BIT, GL_NEAREST);
         ui_draw();
+        if (vw->o.window_shot && vw->o.frames && frame == vw->o.frames - 1)
+            ok = save_window(vw->o.window_shot, fw, fh, err, sizeof err);
         glfwSwapBuffers(vw->win);
         vw->fps_frames++;
         double now = util_now_s();
