@@ -68,16 +68,14 @@ static int teardown(void **state)
     return run(cmd) == 0 ? 0 : -1;
 }
 
-static void skip_without_x(void)
+/* Why the tests cannot run here, or NULL. */
+static const char *no_x_reason(void)
 {
-    if (run("command -v xvfb-run >/dev/null 2>&1") != 0) {
-        print_message("SKIP: xvfb-run not installed (Debian: xvfb)\n");
-        skip();
-    }
-    if (run(XVFB "true >/dev/null 2>&1") != 0) {
-        print_message("SKIP: xvfb-run cannot start an X server\n");
-        skip();
-    }
+    if (run("command -v xvfb-run >/dev/null 2>&1") != 0)
+        return "xvfb-run not installed (Debian: xvfb, xauth)";
+    if (run(XVFB "true >/dev/null 2>&1") != 0)
+        return "xvfb-run cannot start an X server";
+    return NULL;
 }
 
 /* Largest |a - b| over the first min(channels) channels. */
@@ -112,7 +110,6 @@ static void round_trip(const char *tag, const char *method,
                        const char *display, const char *extra,
                        const char *render_file)
 {
-    skip_without_x();
     char cmd[2048], shot[512], state[512], out[512], rendered[600];
     snprintf(shot, sizeof shot, "%s/%s-view.png", g_dir, tag);
     snprintf(state, sizeof state, "%s/%s-state.json", g_dir, tag);
@@ -160,6 +157,12 @@ static void test_view_knob_round_trip(void **state)
 
 int main(void)
 {
+    const char *why = no_x_reason();
+    if (why) {
+        /* ctest's SKIP_RETURN_CODE: reported as skipped, not failed */
+        printf("SKIP: %s\n", why);
+        return 77;
+    }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_view_shaded_round_trip),
         cmocka_unit_test(test_view_ao_round_trip),
