@@ -2,7 +2,8 @@
  * (--frames N: draws, saves and exits without input) on a scene written
  * here (not one of the repository's), then `curvao render` of the state it
  * saved must give the same picture within 1/255 per pixel; shaded and AO
- * only, with the camera as the scene has it and after an orbit. Skipped
+ * only, with the camera as the scene has it and after an orbit; and a
+ * session driven by xdotool (drag, wheel, F12, Escape). Skipped
  * with a message where xvfb-run is missing or no X server starts. */
 #include "img.h"
 
@@ -155,6 +156,67 @@ static void test_view_knob_round_trip(void **state)
                "ao.png");
 }
 
+/* A user's session through xdotool: left drag (orbit), wheel (zoom), F12
+ * (picture + state), Escape (close: exit 0); render of the saved state
+ * gives the saved picture. */
+static const char k_session[] =
+    "set -e\n"
+    "\"$1\" view --scene \"$2\" --size 640x360 --method curv --save \"$3/xd\" &\n"
+    "pid=$!\n"
+    "w=\n"
+    "for i in $(seq 1 150); do\n"
+    "  w=$(xdotool search --name 'curvao view' 2>/dev/null | head -1) || true\n"
+    "  [ -n \"$w\" ] && break\n"
+    "  sleep 0.2\n"
+    "done\n"
+    "[ -n \"$w\" ] || { kill $pid; exit 3; }\n"
+    "sleep 1\n"
+    "xdotool mousemove --window \"$w\" 560 250 mousedown 1\n"
+    "for x in 550 540 530 520 510; do\n"
+    "  xdotool mousemove --window \"$w\" $x 240; sleep 0.2\n"
+    "done\n"
+    "xdotool mouseup 1\n"
+    "sleep 0.5\n"
+    "xdotool mousemove --window \"$w\" 500 200 click 4\n"
+    "sleep 0.5\n"
+    "xdotool key --window \"$w\" F12\n"
+    "sleep 1\n"
+    "xdotool key --window \"$w\" Escape\n"
+    "wait $pid\n";
+
+static void test_view_xdotool_session(void **state)
+{
+    (void)state;
+    if (run("command -v xdotool >/dev/null 2>&1") != 0) {
+        print_message("SKIP: xdotool not installed\n");
+        skip();
+    }
+    char path[512], cmd[2048], json[512], out[512], a[512], b[600];
+    snprintf(path, sizeof path, "%s/session.sh", g_dir);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(k_session, f);
+    fclose(f);
+    snprintf(cmd, sizeof cmd, XVFB "bash %s %s %s/scene.json %s", path,
+             CURVAO_CLI_PATH, g_dir, g_dir);
+    assert_int_equal(run(cmd), 0);
+    snprintf(json, sizeof json, "%s/xd-1.json", g_dir);
+    snprintf(a, sizeof a, "%s/xd-1.png", g_dir);
+    snprintf(out, sizeof out, "%s/xd-render", g_dir);
+    /* the drag moved the camera away from the scene file's */
+    snprintf(cmd, sizeof cmd, "grep -q '\"eye\":.*0.4000000059604645, 1.1' %s",
+             json);
+    assert_int_not_equal(run(cmd), 0);
+    snprintf(cmd, sizeof cmd, "%s render --scene %s --size 640x360 --out %s",
+             CURVAO_CLI_PATH, json, out);
+    assert_int_equal(run(cmd), 0);
+    snprintf(b, sizeof b, "%s/shaded.png", out);
+    double d = max_diff(a, b);
+    print_message("xdotool: max |view - render| = %.6f (%.2f/255)\n", d,
+                  d * 255);
+    assert_true(d <= 1.0 / 255 + 1e-6);
+}
+
 int main(void)
 {
     const char *why = no_x_reason();
@@ -168,6 +230,7 @@ int main(void)
         cmocka_unit_test(test_view_ao_round_trip),
         cmocka_unit_test(test_view_orbit_round_trip),
         cmocka_unit_test(test_view_knob_round_trip),
+        cmocka_unit_test(test_view_xdotool_session),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -247,8 +247,10 @@ static void handle_mouse(viewer *vw)
     if (pressed < 0) {
         vw->button = -1;
     } else if (vw->button < 0) {
-        /* a drag starts outside the panel, or not at all */
+        /* a drag starts outside the panel, or not at all; motion before
+           the press is not part of it */
         vw->button = ui_wants_mouse() ? -2 : pressed;
+        dx = dy = 0;
     }
     if (vw->button == GLFW_MOUSE_BUTTON_LEFT && (dx != 0 || dy != 0))
         orbit(vw, dx, dy);
