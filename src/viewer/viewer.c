@@ -66,6 +66,7 @@ static const char k_usage[] =
     "  --screenshot FILE   at exit, write the picture (PNG, no panel)\n"
     "  --save-state FILE   at exit, write the state (scene JSON)\n"
     "  --window-shot FILE  at exit, write the window with the panel (PNG)\n"
+    "  --stats             at exit, print frames, fps and AO-pass ms\n"
     "  --animate WHAT      every frame: knob (moves R a little: the AO pass\n"
     "                      and the composite only, as a dragged slider does)\n"
     "                      still (re-runs the AO pass and composite of the\n"
@@ -80,6 +81,7 @@ typedef struct view_opts {
     const char *scene, *method, *save_prefix, *screenshot, *save_state,
         *window_shot;
     int width, height, frames, display;
+    bool stats;
     view_anim anim;
 } view_opts;
 
@@ -118,6 +120,7 @@ typedef struct viewer {
     double ao_ms[VIEW_TIMING_FRAMES];
     int ao_n, ao_i;
     double fps_t0;
+    int idle_frames; /* frames in a row with nothing redrawn */
     int fps_frames;
     char message[512];
     /* totals for the test mode report */
@@ -613,6 +616,7 @@ static int parse_args(int argc, char **argv, view_opts *o)
         {"animate", required_argument, NULL, 'a'},
         {"display", required_argument, NULL, 'd'},
         {"window-shot", required_argument, NULL, 'w'},
+        {"stats", no_argument, NULL, 'S'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
     memset(o, 0, sizeof *o);
@@ -630,6 +634,7 @@ static int parse_args(int argc, char **argv, view_opts *o)
         case 'c': o->screenshot = optarg; break;
         case 'j': o->save_state = optarg; break;
         case 'w': o->window_shot = optarg; break;
+        case 'S': o->stats = true; break;
         case 'h': fputs(k_usage, stdout); return -1;
         case 'z':
             if (!util_parse_size(optarg, &o->width, &o->height)) {
@@ -768,7 +773,8 @@ static void print_anim_report(const viewer *vw)
            "contexts reused %d\n",
            vw->o.anim == ANIM_KNOB    ? "knob"
            : vw->o.anim == ANIM_STILL ? "still"
-                                      : "orbit",
+           : vw->o.anim == ANIM_ORBIT ? "orbit"
+                                      : "session",
            vw->o.width, vw->o.height, vw->anim_frames, dt,
            vw->anim_frames / dt, vw->ui.ao_ms, vw->ao_n, vw->ui.ao_runs,
            vw->ui.gbuf_runs, vw->ao_cache_hits);
@@ -810,10 +816,15 @@ static int run(viewer *vw)
     for (int frame = 0; ok && !glfwWindowShouldClose(vw->win); frame++) {
         if (vw->o.frames && frame >= vw->o.frames)
             break;
-        glfwPollEvents();
+        /* Idle (nothing redrawn for a few frames, no button held): sleep
+           until an event instead of spinning on a shared machine. */
+        if (!vw->o.frames && vw->idle_frames > 3)
+            glfwWaitEventsTimeout(0.5);
+        else
+            glfwPollEvents();
         if (frame == 1)
             vw->anim_t0 = util_now_s(); /* after the first (compiling) frame */
-        if (frame >= 1 && vw->o.anim != ANIM_NONE) {
+        if (frame >= 1) {
             animate(vw, frame);
             vw->anim_frames++;
         }
@@ -833,6 +844,10 @@ static int run(viewer *vw)
         if (ch & UI_CHANGED_DISPLAY)
             vw->pic_dirty = true;
         handle_mouse(vw);
+        bool busy = ch || vw->gbuf_dirty || vw->ao_dirty || vw->pic_dirty ||
+                    vw->button != -1 || vw->want_save ||
+                    ui_wants_mouse() || ui_wants_keyboard();
+        vw->idle_frames = busy ? 0 : vw->idle_frames + 1;
         redraw(vw);
         if ((ch & UI_SAVE) || vw->want_save) {
             save_numbered(vw);
@@ -857,7 +872,7 @@ static int run(viewer *vw)
             vw->fps_frames = 0;
         }
     }
-    if (ok && vw->o.anim != ANIM_NONE)
+    if (ok && (vw->o.anim != ANIM_NONE || vw->o.stats))
         print_anim_report(vw);
     if (ok && vw->o.screenshot)
         ok = save_picture(vw, vw->o.screenshot, err, sizeof err);
