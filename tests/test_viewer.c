@@ -156,6 +156,15 @@ static void test_view_knob_round_trip(void **state)
                "ao.png");
 }
 
+/* Per-vertex curvature (source=mesh): smoothed at a fraction of R, so an
+ * R change recomputes it, as render of the state does. */
+static void test_view_mesh_source_round_trip(void **state)
+{
+    (void)state;
+    round_trip("mesh", "curv-ball:source=mesh", "ao", "--animate knob",
+               "ao.png");
+}
+
 /* A user's session through xdotool: left drag (orbit), wheel (zoom), F12
  * (picture + state), Escape (close: exit 0); render of the saved state
  * gives the saved picture. */
@@ -230,6 +239,7 @@ int main(void)
         cmocka_unit_test(test_view_ao_round_trip),
         cmocka_unit_test(test_view_orbit_round_trip),
         cmocka_unit_test(test_view_knob_round_trip),
+        cmocka_unit_test(test_view_mesh_source_round_trip),
         cmocka_unit_test(test_view_xdotool_session),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

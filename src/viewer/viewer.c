@@ -101,6 +101,7 @@ typedef struct viewer {
     ui_model ui;
     pipe_view v;
     bool have_view;
+    float view_radius; /* R the per-vertex curvature was smoothed at */
     cao_context *ao; /* one of cache[] */
     ao_slot cache[VIEW_AO_CACHE];
     unsigned long tick;
@@ -321,8 +322,12 @@ static bool make_ao(viewer *vw)
 static bool make_view(viewer *vw, char *err, size_t n)
 {
     bool mesh = vw->ui.desc.source == CAO_SOURCE_TEXTURE;
-    if (vw->have_view && (vw->v.vertex_curvature != NULL) == mesh)
+    /* per-vertex curvature is smoothed at a fraction of R: recomputed when
+       R changes, as `render` of the saved state would */
+    if (vw->have_view && (vw->v.vertex_curvature != NULL) == mesh &&
+        (!mesh || vw->view_radius == vw->ui.radius))
         return true;
+    vw->view_radius = vw->ui.radius;
     if (vw->have_view)
         pipe_view_destroy(&vw->v);
     vw->have_view = false;
@@ -747,19 +752,20 @@ static void gl_teardown(viewer *vw)
         glDeleteProgram(vw->aoview_prog);
 }
 
-static void animate(viewer *vw, int frame)
+/* Returns the UI_CHANGED_* bits a user's edit would give. */
+static unsigned animate(viewer *vw, int frame)
 {
     if (vw->o.anim == ANIM_KNOB) {
         /* R back and forth by +-10 %, as a dragged slider does */
         float base = vw->ui.radius_lo * 10.0f;
         vw->ui.radius = base * (1.0f + 0.1f * sinf(0.2f * (float)frame));
-        vw->s.ao_radius = vw->ui.radius;
-        make_ao(vw);
+        return UI_CHANGED_RADIUS; /* the panel's path: view, then AO */
     } else if (vw->o.anim == ANIM_STILL) {
         vw->ao_dirty = true; /* same context: the AO pass + composite only */
     } else if (vw->o.anim == ANIM_ORBIT) {
         orbit(vw, 4.0, 0.0);
     }
+    return 0;
 }
 
 static void print_anim_report(const viewer *vw)
@@ -824,11 +830,12 @@ static int run(viewer *vw)
             glfwPollEvents();
         if (frame == 1)
             vw->anim_t0 = util_now_s(); /* after the first (compiling) frame */
+        unsigned ch = 0;
         if (frame >= 1) {
-            animate(vw, frame);
+            ch = animate(vw, frame);
             vw->anim_frames++;
         }
-        unsigned ch = ui_frame(&vw->ui);
+        ch |= ui_frame(&vw->ui);
         if (ch & (UI_CHANGED_METHOD | UI_CHANGED_RADIUS)) {
             vw->s.ao_radius = vw->ui.radius;
             if (!(ok = make_view(vw, err, sizeof err)))

@@ -23,6 +23,9 @@
 #   rule_public_includes_gl       the sample / test_api includes "glh.h"
 #   rule_public_includes_internal ... includes "cao_internal.h"
 #   rule_public_includes_tools    ... includes "scene.h"             (fail)
+#   rule_viewer_includes_internal src/viewer includes "cao_internal.h"
+#   rule_viewer_includes_cli      ... includes "cli_cmds.h"         (fail)
+#   rule_ok_viewer(_public)       src/viewer: "scene.h", "curvao.h"
 #   rule_ok_lib, rule_ok_lib_gl   src/lib: "cao_internal.h", "glh.h"
 #   rule_ok_public                the public room: "curvao.h"
 #   rule_ok_scene                 the scene wing: "scene.h"
@@ -81,3 +84,12 @@ curvao_rule(rule_ok_reference include_reference.c reference)
 curvao_rule(rule_ok_gpu include_glh.c gpu)
 curvao_rule(rule_ok_bench include_reference.c bench)
 curvao_rule(rule_ok_cli include_cli_cmds.c cli)
+
+# The viewer (src/viewer): the public header and the wings it links, never
+# the library's internals nor the command line.
+if(TARGET curvao_viewer)
+  curvao_rule(rule_viewer_includes_internal include_cao_internal.c viewer BREAKS)
+  curvao_rule(rule_viewer_includes_cli include_cli_cmds.c viewer BREAKS)
+  curvao_rule(rule_ok_viewer include_scene.c viewer)
+  curvao_rule(rule_ok_viewer_public include_curvao.c viewer)
+endif()
