@@ -145,8 +145,28 @@ static void test_view_ao_round_trip(void **state)
 static void test_view_orbit_round_trip(void **state)
 {
     (void)state;
-    round_trip("orbit", "gtao:slices=3", "shaded", "--animate orbit",
+    round_trip("orbit", "hbao:dirs=4,steps=4", "shaded", "--animate orbit",
                "shaded.png");
+}
+
+/* --state: the viewer started from a saved state (camera, R, method from
+ * the file, no --method) shows the picture it was saved from. */
+static void test_view_state_restart(void **state)
+{
+    (void)state;
+    round_trip("moved", "gtao:slices=3", "shaded", "--animate orbit",
+               "shaded.png");
+    char cmd[2048], a[512], b[512];
+    snprintf(a, sizeof a, "%s/moved-view.png", g_dir);
+    snprintf(b, sizeof b, "%s/moved-again.png", g_dir);
+    snprintf(cmd, sizeof cmd,
+             XVFB "%s view --state %s/moved-state.json --size 320x180 "
+                  "--frames 2 --screenshot %s",
+             CURVAO_CLI_PATH, g_dir, b);
+    assert_int_equal(run(cmd), 0);
+    double d = max_diff(a, b);
+    print_message("state restart: max |view - view --state| = %.6f\n", d);
+    assert_true(d <= 1.0 / 255 + 1e-6);
 }
 
 static void test_view_knob_round_trip(void **state)
@@ -239,6 +259,7 @@ int main(void)
         cmocka_unit_test(test_view_ao_round_trip),
         cmocka_unit_test(test_view_orbit_round_trip),
         cmocka_unit_test(test_view_knob_round_trip),
+        cmocka_unit_test(test_view_state_restart),
         cmocka_unit_test(test_view_mesh_source_round_trip),
         cmocka_unit_test(test_view_xdotool_session),
     };
