@@ -67,13 +67,13 @@ static const char k_usage[] =
     "  --save-state FILE   at exit, write the state (scene JSON)\n"
     "  --window-shot FILE  at exit, write the window with the panel (PNG)\n"
     "  --stats             at exit, print frames, fps and AO-pass ms\n"
-    "  --animate WHAT      every frame: knob (moves R a little: the AO pass\n"
-    "                      and the composite only, as a dragged slider does)\n"
-    "                      still (re-runs the AO pass and composite of the\n"
-    "                      same context: the cost a knob change would have\n"
-    "                      without cao_create) or orbit (turns the camera:\n"
-    "                      G-buffer too); prints\n"
-    "                      fps and AO-pass ms at exit\n";
+    "  --animate WHAT      every frame, as a user would: knob (moves R a\n"
+    "                      little, as a dragged slider does: cao_create, the\n"
+    "                      AO pass and the composite on the kept G-buffer),\n"
+    "                      still (the AO pass and composite again on the\n"
+    "                      same context: a knob change without cao_create)\n"
+    "                      or orbit (turns the camera: the G-buffer too);\n"
+    "                      prints fps and AO-pass ms at exit\n";
 
 typedef enum view_anim { ANIM_NONE, ANIM_KNOB, ANIM_STILL, ANIM_ORBIT } view_anim;
 
