@@ -1,6 +1,7 @@
 /* cmd_reference.c - `curvao reference`: the Embree ground truth. */
 #include "cli_cmds.h"
 #include "pipeline.h"
+#include "outdir.h"
 #include "util.h"
 #include "img.h"
 #include "reference.h"
@@ -127,14 +128,21 @@ int cli_cmd_reference(int argc, char **argv)
         fprintf(stderr, "curvao reference: %s\n", se.msg);
         return CLI_USAGE;
     }
+    /* The whole directory appears at once or not at all. */
+    outdir od;
+    if (!outdir_begin(&od, out, err, sizeof err)) {
+        fprintf(stderr, "curvao reference: --out %s\n", err);
+        scene_free(&s);
+        return CLI_USAGE;
+    }
     ref_image img;
     ref_stats st;
     bool ok = ref_render(&s, &d, &img, &st, err, sizeof err);
     if (ok) {
-        ok = util_make_dirs(out, err, sizeof err) &&
-             ref_write_dir(&img, out, err, sizeof err) &&
-             img_write_in(out, "ao.png", img.width, img.height, 1, img.ao, err,
-                          sizeof err);
+        ok = ref_write_dir(&img, od.tmp, err, sizeof err) &&
+             img_write_in(od.tmp, "ao.png", img.width, img.height, 1, img.ao,
+                          err, sizeof err) &&
+             outdir_commit(&od, err, sizeof err);
         if (!d.quiet)
             fprintf(stderr, "reference %s: cache key %s%s\n", scene_path,
                     st.cache_key, st.from_cache ? " (from cache)" : "");
@@ -142,6 +150,7 @@ int cli_cmd_reference(int argc, char **argv)
     }
     scene_free(&s);
     if (!ok) {
+        outdir_abort(&od);
         fprintf(stderr, "curvao reference: %s\n", err);
         return CLI_FAILED;
     }

@@ -1,6 +1,7 @@
 /* cmd_render.c - `curvao render`: one scene, one method, its images. */
 #include "cli_cmds.h"
 #include "pipeline.h"
+#include "outdir.h"
 #include "util.h"
 #include "img.h"
 #include "composite.h"
@@ -238,13 +239,12 @@ static bool run_raytrace(const render_opts *o, const scene *s,
     return ok;
 }
 
-static bool write_images(const render_opts *o, const render_images *im,
-                         char *err, size_t n)
+/* Into d, the output's temporary sibling (outdir.h). */
+static bool write_images(const render_opts *o, const char *d,
+                         const render_images *im, char *err, size_t n)
 {
-    const char *d = o->out;
     int w = im->w, h = im->h;
-    if (!util_make_dirs(d, err, n) ||
-        !img_write_in(d, "shaded.png", w, h, 3, im->shaded, err, n))
+    if (!img_write_in(d, "shaded.png", w, h, 3, im->shaded, err, n))
         return false;
     if (im->ao && (!img_write_in(d, "ao.exr", w, h, 1, im->ao, err, n) ||
                    !img_write_in(d, "ao.png", w, h, 1, im->ao, err, n)))
@@ -263,9 +263,16 @@ static bool write_images(const render_opts *o, const render_images *im,
 static int render(const render_opts *o, const scene *s)
 {
     char err[2048] = "";
+    /* The whole directory appears at once or not at all. */
+    outdir od;
+    if (!outdir_begin(&od, o->out, err, sizeof err)) {
+        fprintf(stderr, "curvao render: --out %s\n", err);
+        return CLI_USAGE;
+    }
     ctx *c = NULL;
     if (!ctx_create(o->backend, &c, err, sizeof err)) {
         fprintf(stderr, "curvao render: %s\n", err);
+        outdir_abort(&od);
         return CLI_FAILED;
     }
     pipe_view v;
@@ -287,12 +294,14 @@ static int render(const render_opts *o, const scene *s)
         }
         ok = ok && (!o->gbuffer || read_gbuffer(&v, &im));
         ok = ok && ctx_check("render", err, sizeof err);
-        ok = ok && write_images(o, &im, err, sizeof err);
+        ok = ok && write_images(o, od.tmp, &im, err, sizeof err);
         pipe_view_destroy(&v);
     }
     free_images(&im);
     ctx_destroy(c);
+    ok = ok && outdir_commit(&od, err, sizeof err);
     if (!ok) {
+        outdir_abort(&od);
         fprintf(stderr, "curvao render: %s\n", err[0] ? err : "failed");
         return CLI_FAILED;
     }
