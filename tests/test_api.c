@@ -723,8 +723,7 @@ static void test_null_arguments(void **state)
     cao_context *ao = create_ao("hbao", 32, 32);
     cao_resources res;
     memset(&res, 0xff, sizeof res);
-    assert_int_equal(cao_get_resources(NULL, &res),
-                     CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(cao_get_resources(NULL, &res), CAO_ERROR_INVALID_ARGUMENT);
     assert_int_equal(res.programs, 0);
     assert_int_equal(cao_get_resources(ao, NULL), CAO_ERROR_INVALID_ARGUMENT);
     assert_int_equal(cao_get_resources(ao, &res), CAO_OK);
@@ -761,9 +760,8 @@ static void test_null_arguments(void **state)
     assert_int_equal(cao_method_from_name(NULL), CAO_METHOD_DEFAULT);
     assert_string_equal(cao_method_name((cao_method)99), "unknown");
     assert_true(cao_knob_get(NULL, CAO_KNOB_SEED) == 0);
-    assert_int_equal(
-        cao_knob_set(&d, CAO_KNOB_DIRECTIONS, "99", NULL, 0),
-        CAO_ERROR_INVALID_ARGUMENT);
+    assert_int_equal(cao_knob_set(&d, CAO_KNOB_DIRECTIONS, "99", NULL, 0),
+                     CAO_ERROR_INVALID_ARGUMENT);
     cao_desc n = cao_desc_defaults(NULL);
     assert_int_equal(n.method, CAO_METHOD_CURV);
     char err[1024];
@@ -790,8 +788,8 @@ static void test_no_context_current(void **state)
     d.get_proc_address = NULL;
     cao_result r2 = cao_create(&d, &ao);
     cao_destroy(ao);
-    assert_true(eglMakeCurrent(g_display, EGL_NO_SURFACE, EGL_NO_SURFACE,
-                               g_context));
+    assert_true(
+        eglMakeCurrent(g_display, EGL_NO_SURFACE, EGL_NO_SURFACE, g_context));
     printf("no context: %d %s\n", r, msg);
     assert_int_equal(r, CAO_ERROR_NO_CONTEXT);
     assert_int_equal(r2, CAO_ERROR_NO_CONTEXT);
@@ -882,8 +880,7 @@ static void test_frame_textures_are_checked(void **state)
        valid output format, the library's R16F output a valid depth). */
     f = good;
     f.output_texture = g.depth;
-    expect_refused(ao, &f, "output = depth", "frame.depth_texture",
-                   "feedback");
+    expect_refused(ao, &f, "output = depth", "frame.depth_texture", "feedback");
     f.output_texture = g.normal;
     expect_refused(ao, &f, "output = normals", "frame.normal_texture",
                    "feedback");
@@ -927,15 +924,14 @@ static void test_frame_textures_are_checked(void **state)
     assert_true(gl_check("curvature texture", err, sizeof err));
     cao_destroy(ao);
 
-    GLuint all[] = {rgba8, r32ui, r8, rg16f, zbuf, r32f, r16f, rgba32f, array,
-                    msaa, rg32f};
+    GLuint all[] = {rgba8, r32ui,   r8,    rg16f, zbuf, r32f,
+                    r16f,  rgba32f, array, msaa,  rg32f};
     glDeleteTextures((GLsizei)(sizeof all / sizeof *all), all);
     gbuffer_free(&g);
 }
 
 /* cao_create with d, expecting a refusal naming field. */
-static void expect_desc_refused(cao_desc d, const char *what,
-                                const char *field)
+static void expect_desc_refused(cao_desc d, const char *what, const char *field)
 {
     d.get_proc_address = loader;
     if (!d.width)
@@ -961,35 +957,32 @@ static void test_every_desc_field_is_checked(void **state)
                         "source=99", "desc.source");
     expect_desc_refused((cao_desc){.tap_step = -5}, "tap_step=-5",
                         "desc.tap_step");
-    expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV_BALL,
-                                   .tap_step = -5},
-                        "curv-ball tap_step=-5", "desc.tap_step");
+    expect_desc_refused(
+        (cao_desc){.method = CAO_METHOD_CURV_BALL, .tap_step = -5},
+        "curv-ball tap_step=-5", "desc.tap_step");
     expect_desc_refused((cao_desc){.method = CAO_METHOD_HBAO, .tap_step = -5},
                         "hbao tap_step=-5", "desc.tap_step");
     expect_desc_refused((cao_desc){.radius = INFINITY}, "radius=inf",
                         "desc.radius");
-    expect_desc_refused((cao_desc){.radius = NAN}, "radius=nan",
-                        "desc.radius");
+    expect_desc_refused((cao_desc){.radius = NAN}, "radius=nan", "desc.radius");
     expect_desc_refused((cao_desc){.radius = 1e-40f}, "radius=1e-40",
                         "desc.radius");
     expect_desc_refused((cao_desc){.t_h = INFINITY}, "t_h=inf", "desc.t_h");
     expect_desc_refused((cao_desc){.t_h = NAN}, "t_h=nan", "desc.t_h");
-    expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV_CAP,
-                                   .t_h = NAN},
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV_CAP, .t_h = NAN},
                         "curv-cap t_h=nan", "desc.t_h");
     expect_desc_refused((cao_desc){.t_h = -1}, "t_h=-1", "desc.t_h");
     expect_desc_refused((cao_desc){.crease = (cao_switch)7}, "crease=7",
                         "desc.crease");
     expect_desc_refused((cao_desc){.shape = (cao_shape_model)-3}, "shape=-3",
                         "desc.shape");
-    expect_desc_refused((cao_desc){.method = CAO_METHOD_HBAO,
-                                   .estimator = (cao_estimator)99},
-                        "hbao estimator=99", "desc.estimator");
-    expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV,
-                                   .directions = 1000},
-                        "curv directions=1000", "desc.directions");
-    expect_desc_refused((cao_desc){.method = CAO_METHOD_FLOOR,
-                                   .samples = -2},
+    expect_desc_refused(
+        (cao_desc){.method = CAO_METHOD_HBAO, .estimator = (cao_estimator)99},
+        "hbao estimator=99", "desc.estimator");
+    expect_desc_refused(
+        (cao_desc){.method = CAO_METHOD_CURV, .directions = 1000},
+        "curv directions=1000", "desc.directions");
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_FLOOR, .samples = -2},
                         "floor samples=-2", "desc.samples");
     expect_desc_refused((cao_desc){.method = (cao_method)99}, "method=99",
                         "desc.method");

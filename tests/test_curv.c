@@ -87,12 +87,12 @@ static bool project(const pipe_view *v, const double p[3], double *px,
    whole circle of radius r about it on the floor projects at least margin
    px inside the image: the crease taps (at most CAO_CREASE_FAR x R along
    the pixel's plane, cao_crease_tap_distance) then land in the image. */
-static bool floor_circle_inside(const pipe_view *v, const double p[3],
-                                double r, double margin)
+static bool floor_circle_inside(const pipe_view *v, const double p[3], double r,
+                                double margin)
 {
     for (int k = 0; k < 16; k++) {
-        double a = 2.0 * PI_D * k / 16.0, q[3] = {p[0] + r * cos(a), p[1],
-                                                  p[2] + r * sin(a)};
+        double a = 2.0 * PI_D * k / 16.0,
+               q[3] = {p[0] + r * cos(a), p[1], p[2] + r * sin(a)};
         double x, y;
         if (!project(v, q, &x, &y) || x < margin || y < margin ||
             x > v->width - margin || y > v->height - margin)
@@ -190,8 +190,7 @@ static wedge_result measure_wedge(int angle, const char *spec)
             for (int k = 0; k < 3; k++)
                 p[k] = eye[k] + t * d[k];
             if (fabs(p[1]) > 1e-3 * t || p[0] >= 0.0 ||
-                p[0] < -WEDGE_EXTENT + R ||
-                fabs(p[2]) > WEDGE_LENGTH / 2 - R)
+                p[0] < -WEDGE_EXTENT + R || fabs(p[2]) > WEDGE_LENGTH / 2 - R)
                 continue;
             if (!floor_circle_inside(&v, p, CAO_CREASE_FAR * R,
                                      WEDGE_BORDER_PX))
@@ -326,7 +325,8 @@ static void test_deterministic(void **state)
         float *f2 = render_into(a, &v, t0); /* the same output again */
         cao_context *b = th_create(specs[m], &s, &v);
         float *g0 = render_into(b, &v, t1);
-        size_t d01 = count_different(f0, f1, n), d02 = count_different(f0, f2, n),
+        size_t d01 = count_different(f0, f1, n),
+               d02 = count_different(f0, f2, n),
                dab = count_different(f0, g0, n);
         double occluded = 0, lo = 1;
         for (size_t i = 0; i < n; i++) {

@@ -289,7 +289,7 @@ static int run_bench(const char *args)
 }
 
 #define SMALL_RUN                                                              \
-    "--quick --no-stiff --no-sweeps --no-precompute --size 96x54 "            \
+    "--quick --no-stiff --no-sweeps --no-precompute --size 96x54 "             \
     "--method curv --frames 2 --seconds 0.02"
 
 static void test_bench_bad_scene_exits_2_before_work(void **state)
@@ -328,9 +328,9 @@ static void test_bench_bad_scene_exits_2_before_work(void **state)
     char longdir[1200];
     int n = snprintf(longdir, sizeof longdir, "%s", root);
     for (int i = 0; i < 10; i++)
-        n += snprintf(longdir + n, sizeof longdir - (size_t)n,
-                      "/%s", "dddddddddddddddddddddddddddddddddddddddddddddddddd"
-                             "ddddddddddddddddddddddddddddddddddddddddddddddddd");
+        n += snprintf(longdir + n, sizeof longdir - (size_t)n, "/%s",
+                      "dddddddddddddddddddddddddddddddddddddddddddddddddd"
+                      "ddddddddddddddddddddddddddddddddddddddddddddddddd");
     snprintf(args, sizeof args, SMALL_RUN " --scene '%s' --out '%s'", good,
              longdir);
     assert_int_equal(run_bench(args), 2);

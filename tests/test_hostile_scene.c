@@ -80,9 +80,9 @@ static void expect_mesh_refused(const char *mesh_path, const char *what)
     expect_refused(json, mesh_path, what);
 }
 
-#define PLY_HEADER(nv, nf)                                                    \
-    "ply\nformat ascii 1.0\nelement vertex " #nv "\nproperty float x\n"     \
-    "property float y\nproperty float z\nelement face " #nf "\n"            \
+#define PLY_HEADER(nv, nf)                                                     \
+    "ply\nformat ascii 1.0\nelement vertex " #nv "\nproperty float x\n"        \
+    "property float y\nproperty float z\nelement face " #nf "\n"               \
     "property list uchar int vertex_indices\nend_header\n"
 
 static const char k_good_ply[] = PLY_HEADER(4, 2) "0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
@@ -213,9 +213,10 @@ static void test_numbers_checked_as_floats(void **state)
     expect_refused("{\"camera\": {\"eye\": [3e38,0,0], \"target\": "
                    "[-3e38,0,0]}, " AO ", \"objects\": [" PLANE "]}",
                    "camera.eye", "1e+12");
-    expect_refused("{\"camera\": {\"eye\": [1e39,0,0], \"target\": [0,0,0]}, " AO
-                   ", \"objects\": [" PLANE "]}",
-                   "camera.eye", "32-bit float");
+    expect_refused(
+        "{\"camera\": {\"eye\": [1e39,0,0], \"target\": [0,0,0]}, " AO
+        ", \"objects\": [" PLANE "]}",
+        "camera.eye", "32-bit float");
     expect_refused(SCENE_WITH("{\"type\": \"plane\", \"size\": [4,4], "
                               "\"transform\": {\"translate\": [1e39,0,0]}}"),
                    "objects[0].transform.translate", "element 0");
@@ -276,11 +277,11 @@ static void test_json_strictness(void **state)
     size_t cap = 4u << 20, n = 0;
     char *big = malloc(cap);
     assert_non_null(big);
-    n += (size_t)snprintf(big, cap, "{" CAMERA ", " AO ", \"objects\": [" PLANE
-                          "], \"x\": {");
+    n += (size_t)snprintf(
+        big, cap, "{" CAMERA ", " AO ", \"objects\": [" PLANE "], \"x\": {");
     for (int i = 0; i < 200000; i++)
-        n += (size_t)snprintf(big + n, cap - n, "%s\"k%d\": 0",
-                              i ? ", " : "", i);
+        n += (size_t)snprintf(big + n, cap - n, "%s\"k%d\": 0", i ? ", " : "",
+                              i);
     snprintf(big + n, cap - n, "}}");
     expect_refused(big, "x", "unknown key");
     free(big);
@@ -379,8 +380,9 @@ static void test_cli_out_root_and_too_long(void **state)
     write_file(scene_path, SCENE_WITH(PLANE), strlen(SCENE_WITH(PLANE)));
     static const char *const roots[] = {"/", "//", "/./.."};
     for (int i = 0; i < 3; i++) {
-        snprintf(args, sizeof args, "render --scene '%s' --size 16x16 --out '%s'",
-                 scene_path, roots[i]);
+        snprintf(args, sizeof args,
+                 "render --scene '%s' --size 16x16 --out '%s'", scene_path,
+                 roots[i]);
         assert_int_equal(run(args), 2);
         snprintf(args, sizeof args,
                  "reference --scene '%s' --size 16x16 --spp 1 --no-cache "

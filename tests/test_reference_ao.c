@@ -446,7 +446,6 @@ static void test_wedge_scenes(void **state)
     }
 }
 
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {

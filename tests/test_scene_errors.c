@@ -46,7 +46,8 @@ static const bad_case k_cases[] = {
      "objects[0].radius", "expected a finite number > 0, got -1"},
     {"{" CAMERA ", \"ao\": {\"radius\": -0.5}, \"objects\": [" PLANE "]}",
      "ao.radius", "expected a finite number > 0, got -0.5"},
-    {"{" CAMERA ", \"ao\": {\"radius\": 0.5, \"method\": 3}, \"objects\": [" PLANE "]}",
+    {"{" CAMERA
+     ", \"ao\": {\"radius\": 0.5, \"method\": 3}, \"objects\": [" PLANE "]}",
      "ao.method", "expected a string"},
     {"{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0], \"fov_y_deg\": "
      "180}, " AO ", \"objects\": [" PLANE "]}",

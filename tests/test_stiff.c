@@ -15,10 +15,16 @@
 
 enum { W = 640, H = 360 };
 
-static const char *const k_methods[] = {
-    "curv-ball",           "curv-cap", "curv-paper", "curv-ball:est=div",
-    "curv-ball:step=auto", "hbao",     "crytek",     "gtao",
-    "curv",                "curv:shape=quadric"};
+static const char *const k_methods[] = {"curv-ball",
+                                        "curv-cap",
+                                        "curv-paper",
+                                        "curv-ball:est=div",
+                                        "curv-ball:step=auto",
+                                        "hbao",
+                                        "crytek",
+                                        "gtao",
+                                        "curv",
+                                        "curv:shape=quadric"};
 
 static void load(const char *name, scene *s)
 {

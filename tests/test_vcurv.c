@@ -1,8 +1,9 @@
-/* test_vcurv.c - per-vertex curvature (src/vcurv.c) against closed forms.
+/* test_vcurv.c - per-vertex curvature (src/tools/vcurv) against closed
+ * forms.
  *
  * WHAT IT TESTS
- *   Meshes generated here, ground truth from geometry (docs/DESIGN.md sections 1
- *   and 3): a torus (R = 3, r = 1) with exact normals against
+ *   Meshes generated here, ground truth from geometry (docs/DESIGN.md
+ *   sections 1 and 3): a torus (R = 3, r = 1) with exact normals against
  *   k_minor = -1/r, k_parallel = -cos v / (R + r cos v) (H and K within
  *   0.5 % RMS); spheres with outward normals (-1/rho) and inward normals
  *   (+1/rho); a noisy sphere with and without smoothing; smoothing on the
@@ -91,9 +92,8 @@ static float *curvatures_weld(const test_mesh *t, float smooth_radius,
                               int threads, bool no_weld, vcurv_stats *st)
 {
     vcurv_mesh m = view_of(t);
-    vcurv_desc d = {.smooth_radius = smooth_radius,
-                    .threads = threads,
-                    .no_weld = no_weld};
+    vcurv_desc d = {
+        .smooth_radius = smooth_radius, .threads = threads, .no_weld = no_weld};
     float *k = malloc(sizeof(float) * 2 * (t->vertex_count + 1u));
     assert_non_null(k);
     char err[256] = "";
@@ -585,11 +585,11 @@ static test_mesh flat_shaded(const test_mesh *t)
         cr[2] = a[0] * b[1] - a[1] * b[0];
         double len = sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
         double s = cr[0] * (n[0][0] + n[1][0] + n[2][0]) +
-                           cr[1] * (n[0][1] + n[1][1] + n[2][1]) +
-                           cr[2] * (n[0][2] + n[1][2] + n[2][2]) <
-                       0
-                   ? -1.0 / len
-                   : 1.0 / len;
+                               cr[1] * (n[0][1] + n[1][1] + n[2][1]) +
+                               cr[2] * (n[0][2] + n[1][2] + n[2][2]) <
+                           0
+                       ? -1.0 / len
+                       : 1.0 / len;
         uint32_t v[3];
         for (int c = 0; c < 3; c++)
             v[c] = add_vertex(&f, p[c][0], p[c][1], p[c][2], s * cr[0],
@@ -669,9 +669,9 @@ static test_mesh make_icosphere(double rho, int levels)
 {
     test_mesh t = {0};
     const double g = (1.0 + sqrt(5.0)) / 2.0;
-    const double base[12][3] = {{-1, g, 0}, {1, g, 0},  {-1, -g, 0}, {1, -g, 0},
-                                {0, -1, g}, {0, 1, g},  {0, -1, -g}, {0, 1, -g},
-                                {g, 0, -1}, {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
+    const double base[12][3] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
+                                {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
+                                {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
     static const uint32_t faces[20][3] = {
         {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
         {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
@@ -792,10 +792,10 @@ static void test_weld_keeps_smooth_meshes(void **state)
         }
         for (int c = 0; c < 3; c++) {
             uint32_t v = shared.indices[f + (uint32_t)c];
-            idx[c] = closes && v >= 1 && v < 1 + (nv - 1) * nu &&
-                             (v - 1) % nu == 0
-                         ? copy0 + (v - 1) / nu
-                         : v;
+            idx[c] =
+                closes && v >= 1 && v < 1 + (nv - 1) * nu && (v - 1) % nu == 0
+                    ? copy0 + (v - 1) / nu
+                    : v;
         }
         add_triangle(&seam, idx[0], idx[1], idx[2]);
     }

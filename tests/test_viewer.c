@@ -33,11 +33,13 @@ static const char k_scene[] =
     "  {\"type\": \"plane\", \"size\": [6, 6]},\n"
     "  {\"type\": \"sphere\", \"radius\": 0.4, \"segments\": 48,\n"
     "   \"transform\": {\"translate\": [-0.5, 0.4, 0]}},\n"
-    "  {\"type\": \"torus\", \"major\": 0.35, \"minor\": 0.12, \"segments\": 48,\n"
+    "  {\"type\": \"torus\", \"major\": 0.35, \"minor\": 0.12, \"segments\": "
+    "48,\n"
     "   \"albedo\": [0.8, 0.5, 0.3],\n"
     "   \"transform\": {\"translate\": [0.5, 0.12, 0.2]}},\n"
     "  {\"type\": \"box\", \"size\": [0.4, 0.6, 0.4],\n"
-    "   \"transform\": {\"translate\": [0.1, 0.3, -0.6], \"rotate_deg\": [0, 30, 0]}}]}\n";
+    "   \"transform\": {\"translate\": [0.1, 0.3, -0.6], \"rotate_deg\": [0, "
+    "30, 0]}}]}\n";
 
 static int run(const char *cmd)
 {
@@ -107,9 +109,8 @@ static double max_diff(const char *a_path, const char *b_path)
 }
 
 /* view -> screenshot + state; render of the state -> the same picture. */
-static void round_trip(const char *tag, const char *method,
-                       const char *display, const char *extra,
-                       const char *render_file)
+static void round_trip(const char *tag, const char *method, const char *display,
+                       const char *extra, const char *render_file)
 {
     char cmd[2048], shot[512], state[512], out[512], rendered[600];
     snprintf(shot, sizeof shot, "%s/%s-view.png", g_dir, tag);
@@ -172,8 +173,7 @@ static void test_view_state_restart(void **state)
 static void test_view_knob_round_trip(void **state)
 {
     (void)state;
-    round_trip("knob", "hbao:dirs=8,blur=0", "ao", "--animate knob",
-               "ao.png");
+    round_trip("knob", "hbao:dirs=8,blur=0", "ao", "--animate knob", "ao.png");
 }
 
 /* Per-vertex curvature (source=mesh): smoothed at a fraction of R, so an
@@ -190,7 +190,8 @@ static void test_view_mesh_source_round_trip(void **state)
  * gives the saved picture. */
 static const char k_session[] =
     "set -e\n"
-    "\"$1\" view --scene \"$2\" --size 640x360 --method curv --save \"$3/xd\" &\n"
+    "\"$1\" view --scene \"$2\" --size 640x360 --method curv --save \"$3/xd\" "
+    "&\n"
     "pid=$!\n"
     "w=\n"
     "for i in $(seq 1 150); do\n"

@@ -250,7 +250,8 @@ typedef struct cao_desc {
 typedef struct cao_frame {
     /* formats accepted: THE FRAME'S TEXTURES at the top of this file */
     uint32_t depth_texture; /* GL_R32F linear view depth, > 0; 0 = background */
-    uint32_t normal_texture; /* view-space unit normals in .xyz, RGB(A)16F/32F */
+    uint32_t
+        normal_texture; /* view-space unit normals in .xyz, RGB(A)16F/32F */
     uint32_t curvature_texture; /* GL_RG32F kappa1, kappa2 (source=texture) */
     uint32_t zbuffer_texture;   /* optional: the G-buffer's depth buffer
                                    (GL_DEPTH_COMPONENT*, cleared to 1). With

@@ -373,8 +373,9 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n)
        denormal or 0 for the shaders, above it overflows R^2 terms. */
     const cao_knob_info *th = &k_knobs[CAO_KNOB_T_H].info;
     if (!(d->radius >= th->min && d->radius <= th->max)) {
-        snprintf(why, n, "desc.radius: expected a finite number in [%g, %g], "
-                         "got %g",
+        snprintf(why, n,
+                 "desc.radius: expected a finite number in [%g, %g], "
+                 "got %g",
                  th->min, th->max, (double)d->radius);
         return false;
     }

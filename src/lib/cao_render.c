@@ -160,7 +160,9 @@ static const role_def k_roles[] = {
                       {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24,
                        GL_DEPTH_COMPONENT32, GL_DEPTH_COMPONENT32F,
                        GL_DEPTH24_STENCIL8, GL_DEPTH32F_STENCIL8}},
-    [ROLE_OUTPUT] = {"output_texture", "GL_R16F or GL_R32F", {GL_R16F, GL_R32F}},
+    [ROLE_OUTPUT] = {"output_texture",
+                     "GL_R16F or GL_R32F",
+                     {GL_R16F, GL_R32F}},
 };
 
 /* A few names for messages; others are printed in hex. */
@@ -246,8 +248,7 @@ static cao_result check_texture(cao_context *ctx, GLuint tex, tex_role role,
     if (was_checked(ctx, tex, role))
         return CAO_OK;
     if (!glIsTexture(tex))
-        return cao__refuse(ctx, "frame.%s: %u is not a texture", r->field,
-                           tex);
+        return cao__refuse(ctx, "frame.%s: %u is not a texture", r->field, tex);
     char buf[16];
     GLint target = 0;
     glGetTextureParameteriv(tex, GL_TEXTURE_TARGET, &target);
@@ -308,9 +309,8 @@ static cao_result validate_frame(cao_context *ctx, const cao_frame *f)
         check_not_written(ctx, f, f->curvature_texture, "curvature_texture") ||
         check_not_written(ctx, f, f->zbuffer_texture, "zbuffer_texture"))
         return CAO_ERROR_INVALID_ARGUMENT;
-    if (f->output_texture &&
-        (f->output_texture == ctx->temp_tex[0] ||
-         f->output_texture == ctx->temp_tex[1]))
+    if (f->output_texture && (f->output_texture == ctx->temp_tex[0] ||
+                              f->output_texture == ctx->temp_tex[1]))
         return cao__refuse(ctx,
                            "frame.output_texture: texture %u is the "
                            "library's scratch target (a feedback loop)",

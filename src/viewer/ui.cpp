@@ -29,8 +29,14 @@ void ui_shutdown(void)
     ImGui::DestroyContext();
 }
 
-bool ui_wants_mouse(void) { return ImGui::GetIO().WantCaptureMouse; }
-bool ui_wants_keyboard(void) { return ImGui::GetIO().WantCaptureKeyboard; }
+bool ui_wants_mouse(void)
+{
+    return ImGui::GetIO().WantCaptureMouse;
+}
+bool ui_wants_keyboard(void)
+{
+    return ImGui::GetIO().WantCaptureKeyboard;
+}
 
 static bool set_knob(ui_model *m, cao_knob k, const char *text)
 {
@@ -133,8 +139,8 @@ unsigned ui_frame(ui_model *m)
         }
         ImGui::EndCombo();
     }
-    if (ImGui::SliderFloat("R", &m->radius, m->radius_lo, m->radius_hi,
-                           "%.4f", ImGuiSliderFlags_Logarithmic))
+    if (ImGui::SliderFloat("R", &m->radius, m->radius_lo, m->radius_hi, "%.4f",
+                           ImGuiSliderFlags_Logarithmic))
         changed |= UI_CHANGED_RADIUS;
     cur = cao_method_info_of(m->desc.method);
     for (int k = 0; cur && k < CAO_KNOB_COUNT_; k++)
@@ -154,8 +160,8 @@ unsigned ui_frame(ui_model *m)
     }
     ImGui::Separator();
     ImGui::Text("AO pass %.2f ms (median, last 30)", m->ao_ms);
-    ImGui::Text("%.1f fps   AO runs %d   G-buffer draws %d", m->fps,
-                m->ao_runs, m->gbuf_runs);
+    ImGui::Text("%.1f fps   AO runs %d   G-buffer draws %d", m->fps, m->ao_runs,
+                m->gbuf_runs);
     if (ImGui::Button("save (F12 / S)"))
         changed |= UI_SAVE;
     if (m->message && m->message[0])

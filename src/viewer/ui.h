@@ -18,14 +18,14 @@ enum { UI_DISPLAY_SHADED = 0, UI_DISPLAY_AO = 1 };
 
 /* What the panel shows and edits. */
 typedef struct ui_model {
-    cao_desc desc;   /* method and knobs as stored (0 = default) */
-    float radius;    /* AO radius R, world units */
+    cao_desc desc; /* method and knobs as stored (0 = default) */
+    float radius;  /* AO radius R, world units */
     float radius_lo, radius_hi;
-    int display;     /* UI_DISPLAY_* */
-    double ao_ms;    /* median AO pass, ms (glFinish timing) */
+    int display;  /* UI_DISPLAY_* */
+    double ao_ms; /* median AO pass, ms (glFinish timing) */
     double fps;
-    int ao_runs;     /* AO passes run so far */
-    int gbuf_runs;   /* G-buffer redraws so far */
+    int ao_runs;         /* AO passes run so far */
+    int gbuf_runs;       /* G-buffer redraws so far */
     const char *message; /* last status line ("" none) */
 } ui_model;
 

@@ -49,11 +49,13 @@ static const char k_usage[] =
     "                      file with the camera and \"ao.method\"); same as\n"
     "                      --scene\n"
     "  --size WxH          picture size (default 960x540)\n"
-    "  --method SPEC       AO method (default: the scene's \"ao.method\", else\n"
+    "  --method SPEC       AO method (default: the scene's \"ao.method\", "
+    "else\n"
     "                      curv); as `curvao render --help` lists\n"
     "  --display MODE      shaded (default: Lambert x AO, as render's\n"
     "                      shaded.png) or ao (AO only, as render's ao.png)\n"
-    "  --save PREFIX       where F12 / S saves: PREFIX-N.png and PREFIX-N.json\n"
+    "  --save PREFIX       where F12 / S saves: PREFIX-N.png and "
+    "PREFIX-N.json\n"
     "                      (default curvao-view)\n"
     "\n"
     "mouse: left drag orbits around the camera target, right or middle drag\n"
@@ -75,7 +77,12 @@ static const char k_usage[] =
     "                      or orbit (turns the camera: the G-buffer too);\n"
     "                      prints fps and AO-pass ms at exit\n";
 
-typedef enum view_anim { ANIM_NONE, ANIM_KNOB, ANIM_STILL, ANIM_ORBIT } view_anim;
+typedef enum view_anim {
+    ANIM_NONE,
+    ANIM_KNOB,
+    ANIM_STILL,
+    ANIM_ORBIT
+} view_anim;
 
 typedef struct view_opts {
     const char *scene, *method, *save_prefix, *screenshot, *save_state,
@@ -102,7 +109,7 @@ typedef struct viewer {
     pipe_view v;
     bool have_view;
     float view_radius; /* R the per-vertex curvature was smoothed at */
-    cao_context *ao; /* one of cache[] */
+    cao_context *ao;   /* one of cache[] */
     ao_slot cache[VIEW_AO_CACHE];
     unsigned long tick;
     int ao_cache_hits;
@@ -332,8 +339,8 @@ static bool make_view(viewer *vw, char *err, size_t n)
         pipe_view_destroy(&vw->v);
     vw->have_view = false;
     vw->s.ao_radius = vw->ui.radius;
-    float smooth = mesh ? (vw->method.smooth >= 0 ? vw->method.smooth : 0.25f)
-                        : -1.0f;
+    float smooth =
+        mesh ? (vw->method.smooth >= 0 ? vw->method.smooth : 0.25f) : -1.0f;
     if (!pipe_view_create(&vw->s, vw->o.width, vw->o.height, true, smooth,
                           &vw->v, err, n))
         return false;
@@ -480,8 +487,7 @@ static char *read_text(const char *path)
 /* The scene file with the current camera, R and method: same schema, so
  * `curvao render --scene FILE` reproduces the picture. Relative mesh paths
  * become absolute (the state may be saved elsewhere). */
-static bool save_state(const viewer *vw, const char *path, char *err,
-                       size_t n)
+static bool save_state(const viewer *vw, const char *path, char *err, size_t n)
 {
     char *text = read_text(vw->o.scene);
     cJSON *root = text ? cJSON_Parse(text) : NULL;
@@ -598,8 +604,8 @@ static void save_numbered(viewer *vw)
              vw->save_count);
     if (save_picture(vw, png, err, sizeof err) &&
         save_state(vw, json, err, sizeof err))
-        snprintf(vw->message, sizeof vw->message, "saved %.240s and %.240s", png,
-                 json);
+        snprintf(vw->message, sizeof vw->message, "saved %.240s and %.240s",
+                 png, json);
     else
         snprintf(vw->message, sizeof vw->message, "save failed: %.400s", err);
     fprintf(stderr, "curvao view: %s\n", vw->message);
@@ -643,7 +649,8 @@ static int parse_args(int argc, char **argv, view_opts *o)
         case 'h': fputs(k_usage, stdout); return -1;
         case 'z':
             if (!util_parse_size(optarg, &o->width, &o->height)) {
-                fprintf(stderr, "curvao view: --size: expected WxH, got \"%s\"\n",
+                fprintf(stderr,
+                        "curvao view: --size: expected WxH, got \"%s\"\n",
                         optarg);
                 return VIEW_USAGE;
             }
@@ -683,7 +690,8 @@ static int parse_args(int argc, char **argv, view_opts *o)
                 o->anim = ANIM_ORBIT;
             else {
                 fprintf(stderr,
-                        "curvao view: --animate: expected knob, still or orbit, got "
+                        "curvao view: --animate: expected knob, still or "
+                        "orbit, got "
                         "\"%s\"\n",
                         optarg);
                 return VIEW_USAGE;
@@ -716,9 +724,9 @@ static bool gl_setup(viewer *vw, char *err, size_t n)
         snprintf(err, n, "OpenGL function glBlitNamedFramebuffer is missing");
         return false;
     }
-    vw->shade_prog = glh_program(gpu_shader_find, "fullscreen.vert",
-                                 "shade.frag", "#define CAO_SHADE_AO 1\n", err,
-                                 n);
+    vw->shade_prog =
+        glh_program(gpu_shader_find, "fullscreen.vert", "shade.frag",
+                    "#define CAO_SHADE_AO 1\n", err, n);
     vw->aoview_prog = vw->shade_prog
                           ? glh_program(gpu_shader_find, "fullscreen.vert",
                                         "view_ao.frag", NULL, err, n)
@@ -781,9 +789,9 @@ static void print_anim_report(const viewer *vw)
            : vw->o.anim == ANIM_STILL ? "still"
            : vw->o.anim == ANIM_ORBIT ? "orbit"
                                       : "session",
-           vw->o.width, vw->o.height, vw->anim_frames, dt,
-           vw->anim_frames / dt, vw->ui.ao_ms, vw->ao_n, vw->ui.ao_runs,
-           vw->ui.gbuf_runs, vw->ao_cache_hits);
+           vw->o.width, vw->o.height, vw->anim_frames, dt, vw->anim_frames / dt,
+           vw->ui.ao_ms, vw->ao_n, vw->ui.ao_runs, vw->ui.gbuf_runs,
+           vw->ao_cache_hits);
 }
 
 static int run(viewer *vw)
@@ -798,8 +806,8 @@ static int run(viewer *vw)
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
-    vw->win = glfwCreateWindow(vw->o.width, vw->o.height, "curvao view", NULL,
-                               NULL);
+    vw->win =
+        glfwCreateWindow(vw->o.width, vw->o.height, "curvao view", NULL, NULL);
     if (!vw->win) {
         fprintf(stderr, "curvao view: cannot open a GL 4.5 core window\n");
         glfwTerminate();
@@ -852,8 +860,8 @@ static int run(viewer *vw)
             vw->pic_dirty = true;
         handle_mouse(vw);
         bool busy = ch || vw->gbuf_dirty || vw->ao_dirty || vw->pic_dirty ||
-                    vw->button != -1 || vw->want_save ||
-                    ui_wants_mouse() || ui_wants_keyboard();
+                    vw->button != -1 || vw->want_save || ui_wants_mouse() ||
+                    ui_wants_keyboard();
         vw->idle_frames = busy ? 0 : vw->idle_frames + 1;
         redraw(vw);
         if ((ch & UI_SAVE) || vw->want_save) {
@@ -864,9 +872,8 @@ static int run(viewer *vw)
         glfwGetFramebufferSize(vw->win, &fw, &fh);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, fw, fh);
-        vw->blit(vw->pic_fbo, 0, 0, 0, vw->o.width,
-                               vw->o.height, 0, 0, fw, fh,
-                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        vw->blit(vw->pic_fbo, 0, 0, 0, vw->o.width, vw->o.height, 0, 0, fw, fh,
+                 GL_COLOR_BUFFER_BIT, GL_NEAREST);
         ui_draw();
         if (vw->o.window_shot && vw->o.frames && frame == vw->o.frames - 1)
             ok = save_window(vw->o.window_shot, fw, fh, err, sizeof err);
@@ -916,7 +923,7 @@ int viewer_main(int argc, char **argv)
         free(vw);
         return VIEW_USAGE;
     }
-    const char *spec = vw->o.method ? vw->o.method
+    const char *spec = vw->o.method         ? vw->o.method
                        : vw->s.ao_method[0] ? vw->s.ao_method
                                             : "curv";
     char err[512];

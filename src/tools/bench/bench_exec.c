@@ -67,8 +67,8 @@ static bool write_report(const bench_run *run, const char *name,
 static bool write_json_final(const bench_run *run, const char *path, char *err,
                              size_t errlen)
 {
-    const bench_env *e = (const bench_env *)((const char *)run -
-                                             offsetof(bench_env, run));
+    const bench_env *e =
+        (const bench_env *)((const char *)run - offsetof(bench_env, run));
     bench_run shown = *run;
     snprintf(shown.dir, sizeof shown.dir, "%s", e->final_dir);
     return bench_write_json(&shown, path, err, errlen);
@@ -158,12 +158,13 @@ static bool path_under(const char *path, const char *dir, const char **rest)
 
 /* The run directory (and the images directory when it lies elsewhere)
  * become temporaries that bench_execute renames into place at the end. */
-static bool begin_outputs(bench_env *e, outdir *od, outdir *oi, bool *own_images,
-                          char *err, size_t errlen)
+static bool begin_outputs(bench_env *e, outdir *od, outdir *oi,
+                          bool *own_images, char *err, size_t errlen)
 {
     /* Room for ".tmp.<pid>" and "/images" after the names given. */
     const bench_opts *o = e->o;
-    size_t out_max = sizeof e->run.dir - 33, img_max = sizeof e->images_dir - 33;
+    size_t out_max = sizeof e->run.dir - 33,
+           img_max = sizeof e->images_dir - 33;
     if (o->out_dir && strlen(o->out_dir) > out_max) {
         util_set_error(err, errlen, "--out: path too long (at most %zu bytes)",
                        out_max);
@@ -192,8 +193,8 @@ static bool begin_outputs(bench_env *e, outdir *od, outdir *oi, bool *own_images
         if (ok)
             snprintf(e->images_dir, sizeof e->images_dir, "%s", oi->tmp);
     } else if (ok) {
-        int len = snprintf(e->images_dir, sizeof e->images_dir, "%s%s",
-                           od->tmp, rest);
+        int len = snprintf(e->images_dir, sizeof e->images_dir, "%s%s", od->tmp,
+                           rest);
         ok = len > 0 && (size_t)len < sizeof e->images_dir &&
              util_make_dirs(e->images_dir, err, errlen);
     }

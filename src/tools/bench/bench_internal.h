@@ -21,8 +21,8 @@ typedef struct bench_env {
     char images_dir[1024]; /* o->images_dir, or OUT/images: while running,
                               the temporary one (outdir.h) */
     char final_dir[512], final_images[1024]; /* where they end up */
-    int failures; /* scenes that failed to load or render */
-    GLuint targets[2][2];  /* [size slot][alternate] */
+    int failures;         /* scenes that failed to load or render */
+    GLuint targets[2][2]; /* [size slot][alternate] */
 } bench_env;
 
 void bench_log(const char *fmt, ...) __attribute__((format(printf, 1, 2)));

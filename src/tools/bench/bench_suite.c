@@ -83,7 +83,8 @@ void bench_run_stiff(bench_env *e)
 
 /* The full Stanford dragon (871k triangles) is timed for the precompute
  * alone: rendering it in every timing loop would only slow the run. */
-#define BENCH_FULL_DRAGON_SCENE "bench/scenes/dragon_full.json" /* source tree */
+#define BENCH_FULL_DRAGON_SCENE                                                \
+    "bench/scenes/dragon_full.json" /* source tree */
 
 static double time_vcurv(const scene *s, float smooth, float *k)
 {

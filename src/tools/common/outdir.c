@@ -299,8 +299,8 @@ bool outdir_commit(outdir *d, char *err, size_t errlen)
         }
         e = errno;
     }
-    util_set_error(err, errlen, "%s: cannot rename %s into place: %s",
-                   d->final, d->tmp, strerror(e));
+    util_set_error(err, errlen, "%s: cannot rename %s into place: %s", d->final,
+                   d->tmp, strerror(e));
     return false;
 }
 

@@ -141,8 +141,10 @@ void util_escape_controls(char *msg, size_t cap)
             out[o++] = (char)*p;
             continue;
         }
-        const char *e = *p == '\n' ? "\\n" : *p == '\t' ? "\\t"
-                      : *p == '\r' ? "\\r" : NULL;
+        const char *e = *p == '\n'   ? "\\n"
+                        : *p == '\t' ? "\\t"
+                        : *p == '\r' ? "\\r"
+                                     : NULL;
         if (e)
             o += (size_t)snprintf(out + o, sizeof out - o, "%s", e);
         else

@@ -110,8 +110,8 @@ bool ref_write_dir(const ref_image *img, const char *dir, char *err, size_t n)
 
 static uint64_t plane_checksum(const ref_image *img, int k)
 {
-    size_t count = (size_t)img->width * (size_t)img->height *
-                   (size_t)plane_channels(k);
+    size_t count =
+        (size_t)img->width * (size_t)img->height * (size_t)plane_channels(k);
     const float *px = *image_plane((ref_image *)img, k);
     return util_fnv1a(UTIL_FNV1A_BASIS, px, count * sizeof(float));
 }
@@ -130,8 +130,9 @@ static bool write_meta(const ref_image *img, const char *dir, char *err,
         util_set_error(err, n, "%s: cannot write: %s", path, strerror(errno));
         return false;
     }
-    fprintf(f, "{\"version\": %u, \"width\": %d, \"height\": %d, "
-               "\"fnv1a\": {",
+    fprintf(f,
+            "{\"version\": %u, \"width\": %d, \"height\": %d, "
+            "\"fnv1a\": {",
             REF_CACHE_VERSION, img->width, img->height);
     for (int k = 0; k < 4; k++)
         fprintf(f, "%s\"%s\": \"%016llx\"", k ? ", " : "", ref_plane_keys[k],
@@ -171,7 +172,8 @@ static bool check_meta(const ref_image *img, const char *dir, char *why,
         util_set_error(why, n, "%s unreadable or of another size",
                        REF_ENTRY_META);
     for (int k = 0; ok && k < 4; k++) {
-        const cJSON *v = cJSON_GetObjectItemCaseSensitive(sums, ref_plane_keys[k]);
+        const cJSON *v =
+            cJSON_GetObjectItemCaseSensitive(sums, ref_plane_keys[k]);
         char want[17];
         snprintf(want, sizeof want, "%016llx",
                  (unsigned long long)plane_checksum(img, k));

@@ -94,8 +94,7 @@ static bool check_imported(const struct aiScene *sc, bool raw, char *why,
 {
     for (unsigned m = 0; m < sc->mNumMeshes; m++) {
         const struct aiMesh *am = sc->mMeshes[m];
-        if (!am ||
-            (!raw && !(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)))
+        if (!am || (!raw && !(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)))
             continue;
         if (am->mNumVertices && !am->mVertices) {
             snprintf(why, whylen, "mesh %u has no positions", m);
@@ -118,10 +117,11 @@ static bool check_imported(const struct aiScene *sc, bool raw, char *why,
             const struct aiFace *face = &am->mFaces[f];
             for (unsigned k = 0; k < face->mNumIndices; k++)
                 if (face->mIndices[k] >= am->mNumVertices) {
-                    snprintf(why, whylen,
-                             "mesh %u, face %u: index %u out of range (expected "
-                             "< %u vertices)",
-                             m, f, face->mIndices[k], am->mNumVertices);
+                    snprintf(
+                        why, whylen,
+                        "mesh %u, face %u: index %u out of range (expected "
+                        "< %u vertices)",
+                        m, f, face->mIndices[k], am->mNumVertices);
                     return false;
                 }
         }

@@ -44,8 +44,8 @@ static bool parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam)
                    &cam->fov_y_deg) ||
         !sj_number(c, o, "near", "camera", false, 0.05, 0, SCENE_MAX_COORD,
                    true, &cam->near_z) ||
-        !sj_number(c, o, "far", "camera", false, 100, 0, SCENE_MAX_COORD,
-                   true, &cam->far_z))
+        !sj_number(c, o, "far", "camera", false, 100, 0, SCENE_MAX_COORD, true,
+                   &cam->far_z))
         return false;
     if (!(cam->fov_y_deg > 0 && cam->fov_y_deg < 180))
         return sj_fail(c, "camera.fov_y_deg",
@@ -88,8 +88,9 @@ static bool parse_ao(const sj_ctx *c, const cJSON *root, float *radius,
         !sj_string(c, o, "method", "ao", false, &m))
         return false;
     if (m && strlen(m) >= method_len)
-        return sj_fail(c, "ao.method", "expected a method spec of at most %zu "
-                                       "characters",
+        return sj_fail(c, "ao.method",
+                       "expected a method spec of at most %zu "
+                       "characters",
                        method_len - 1);
     if (m)
         snprintf(method, method_len, "%s", m);
@@ -200,9 +201,8 @@ static bool build_plane(const object_ctx *o)
 {
     static const char *const k[] = {"size", NULL};
     float size[2];
-    if (!shape_keys(o, k) ||
-        !sj_vec(o->c, o->obj, "size", o->path, true, 2, NULL, 0,
-                SCENE_MAX_COORD, size))
+    if (!shape_keys(o, k) || !sj_vec(o->c, o->obj, "size", o->path, true, 2,
+                                     NULL, 0, SCENE_MAX_COORD, size))
         return false;
     if (!(size[0] > 0 && size[1] > 0))
         return sj_fail(o->c, o->path, "size: expected positive numbers");
@@ -214,9 +214,8 @@ static bool build_box(const object_ctx *o)
 {
     static const char *const k[] = {"size", NULL};
     float size[3];
-    if (!shape_keys(o, k) ||
-        !sj_vec(o->c, o->obj, "size", o->path, true, 3, NULL, 0,
-                SCENE_MAX_COORD, size))
+    if (!shape_keys(o, k) || !sj_vec(o->c, o->obj, "size", o->path, true, 3,
+                                     NULL, 0, SCENE_MAX_COORD, size))
         return false;
     if (!(size[0] > 0 && size[1] > 0 && size[2] > 0))
         return sj_fail(o->c, o->path, "size: expected positive numbers");
@@ -231,8 +230,8 @@ static bool build_sphere(const object_ctx *o)
     int seg;
     bool inside;
     if (!shape_keys(o, k) ||
-        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, SCENE_MAX_COORD, true,
-                   &r) ||
+        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, SCENE_MAX_COORD,
+                   true, &r) ||
         !sj_int(o->c, o->obj, "segments", o->path, DEFAULT_SEGMENTS, 4, 4096,
                 &seg) ||
         !sj_bool(o->c, o->obj, "inside", o->path, false, &inside))
@@ -249,10 +248,10 @@ static bool build_cylinder(const object_ctx *o)
     int seg;
     bool inside;
     if (!shape_keys(o, k) ||
-        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, SCENE_MAX_COORD, true,
-                   &r) ||
-        !sj_number(o->c, o->obj, "height", o->path, true, 0, 0, SCENE_MAX_COORD, true,
-                   &h) ||
+        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, SCENE_MAX_COORD,
+                   true, &r) ||
+        !sj_number(o->c, o->obj, "height", o->path, true, 0, 0, SCENE_MAX_COORD,
+                   true, &h) ||
         !sj_int(o->c, o->obj, "segments", o->path, DEFAULT_SEGMENTS, 3, 4096,
                 &seg) ||
         !sj_bool(o->c, o->obj, "inside", o->path, false, &inside))
@@ -274,10 +273,10 @@ static bool build_torus(const object_ctx *o)
     float major, minor;
     int seg;
     if (!shape_keys(o, k) ||
-        !sj_number(o->c, o->obj, "major", o->path, true, 0, 0, SCENE_MAX_COORD, true,
-                   &major) ||
-        !sj_number(o->c, o->obj, "minor", o->path, true, 0, 0, SCENE_MAX_COORD, true,
-                   &minor) ||
+        !sj_number(o->c, o->obj, "major", o->path, true, 0, 0, SCENE_MAX_COORD,
+                   true, &major) ||
+        !sj_number(o->c, o->obj, "minor", o->path, true, 0, 0, SCENE_MAX_COORD,
+                   true, &minor) ||
         !sj_int(o->c, o->obj, "segments", o->path, DEFAULT_SEGMENTS, 3, 4096,
                 &seg))
         return false;
@@ -293,10 +292,10 @@ static bool build_bowl(const object_ctx *o)
     float r, d;
     int seg;
     if (!shape_keys(o, k) ||
-        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, SCENE_MAX_COORD, true,
-                   &r) ||
-        !sj_number(o->c, o->obj, "depth", o->path, true, 0, 0, SCENE_MAX_COORD, true,
-                   &d) ||
+        !sj_number(o->c, o->obj, "radius", o->path, true, 0, 0, SCENE_MAX_COORD,
+                   true, &r) ||
+        !sj_number(o->c, o->obj, "depth", o->path, true, 0, 0, SCENE_MAX_COORD,
+                   true, &d) ||
         !sj_int(o->c, o->obj, "segments", o->path, DEFAULT_SEGMENTS, 4, 4096,
                 &seg))
         return false;
@@ -332,8 +331,7 @@ static bool build_mesh(const object_ctx *o)
         !sj_string(o->c, o->obj, "path", o->path, false, &path) ||
         !sj_string(o->c, o->obj, "asset", o->path, false, &asset) ||
         !sj_number(o->c, o->obj, "fit", o->path, false, 0, 0, SCENE_MAX_COORD,
-                   false,
-                   &fit))
+                   false, &fit))
         return false;
     if (!path == !asset)
         return sj_fail(o->c, o->path, "expected exactly one of path, asset");
@@ -487,10 +485,10 @@ bool scene_load_string(const char *name, const char *json, scene *out,
     char dir_buf[1024];
     snprintf(dir_buf, sizeof dir_buf, "%s", name);
     const char *dir = dirname(dir_buf);
-    bool ok = cJSON_IsObject(root)
-                  ? sj_check_tree(&c, root, "") &&
-                        sj_only_keys(&c, root, "", keys)
-                  : sj_fail(&c, "(root)", "expected an object");
+    bool ok =
+        cJSON_IsObject(root)
+            ? sj_check_tree(&c, root, "") && sj_only_keys(&c, root, "", keys)
+            : sj_fail(&c, "(root)", "expected an object");
     ok = ok && parse_camera(&c, root, &out->camera) &&
          parse_ao(&c, root, &out->ao_radius, out->ao_method,
                   sizeof out->ao_method) &&

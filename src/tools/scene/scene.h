@@ -62,7 +62,7 @@ typedef struct scene_mesh {
 typedef struct scene {
     char path[1024];
     scene_camera camera;
-    float ao_radius; /* R, world units */
+    float ao_radius;     /* R, world units */
     char ao_method[160]; /* "ao.method": the method spec to render with when
                             none is given ("" if absent; saved by `view`) */
     scene_mesh mesh;

@@ -117,8 +117,7 @@ bool sj_number(const sj_ctx *c, const cJSON *obj, const char *key,
        rounded into range (1e-46 would become 0, 1e39 inf). */
     float f = (float)x;
     bool as_float = isfinite(f) && (x == 0 || fpclassify(f) == FP_NORMAL);
-    if (!isfinite(x) || !as_float || f < lo || f > hi ||
-        (open_lo && f == lo)) {
+    if (!isfinite(x) || !as_float || f < lo || f > hi || (open_lo && f == lo)) {
         const char *why = isfinite(x) && !as_float
                               ? " (not representable as a 32-bit float)"
                               : "";
@@ -170,8 +169,8 @@ bool sj_bool(const sj_ctx *c, const cJSON *obj, const char *key,
 }
 
 bool sj_vec(const sj_ctx *c, const cJSON *obj, const char *key,
-            const char *path, bool required, int n, const float *def,
-            double lo, double hi, float *out)
+            const char *path, bool required, int n, const float *def, double lo,
+            double hi, float *out)
 {
     char p[256];
     sj_join_path(p, sizeof p, path, key);

@@ -36,8 +36,8 @@ bool sj_bool(const sj_ctx *c, const cJSON *obj, const char *key,
 /* n numbers, each in [lo, hi] as the float stored (non-zero values that
  * underflow a float are refused too). */
 bool sj_vec(const sj_ctx *c, const cJSON *obj, const char *key,
-            const char *path, bool required, int n, const float *def,
-            double lo, double hi, float *out);
+            const char *path, bool required, int n, const float *def, double lo,
+            double hi, float *out);
 /* Fails on a key that appears twice in any object of the tree under node
  * (naming its JSON path). */
 bool sj_check_tree(const sj_ctx *c, const cJSON *node, const char *path);
