@@ -25,18 +25,21 @@ if [ "$given" = 0 ]; then
 fi
 "${CURVAO_BUILD_DIR:-$root/build}/curvao" bench --id "$id" --out "$out" --images images "${scenes[@]}" "$@"
 
-# The table README shows is the one this run produced.
-if [ -f "$out/results.md" ] && grep -q '<!-- bench:begin -->' README.md; then
+# The summary table README shows is the one this run produced; the full
+# tables stay in the run's results.md.
+if [ -f "$out/summary.md" ] && grep -q '<!-- bench:begin -->' README.md; then
   tmp=$(mktemp README.md.XXXXXX)
-  awk -v table="$out/results.md" '
+  awk -v table="$out/summary.md" -v full="$out/results.md" '
     /<!-- bench:begin -->/ {
       print
-      # The table'"'"'s headings sit under README'"'"'s "## Results".
-      while ((getline line < table) > 0) { if (line ~ /^#/) line = "##" line; print line }
+      while ((getline line < table) > 0) print line
+      print ""
+      print "Full tables of this run (every setting, MAE, bias, p95, edge band, contact capture, sweeps, stiff set): [docs/results.md](docs/results.md); CSV and JSON in `bench/results/<run>/`."
       skip = 1; next
     }
     /<!-- bench:end -->/ { skip = 0 }
     !skip' README.md > "$tmp"
   mv "$tmp" README.md
+  cp "$out/results.md" docs/results.md.tmp && mv docs/results.md.tmp docs/results.md
 fi
 echo "main: results in $out, images in images/"

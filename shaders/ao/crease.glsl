@@ -28,9 +28,6 @@
 //     independent occluders, 1 - prod(1 - o_i), which is exact for
 //     orthogonal walls meeting at a corner (0.75 at c = 0).
 
-#ifndef CAO_MERGE_N
-#define CAO_MERGE_N 4
-#endif
 // S(u) of the wedge form: the area-like term of a disk segment, pi at -1.
 float cao_segment(float u)
 {
@@ -126,39 +123,52 @@ float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
     return 0.25 * sin_h * sin_h;
 }
 
+// One tap: what the terms need of it, read once and shared (the curvature
+// fit's four taps are the crease term's near taps).
+struct cao_tap {
+    bool valid;  // geometry, inside the image
+    float depth; // linear depth
+    vec3 pos;    // view position
+    vec3 n;      // unit normal
+};
+
+cao_tap cao_read_tap(ivec2 q)
+{
+    float dq = cao_depth(q); // 0 outside the image
+    if (cao_is_background(dq))
+        return cao_tap(false, 0.0, vec3(0.0), vec3(0.0, 0.0, 1.0));
+    return cao_tap(true, dq, cao_view_pos_at(q, dq), cao_normal(q));
+}
+
 // The taps in direction dir: the far one (far_px) is a crease (the same
 // surface turning, cao_wedge_from_tap), a contact or nothing; the near one
-// (the curvature fit's distance, near_px) can only be a contact: an
-// occluder nearer than the far tap's reach, which rays of length R meet
-// first. Returns the occlusion; plane receives the crease's plane (w =
-// -1e30 for contacts, which never merge).
-float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, int near_px,
+// (the curvature fit's tap) can only be a contact: an occluder nearer than
+// the far tap's reach, which rays of length R meet first. Returns the
+// occlusion; plane receives the crease's plane (w = -1e30 for contacts,
+// which never merge).
+float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, cao_tap near,
                      int far_px, out vec4 plane)
 {
     plane = vec4(0.0, 0.0, 0.0, -1e30);
     float contact = 0.0;
     bool bending = false;
-    ivec2 qn = p + dir * near_px;
-    float dn = cao_depth(qn); // 0 outside the image
-    if (!cao_is_background(dn)) {
-        contact = cao_contact_from_tap(pc, nc, cao_view_pos_at(qn, dn));
+    if (near.valid) {
+        contact = cao_contact_from_tap(pc, nc, near.pos);
         // The surface already turns at the near tap, gently (normal within
         // the curvature term's range): a smooth bend, which the curvature
         // term sees; the far tap's turn is the same bend, not a crease.
-        float cn = dot(nc, cao_normal(qn));
+        float cn = dot(nc, near.n);
         bending = cn < CAO_CREASE_BEND_COS && cn >= CAO_CREASE_COS;
     }
-    ivec2 q = p + dir * far_px;
-    float dq = cao_depth(q);
-    if (cao_is_background(dq))
+    cao_tap far = cao_read_tap(p + dir * far_px);
+    if (!far.valid)
         return contact;
-    vec3 pq = cao_view_pos_at(q, dq), nq = cao_normal(q);
-    float occ = bending ? -1.0 : cao_wedge_from_tap(pc, nc, pq, nq);
+    float occ = bending ? -1.0 : cao_wedge_from_tap(pc, nc, far.pos, far.n);
     if (occ >= 0.0) {
-        plane = vec4(nq, dot(nq, pq));
+        plane = vec4(far.n, dot(far.n, far.pos));
         return max(occ, contact);
     }
-    return max(contact, cao_contact_from_tap(pc, nc, pq));
+    return max(contact, cao_contact_from_tap(pc, nc, far.pos));
 }
 
 bool cao_same_plane(vec4 a, vec4 b)
@@ -191,16 +201,17 @@ ivec2 cao_crease_tap_distance(ivec2 p, vec3 pc, vec3 nc)
 // four screen axes, far_px pixels away (per axis).
 // A plane found twice is one crease (its larger occlusion); distinct planes
 // combine as independent occluders.
-float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, int near_px, ivec2 far_px)
+float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, cao_tap near[4],
+                           ivec2 far_px)
 {
     vec4 planes[4] = vec4[4](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
     float occs[4] = float[4](0.0, 0.0, 0.0, 0.0);
     const ivec2 dirs[4] =
         ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
     for (int i = 0; i < 4; ++i)
-        occs[i] = cao_crease_tap(p, dirs[i], pc, nc, near_px,
+        occs[i] = cao_crease_tap(p, dirs[i], pc, nc, near[i],
                                  i < 2 ? far_px.x : far_px.y, planes[i]);
-    for (int i = 1; i < CAO_MERGE_N; ++i) {
+    for (int i = 1; i < 4; ++i) {
         for (int j = 0; j < i; ++j) {
             if (occs[i] > 0.0 && occs[j] > 0.0 &&
                 cao_same_plane(planes[i], planes[j])) {

@@ -58,6 +58,31 @@ float cao_occlusion_quadric(float k1, float k2)
 }
 #endif
 
+// A near tap is on the pixel's own surface, usable by the curvature fit:
+// cao_fit_tap_usable of curvature.glsl on the shared tap.
+bool cao_curv_tap_usable(float dc, vec3 nc, cao_tap t)
+{
+    if (!t.valid || abs(t.depth - dc) > CAO_EDGE_REL_DEPTH * dc)
+        return false;
+#ifdef CAO_CREASE_REJECT
+    return dot(t.n, nc) >= CAO_CREASE_COS;
+#else
+    return true;
+#endif
+}
+
+// One axis of the fit from its two taps: central difference if both are
+// usable, one-sided toward the one that is (cao_axis_difference's rule).
+bool cao_curv_axis(float dc, vec3 pc, vec3 nc, cao_tap hi, cao_tap lo,
+                   out vec3 dp, out vec3 dn)
+{
+    bool ok_hi = cao_curv_tap_usable(dc, nc, hi);
+    bool ok_lo = cao_curv_tap_usable(dc, nc, lo);
+    dp = (ok_hi ? hi.pos : pc) - (ok_lo ? lo.pos : pc);
+    dn = (ok_hi ? hi.n : nc) - (ok_lo ? lo.n : nc);
+    return ok_hi || ok_lo;
+}
+
 void main()
 {
     ivec2 p = ivec2(gl_FragCoord.xy);
@@ -67,15 +92,25 @@ void main()
         return;
     }
     int step = cao_tap_step(d);
-    cao_curv k = cao_curvature_fit(p, d, step);
+    vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
+    // The fit's four taps, read once: the crease and contact term's near
+    // taps are the same pixels.
+    cao_tap near[4];
+    near[0] = cao_read_tap(p + ivec2(step, 0));
+    near[1] = cao_read_tap(p - ivec2(step, 0));
+    near[2] = cao_read_tap(p + ivec2(0, step));
+    near[3] = cao_read_tap(p - ivec2(0, step));
+    vec3 dp0, dn0, dp1, dn1;
+    bool have0 = cao_curv_axis(d, pc, nc, near[0], near[1], dp0, dn0);
+    bool have1 = cao_curv_axis(d, pc, nc, near[2], near[3], dp1, dn1);
+    cao_curv k = cao_curvature_fit_axes(nc, have0, dp0, dn0, have1, dp1, dn1);
 #if CAO_SHAPE == 2
     float occ = cao_occlusion_quadric(k.k1, k.k2);
 #else
     float occ = cao_occlusion_ball(k.k1, k.k2, u_radius);
 #endif
 #if CAO_CREASE == 1 || CAO_CONTACT == 1
-    vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
-    float oc = cao_crease_occlusion(p, pc, nc, step,
+    float oc = cao_crease_occlusion(p, pc, nc, near,
                                     cao_crease_tap_distance(p, pc, nc));
     occ = 1.0 - (1.0 - occ) * (1.0 - oc);
 #endif

@@ -110,6 +110,11 @@ bool bench_write_json(const bench_run *run, const char *path, char *err,
 void bench_print_markdown(const bench_run *run, FILE *f);
 bool bench_write_markdown(const bench_run *run, const char *path, char *err,
                           size_t errlen);
+/* README's summary table (bench_summary.c): per scene, RMSE and AO time as
+ * a multiple of the floor for a few settings. */
+void bench_print_summary(const bench_run *run, FILE *f);
+bool bench_write_summary(const bench_run *run, const char *path, char *err,
+                         size_t errlen);
 
 /* --- Added for the outputs (bench_metrics.c, bench_report.c) --------------
  * bench_add_row zeroes the new row and sets the "< 0 n/a" fields

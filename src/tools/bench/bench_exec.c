@@ -79,6 +79,7 @@ static bool write_reports(bench_env *e)
     bool ok = write_report(&e->run, "results.csv", bench_write_csv);
     ok = write_report(&e->run, "results.json", write_json_final) && ok;
     ok = write_report(&e->run, "results.md", bench_write_markdown) && ok;
+    ok = write_report(&e->run, "summary.md", bench_write_summary) && ok;
     char err[512];
     if (!bench_plot_all(&e->run, e->images_dir, err, sizeof err)) {
         bench_log("bench: plots: %s", err);

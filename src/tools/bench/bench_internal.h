@@ -40,6 +40,8 @@ extern const bench_list bench_sweep_methods;
  * curvature model with its taps at the scale of R. */
 #define BENCH_SHEET_PANELS 7
 extern const bench_list bench_sheet_methods;
+/* The settings of README's summary table (bench_summary.c). */
+extern const bench_list bench_summary_methods;
 /* AO radius factors of the radius sweep. */
 extern const double bench_radius_factors[];
 extern const int bench_radius_factor_count;

@@ -59,6 +59,8 @@ static const char *const k_sweep_methods[] = {"floor",
 static const char *const k_sheet_methods[] = {
     "curv",   "curv-ball", "curv-ball:step=auto", "curv-paper", "hbao",
     "crytek", "gtao"};
+static const char *const k_summary_methods[] = {
+    "curv", "curv-ball:step=auto", "gtao:slices=1,steps=2", "gtao", "hbao"};
 _Static_assert(sizeof k_sheet_methods / sizeof *k_sheet_methods ==
                    BENCH_SHEET_PANELS,
                "BENCH_SHEET_PANELS counts k_sheet_methods");
@@ -102,6 +104,8 @@ const bench_list bench_sweep_methods = {k_sweep_methods,
                                         COUNT(k_sweep_methods)};
 const bench_list bench_sheet_methods = {k_sheet_methods,
                                         COUNT(k_sheet_methods)};
+const bench_list bench_summary_methods = {k_summary_methods,
+                                          COUNT(k_summary_methods)};
 
 const double bench_radius_factors[] = {0.25, 0.5, 1.0, 2.0, 4.0};
 const int bench_radius_factor_count = COUNT(bench_radius_factors);

@@ -1,0 +1,79 @@
+/* bench_summary.c - the one table README leads with: for each scene, the
+ * RMSE against the reference and the AO pass as a multiple of the floor
+ * pass, for a few settings a newcomer compares (bench_summary_methods). The
+ * full tables are results.md, results.csv and results.json. */
+#include "bench_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static const bench_row *find_row(const bench_run *run, const char *scene,
+                                 const char *setting)
+{
+    for (size_t i = 0; i < run->count; i++) {
+        const bench_row *r = &run->rows[i];
+        if (r->kind == BENCH_KIND_MAIN && strcmp(r->scene, scene) == 0 &&
+            strcmp(r->setting, setting) == 0)
+            return r;
+    }
+    return NULL;
+}
+
+static bool scene_listed_before(const bench_run *run, size_t i)
+{
+    for (size_t j = 0; j < i; j++)
+        if (run->rows[j].kind == BENCH_KIND_MAIN &&
+            strcmp(run->rows[j].scene, run->rows[i].scene) == 0)
+            return true;
+    return false;
+}
+
+static void summary_cell(FILE *f, const bench_row *r)
+{
+    if (!r || !r->all.pixels || !isfinite(r->all.rmse)) {
+        fputs(" – |", f);
+        return;
+    }
+    fprintf(f, " %.3f · ×%.1f |", r->all.rmse, r->ratio_to_floor);
+}
+
+void bench_print_summary(const bench_run *run, FILE *f)
+{
+    const bench_list *m = &bench_summary_methods;
+    fprintf(f, "Run %s: RMSE against the ray-traced reference · AO pass time "
+               "as a multiple of the floor pass (same run).\n\n| scene |",
+            run->id);
+    for (int k = 0; k < m->count; k++)
+        fprintf(f, " `%s` |", m->items[k]);
+    fputs("\n|---|", f);
+    for (int k = 0; k < m->count; k++)
+        fputs("---:|", f);
+    fputc('\n', f);
+    for (size_t i = 0; i < run->count; i++) {
+        const bench_row *r = &run->rows[i];
+        if (r->kind != BENCH_KIND_MAIN || scene_listed_before(run, i))
+            continue;
+        fprintf(f, "| %s |", r->scene);
+        for (int k = 0; k < m->count; k++)
+            summary_cell(f, find_row(run, r->scene, m->items[k]));
+        fputc('\n', f);
+    }
+}
+
+bool bench_write_summary(const bench_run *run, const char *path, char *err,
+                         size_t errlen)
+{
+    /* The run's directory is committed whole (outdir.h): a plain write. */
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        snprintf(err, errlen, "%s: cannot write", path);
+        return false;
+    }
+    bench_print_summary(run, f);
+    if (fclose(f) != 0) {
+        snprintf(err, errlen, "%s: write failed", path);
+        return false;
+    }
+    return true;
+}
