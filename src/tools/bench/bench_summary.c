@@ -41,8 +41,9 @@ static void summary_cell(FILE *f, const bench_row *r)
 void bench_print_summary(const bench_run *run, FILE *f)
 {
     const bench_list *m = &bench_summary_methods;
-    fprintf(f, "Run %s: RMSE against the ray-traced reference · AO pass time "
-               "as a multiple of the floor pass (same run).\n\n| scene |",
+    fprintf(f,
+            "Run %s: RMSE against the ray-traced reference · AO pass time "
+            "as a multiple of the floor pass (same run).\n\n| scene |",
             run->id);
     for (int k = 0; k < m->count; k++)
         fprintf(f, " `%s` |", m->items[k]);
