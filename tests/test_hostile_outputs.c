@@ -282,7 +282,13 @@ static void test_bench_defaults_found_from_elsewhere(void **state)
 static int run_bench(const char *args)
 {
     char cmd[8192];
-    snprintf(cmd, sizeof cmd, "cd /tmp && '%s' bench %s >/dev/null 2>&1",
+    /* The bench runs gnuplot; in sanitizer builds the ASan runtime preloaded
+       for this test would put gnuplot's own leaks under LeakSanitizer (as
+       tests/CMakeLists.txt says for the scripted tests), so the child runs
+       without the leak check. */
+    snprintf(cmd, sizeof cmd,
+             "cd /tmp && ASAN_OPTIONS=detect_leaks=0 '%s' bench %s "
+             ">/dev/null 2>&1",
              CURVAO_CLI_PATH, args);
     int status = system(cmd);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
