@@ -1,0 +1,78 @@
+/* scene_camera.c - the scene file's "camera" object: its keys, ranges and
+ * the checks on the derived camera basis; the view and projection matrices.
+ * Internal to the scene component (scene_camera.h). */
+#include "scene_camera.h"
+
+#include <cglm/cglm.h>
+#include <math.h>
+#include <string.h>
+
+bool scene_parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam)
+{
+    static const char *const keys[] = {"eye",  "target", "up", "fov_y_deg",
+                                       "near", "far",    NULL};
+    static const float up[3] = {0, 1, 0};
+    const cJSON *o;
+    if (!sj_object(c, root, "camera", "", true, &o) ||
+        !sj_only_keys(c, o, "camera", keys) ||
+        !sj_vec(c, o, "eye", "camera", true, 3, NULL, -SCENE_MAX_COORD,
+                SCENE_MAX_COORD, cam->eye) ||
+        !sj_vec(c, o, "target", "camera", true, 3, NULL, -SCENE_MAX_COORD,
+                SCENE_MAX_COORD, cam->target) ||
+        !sj_vec(c, o, "up", "camera", false, 3, up, -SCENE_MAX_COORD,
+                SCENE_MAX_COORD, cam->up) ||
+        /* its open interval (0, 180) is checked below */
+        !sj_number(c, o, "fov_y_deg", "camera", false, 45, -1e30, 1e30, false,
+                   &cam->fov_y_deg) ||
+        !sj_number(c, o, "near", "camera", false, 0.05, 0, SCENE_MAX_COORD,
+                   true, &cam->near_z) ||
+        !sj_number(c, o, "far", "camera", false, 100, 0, SCENE_MAX_COORD, true,
+                   &cam->far_z))
+        return false;
+    if (!(cam->fov_y_deg > 0 && cam->fov_y_deg < 180))
+        return sj_fail(c, "camera.fov_y_deg",
+                       "expected a number in (0, 180), got %g",
+                       (double)cam->fov_y_deg);
+    if (cam->near_z >= cam->far_z)
+        return sj_fail(c, "camera.near",
+                       "expected near < far, got near %g >= far %g",
+                       (double)cam->near_z, (double)cam->far_z);
+    /* Derived quantities, on the floats used: the view direction and the
+       camera basis must be finite and non-degenerate. */
+    vec3 fwd, side;
+    glm_vec3_sub(cam->target, cam->eye, fwd);
+    glm_vec3_cross(fwd, cam->up, side);
+    float nf = glm_vec3_norm(fwd), ns = glm_vec3_norm(side);
+    if (!isfinite(nf) || !isfinite(ns) || !(nf > 0) || !(ns > 0))
+        return sj_fail(c, "camera",
+                       "expected eye != target (target - eye finite and "
+                       "non-zero) and up not parallel to the view direction");
+    float view[16];
+    scene_view_matrix(cam, view);
+    for (int k = 0; k < 16; k++)
+        if (!isfinite(view[k]))
+            return sj_fail(c, "camera",
+                           "expected a finite camera basis from eye, target "
+                           "and up");
+    return true;
+}
+
+void scene_view_matrix(const scene_camera *cam, float out[16])
+{
+    vec3 eye, target, up;
+    glm_vec3_copy((float *)cam->eye, eye);
+    glm_vec3_copy((float *)cam->target, target);
+    glm_vec3_copy((float *)cam->up, up);
+    mat4 m; /* cglm wants 16-byte alignment; out need not have it */
+    glm_lookat(eye, target, up, m);
+    memcpy(out, m, sizeof m);
+}
+
+void scene_proj_matrix(const scene_camera *cam, int width, int height,
+                       float out[16])
+{
+    mat4 m;
+    glm_perspective(glm_rad(cam->fov_y_deg), (float)width / (float)height,
+                    cam->near_z, cam->far_z, m);
+    memcpy(out, m, sizeof m);
+}
