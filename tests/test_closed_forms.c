@@ -24,6 +24,7 @@
 
 #include "curvao_math.h"
 #include "scene.h"
+#include "synth.h"
 
 #define PI_D 3.14159265358979323846
 #define DEG (PI_D / 180.0)
@@ -38,11 +39,7 @@
 static uint64_t rng_state = 0x2545f4914f6cdd1dull;
 static double rng_uniform(void)
 {
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return (double)((rng_state * 2685821657736338717ull) >> 11) /
-           9007199254740992.0;
+    return th_rng_uniform(&rng_state);
 }
 
 /* STRATA^2 jittered cosine-weighted directions about +z (mu = cos^2 theta

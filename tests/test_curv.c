@@ -38,23 +38,6 @@
 
 /* ---- geometry of a view ---------------------------------------------- */
 
-/* World-space ray through the centre of pixel (x, y), top row first, with
-   forward component 1: eye + depth * ray is the pixel's world position. */
-static void pixel_ray_world(const pipe_view *v, int x, int y, double out[3])
-{
-    float ndc_x = (2.0f * (float)x + 1.0f) / (float)v->width - 1.0f;
-    float ndc_y = 1.0f - (2.0f * (float)y + 1.0f) / (float)v->height;
-    vec4 dv = {(ndc_x + v->proj[8]) / v->proj[0],
-               (ndc_y + v->proj[9]) / v->proj[5], -1, 0},
-         dw;
-    mat4 view, inv;
-    memcpy(view, v->view, sizeof view);
-    glm_mat4_inv(view, inv);
-    glm_mat4_mulv(inv, dv, dw);
-    for (int k = 0; k < 3; k++)
-        out[k] = dw[k];
-}
-
 /* Camera position in world space (the view matrix's inverse translation). */
 static void eye_world(const pipe_view *v, double out[3])
 {
@@ -186,7 +169,7 @@ static wedge_result measure_wedge(int angle, const char *spec)
             if (n[0] * nf[0] + n[1] * nf[1] + n[2] * nf[2] < 0.9999)
                 continue; /* not the floor face */
             double d[3], p[3];
-            pixel_ray_world(&v, x, y, d);
+            th_pixel_ray_world(&v, x, y, d);
             for (int k = 0; k < 3; k++)
                 p[k] = eye[k] + t * d[k];
             if (fabs(p[1]) > 1e-3 * t || p[0] >= 0.0 ||
@@ -262,24 +245,6 @@ static void test_wedge_45_reported(void **state)
 
 /* ---- 2. deterministic, noise-free ------------------------------------ */
 
-/* Planes, spheres, a box (creases), a torus and contacts between them. */
-static const char *k_mixed_scene =
-    "{\"camera\": {\"eye\": [0.3, 2.6, 5.2], \"target\": [0, 0.4, 0], "
-    "\"fov_y_deg\": 50,"
-    " \"near\": 0.05, \"far\": 100}, \"ao\": {\"radius\": 0.6},"
-    " \"objects\": ["
-    "  {\"type\": \"plane\", \"size\": [12, 12]},"
-    "  {\"type\": \"sphere\", \"radius\": 1, \"segments\": 64,"
-    "   \"transform\": {\"translate\": [-1.6, 1, 0]}},"
-    "  {\"type\": \"sphere\", \"radius\": 0.35, \"segments\": 32,"
-    "   \"transform\": {\"translate\": [-0.3, 0.35, 1.2]}},"
-    "  {\"type\": \"torus\", \"major\": 0.8, \"minor\": 0.3, \"segments\": 64,"
-    "   \"transform\": {\"translate\": [1.5, 0.7, 0.2], \"rotate_deg\": [60, "
-    "20, 0]}},"
-    "  {\"type\": \"box\", \"size\": [1, 1.2, 0.8],"
-    "   \"transform\": {\"translate\": [0.2, 0.6, -1.4], \"rotate_deg\": [0, "
-    "35, 0]}}]}";
-
 enum { DW = 192, DH = 144 };
 
 static float *render_into(cao_context *ao, const pipe_view *v, GLuint tex)
@@ -310,8 +275,8 @@ static void test_deterministic(void **state)
     (void)state;
     static const char *const specs[] = {"curv", "curv:crease=off",
                                         "curv:shape=quadric"};
-    scene s;
-    th_scene(k_mixed_scene, &s);
+    scene s; /* planes, spheres, a box (creases), a torus, contacts */
+    th_scene(th_mixed_scene_json(64, ""), &s);
     pipe_view v;
     th_view(&s, DW, DH, &v);
     const size_t n = (size_t)DW * DH;
@@ -427,13 +392,9 @@ static void test_open_plane(void **state)
     (void)state;
     enum { PW = 192, PH = 144 };
     scene s;
-    th_scene("{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0]}, \"ao\": "
-             "{\"radius\": 0.5},"
-             " \"objects\": [{\"type\": \"plane\", \"size\": [4,4]}]}",
-             &s);
+    th_open_plane_scene(&s);
     pipe_view v;
-    th_view(&s, PW, PH, &v);
-    float *depth = th_read_depth(&v);
+    float *depth = th_view_depth(&s, PW, PH, &v);
     static const char *const specs[] = {"curv", "curv:shape=quadric"};
     for (size_t m = 0; m < 2; m++) {
         float *ao = th_run(&s, &v, specs[m]);
@@ -481,13 +442,7 @@ static cao_resources resources_of(const char *spec)
     char err[256];
     if (!pipe_parse_method(spec, &m, err, sizeof err))
         fail_msg("%s: %s", spec, err);
-    m.desc.width = RW;
-    m.desc.height = RH;
-    m.desc.radius = 0.5f;
-    m.desc.get_proc_address = ctx_loader(th_context());
-    cao_context *ao = NULL;
-    if (cao_create(&m.desc, &ao) != CAO_OK)
-        fail_msg("%s: %s", spec, cao_last_error(ao));
+    cao_context *ao = th_create_parsed(&m, spec, RW, RH);
     cao_resources r;
     assert_int_equal(cao_get_resources(ao, &r), CAO_OK);
     printf("%-20s %d program(s), %d pass(es), %zu texture bytes, %d noise, "

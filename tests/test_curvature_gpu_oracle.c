@@ -53,34 +53,21 @@ static double dot3d(const double a[3], const double b[3])
 
 /* ---- GPU against the C oracle ---------------------------------------- */
 
-static const char *k_mixed_scene =
-    "{\"camera\": {\"eye\": [0.3, 2.6, 5.2], \"target\": [0, 0.4, 0], "
-    "\"fov_y_deg\": 50,"
-    " \"near\": 0.05, \"far\": 100}, \"ao\": {\"radius\": 0.6},"
-    " \"objects\": ["
-    "  {\"type\": \"plane\", \"size\": [12, 12]},"
-    "  {\"type\": \"sphere\", \"radius\": 1, \"segments\": 128,"
-    "   \"transform\": {\"translate\": [-1.6, 1, 0]}},"
-    "  {\"type\": \"sphere\", \"radius\": 0.35, \"segments\": 64,"
-    "   \"transform\": {\"translate\": [-0.3, 0.35, 1.2]}},"
-    "  {\"type\": \"torus\", \"major\": 0.8, \"minor\": 0.3, \"segments\": 128,"
-    "   \"transform\": {\"translate\": [1.5, 0.7, 0.2], \"rotate_deg\": [60, "
-    "20, 0]}},"
-    "  {\"type\": \"box\", \"size\": [1, 1.2, 0.8],"
-    "   \"transform\": {\"translate\": [0.2, 0.6, -1.4], \"rotate_deg\": [0, "
-    "35, 0]}},"
+/* The mixed scene, finer, with a bowl and an inside-out cylinder. */
+static const char *k_mixed_extra =
+    ","
     "  {\"type\": \"bowl\", \"radius\": 1.2, \"depth\": 0.9, \"segments\": 128,"
     "   \"transform\": {\"translate\": [2.4, 0, -2.2]}},"
     "  {\"type\": \"cylinder\", \"radius\": 0.9, \"height\": 1.2, "
     "\"segments\": 128,"
-    "   \"inside\": true, \"transform\": {\"translate\": [-2.2, 0.6, -2.4]}}]}";
+    "   \"inside\": true, \"transform\": {\"translate\": [-2.2, 0.6, -2.4]}}";
 
 static void test_gpu_matches_oracle(void **state)
 {
     (void)state;
     enum { OW = 192, OH = 144 };
     scene s;
-    th_scene(k_mixed_scene, &s);
+    th_scene(th_mixed_scene_json(128, k_mixed_extra), &s);
     pipe_view v;
     th_view(&s, OW, OH, &v);
     float *depth_top = th_read_depth(&v), *normal_top = th_read_normals(&v);

@@ -185,15 +185,8 @@ static void shape_curvature(const shape *s, vec3d p, vec3d eye, double *k1,
 /* World-space ray through pixel (x, y), top row first. */
 static vec3d pixel_ray_world(const pipe_view *v, int x, int y)
 {
-    float ndc_x = (2.0f * (float)x + 1.0f) / (float)v->width - 1.0f;
-    float ndc_y = 1.0f - (2.0f * (float)y + 1.0f) / (float)v->height;
-    vec4 dv = {(ndc_x + v->proj[8]) / v->proj[0],
-               (ndc_y + v->proj[9]) / v->proj[5], -1, 0},
-         dw;
-    mat4 view, inv;
-    memcpy(view, v->view, sizeof view);
-    glm_mat4_inv(view, inv);
-    glm_mat4_mulv(inv, dv, dw);
+    double dw[3];
+    th_pixel_ray_world(v, x, y, dw);
     return v3d(dw[0], dw[1], dw[2]);
 }
 
@@ -259,30 +252,14 @@ typedef struct curv_case {
     double k_scale;          /* curvature the errors are relative to */
 } curv_case;
 
-static int cmp_float(const void *a, const void *b)
-{
-    float x = *(const float *)a, y = *(const float *)b;
-    return (x > y) - (x < y);
-}
-
 /* Smallest tap step whose baseline (2 steps, central differences) turns
    the normal by TAP_TURN_MIN at curvature k_scale, for the pixel footprint
    at the median depth of the masked pixels. */
 static int quantisation_safe_step(const float *depth, const unsigned char *mask,
                                   int w, int h, double k_scale)
 {
-    size_t n = 0, total = (size_t)w * (size_t)h;
-    float *d = malloc(total * sizeof(float));
-    assert_non_null(d);
-    for (size_t i = 0; i < total; i++)
-        if (mask[i])
-            d[n++] = depth[i];
-    assert_true(n > 0);
-    qsort(d, n, sizeof(float), cmp_float);
-    double footprint = 2.0 * d[n / 2] * tan(0.5 * FOV_Y_DEG * PI_D / 180.0) / h;
-    free(d);
-    double step = ceil(TAP_TURN_MIN / (2.0 * k_scale * footprint));
-    return (int)fmin(fmax(step, 1.0), 8.0);
+    return th_quantisation_safe_step(depth, mask, w, h, k_scale, FOV_Y_DEG,
+                                     TAP_TURN_MIN);
 }
 
 typedef struct case_result {

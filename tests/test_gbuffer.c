@@ -192,8 +192,7 @@ static void test_raster_and_ray_tracer_see_the_same_surface(void **state)
              "\"rotate_deg\": [20, 0, 0]}}]}",
              &s);
     pipe_view v;
-    th_view(&s, W, H, &v);
-    float *depth = th_read_depth(&v);
+    float *depth = th_view_depth(&s, W, H, &v);
     ref_image r = th_ref_render(&s, W, H, 16, 0.0f, 0, 0, NULL);
     int mismatched = 0, interior = 0, silhouette_mismatch = 0;
     double worst = 0;

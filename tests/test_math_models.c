@@ -32,11 +32,7 @@ static int finite_unit(float v)
 static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
 static double rng_uniform(void)
 {
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return (double)((rng_state * 2685821657736338717ull) >> 11) /
-           9007199254740992.0;
+    return th_rng_uniform(&rng_state);
 }
 static double rng_range(double lo, double hi)
 {

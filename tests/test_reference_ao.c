@@ -253,10 +253,7 @@ static void test_plane_alone_is_open(void **state)
 {
     (void)state;
     scene s;
-    th_scene("{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0]}, \"ao\": "
-             "{\"radius\": 0.5},"
-             " \"objects\": [{\"type\": \"plane\", \"size\": [4,4]}]}",
-             &s);
+    th_open_plane_scene(&s);
     ref_image img = th_ref_render(&s, 64, 64, 64, 0.0f, 1, 0, NULL);
     int hits = 0, background = 0;
     for (int i = 0; i < 64 * 64; i++) {

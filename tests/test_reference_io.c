@@ -152,10 +152,7 @@ static void test_invalid_arguments(void **state)
 {
     (void)state;
     scene s;
-    th_scene("{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0]}, \"ao\": "
-             "{\"radius\": 0.5},"
-             " \"objects\": [{\"type\": \"plane\", \"size\": [4,4]}]}",
-             &s);
+    th_open_plane_scene(&s);
     ref_desc d;
     memset(&d, 0, sizeof d);
     ref_image img;

@@ -23,14 +23,7 @@ static cao_context *create(const char *spec)
     pipe_method m;
     char err[256];
     assert_true(pipe_parse_method(spec, &m, err, sizeof err));
-    m.desc.width = W;
-    m.desc.height = H;
-    m.desc.radius = 0.5f;
-    m.desc.get_proc_address = ctx_loader(th_context());
-    cao_context *ao = NULL;
-    if (cao_create(&m.desc, &ao) != CAO_OK)
-        fail_msg("%s: %s", spec, cao_last_error(ao));
-    return ao;
+    return th_create_parsed(&m, spec, W, H);
 }
 
 static bool any_program_contains(const cao_resources *r, const char *word)

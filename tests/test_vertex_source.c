@@ -91,21 +91,12 @@ static void pixel_world_point(const pipe_view *v, int x, int y, float d,
 {
     float ndc_x = (2.0f * (float)x + 1.0f) / W - 1.0f;
     float ndc_y = 1.0f - (2.0f * (float)y + 1.0f) / H;
-    vec4 pv = {(ndc_x + v->proj[8]) * d / v->proj[0],
-               (ndc_y + v->proj[9]) * d / v->proj[5], -d, 1};
-    vec4 pw;
-    mat4 view, inv;
-    memcpy(view, v->view, sizeof view);
-    glm_mat4_inv(view, inv);
-    glm_mat4_mulv(inv, pv, pw);
+    float pv[4] = {(ndc_x + v->proj[8]) * d / v->proj[0],
+                   (ndc_y + v->proj[9]) * d / v->proj[5], -d, 1};
+    float pw[4];
+    th_view_to_world(v, pv, pw);
     for (int k = 0; k < 3; k++)
         out[k] = pw[k];
-}
-
-static int cmp_float(const void *a, const void *b)
-{
-    float x = *(const float *)a, y = *(const float *)b;
-    return (x > y) - (x < y);
 }
 
 /* Smallest tap step turning the normal by TAP_TURN_MIN over two steps at
@@ -113,18 +104,8 @@ static int cmp_float(const void *a, const void *b)
 static int quantisation_safe_step(const float *depth, const unsigned char *mask,
                                   double k)
 {
-    size_t n = 0;
-    float *d = malloc((size_t)W * H * sizeof(float));
-    assert_non_null(d);
-    for (int i = 0; i < W * H; i++)
-        if (mask[i])
-            d[n++] = depth[i];
-    assert_true(n > 0);
-    qsort(d, n, sizeof(float), cmp_float);
-    double footprint = 2.0 * d[n / 2] * tan(0.5 * FOV_Y_DEG * PI_D / 180.0) / H;
-    free(d);
-    double step = ceil(TAP_TURN_MIN / (2.0 * k * footprint));
-    return (int)fmin(fmax(step, 1.0), 8.0);
+    return th_quantisation_safe_step(depth, mask, W, H, k, FOV_Y_DEG,
+                                     TAP_TURN_MIN);
 }
 
 /* ---- rasterised per-vertex curvature ---------------------------------- */

@@ -4,6 +4,7 @@
 #include "composite.h"
 #include "glh.h"
 
+#include <cglm/cglm.h>
 #include <setjmp.h>
 #include <math.h>
 #include <stdarg.h>
@@ -214,4 +215,108 @@ void th_stats_add(th_stats *s, double err)
 double th_stats_rms(const th_stats *s)
 {
     return s->n ? sqrt(s->sum_sq / (double)s->n) : 0;
+}
+
+void th_open_plane_scene(scene *out)
+{
+    th_scene("{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0]}, \"ao\": "
+             "{\"radius\": 0.5},"
+             " \"objects\": [{\"type\": \"plane\", \"size\": [4,4]}]}",
+             out);
+}
+
+const char *th_mixed_scene_json(int segments, const char *extra_objects)
+{
+    static char buf[2048];
+    int n = snprintf(
+        buf, sizeof buf,
+        "{\"camera\": {\"eye\": [0.3, 2.6, 5.2], \"target\": [0, 0.4, 0], "
+        "\"fov_y_deg\": 50,"
+        " \"near\": 0.05, \"far\": 100}, \"ao\": {\"radius\": 0.6},"
+        " \"objects\": ["
+        "  {\"type\": \"plane\", \"size\": [12, 12]},"
+        "  {\"type\": \"sphere\", \"radius\": 1, \"segments\": %d,"
+        "   \"transform\": {\"translate\": [-1.6, 1, 0]}},"
+        "  {\"type\": \"sphere\", \"radius\": 0.35, \"segments\": %d,"
+        "   \"transform\": {\"translate\": [-0.3, 0.35, 1.2]}},"
+        "  {\"type\": \"torus\", \"major\": 0.8, \"minor\": 0.3, \"segments\": "
+        "%d,"
+        "   \"transform\": {\"translate\": [1.5, 0.7, 0.2], \"rotate_deg\": "
+        "[60, "
+        "20, 0]}},"
+        "  {\"type\": \"box\", \"size\": [1, 1.2, 0.8],"
+        "   \"transform\": {\"translate\": [0.2, 0.6, -1.4], \"rotate_deg\": "
+        "[0, "
+        "35, 0]}}%s]}",
+        segments, segments / 2, segments, extra_objects);
+    if (n < 0 || (size_t)n >= sizeof buf)
+        fail_msg("th_mixed_scene_json: %d bytes do not fit", n);
+    return buf;
+}
+
+float *th_view_depth(const scene *s, int w, int h, pipe_view *out)
+{
+    th_view(s, w, h, out);
+    return th_read_depth(out);
+}
+
+void th_view_to_world(const pipe_view *v, const float in[4], float out[4])
+{
+    vec4 a = {in[0], in[1], in[2], in[3]}, b;
+    mat4 view, inv;
+    memcpy(view, v->view, sizeof view);
+    glm_mat4_inv(view, inv);
+    glm_mat4_mulv(inv, a, b);
+    for (int k = 0; k < 4; k++)
+        out[k] = b[k];
+}
+
+void th_pixel_ray_world(const pipe_view *v, int x, int y, double out[3])
+{
+    float ndc_x = (2.0f * (float)x + 1.0f) / (float)v->width - 1.0f;
+    float ndc_y = 1.0f - (2.0f * (float)y + 1.0f) / (float)v->height;
+    float dv[4] = {(ndc_x + v->proj[8]) / v->proj[0],
+                   (ndc_y + v->proj[9]) / v->proj[5], -1, 0},
+          dw[4];
+    th_view_to_world(v, dv, dw);
+    for (int k = 0; k < 3; k++)
+        out[k] = dw[k];
+}
+
+cao_context *th_create_parsed(pipe_method *m, const char *spec, int w, int h)
+{
+    m->desc.width = w;
+    m->desc.height = h;
+    m->desc.radius = 0.5f;
+    m->desc.get_proc_address = ctx_loader(th_context());
+    cao_context *ao = NULL;
+    if (cao_create(&m->desc, &ao) != CAO_OK)
+        fail_msg("%s: %s", spec, cao_last_error(ao));
+    return ao;
+}
+
+static int cmp_float(const void *a, const void *b)
+{
+    float x = *(const float *)a, y = *(const float *)b;
+    return (x > y) - (x < y);
+}
+
+int th_quantisation_safe_step(const float *depth, const unsigned char *mask,
+                              int w, int h, double k, double fov_y_deg,
+                              double turn_min)
+{
+    size_t n = 0, total = (size_t)w * (size_t)h;
+    float *d = malloc(total * sizeof(float));
+    assert_non_null(d);
+    for (size_t i = 0; i < total; i++)
+        if (mask[i])
+            d[n++] = depth[i];
+    assert_true(n > 0);
+    qsort(d, n, sizeof(float), cmp_float);
+    double footprint = 2.0 * d[n / 2] *
+                       tan(0.5 * fov_y_deg * 3.14159265358979323846 / 180.0) /
+                       h;
+    free(d);
+    double step = ceil(turn_min / (2.0 * k * footprint));
+    return (int)fmin(fmax(step, 1.0), 8.0);
 }

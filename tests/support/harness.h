@@ -69,4 +69,34 @@ double th_stats_rms(const th_stats *s);
 /* Mean of img over pixels where mask (same size) is true. */
 double th_mean(const float *img, const unsigned char *mask, size_t n);
 
+/* The open-plane scene: a 4 x 4 plane seen from (0, 1, 3), R = 0.5. */
+void th_open_plane_scene(scene *out);
+
+/* The mixed scene (planes, spheres, a torus, a box and their contacts):
+ * segments for the large sphere and the torus, half that for the small
+ * sphere; extra_objects ("" or ", {...}, ...") is appended to the object
+ * list. Returns JSON in a static buffer (valid until the next call). */
+const char *th_mixed_scene_json(int segments, const char *extra_objects);
+
+/* th_view of s, then th_read_depth of it. */
+float *th_view_depth(const scene *s, int w, int h, pipe_view *out);
+
+/* World-space ray through the centre of pixel (x, y), top row first, with
+   forward component 1: eye + depth * ray is the pixel's world position. */
+void th_pixel_ray_world(const pipe_view *v, int x, int y, double out[3]);
+/* The view's inverse view matrix applied to in (view space); out in world
+ * space. */
+void th_view_to_world(const pipe_view *v, const float in[4], float out[4]);
+
+/* Creates a parsed method m at w x h, radius 0.5, on the process's
+ * context; fails the test (naming spec) if creation fails. */
+cao_context *th_create_parsed(pipe_method *m, const char *spec, int w, int h);
+
+/* Smallest tap step (1 to 8) turning the normal by turn_min over two steps at
+ * curvature k, for the pixel footprint (vertical field of view fov_y_deg,
+ * h rows) at the median depth of the masked pixels. */
+int th_quantisation_safe_step(const float *depth, const unsigned char *mask,
+                              int w, int h, double k, double fov_y_deg,
+                              double turn_min);
+
 #endif

@@ -245,3 +245,12 @@ void th_gbuf_free(th_gbuf *g)
     free(g->k2);
     free(g->id);
 }
+
+double th_rng_uniform(uint64_t *state)
+{
+    *state ^= *state >> 12;
+    *state ^= *state << 25;
+    *state ^= *state >> 27;
+    return (double)((*state * 2685821657736338717ull) >> 11) /
+           9007199254740992.0;
+}

@@ -8,6 +8,8 @@
 
 #include "curvao_math.h"
 
+#include <stdint.h>
+
 #define TH_PI 3.14159265358979323846
 
 /* ---- closed forms ---------------------------------------------------- */
@@ -56,5 +58,9 @@ th_gbuf th_gbuf_render(const th_shape *s, int w, int h, float shift_x,
 void th_gbuf_free(th_gbuf *g);
 /* Scales a double 3-vector to unit length. */
 void th_normalize3(double *a);
+
+/* Deterministic uniform [0,1) (xorshift64*) advancing *state, so failures
+ * reproduce. */
+double th_rng_uniform(uint64_t *state);
 
 #endif
