@@ -51,15 +51,6 @@ float cao_occlusion_wedge_cs(float c, float cg, float sg)
     return clamp(o, 0.0, 1.0);
 }
 
-// The same with the interior angle beta in radians ((0, pi], pi = flat).
-float cao_occlusion_wedge(float c, float beta)
-{
-    if (isnan(c) || isnan(beta))
-        return 0.0;
-    float gamma = CAO_PI_F - clamp(beta, 0.0, CAO_PI_F);
-    return cao_occlusion_wedge_cs(c, cos(gamma), sin(gamma));
-}
-
 // The half-plane a tap reveals: its occlusion, or -1 when the tap does not
 // lie on a face that meets the pixel's plane at an edge between them (then
 // it may still be another object: cao_contact_from_tap), 0 when it is on

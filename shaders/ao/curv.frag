@@ -59,7 +59,9 @@ float cao_occlusion_quadric(float k1, float k2)
 #endif
 
 // A near tap is on the pixel's own surface, usable by the curvature fit:
-// cao_fit_tap_usable of curvature.glsl on the shared tap.
+// curvature.glsl's same-surface test on the shared tap, and (crease on) a
+// normal within the crease angle: a tap across a crease is left to the
+// crease term, like a tap across a depth edge.
 bool cao_curv_tap_usable(float dc, vec3 nc, cao_tap t)
 {
     if (!t.valid || abs(t.depth - dc) > CAO_EDGE_REL_DEPTH * dc)

@@ -96,20 +96,6 @@ bool cao_same_surface(ivec2 q, float dc, out float dq)
     return !cao_is_background(dq) && abs(dq - dc) <= CAO_EDGE_REL_DEPTH * dc;
 }
 
-// With CAO_CREASE_REJECT (curv.frag): a tap whose normal turns from the
-// centre's by more than CAO_CREASE_COS lies across a crease, which the
-// crease term handles; the fit treats it like a tap across a depth edge.
-bool cao_fit_tap_usable(ivec2 q, float dc, vec3 nc, out float dq)
-{
-    if (!cao_same_surface(q, dc, dq))
-        return false;
-#ifdef CAO_CREASE_REJECT
-    return dot(cao_normal(q), nc) >= CAO_CREASE_COS;
-#else
-    return true;
-#endif
-}
-
 // One screen axis: position and normal differences between taps on the
 // centre's surface. central: P+ - P- if both qualify, else one-sided toward
 // the one that does (fit). !central: forward P+ - Pc, else backward Pc - P-
@@ -118,10 +104,10 @@ bool cao_axis_difference(ivec2 p, ivec2 s, float dc, vec3 pc, vec3 nc,
                          bool central, out vec3 dp, out vec3 dn)
 {
     float dplus, dminus = 0.0;
-    bool ok_plus = cao_fit_tap_usable(p + s, dc, nc, dplus);
+    bool ok_plus = cao_same_surface(p + s, dc, dplus);
     bool ok_minus = false;
     if (central || !ok_plus)
-        ok_minus = cao_fit_tap_usable(p - s, dc, nc, dminus);
+        ok_minus = cao_same_surface(p - s, dc, dminus);
     vec3 p_hi = pc, n_hi = nc, p_lo = pc, n_lo = nc;
     if (ok_plus) {
         p_hi = cao_view_pos_at(p + s, dplus);

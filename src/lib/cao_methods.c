@@ -67,8 +67,7 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                          CAO__MODEL_NONE,
                          CAO__NOISE_ROTATION_DIRECTIONS,
                          true,
-                         {{CAO_KNOB_STEPS, CAO_DEFAULT_HBAO_STEPS},
-                          {CAO_KNOB_COUNT_, 0}}},
+                         NO_DEFAULTS},
     [CAO_METHOD_CRYTEK] = {{CAO_METHOD_CRYTEK, "crytek", CAO_FAMILY_SSAO,
                             "Mittring 2007 sphere-sampling SSAO + blur",
                             KNOB(CAO_KNOB_SAMPLES) |
@@ -126,7 +125,8 @@ typedef struct knob_def {
     const char *field; /* cao_desc's name for it, for messages */
     size_t offset;
     bool is_float;
-    double def; /* what 0 becomes; NAN: computed (t_h = radius, steps) */
+    double def; /* what 0 becomes, unless the method's row says otherwise;
+                   NAN: computed (t_h = radius) */
 } knob_def;
 
 #define INT_KNOB(field, key, expected, lo, hi, def)                            \
@@ -164,8 +164,8 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
     [CAO_KNOB_DIRECTIONS] =
         INT_KNOB(directions, "dirs", "an integer 1..64", 1, CAO_MAX_DIRECTIONS,
                  CAO_DEFAULT_DIRECTIONS),
-    [CAO_KNOB_STEPS] =
-        INT_KNOB(steps, "steps", "an integer 1..64", 1, CAO_MAX_STEPS, NAN),
+    [CAO_KNOB_STEPS] = INT_KNOB(steps, "steps", "an integer 1..64", 1,
+                                CAO_MAX_STEPS, CAO_DEFAULT_HBAO_STEPS),
     [CAO_KNOB_BIAS_DEG] = {{"bias", "degrees in [0, 89.9] (0 = none)", 0,
                             CAO_MAX_BIAS_DEG, 0, NULL, NULL, 0, -1},
                            "bias_deg",
@@ -325,8 +325,6 @@ static double knob_default(cao_knob k, cao_method m, const cao_desc *d)
             return md->defaults[i].value;
     if (k == CAO_KNOB_T_H)
         return d->radius;
-    if (k == CAO_KNOB_STEPS)
-        return CAO_DEFAULT_HBAO_STEPS; /* read by hbao and gtao only */
     return k_knobs[k].def;
 }
 

@@ -40,6 +40,9 @@ extern const bench_list bench_sweep_methods;
  * curvature model with its taps at the scale of R. */
 #define BENCH_SHEET_PANELS 7
 extern const bench_list bench_sheet_methods;
+/* Row i's scene already had a row of this kind before it (the reports list
+   each scene once; bench_report.c). */
+bool bench_scene_seen_before(const bench_run *run, size_t i, bench_kind kind);
 /* The settings of README's summary table (bench_summary.c). */
 extern const bench_list bench_summary_methods;
 /* AO radius factors of the radius sweep. */

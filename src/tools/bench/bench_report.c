@@ -11,7 +11,7 @@
  * anywhere, a negative value in the fields bench.h marks "< 0 n/a", the
  * blur columns of rows without a blur pass, and error statistics over an
  * empty pixel set. */
-#include "bench.h"
+#include "bench_internal.h"
 #include "util.h"
 
 #include <cjson/cJSON.h>
@@ -379,7 +379,7 @@ static void md_text(FILE *f, const char *s)
     }
 }
 
-static bool scene_seen_before(const bench_run *run, size_t i, bench_kind kind)
+bool bench_scene_seen_before(const bench_run *run, size_t i, bench_kind kind)
 {
     for (size_t j = 0; j < i; j++)
         if (run->rows[j].kind == kind &&
@@ -423,7 +423,7 @@ static void md_main_tables(const bench_run *run, FILE *f)
     for (size_t i = 0; i < run->count; i++) {
         const bench_row *first = &run->rows[i];
         if (first->kind != BENCH_KIND_MAIN ||
-            scene_seen_before(run, i, BENCH_KIND_MAIN))
+            bench_scene_seen_before(run, i, BENCH_KIND_MAIN))
             continue;
         char floor_ms[32], rad[32];
         fprintf(f, "\n## %s (%d x %d, R = %g, %s px at the median depth)\n\n",

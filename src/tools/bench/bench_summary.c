@@ -20,15 +20,6 @@ static const bench_row *find_row(const bench_run *run, const char *scene,
     return NULL;
 }
 
-static bool scene_listed_before(const bench_run *run, size_t i)
-{
-    for (size_t j = 0; j < i; j++)
-        if (run->rows[j].kind == BENCH_KIND_MAIN &&
-            strcmp(run->rows[j].scene, run->rows[i].scene) == 0)
-            return true;
-    return false;
-}
-
 static void summary_cell(FILE *f, const bench_row *r)
 {
     if (!r || !r->all.pixels || !isfinite(r->all.rmse)) {
@@ -53,7 +44,8 @@ void bench_print_summary(const bench_run *run, FILE *f)
     fputc('\n', f);
     for (size_t i = 0; i < run->count; i++) {
         const bench_row *r = &run->rows[i];
-        if (r->kind != BENCH_KIND_MAIN || scene_listed_before(run, i))
+        if (r->kind != BENCH_KIND_MAIN ||
+            bench_scene_seen_before(run, i, BENCH_KIND_MAIN))
             continue;
         fprintf(f, "| %s |", r->scene);
         for (int k = 0; k < m->count; k++)
