@@ -10,9 +10,11 @@ packages=(build-essential cmake pkg-config libegl-dev libosmesa6-dev libgl-dev
   libopengl-dev libegl-mesa0 libgl1-mesa-dri libopenimageio-dev libcglm-dev
   libembree-dev libassimp-dev libcjson-dev libcmocka-dev zlib1g-dev
   glslang-tools gnuplot-nox assimp-testmodels libglfw3-dev libimgui-dev xvfb
-  xauth xdotool)
+  xauth xdotool python3-numpy python3-openimageio)
 # libglfw3-dev, libimgui-dev: `curvao view` (CURVAO_VIEWER, on where
 # pkg-config finds glfw3); xvfb, xauth, xdotool: its test under xvfb-run.
+# python3-numpy, python3-openimageio: bench/recompute_temporal.py, the
+# independent check of the path suite's figures (tests/path_suite.sh).
 # assimp-testmodels: Suzanne, and the models of bench/scenes/real/ (absolute
 # paths under /usr/share/assimp/models/).
 missing=()

@@ -55,7 +55,7 @@ foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test
           test_reference_io test_gbuffer test_scene_errors test_hostile_scene
           test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
-          test_stiff test_bench_metrics test_sample test_curv
+          test_stiff test_bench_metrics test_bench_temporal test_sample test_curv
           test_hostile_outputs)
   curvao_test(${t})
 endforeach()
@@ -96,6 +96,15 @@ if(TARGET curvao_cli)
   add_test(NAME bench_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh
            $<TARGET_FILE:curvao_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 900
+    ENVIRONMENT "${CURVAO_SCRIPT_ENV}")
+endif()
+
+# The path suite end to end, its figures recomputed from its files by an
+# independent script (numpy).
+if(TARGET curvao_cli)
+  add_test(NAME path_suite COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/path_suite.sh
+           $<TARGET_FILE:curvao_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(path_suite PROPERTIES TIMEOUT 900
     ENVIRONMENT "${CURVAO_SCRIPT_ENV}")
 endif()
 

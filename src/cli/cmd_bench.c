@@ -47,6 +47,20 @@ static const char k_usage[] =
     "  --backend NAME      egl (default) or osmesa\n"
     "  --quick             small sizes, fewer presets and frames (CI)\n"
     "  --report-resources  print passes, programs and bytes per method\n"
+    "  --path              also the path suite: every scene with a "
+    "camera_path\n"
+    "                      flown by each path preset (frame-time "
+    "distribution,\n"
+    "                      motion flicker, still-camera noise)\n"
+    "  --path-only         the path suite alone\n"
+    "  --path-method SPEC  a path preset (repeatable; default: a set of "
+    "seven)\n"
+    "  --path-frames N     frames over the whole path (default 120; quick 24)\n"
+    "  --path-size WxH     path resolution (default 640x360; quick 320x180)\n"
+    "  --motion-frames N   consecutive 30 fps frames for flicker, 2..64\n"
+    "                      (default 12; quick 4)\n"
+    "  --motion-size WxH   their size, traced too (default 320x180)\n"
+    "  --motion-spp N      the reference's rays per pixel there (default 256)\n"
     "  --help              this text\n";
 
 static void print_usage(FILE *f)
@@ -54,6 +68,16 @@ static void print_usage(FILE *f)
     fputs(k_usage, f);
     fputc('\n', f);
     pipe_print_method_help(f);
+}
+
+/* An integer option within [lo, hi] (the bound is in the usage text). */
+static bool parse_int(const char *text, long lo, long hi, int *out)
+{
+    long v;
+    if (!util_parse_long(text, lo, hi, &v))
+        return false;
+    *out = (int)v;
+    return true;
 }
 
 static int parse_args(int argc, char **argv, bench_opts *o)
@@ -76,6 +100,14 @@ static int parse_args(int argc, char **argv, bench_opts *o)
         {"backend", required_argument, NULL, 'b'},
         {"quick", no_argument, NULL, 'q'},
         {"report-resources", no_argument, NULL, 'r'},
+        {"path", no_argument, NULL, 'p'},
+        {"path-only", no_argument, NULL, 'O'},
+        {"path-method", required_argument, NULL, 'M'},
+        {"path-frames", required_argument, NULL, 'F'},
+        {"path-size", required_argument, NULL, 'Y'},
+        {"motion-frames", required_argument, NULL, 'k'},
+        {"motion-size", required_argument, NULL, 'y'},
+        {"motion-spp", required_argument, NULL, 'x'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
     bench_opts_init(o);
@@ -132,6 +164,34 @@ static int parse_args(int argc, char **argv, bench_opts *o)
         case 'b': bad = !ctx_backend_from_name(optarg, &o->backend); break;
         case 'q': o->quick = true; break;
         case 'r': o->report_resources = true; break;
+        case 'p': o->paths = true; break;
+        case 'O':
+            o->paths = true;
+            o->still = o->sweeps = o->precompute = false;
+            o->stiff_dir = NULL;
+            break;
+        case 'M':
+            bad = o->path_method_count == BENCH_MAX_METHODS;
+            if (!bad)
+                o->path_methods[o->path_method_count++] = optarg;
+            break;
+        case 'F':
+            bad = !parse_int(optarg, 2, BENCH_MAX_PATH_FRAMES, &o->path_frames);
+            break;
+        case 'Y':
+            bad = !util_parse_size(optarg, &o->path_width, &o->path_height);
+            break;
+        case 'k':
+            bad = !parse_int(optarg, 2, BENCH_MAX_MOTION_FRAMES,
+                             &o->motion_frames);
+            break;
+        case 'y':
+            bad = !util_parse_size(optarg, &o->motion_width, &o->motion_height);
+            break;
+        case 'x':
+            bad =
+                !parse_int(optarg, 1, BENCH_MAX_MOTION_SPP, &o->motion_ref_spp);
+            break;
         case 'h': print_usage(stdout); return -1;
         default: print_usage(stderr); return CLI_USAGE;
         }

@@ -18,6 +18,8 @@ typedef enum bench_kind {
     BENCH_KIND_RESOLUTION, /* time of a method at another resolution */
     BENCH_KIND_RADIUS,     /* time of a method at a scaled AO radius */
     BENCH_KIND_STIFF,      /* stability on a stiff/extreme scene */
+    BENCH_KIND_PATH,       /* a method flown along the scene's camera_path:
+                              frame-time distribution and temporal stability */
 } bench_kind;
 
 typedef struct bench_stat {
@@ -55,7 +57,25 @@ typedef struct bench_row {
     double scale_change_mean; /* the mean of the same; < 0 n/a */
     double precompute_ms;     /* per-vertex curvature; < 0 when not used */
     double ref_stderr_mean;
+    /* PATH rows (< 0 n/a elsewhere; README "Camera paths and temporal
+       stability" defines them): frame time (G-buffer + AO + composite)
+       tails along the path, "1 % low" fps (1000 over the mean of the
+       slowest 1 % of frames), the AO pass's p99; flicker = RMS change
+       against the previous frame reprojected, flicker_ref = the
+       reference's less its own noise, excess = flicker - flicker_ref;
+       still-camera noise over 16 frames, mean and p95. */
+    double frame_p95, frame_p99, fps_low1, ao_p99;
+    double flicker, flicker_ref, flicker_excess, ref_noise_rms;
+    double still_noise_mean, still_noise_p95;
+    int path_frames;
 } bench_row;
+
+/* One run's frame times along a path (the frame-time plot, path_frames.csv). */
+typedef struct bench_path_trace {
+    char scene[64], setting[160], label[48];
+    int frames;
+    double *t_s, *frame_ms, *ao_ms;
+} bench_path_trace;
 
 /* Per-vertex curvature precompute of one scene's mesh (the paper's own
  * path: 2.3 s for its Monkey on a Core2 Duo). */
@@ -77,13 +97,20 @@ typedef struct bench_run {
     size_t count, cap;
     bench_precompute precompute[16];
     size_t precompute_count;
+    bench_path_trace *traces;
+    size_t trace_count, trace_cap;
 } bench_run;
 
 bench_row *bench_add_row(bench_run *run);
+/* A trace with room for `frames` frames (zeroed); NULL when memory runs
+ * out. bench_run_free frees them. */
+bench_path_trace *bench_add_trace(bench_run *run, int frames);
 void bench_run_free(bench_run *run);
 
 /* Metrics. All images top row first, same size. mask: 1 = counted. */
 bench_stat bench_stat_of(double *ms, int n); /* sorts ms in place */
+/* The type-7 quantile p in [0,1] of v (sorted in place); NaN when n = 0. */
+double bench_quantile(double *v, size_t n, double p);
 bench_error bench_error_of(const float *ao, const float *ref,
                            const unsigned char *mask, size_t n);
 /* Pixels holding geometry in both the raster (depth > 0) and the reference. */
@@ -108,6 +135,8 @@ bool bench_write_csv(const bench_run *run, const char *path, char *err,
 bool bench_write_json(const bench_run *run, const char *path, char *err,
                       size_t errlen);
 void bench_print_markdown(const bench_run *run, FILE *f);
+/* Its path-suite section (bench_path_report.c); nothing without PATH rows. */
+void bench_print_path_markdown(const bench_run *run, FILE *f);
 bool bench_write_markdown(const bench_run *run, const char *path, char *err,
                           size_t errlen);
 /* README's summary table (bench_summary.c): per scene, RMSE and AO time as

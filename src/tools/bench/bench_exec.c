@@ -85,6 +85,10 @@ static bool write_reports(bench_env *e)
         bench_log("bench: plots: %s", err);
         ok = false;
     }
+    if (e->o->paths && !bench_write_path_outputs(e, err, sizeof err)) {
+        bench_log("bench: path outputs: %s", err);
+        ok = false;
+    }
     bench_print_markdown(&e->run, stdout);
     return ok;
 }
@@ -108,7 +112,8 @@ static void name_run(bench_env *e)
         snprintf(e->images_dir, sizeof e->images_dir, "%s/images", e->run.dir);
 }
 
-static bool validate_scene(const char *path, char *err, size_t errlen)
+static bool validate_scene(const char *path, bool *has_path, char *err,
+                           size_t errlen)
 {
     scene s;
     scene_error se;
@@ -116,6 +121,8 @@ static bool validate_scene(const char *path, char *err, size_t errlen)
         util_set_error(err, errlen, "%s", se.msg);
         return false;
     }
+    if (has_path && scene_has_path(&s))
+        *has_path = true;
     scene_free(&s);
     return true;
 }
@@ -126,15 +133,33 @@ bool bench_validate(const bench_opts *o, char *err, size_t errlen)
         util_set_error(err, errlen, "no scene to run");
         return false;
     }
+    bool any_path = false;
     for (int i = 0; i < o->scene_count; i++)
-        if (!validate_scene(o->scenes[i], err, errlen))
+        if (!validate_scene(o->scenes[i], &any_path, err, errlen))
             return false;
+    if (o->paths && !any_path) {
+        util_set_error(err, errlen,
+                       "--path: no scene has a camera_path (README: scene "
+                       "files)");
+        return false;
+    }
+    for (int i = 0; o->paths && i < o->path_method_count; i++) {
+        pipe_method m;
+        char msg[512];
+        if (!pipe_parse_method(o->path_methods[i], &m, msg, sizeof msg) ||
+            m.kind != PIPE_KIND_AO) {
+            util_set_error(
+                err, errlen, "path method \"%s\": %s", o->path_methods[i],
+                m.kind != PIPE_KIND_AO ? "raytrace is the reference" : msg);
+            return false;
+        }
+    }
     if (o->stiff_dir)
         for (int i = 0; i < bench_stiff_scene_count; i++) {
             char path[4096];
             snprintf(path, sizeof path, "%s/%s.json", o->stiff_dir,
                      bench_stiff_scenes[i].name);
-            if (!validate_scene(path, err, errlen)) {
+            if (!validate_scene(path, NULL, err, errlen)) {
                 size_t len = errlen ? strlen(err) : 0;
                 if (len + 1 < errlen)
                     util_set_error(err + len, errlen - len, " (--stiff %s)",
@@ -231,7 +256,7 @@ bench_status bench_execute(const bench_opts *o, char *err, size_t errlen)
     bench_log("bench: %s on %s (%s backend)", e.run.machine, e.run.renderer,
               e.run.backend);
     double t0 = util_now_s();
-    for (int i = 0; i < o->scene_count; i++) {
+    for (int i = 0; o->still && i < o->scene_count; i++) {
         bench_scene sd;
         if (bench_scene_load(&e, o->scenes[i], o->width, o->height,
                              o->target_stderr, &sd)) {
@@ -249,6 +274,8 @@ bench_status bench_execute(const bench_opts *o, char *err, size_t errlen)
         bench_run_stiff(&e);
     if (o->precompute)
         bench_run_precompute_all(&e);
+    if (o->paths)
+        bench_run_paths(&e);
     bool ok = write_reports(&e);
     char msg[1024];
     if (!outdir_commit(&od, msg, sizeof msg) ||

@@ -19,6 +19,10 @@
 #define BENCH_MAX_SCENES 64
 #define BENCH_MAX_METHODS 64
 #define BENCH_MAX_SIZES 8
+/* Bounds of the path suite's options (the work they scale). */
+#define BENCH_MAX_PATH_FRAMES 10000
+#define BENCH_MAX_MOTION_FRAMES 64 /* bench_motion.h's arrays */
+#define BENCH_MAX_MOTION_SPP 4096
 
 typedef struct bench_opts {
     const char *scenes[BENCH_MAX_SCENES];
@@ -38,10 +42,18 @@ typedef struct bench_opts {
     float target_stderr;
     int max_spp;
     ctx_backend backend;
+    /* The path suite (bench_path.c; README "Camera paths and temporal
+       stability"): on with --path; still = false (--path-only) skips the
+       still-frame tables. 0 / empty: the defaults (full or quick). */
+    bool paths, still;
+    const char *path_methods[BENCH_MAX_METHODS];
+    int path_method_count;
+    int path_frames, path_width, path_height;
+    int motion_frames, motion_width, motion_height, motion_ref_spp;
 } bench_opts;
 
-/* Zeroes o, then: the stiff set on (its default directory), sweeps and
- * precompute on. */
+/* Zeroes o, then: the stiff set on (its default directory), sweeps,
+ * precompute and the still-frame tables on, the path suite off. */
 void bench_opts_init(bench_opts *o);
 /* Fills what is still 0 or empty with the defaults, quick or full (the
  * scenes, the method presets, sizes, frames, seconds, accuracy). The

@@ -161,4 +161,13 @@ void bench_run_stiff(bench_env *e);
  * unless quick). */
 void bench_run_precompute_all(bench_env *e);
 
+/* --- bench_path.c, bench_path_report.c ---------------------------------------
+ */
+
+/* The path suite over every scene with a camera_path. */
+void bench_run_paths(bench_env *e);
+/* OUT/path_frames.csv and, in the images directory, frametime_<scene>.png
+ * and flicker_vs_time_<scene>.png; false with a message. */
+bool bench_write_path_outputs(const bench_env *e, char *err, size_t errlen);
+
 #endif

@@ -47,7 +47,40 @@ bench_row *bench_add_row(bench_run *run)
     r->scale_change_mean = -1.0;
     r->precompute_ms = -1.0;
     r->ref_stderr_mean = -1.0;
+    r->frame_p95 = r->frame_p99 = r->fps_low1 = r->ao_p99 = -1.0;
+    r->flicker = r->flicker_ref = -1.0;
+    r->flicker_excess = NAN; /* may be negative: NaN is n/a */
+    r->ref_noise_rms = r->still_noise_mean = r->still_noise_p95 = -1.0;
     return r;
+}
+
+bench_path_trace *bench_add_trace(bench_run *run, int frames)
+{
+    if (frames <= 0)
+        return NULL;
+    if (run->trace_count == run->trace_cap) {
+        size_t cap = run->trace_cap ? run->trace_cap * 2 : 16;
+        bench_path_trace *t = realloc(run->traces, cap * sizeof *t);
+        if (!t)
+            return NULL;
+        run->traces = t;
+        run->trace_cap = cap;
+    }
+    bench_path_trace *t = &run->traces[run->trace_count];
+    memset(t, 0, sizeof *t);
+    size_t n = (size_t)frames;
+    t->t_s = calloc(n, sizeof *t->t_s);
+    t->frame_ms = calloc(n, sizeof *t->frame_ms);
+    t->ao_ms = calloc(n, sizeof *t->ao_ms);
+    if (!t->t_s || !t->frame_ms || !t->ao_ms) {
+        free(t->t_s);
+        free(t->frame_ms);
+        free(t->ao_ms);
+        return NULL;
+    }
+    t->frames = frames;
+    run->trace_count++;
+    return t;
 }
 
 void bench_run_free(bench_run *run)
@@ -55,6 +88,14 @@ void bench_run_free(bench_run *run)
     free(run->rows);
     run->rows = NULL;
     run->count = run->cap = 0;
+    for (size_t i = 0; i < run->trace_count; i++) {
+        free(run->traces[i].t_s);
+        free(run->traces[i].frame_ms);
+        free(run->traces[i].ao_ms);
+    }
+    free(run->traces);
+    run->traces = NULL;
+    run->trace_count = run->trace_cap = 0;
 }
 
 /* Total order with NaN after everything, so qsort stays well defined on
@@ -76,6 +117,14 @@ static double quantile_sorted(const double *v, size_t n, double p)
         return v[n - 1];
     double t = h - (double)lo;
     return v[lo] + t * (v[lo + 1] - v[lo]);
+}
+
+double bench_quantile(double *v, size_t n, double p)
+{
+    if (n == 0)
+        return NAN;
+    qsort(v, n, sizeof *v, compare_doubles);
+    return quantile_sorted(v, n, p);
 }
 
 bench_stat bench_stat_of(double *ms, int n)

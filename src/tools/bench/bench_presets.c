@@ -59,6 +59,16 @@ static const char *const k_sweep_methods[] = {"floor",
 static const char *const k_sheet_methods[] = {
     "curv",   "curv-ball", "curv-ball:step=auto", "curv-paper", "hbao",
     "crytek", "gtao"};
+/* The path suite: the default curvature method, the screen-space and the
+   per-vertex curvature (issue: the screen-space estimate must be no less
+   stable than the per-vertex one), GTAO with its per-frame noise, with
+   today's fixed pattern and with its denoiser (what users ship), HBAO. */
+static const char *const k_path_methods[] = {
+    "curv", "curv-ball",        "curv-ball:source=mesh",
+    "gtao", "gtao:noise=fixed", "gtao:denoise=1",
+    "hbao"};
+static const char *const k_quick_path_methods[] = {"curv", "gtao",
+                                                   "gtao:denoise=1"};
 static const char *const k_summary_methods[] = {
     "curv", "curv-ball:step=auto", "gtao:slices=1,steps=2", "gtao", "hbao"};
 _Static_assert(sizeof k_sheet_methods / sizeof *k_sheet_methods ==
@@ -145,6 +155,7 @@ void bench_opts_init(bench_opts *o)
     o->stiff_dir = k_default_stiff; /* resolved by bench_opts_defaults */
     o->sweeps = true;
     o->precompute = true;
+    o->still = true;
 }
 
 bool bench_parse_sizes(const char *list, bench_opts *o)
@@ -196,4 +207,26 @@ void bench_opts_defaults(bench_opts *o)
     if (o->target_stderr == 0)
         o->target_stderr = o->quick ? 0.02f : 0.01f;
     o->max_spp = o->quick ? 256 : 1024;
+    if (o->path_method_count == 0) {
+        const char *const *m = o->quick ? k_quick_path_methods : k_path_methods;
+        int n = o->quick ? COUNT(k_quick_path_methods) : COUNT(k_path_methods);
+        for (int i = 0; i < n; i++)
+            o->path_methods[o->path_method_count++] = m[i];
+    }
+    /* 120 frames = 30 fps over a 4 s path (the issue's example). */
+    if (o->path_frames == 0)
+        o->path_frames = o->quick ? 24 : 120;
+    if (o->path_width == 0) {
+        o->path_width = o->quick ? 320 : 640;
+        o->path_height = o->quick ? 180 : 360;
+    }
+    /* The motion capture is traced too: small, and few frames (README). */
+    if (o->motion_frames == 0)
+        o->motion_frames = o->quick ? 4 : 12;
+    if (o->motion_width == 0) {
+        o->motion_width = o->quick ? 160 : 320;
+        o->motion_height = o->quick ? 90 : 180;
+    }
+    if (o->motion_ref_spp == 0)
+        o->motion_ref_spp = o->quick ? 64 : 256;
 }

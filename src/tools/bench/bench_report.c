@@ -105,6 +105,17 @@ static const column COLUMNS[] = {
     ROW_COL("scale_change_mean", COL_DOUBLE_NA_NEG, scale_change_mean),
     ROW_COL("precompute_ms", COL_DOUBLE_NA_NEG, precompute_ms),
     ROW_COL("ref_stderr_mean", COL_DOUBLE_NA_NEG, ref_stderr_mean),
+    ROW_COL("path_frames", COL_INT, path_frames),
+    ROW_COL("frame_ms_p95", COL_DOUBLE_NA_NEG, frame_p95),
+    ROW_COL("frame_ms_p99", COL_DOUBLE_NA_NEG, frame_p99),
+    ROW_COL("fps_1pct_low", COL_DOUBLE_NA_NEG, fps_low1),
+    ROW_COL("ao_ms_p99", COL_DOUBLE_NA_NEG, ao_p99),
+    ROW_COL("flicker_rms", COL_DOUBLE_NA_NEG, flicker),
+    ROW_COL("flicker_ref_rms", COL_DOUBLE_NA_NEG, flicker_ref),
+    ROW_COL("flicker_excess", COL_DOUBLE, flicker_excess),
+    ROW_COL("ref_noise_rms", COL_DOUBLE_NA_NEG, ref_noise_rms),
+    ROW_COL("still_noise_mean", COL_DOUBLE_NA_NEG, still_noise_mean),
+    ROW_COL("still_noise_p95", COL_DOUBLE_NA_NEG, still_noise_p95),
 };
 #define COLUMN_COUNT (sizeof COLUMNS / sizeof COLUMNS[0])
 
@@ -115,6 +126,7 @@ static const char *kind_name(bench_kind k)
     case BENCH_KIND_RESOLUTION: return "resolution";
     case BENCH_KIND_RADIUS: return "radius";
     case BENCH_KIND_STIFF: return "stiff";
+    case BENCH_KIND_PATH: return "path";
     }
     return "unknown";
 }
@@ -556,6 +568,7 @@ void bench_print_markdown(const bench_run *run, FILE *f)
     md_timing_table(run, f, BENCH_KIND_RADIUS, "Time against AO radius");
     md_stiff_table(run, f);
     md_precompute_table(run, f);
+    bench_print_path_markdown(run, f);
 }
 
 static bool markdown_body(const bench_run *run, FILE *f)

@@ -24,14 +24,18 @@ static bool is_exr(const char *path)
     return n >= 4 && strcasecmp(path + n - 4, ".exr") == 0;
 }
 
+// Temporary name beside path with its extension, so OIIO picks the format.
+static std::string temp_name(const char *path)
+{
+    const char *dot = std::strrchr(path, '.');
+    return std::string(path, dot ? size_t(dot - path) : std::strlen(path)) +
+           ".tmp" + std::to_string(getpid()) + (dot ? dot : "");
+}
+
 extern "C" bool img_write(const char *path, int width, int height, int channels,
                           const float *pixels, char *err, size_t errlen)
 {
-    // Temporary name keeps the real extension so OIIO picks the format.
-    const char *dot = std::strrchr(path, '.');
-    std::string tmp =
-        std::string(path, dot ? size_t(dot - path) : std::strlen(path)) +
-        ".tmp" + std::to_string(getpid()) + (dot ? dot : "");
+    std::string tmp = temp_name(path);
     auto out = ImageOutput::create(path);
     if (!out)
         return fail(err, errlen,
@@ -56,6 +60,53 @@ extern "C" bool img_write(const char *path, int width, int height, int channels,
     }
     if (!out->open(tmp, spec) || !out->write_image(TypeDesc::FLOAT, src) ||
         !out->close()) {
+        std::string e = out->geterror();
+        std::remove(tmp.c_str());
+        return fail(err, errlen, std::string(path) + ": " + e);
+    }
+    if (std::rename(tmp.c_str(), path) != 0) {
+        std::remove(tmp.c_str());
+        return fail(err, errlen,
+                    std::string(path) + ": cannot rename into place");
+    }
+    return true;
+}
+
+extern "C" bool img_write_animation(const char *path, int width, int height,
+                                    int channels, const float *const *frames,
+                                    int count, int fps, char *err,
+                                    size_t errlen)
+{
+    if (count < 1 || fps < 1)
+        return fail(err, errlen, std::string(path) + ": no frames");
+    auto out = ImageOutput::create(path);
+    if (!out || !out->supports("multiimage") ||
+        !out->supports("appendsubimage"))
+        return fail(err, errlen,
+                    std::string(path) + ": no animated image writer");
+    // GIF is RGB: grey frames are written as three equal channels.
+    int out_channels = channels == 1 ? 3 : channels;
+    ImageSpec spec(width, height, out_channels, TypeDesc::UINT8);
+    int rate[2] = {fps, 1};
+    spec.attribute("FramesPerSecond", TypeRational, rate);
+    spec.attribute("gif:LoopCount", 0); // 0: loop forever
+    std::vector<ImageSpec> specs(size_t(count), spec);
+    std::string tmp = temp_name(path);
+    size_t n = size_t(width) * size_t(height) * size_t(channels);
+    size_t rep = size_t(out_channels / channels);
+    std::vector<float> clamped(n * rep);
+    bool ok = out->open(tmp, count, specs.data());
+    for (int f = 0; ok && f < count; f++) {
+        for (size_t i = 0; i < n; i++) {
+            float v = frames[f][i];
+            v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+            for (size_t c = 0; c < rep; c++)
+                clamped[i * rep + c] = v;
+        }
+        ok = (f == 0 || out->open(tmp, spec, ImageOutput::AppendSubimage)) &&
+             out->write_image(TypeDesc::FLOAT, clamped.data());
+    }
+    if (!ok || !out->close()) {
         std::string e = out->geterror();
         std::remove(tmp.c_str());
         return fail(err, errlen, std::string(path) + ": " + e);

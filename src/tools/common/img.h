@@ -21,6 +21,11 @@ bool img_write(const char *path, int width, int height, int channels,
 /* img_write of dir/name. */
 bool img_write_in(const char *dir, const char *name, int width, int height,
                   int channels, const float *pixels, char *err, size_t errlen);
+/* An animation (GIF: the format from the extension) of count frames of the
+ * same size, 8-bit, values clamped to [0,1], played at fps, looping. */
+bool img_write_animation(const char *path, int width, int height, int channels,
+                         const float *const *frames, int count, int fps,
+                         char *err, size_t errlen);
 /* Reads any format OIIO reads as float; *pixels is malloc'd, caller frees. */
 bool img_read(const char *path, int *width, int *height, int *channels,
               float **pixels, char *err, size_t errlen);

@@ -101,3 +101,56 @@ bool comp_curvature(const gbuf *g, const float proj[16], int estimator,
     glDeleteProgram(p);
     return ok;
 }
+
+bool comp_shader_create(int width, int height, comp_shader *out, char *err,
+                        size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    out->program = glh_program(gpu_shader_find, "fullscreen.vert", "shade.frag",
+                               "#define CAO_SHADE_AO 1\n", err, errlen);
+    if (!out->program)
+        return false;
+    out->tex = glh_texture(GL_RGBA8, width, height);
+    out->fbo = glh_framebuffer(&out->tex, 1, 0, err, errlen);
+    if (!out->fbo) {
+        comp_shader_destroy(out);
+        return false;
+    }
+    out->vao = glh_empty_vao();
+    out->width = width;
+    out->height = height;
+    GLint loc = glGetUniformLocation(out->program, "u_size");
+    if (loc >= 0)
+        glProgramUniform2i(out->program, loc, width, height);
+    return true;
+}
+
+void comp_shader_draw(const comp_shader *c, const gbuf *g, GLuint ao_tex)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, c->fbo);
+    glViewport(0, 0, c->width, c->height);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(c->program);
+    const GLuint units[4] = {g->depth_tex, g->normal_tex, g->albedo_tex,
+                             ao_tex};
+    for (GLuint u = 0; u < 4; u++)
+        glBindTextureUnit(u, units[u]);
+    glBindVertexArray(c->vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glUseProgram(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void comp_shader_destroy(comp_shader *c)
+{
+    if (c->vao)
+        glDeleteVertexArrays(1, &c->vao);
+    if (c->fbo)
+        glDeleteFramebuffers(1, &c->fbo);
+    if (c->tex)
+        glDeleteTextures(1, &c->tex);
+    if (c->program)
+        glDeleteProgram(c->program);
+    memset(c, 0, sizeof *c);
+}

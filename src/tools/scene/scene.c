@@ -568,3 +568,10 @@ const char *scene_asset_path(const char *name, char *buf, size_t n)
              name);
     return NULL;
 }
+
+void scene_with_camera(const scene *s, const scene_camera *cam, scene *out)
+{
+    *out = *s;
+    out->camera = *cam;
+    out->content_hash = content_hash(out);
+}

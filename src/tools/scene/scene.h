@@ -84,6 +84,10 @@ bool scene_load(const char *path, scene *out, scene_error *err);
 bool scene_load_string(const char *name, const char *json, scene *out,
                        scene_error *err);
 void scene_free(scene *s);
+/* A view of s (sharing its mesh and objects: never scene_free it) seen
+ * from cam, with the content hash that camera gives: one frame of a path,
+ * for the reference and its cache. */
+void scene_with_camera(const scene *s, const scene_camera *cam, scene *out);
 
 /* Column-major 4x4 matrices (cglm layout), OpenGL clip conventions. */
 void scene_view_matrix(const scene_camera *cam, float out[16]);

@@ -1,0 +1,367 @@
+/* bench_motion.c - see bench_motion.h. The metric definitions are
+ * bench_temporal.h's; this file renders what they are computed from and
+ * writes it out.
+ *
+ * The reference's own noise: its frame-to-frame RMS includes the Monte
+ * Carlo noise of both frames. Each pixel's variance is its stderr^2 (the
+ * tracer's estimate); the reprojected previous sample's is the bilinear
+ * weights' sum of w^2 var. Their mean is subtracted from the mean square
+ * before the root (bench_flicker_rms), which is unbiased when the stderr
+ * estimates are; the subtracted amount is reported beside it
+ * (ref_noise_rms) so that a reader sees how large the correction was. */
+#include "bench_motion.h"
+
+#include "composite.h"
+#include "img.h"
+#include "bench_plot.h"
+#include "util.h"
+
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void cam_of(const scene_camera *c, int w, int h, bench_cam *out)
+{
+    scene_view_matrix(c, out->view);
+    scene_proj_matrix(c, w, h, out->proj);
+}
+
+static bool write_frame(const char *dir, const char *what, int k, int w, int h,
+                        const float *img)
+{
+    char name[64], err[1024];
+    snprintf(name, sizeof name, "%s_%02d.exr", what, k);
+    if (img_write_in(dir, name, w, h, 1, img, err, sizeof err))
+        return true;
+    bench_log("bench: %s", err);
+    return false;
+}
+
+static cJSON *float_array(const float *v, int n)
+{
+    cJSON *a = cJSON_CreateArray();
+    for (int i = 0; a && i < n; i++)
+        cJSON_AddItemToArray(a, cJSON_CreateNumber((double)v[i]));
+    return a;
+}
+
+/* cameras.json: what reprojection needs, frame by frame. */
+static bool write_cameras(const bench_motion *mo)
+{
+    cJSON *root = cJSON_CreateObject(), *frames = cJSON_CreateArray();
+    cJSON_AddStringToObject(root, "scene", mo->scene);
+    cJSON_AddNumberToObject(root, "width", mo->width);
+    cJSON_AddNumberToObject(root, "height", mo->height);
+    cJSON_AddNumberToObject(root, "fps", BENCH_MOTION_FPS);
+    cJSON_AddStringToObject(root, "matrices",
+                            "column-major, OpenGL clip space; pixel (x, y) "
+                            "top row first at NDC ((2x+1)/W-1, 1-(2y+1)/H)");
+    cJSON_AddItemToObject(root, "frames", frames);
+    for (int k = 0; k < mo->frames; k++) {
+        cJSON *f = cJSON_CreateObject();
+        cJSON_AddNumberToObject(f, "index", k);
+        cJSON_AddNumberToObject(f, "t", mo->t0 + (double)k / BENCH_MOTION_FPS);
+        cJSON_AddItemToObject(f, "eye", float_array(mo->scams[k].eye, 3));
+        cJSON_AddItemToObject(f, "target", float_array(mo->scams[k].target, 3));
+        cJSON_AddItemToObject(f, "view", float_array(mo->cams[k].view, 16));
+        cJSON_AddItemToObject(f, "proj", float_array(mo->cams[k].proj, 16));
+        cJSON_AddItemToArray(frames, f);
+    }
+    char *text = cJSON_Print(root);
+    cJSON_Delete(root);
+    char path[1200];
+    snprintf(path, sizeof path, "%s/cameras.json", mo->dir);
+    FILE *fp = text ? fopen(path, "w") : NULL;
+    bool ok = fp && fputs(text, fp) >= 0;
+    if (fp)
+        ok = fclose(fp) == 0 && ok;
+    free(text);
+    if (!ok)
+        bench_log("bench: %s: cannot write", path);
+    return ok;
+}
+
+static bool trace_reference(const bench_env *e, const scene *s,
+                            bench_motion *mo, int k)
+{
+    char err[1024];
+    scene fs;
+    scene_with_camera(s, &mo->scams[k], &fs);
+    ref_desc rd = {0};
+    rd.width = mo->width;
+    rd.height = mo->height;
+    rd.spp = mo->ref_spp;
+    rd.seed = (uint32_t)k; /* independent noise frame to frame */
+    rd.cache_dir = ref_cache_dir();
+    rd.quiet = e->o->quick;
+    ref_stats st;
+    if (!ref_render(&fs, &rd, &mo->ref[k], &st, err, sizeof err)) {
+        bench_log("bench: path reference: %s", err);
+        return false;
+    }
+    size_t n = (size_t)mo->width * (size_t)mo->height;
+    mo->ref_var[k] = malloc(n * sizeof(float));
+    if (!mo->ref_var[k])
+        return false;
+    for (size_t i = 0; i < n; i++)
+        mo->ref_var[k][i] = mo->ref[k].stderr_[i] * mo->ref[k].stderr_[i];
+    char dir[1100];
+    snprintf(dir, sizeof dir, "%s/reference", mo->dir);
+    return util_make_dirs(dir, err, sizeof err) &&
+           write_frame(dir, "ao", k, mo->width, mo->height, mo->ref[k].ao) &&
+           write_frame(dir, "stderr", k, mo->width, mo->height,
+                       mo->ref[k].stderr_) &&
+           write_frame(dir, "depth", k, mo->width, mo->height,
+                       mo->ref[k].depth);
+}
+
+bool bench_motion_begin(bench_env *e, const scene *s, const char *name,
+                        bench_motion *mo)
+{
+    const bench_opts *o = e->o;
+    memset(mo, 0, sizeof *mo);
+    snprintf(mo->scene, sizeof mo->scene, "%s", name);
+    mo->width = o->motion_width;
+    mo->height = o->motion_height;
+    mo->frames = o->motion_frames;
+    mo->ref_spp = o->motion_ref_spp;
+    char err[1024];
+    snprintf(mo->dir, sizeof mo->dir, "%s/path/%s", e->run.dir, name);
+    if (!util_make_dirs(mo->dir, err, sizeof err)) {
+        bench_log("bench: %s", err);
+        return false;
+    }
+    /* Centred on the path's middle, inside it when it is long enough. */
+    double span = (double)(mo->frames - 1) / BENCH_MOTION_FPS;
+    mo->t0 = fmax(0.0, 0.5 * (scene_path_duration(s) - span));
+    for (int k = 0; k < mo->frames; k++) {
+        scene_camera_at(s, mo->t0 + (double)k / BENCH_MOTION_FPS,
+                        &mo->scams[k]);
+        cam_of(&mo->scams[k], mo->width, mo->height, &mo->cams[k]);
+    }
+    bench_log("bench: path: %s reference, %d frames at %dx%d, %d spp", name,
+              mo->frames, mo->width, mo->height, mo->ref_spp);
+    bench_flicker_acc acc = {0};
+    for (int k = 0; k < mo->frames; k++) {
+        if (!trace_reference(e, s, mo, k))
+            return false;
+        if (k > 0 &&
+            !bench_flicker_add(&acc, mo->ref[k - 1].ao, mo->ref_var[k - 1],
+                               mo->ref[k - 1].depth, &mo->cams[k - 1],
+                               mo->ref[k].ao, mo->ref_var[k], mo->ref[k].depth,
+                               &mo->cams[k], mo->width, mo->height))
+            return false;
+    }
+    mo->ref_flicker_raw = bench_flicker_rms(&acc, false);
+    mo->ref_flicker = bench_flicker_rms(&acc, true);
+    mo->ref_noise_rms =
+        acc.pixels ? sqrt(acc.noise / (double)acc.pixels) : -1.0;
+    return write_cameras(mo);
+}
+
+/* AO (R32F: the arithmetic, not R16F steps) and depth of one frame. */
+static bool capture(cao_context *ao, const pipe_view *v, GLuint target,
+                    uint32_t frame_index, float *ao_out, float *depth_out)
+{
+    cao_frame f = pipe_frame(v);
+    f.frame_index = frame_index;
+    f.output_texture = target;
+    gbuf_draw(&v->gbuffer, v->view, v->proj);
+    if (cao_render(ao, &f) != CAO_OK)
+        return false;
+    comp_read(target, GL_RED, v->width, v->height, 1, ao_out);
+    if (depth_out)
+        comp_read(v->gbuffer.depth_tex, GL_RED, v->width, v->height, 1,
+                  depth_out);
+    return true;
+}
+
+static int panel_of(const pipe_method *m)
+{
+    if (strcmp(m->spec, cao_method_name(CAO_METHOD_CURV)) == 0)
+        return 0;
+    if (strcmp(m->spec, "gtao") == 0)
+        return 1;
+    return -1;
+}
+
+/* K consecutive frames: flicker against the reprojected previous one. */
+static bool measure_motion(bench_motion *mo, cao_context *ao, pipe_view *v,
+                           GLuint target, const pipe_method *m, const char *dir,
+                           bench_row *r)
+{
+    size_t n = (size_t)mo->width * (size_t)mo->height;
+    float *frame[2] = {malloc(n * sizeof(float)), malloc(n * sizeof(float))};
+    float *depth[2] = {malloc(n * sizeof(float)), malloc(n * sizeof(float))};
+    bool ok = frame[0] && frame[1] && depth[0] && depth[1];
+    bench_flicker_acc acc = {0};
+    int panel = panel_of(m);
+    for (int k = 0; ok && k < mo->frames; k++) {
+        int c = k & 1, p = c ^ 1;
+        memcpy(v->view, mo->cams[k].view, sizeof v->view);
+        memcpy(v->proj, mo->cams[k].proj, sizeof v->proj);
+        ok = capture(ao, v, target, (uint32_t)k, frame[c], depth[c]) &&
+             write_frame(dir, "ao", k, mo->width, mo->height, frame[c]);
+        if (ok && !mo->depth_written)
+            ok = write_frame(mo->dir, "depth", k, mo->width, mo->height,
+                             depth[c]);
+        if (ok && k > 0)
+            ok = bench_flicker_add(&acc, frame[p], NULL, depth[p],
+                                   &mo->cams[k - 1], frame[c], NULL, depth[c],
+                                   &mo->cams[k], mo->width, mo->height);
+        if (ok && panel >= 0 && !mo->panels[panel][k]) {
+            mo->panels[panel][k] = malloc(n * sizeof(float));
+            if (mo->panels[panel][k])
+                memcpy(mo->panels[panel][k], frame[c], n * sizeof(float));
+        }
+    }
+    if (ok)
+        mo->depth_written = true;
+    r->flicker = bench_flicker_rms(&acc, false);
+    r->flicker_ref = mo->ref_flicker;
+    if (r->flicker >= 0 && mo->ref_flicker >= 0)
+        r->flicker_excess = r->flicker - mo->ref_flicker;
+    for (int i = 0; i < 2; i++) {
+        free(frame[i]);
+        free(depth[i]);
+    }
+    return ok;
+}
+
+/* BENCH_STILL_FRAMES frames of the still camera, frame index 0, 1, ...:
+ * the per-pixel standard deviation over geometry pixels. */
+static bool measure_still(bench_motion *mo, const scene *s, cao_context *ao,
+                          pipe_view *v, GLuint target, const char *dir,
+                          bench_row *r)
+{
+    size_t n = (size_t)v->width * (size_t)v->height;
+    float *frames[BENCH_STILL_FRAMES] = {0};
+    unsigned char *mask = malloc(n);
+    float *depth = malloc(n * sizeof *depth);
+    bool ok = mask && depth;
+    scene_view_matrix(&s->camera, v->view);
+    scene_proj_matrix(&s->camera, v->width, v->height, v->proj);
+    for (int k = 0; ok && k < BENCH_STILL_FRAMES; k++) {
+        frames[k] = malloc(n * sizeof(float));
+        ok = frames[k] &&
+             capture(ao, v, target, (uint32_t)k, frames[k],
+                     k == 0 ? depth : NULL) &&
+             write_frame(dir, "still", k, v->width, v->height, frames[k]);
+    }
+    if (ok && !mo->still_depth_written) {
+        char err[1024];
+        ok = img_write_in(mo->dir, "still_depth.exr", v->width, v->height, 1,
+                          depth, err, sizeof err);
+        if (!ok)
+            bench_log("bench: %s", err);
+        mo->still_depth_written = ok;
+    }
+    for (size_t i = 0; ok && i < n; i++)
+        mask[i] = depth[i] > 0.0f;
+    ok = ok &&
+         bench_still_noise((const float *const *)frames, BENCH_STILL_FRAMES, n,
+                           mask, &r->still_noise_mean, &r->still_noise_p95);
+    for (int k = 0; k < BENCH_STILL_FRAMES; k++)
+        free(frames[k]);
+    free(mask);
+    free(depth);
+    return ok;
+}
+
+bool bench_motion_measure(bench_env *e, bench_motion *mo, const scene *s,
+                          pipe_view *v, const pipe_method *m, bench_row *r)
+{
+    cao_context *ao = NULL;
+    if (pipe_create_ao(m, s, v, e->c, &ao) != CAO_OK) {
+        bench_log("bench: path %s: %s", m->spec, cao_last_error(ao));
+        cao_destroy(ao);
+        return false;
+    }
+    char dir[1300], stem[160], err[1024];
+    bench_file_stem(m->spec, stem, sizeof stem);
+    snprintf(dir, sizeof dir, "%s/%s", mo->dir, stem);
+    if (!util_make_dirs(dir, err, sizeof err)) {
+        bench_log("bench: %s", err);
+        cao_destroy(ao);
+        return false;
+    }
+    GLuint target = glh_texture(GL_R32F, v->width, v->height);
+    bool ok = measure_motion(mo, ao, v, target, m, dir, r) &&
+              measure_still(mo, s, ao, v, target, dir, r);
+    glDeleteTextures(1, &target);
+    cao_destroy(ao);
+    if (!ctx_check(m->spec, err, sizeof err)) {
+        bench_log("bench: path %s: %s", m->spec, err);
+        ok = false;
+    }
+    bench_log("bench: path %-26s frame %6.1f ms (p99 %6.1f, 1%% low %5.1f "
+              "fps)  flicker %.4f (excess %+.4f)  still noise %.4f",
+              m->spec, r->frame.median, r->frame_p99, r->fps_low1, r->flicker,
+              r->flicker_excess, r->still_noise_mean);
+    return ok;
+}
+
+void bench_motion_reference_row(const bench_motion *mo, bench_row *r)
+{
+    r->flicker = mo->ref_flicker_raw;
+    r->flicker_ref = mo->ref_flicker;
+    r->ref_noise_rms = mo->ref_noise_rms;
+    r->path_frames = mo->frames;
+    bench_log("bench: path %-26s flicker %.4f raw, %.4f less its own noise "
+              "(%.4f RMS)",
+              r->setting, mo->ref_flicker_raw, mo->ref_flicker,
+              mo->ref_noise_rms);
+}
+
+/* Panels side by side with a white gap: curv | gtao | reference. */
+#define GIF_GAP 2
+bool bench_motion_finish(bench_env *e, bench_motion *mo)
+{
+    if (mo->frames < 1 || mo->frames > BENCH_MOTION_MAX_FRAMES)
+        return false;
+    for (int k = 0; k < mo->frames; k++)
+        if (!mo->panels[0][k] || !mo->panels[1][k])
+            return true; /* a panel's method was not in the path presets */
+    int w = mo->width, h = mo->height;
+    int gw = BENCH_MOTION_PANELS * w + (BENCH_MOTION_PANELS - 1) * GIF_GAP;
+    size_t n = (size_t)gw * (size_t)h;
+    float **frames = calloc((size_t)mo->frames, sizeof *frames);
+    bool ok = frames != NULL;
+    for (int k = 0; ok && k < mo->frames; k++) {
+        frames[k] = malloc(n * sizeof(float));
+        if (!(ok = frames[k] != NULL))
+            break;
+        const float *src[BENCH_MOTION_PANELS] = {
+            mo->panels[0][k], mo->panels[1][k], mo->ref[k].ao};
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < gw; x++) {
+                int p = x / (w + GIF_GAP), px = x % (w + GIF_GAP);
+                frames[k][(size_t)y * (size_t)gw + (size_t)x] =
+                    px < w ? src[p][(size_t)y * (size_t)w + (size_t)px] : 1.0f;
+            }
+    }
+    char path[1300], err[1024];
+    snprintf(path, sizeof path, "%s/motion_%s.gif", e->images_dir, mo->scene);
+    if (ok && !img_write_animation(path, gw, h, 1, (const float *const *)frames,
+                                   mo->frames, BENCH_MOTION_GIF_FPS, err,
+                                   sizeof err)) {
+        bench_log("bench: %s", err);
+        ok = false;
+    }
+    for (int k = 0; frames && k < mo->frames; k++)
+        free(frames[k]);
+    free(frames);
+    return ok;
+}
+
+void bench_motion_free(bench_motion *mo)
+{
+    for (int k = 0; k < BENCH_MOTION_MAX_FRAMES; k++) {
+        ref_image_free(&mo->ref[k]);
+        free(mo->ref_var[k]);
+        for (int p = 0; p < BENCH_MOTION_PANELS; p++)
+            free(mo->panels[p][k]);
+    }
+    memset(mo, 0, sizeof *mo);
+}
