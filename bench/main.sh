@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # main.sh - the main job (README's first quick-start command): set-up, then
-# the default benchmark on the built-in scenes and the real-model scenes
+# the default benchmark (still frames, then the path suite along each
+# scene's camera_path) on the built-in scenes and the real-model scenes
 # (bench/scenes/real/, models from Debian's assimp-testmodels). Writes bench/results/<run>/
 # (CSV, JSON, Markdown, EXRs), the comparison sheets and plots into images/,
 # and the results table into README.md between its bench markers.
@@ -23,7 +24,7 @@ if [ "$given" = 0 ]; then
   for f in spheres room suzanne dragon; do scenes+=(--scene "bench/scenes/$f.json"); done
   for f in bench/scenes/real/*.json; do scenes+=(--scene "$f"); done
 fi
-"${CURVAO_BUILD_DIR:-$root/build}/curvao" bench --id "$id" --out "$out" --images images "${scenes[@]}" "$@"
+"${CURVAO_BUILD_DIR:-$root/build}/curvao" bench --path --id "$id" --out "$out" --images images "${scenes[@]}" "$@"
 
 # The summary table README shows is the one this run produced; the full
 # tables stay in the run's results.md.
