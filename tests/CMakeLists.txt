@@ -56,7 +56,7 @@ foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test
           test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
           test_stiff test_bench_metrics test_sample test_curv
-          test_hostile_outputs)
+          test_hostile_outputs test_scene_path)
   curvao_test(${t})
 endforeach()
 
@@ -79,7 +79,7 @@ if(CURVAO_BUILD_TOOLS)
   add_subdirectory(rules)
 endif()
 
-foreach(t test_scene_errors test_hostile_scene)
+foreach(t test_scene_errors test_hostile_scene test_scene_path)
   if(TARGET ${t} AND TARGET curvao_cli)
     target_compile_definitions(${t} PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
     add_dependencies(${t} curvao_cli)

@@ -9,6 +9,7 @@
 #include "reference.h"
 
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,6 +28,8 @@ static const char k_usage[] =
     "  --backend NAME      egl (default) or osmesa\n"
     "  --method SPEC       an AO method and its settings (methods below);\n"
     "                      default: the scene's \"ao.method\" when it has one\n"
+    "  --time T            render the camera T seconds along the scene's\n"
+    "                      \"camera_path\" (0 <= T <= its duration)\n"
     "  --gbuffer           also write normal.exr, depth.exr, gbuffer.png\n"
     "  --report-resources  print passes, programs and GPU bytes allocated\n"
     "  --help              this text\n";
@@ -42,7 +45,8 @@ typedef struct render_opts {
     const char *scene, *out;
     int width, height;
     ctx_backend backend;
-    bool has_method, gbuffer, report;
+    bool has_method, gbuffer, report, has_time;
+    double time; /* --time: seconds along the scene's camera path */
     pipe_method method;
 } render_opts;
 
@@ -54,6 +58,7 @@ static int parse_args(int argc, char **argv, render_opts *o)
         {"size", required_argument, NULL, 'z'},
         {"backend", required_argument, NULL, 'b'},
         {"method", required_argument, NULL, 'm'},
+        {"time", required_argument, NULL, 't'},
         {"gbuffer", no_argument, NULL, 'g'},
         {"report-resources", no_argument, NULL, 'r'},
         {"help", no_argument, NULL, 'h'},
@@ -74,6 +79,19 @@ static int parse_args(int argc, char **argv, render_opts *o)
             }
             o->out = optarg;
             break;
+        case 't': {
+            char *end;
+            o->time = strtod(optarg, &end);
+            if (end == optarg || *end || !isfinite(o->time)) {
+                fprintf(stderr,
+                        "curvao render: --time: expected a finite number of "
+                        "seconds, got \"%s\"\n",
+                        optarg);
+                return CLI_USAGE;
+            }
+            o->has_time = true;
+            break;
+        }
         case 'g': o->gbuffer = true; break;
         case 'r': o->report = true; break;
         case 'h': print_usage(stdout); return -1;
@@ -308,6 +326,29 @@ static int render(const render_opts *o, const scene *s)
     return CLI_OK;
 }
 
+/* --time: the path's camera becomes the scene's, hash included, so a
+ * raytrace frame is not served the still camera's cached reference. */
+static bool use_path_time(const render_opts *o, scene *s)
+{
+    if (!scene_has_path(s)) {
+        fprintf(stderr,
+                "curvao render: --time: %s has no \"camera_path\" (expected "
+                "a scene with one)\n",
+                o->scene);
+        return false;
+    }
+    double d = scene_path_duration(s);
+    if (!(o->time >= 0 && o->time <= d)) {
+        fprintf(stderr,
+                "curvao render: --time: expected seconds in [0, %g] (the "
+                "camera_path of %s), got %g\n",
+                d, o->scene, o->time);
+        return false;
+    }
+    scene_use_camera_at(s, o->time);
+    return true;
+}
+
 int cli_cmd_render(int argc, char **argv)
 {
     render_opts o;
@@ -318,6 +359,10 @@ int cli_cmd_render(int argc, char **argv)
     scene_error se;
     if (!scene_load(o.scene, &s, &se)) {
         fprintf(stderr, "curvao render: %s\n", se.msg);
+        return CLI_USAGE;
+    }
+    if (o.has_time && !use_path_time(&o, &s)) {
+        scene_free(&s);
         return CLI_USAGE;
     }
     if (!o.has_method && s.ao_method[0]) {

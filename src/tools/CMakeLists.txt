@@ -35,7 +35,7 @@ curvao_wing(common SOURCES common/util.c common/img.cpp common/pool.c
 
 # scene: scene files, analytic shapes, meshes through assimp, camera.
 curvao_wing(scene SOURCES scene/scene.c scene/scene_camera.c scene/scene_json.c
-            scene/shapes.c scene/mesh_load.c
+            scene/scene_path.c scene/shapes.c scene/mesh_load.c
             LINKS curvao_common PkgConfig::CGLM assimp::assimp cjson ZLIB::ZLIB)
 target_compile_definitions(curvao_scene PRIVATE CURVAO_ASSET_DIR="${CURVAO_ASSET_DIR}")
 

@@ -1,11 +1,12 @@
 /* scene.c - scene files: parsing (strict: unknown keys, wrong types and bad
  * values are errors), per-object transforms, hashing; the camera is in
- * scene_camera.c. */
+ * scene_camera.c, the camera path in scene_path.c. */
 #include "scene.h"
 
 #include "mesh_load.h"
 #include "scene_camera.h"
 #include "scene_json.h"
+#include "scene_path.h"
 #include "shapes.h"
 #include "util.h"
 
@@ -391,6 +392,8 @@ static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
     return util_fnv1a(h, data, n); /* the tools' one FNV-1a (util.h) */
 }
 
+/* Not over the camera path: a path added to a scene leaves its still-frame
+ * references (keyed by this hash) valid. */
 static uint64_t content_hash(const scene *s)
 {
     uint64_t h = 0xcbf29ce484222325ull;
@@ -404,7 +407,8 @@ static uint64_t content_hash(const scene *s)
 bool scene_load_string(const char *name, const char *json, scene *out,
                        scene_error *err)
 {
-    static const char *const keys[] = {"camera", "ao", "objects", NULL};
+    static const char *const keys[] = {"camera", "camera_path", "ao", "objects",
+                                       NULL};
     memset(out, 0, sizeof *out);
     sj_ctx c = {name, err};
     const char *end = NULL;
@@ -442,6 +446,7 @@ bool scene_load_string(const char *name, const char *json, scene *out,
             ? sj_check_tree(&c, root, "") && sj_only_keys(&c, root, "", keys)
             : sj_fail(&c, "(root)", "expected an object");
     ok = ok && scene_parse_camera(&c, root, &out->camera) &&
+         scene_parse_path(&c, root, &out->camera, &out->path) &&
          parse_ao(&c, root, &out->ao_radius, out->ao_method,
                   sizeof out->ao_method) &&
          parse_objects(&c, root, dir, out);
@@ -450,9 +455,17 @@ bool scene_load_string(const char *name, const char *json, scene *out,
         scene_free(out);
         return false;
     }
-    snprintf(out->path, sizeof out->path, "%s", name);
+    snprintf(out->file, sizeof out->file, "%s", name);
     out->content_hash = content_hash(out);
     return true;
+}
+
+void scene_use_camera_at(scene *s, double t)
+{
+    scene_camera cam;
+    scene_camera_at(s, t, &cam);
+    s->camera = cam;
+    s->content_hash = content_hash(s);
 }
 
 static bool load_fail(scene_error *err, const char *path, const char *what)
@@ -524,6 +537,7 @@ void scene_free(scene *s)
     free(s->mesh.normals);
     free(s->mesh.indices);
     free(s->objects);
+    scene_path_free(&s->path);
     memset(s, 0, sizeof *s);
 }
 

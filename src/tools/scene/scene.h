@@ -59,16 +59,47 @@ typedef struct scene_mesh {
     uint32_t index_count;
 } scene_mesh;
 
+/* A camera path (README's "camera_path"; scene_path.c): keyframes
+ * interpolated by non-uniform Catmull-Rom, or an orbit. Bounds, checked on
+ * the float stored: at most SCENE_PATH_MAX_KEYS keys, times and the orbit's
+ * seconds within [0, SCENE_PATH_MAX_SECONDS], |turns| at most
+ * SCENE_PATH_MAX_TURNS. */
+#define SCENE_PATH_MAX_KEYS 1024
+#define SCENE_PATH_MAX_SECONDS 1e6
+#define SCENE_PATH_MAX_TURNS 1e4
+
+typedef enum scene_path_kind {
+    SCENE_PATH_NONE = 0,
+    SCENE_PATH_KEYFRAMES,
+    SCENE_PATH_ORBIT
+} scene_path_kind;
+
+typedef struct scene_path_key {
+    float t; /* seconds, strictly increasing along the path */
+    float eye[3], target[3];
+} scene_path_key;
+
+typedef struct scene_path {
+    scene_path_kind kind;
+    scene_path_key *keys; /* SCENE_PATH_KEYFRAMES: key_count >= 2 keys */
+    uint32_t key_count;
+    /* SCENE_PATH_ORBIT: eye = center + (radius sin a, height, radius cos a),
+       a = start_deg + 360 turns t / seconds, looking at center */
+    float center[3], radius, height, seconds, start_deg, turns;
+} scene_path;
+
 typedef struct scene {
-    char path[1024];
-    scene_camera camera;
+    char file[1024];     /* the name it was loaded under */
+    scene_camera camera; /* the still camera */
+    scene_path path;     /* kind SCENE_PATH_NONE without "camera_path" */
     float ao_radius;     /* R, world units */
     char ao_method[160]; /* "ao.method": the method spec to render with when
                             none is given ("" if absent; saved by `view`) */
     scene_mesh mesh;
     scene_object *objects;
     uint32_t object_count;
-    uint64_t content_hash; /* FNV-1a over triangles, camera and R */
+    uint64_t content_hash; /* FNV-1a over triangles, camera and R (not the
+                              path: still-frame references stay valid) */
     double mesh_load_s;    /* seconds spent in assimp */
 } scene;
 
@@ -84,6 +115,19 @@ bool scene_load(const char *path, scene *out, scene_error *err);
 bool scene_load_string(const char *name, const char *json, scene *out,
                        scene_error *err);
 void scene_free(scene *s);
+
+/* Whether the scene has a "camera_path". */
+bool scene_has_path(const scene *s);
+/* The path's length in seconds; 0 without a path. */
+double scene_path_duration(const scene *s);
+/* The camera at scene time t seconds, t clamped to [0, duration] (before a
+ * first key at t > 0: the first key's camera); fov/near/far/up are the still
+ * camera's. Without a path: s->camera. */
+void scene_camera_at(const scene *s, double t, scene_camera *out);
+/* Makes the camera at t the scene's camera and re-hashes content_hash, so
+ * that what is keyed by the hash (the reference cache) sees this frame's
+ * camera, not the still one. */
+void scene_use_camera_at(scene *s, double t);
 
 /* Column-major 4x4 matrices (cglm layout), OpenGL clip conventions. */
 void scene_view_matrix(const scene_camera *cam, float out[16]);

@@ -37,24 +37,27 @@ bool scene_parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam)
         return sj_fail(c, "camera.near",
                        "expected near < far, got near %g >= far %g",
                        (double)cam->near_z, (double)cam->far_z);
+    const char *why = scene_camera_basis_problem(cam);
+    return why ? sj_fail(c, "camera", "%s", why) : true;
+}
+
+const char *scene_camera_basis_problem(const scene_camera *cam)
+{
     /* Derived quantities, on the floats used: the view direction and the
        camera basis must be finite and non-degenerate. */
     vec3 fwd, side;
-    glm_vec3_sub(cam->target, cam->eye, fwd);
-    glm_vec3_cross(fwd, cam->up, side);
+    glm_vec3_sub((float *)cam->target, (float *)cam->eye, fwd);
+    glm_vec3_cross(fwd, (float *)cam->up, side);
     float nf = glm_vec3_norm(fwd), ns = glm_vec3_norm(side);
     if (!isfinite(nf) || !isfinite(ns) || !(nf > 0) || !(ns > 0))
-        return sj_fail(c, "camera",
-                       "expected eye != target (target - eye finite and "
-                       "non-zero) and up not parallel to the view direction");
+        return "expected eye != target (target - eye finite and non-zero) "
+               "and up not parallel to the view direction";
     float view[16];
     scene_view_matrix(cam, view);
     for (int k = 0; k < 16; k++)
         if (!isfinite(view[k]))
-            return sj_fail(c, "camera",
-                           "expected a finite camera basis from eye, target "
-                           "and up");
-    return true;
+            return "expected a finite camera basis from eye, target and up";
+    return NULL;
 }
 
 void scene_view_matrix(const scene_camera *cam, float out[16])

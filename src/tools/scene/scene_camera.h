@@ -9,5 +9,9 @@
 /* root's required "camera": eye, target, up (default 0 1 0), fov_y_deg in
  * (0, 180), near < far, a finite, non-degenerate basis. */
 bool scene_parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam);
+/* NULL when cam's basis (target - eye, its cross with up, the view matrix)
+ * is finite and non-degenerate on the floats used; else what was expected.
+ * The still camera and every key of a camera path are held to it. */
+const char *scene_camera_basis_problem(const scene_camera *cam);
 
 #endif
