@@ -3,11 +3,13 @@
  * writes it out.
  *
  * The reference's own noise: its frame-to-frame RMS includes the Monte
- * Carlo noise of both frames. Each pixel's variance is its stderr^2 (the
- * tracer's estimate); the reprojected previous sample's is the bilinear
- * weights' sum of w^2 var. Their mean is subtracted from the mean square
- * before the root (bench_flicker_rms), which is unbiased when the stderr
- * estimates are; the subtracted amount is reported beside it
+ * Carlo noise of both frames. Each frame is the mean of two independent
+ * half-renders A and B, and each pixel's variance is (A - B)^2 / 4 (an
+ * unbiased estimate: the tracer's binomial stderr overstates the error of
+ * its Sobol samples, measured 0.016 against a raw flicker of 0.011 on the
+ * dragon); the reprojected previous sample's is the bilinear weights' sum
+ * of w^2 var. Their mean is subtracted from the mean square before the root
+ * (bench_flicker_rms); the subtracted amount is reported beside it
  * (ref_noise_rms) so that a reader sees how large the correction was. */
 #include "bench_motion.h"
 
@@ -82,33 +84,53 @@ static bool write_cameras(const bench_motion *mo)
     return ok;
 }
 
+/* One motion frame of the reference: two independent halves of the rays
+ * (seeds 2k and 2k + 1), their mean as the frame and (A - B)^2 / 4 as its
+ * per-pixel variance: unbiased whatever the sampler, where the binomial
+ * stderr overstates the error of the tracer's stratified (Sobol) samples
+ * and would over-correct. */
+static bool trace_half(const bench_env *e, const scene *fs,
+                       const bench_motion *mo, uint32_t seed, ref_image *out)
+{
+    char err[1024];
+    ref_desc rd = {0};
+    rd.width = mo->width;
+    rd.height = mo->height;
+    rd.spp = mo->ref_spp / 2 > 0 ? mo->ref_spp / 2 : 1;
+    rd.seed = seed;
+    rd.cache_dir = ref_cache_dir();
+    rd.quiet = e->o->quick;
+    if (ref_render(fs, &rd, out, NULL, err, sizeof err))
+        return true;
+    bench_log("bench: path reference: %s", err);
+    return false;
+}
+
 static bool trace_reference(const bench_env *e, const scene *s,
                             bench_motion *mo, int k)
 {
     char err[1024];
     scene fs;
     scene_with_camera(s, &mo->scams[k], &fs);
-    ref_desc rd = {0};
-    rd.width = mo->width;
-    rd.height = mo->height;
-    rd.spp = mo->ref_spp;
-    rd.seed = (uint32_t)k; /* independent noise frame to frame */
-    rd.cache_dir = ref_cache_dir();
-    rd.quiet = e->o->quick;
-    ref_stats st;
-    if (!ref_render(&fs, &rd, &mo->ref[k], &st, err, sizeof err)) {
-        bench_log("bench: path reference: %s", err);
+    ref_image b = {0};
+    if (!trace_half(e, &fs, mo, 2u * (uint32_t)k, &mo->ref[k]) ||
+        !trace_half(e, &fs, mo, 2u * (uint32_t)k + 1u, &b)) {
+        ref_image_free(&b);
         return false;
     }
     size_t n = (size_t)mo->width * (size_t)mo->height;
     mo->ref_var[k] = malloc(n * sizeof(float));
-    if (!mo->ref_var[k])
-        return false;
-    for (size_t i = 0; i < n; i++)
-        mo->ref_var[k][i] = mo->ref[k].stderr_[i] * mo->ref[k].stderr_[i];
+    bool ok = mo->ref_var[k] != NULL;
+    for (size_t i = 0; ok && i < n; i++) {
+        float a = mo->ref[k].ao[i], d = a - b.ao[i];
+        mo->ref[k].ao[i] = 0.5f * (a + b.ao[i]);
+        mo->ref_var[k][i] = 0.25f * d * d;
+        mo->ref[k].stderr_[i] = 0.5f * fabsf(d); /* what stderr_NN.exr holds */
+    }
+    ref_image_free(&b);
     char dir[1100];
     snprintf(dir, sizeof dir, "%s/reference", mo->dir);
-    return util_make_dirs(dir, err, sizeof err) &&
+    return ok && util_make_dirs(dir, err, sizeof err) &&
            write_frame(dir, "ao", k, mo->width, mo->height, mo->ref[k].ao) &&
            write_frame(dir, "stderr", k, mo->width, mo->height,
                        mo->ref[k].stderr_) &&
