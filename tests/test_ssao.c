@@ -2,7 +2,8 @@
  * closed forms (docs/DESIGN.md section 2) on rasterised scenes, their halo
  * artefact measured, and their behaviour on hostile G-buffers.
  *
- *   - open plane: no false self-occlusion (hbao, gtao mean AO >= 0.98;
+ *   - open plane: no false self-occlusion (hbao, gtao with and without
+ *     its denoiser: mean AO >= 0.98;
  *     crytek's ~0.5 printed: it samples the whole sphere by design);
  *   - inside a sphere of radius rho, R = 0.8 rho: AO = 1 - (R/2rho)^2 = 0.84
  *     (gtao at 4x8 and 8x16 asserted within 0.03, hbao printed);
@@ -113,8 +114,9 @@ static void test_plane_has_no_self_occlusion(void **state)
         n_near += near[i];
     }
     assert_true(n_near > W * H / 4);
-    const char *specs[] = {"hbao",          "hbao:bias=0,blur=0",    "gtao",
-                           "gtao:slices=4", "gtao:slices=8,steps=8", "crytek"};
+    const char *specs[] = {"hbao",           "hbao:bias=0,blur=0",    "gtao",
+                           "gtao:slices=4",  "gtao:slices=8,steps=8", "crytek",
+                           "gtao:denoise=1", "gtao:denoise=3"};
     enum { N = sizeof specs / sizeof specs[0] };
     double m_near[N], m_all[N];
     printf("open plane (%d px with R >= %.0f px):\n", n_near,

@@ -26,9 +26,18 @@
 //   - the range check is a hard cut at R; a failed check, a sample behind
 //     the camera, outside the image or on background counts as open;
 //   - no normal input: the method reads depth only (as the original).
+// Per frame (CAO_FRAME_NOISE, noise=frame; docs/DESIGN.md 4.1): the
+// reflected kernel is also turned by u_frame_noise, a rotation drawn per
+// frame from a low-discrepancy sequence (src/lib/cao_frame_noise.c), the
+// identity at frame 0. Departure: Mittring's tile is the same every frame.
 // Knobs: CAO_SAMPLES (#define), u_radius (R). The blur is blur.frag.
+#define CAO_NOISE_PLANES 1 // ssao_common.glsl: this pass's noise is planes
 #include "common.glsl"
 #include "ssao_common.glsl"
+
+#ifdef CAO_FRAME_NOISE
+uniform mat4 u_frame_noise; // this frame's turn of the kernel (upper 3x3)
+#endif
 
 #ifndef CAO_SAMPLES
 #define CAO_SAMPLES 16 // cao_desc default
@@ -78,7 +87,11 @@ void main()
     plane *= inversesqrt(max(dot(plane, plane), 1e-12));
     int occluded = 0;
     for (int k = 0; k < CAO_SAMPLES; k++) {
-        vec3 S = P + u_radius * reflect(kernel_point(k), plane);
+        vec3 offset = reflect(kernel_point(k), plane);
+#ifdef CAO_FRAME_NOISE
+        offset = mat3(u_frame_noise) * offset;
+#endif
+        vec3 S = P + u_radius * offset;
         occluded += occludes(S) ? 1 : 0;
     }
     cao_write_ao(1.0 - float(occluded) / float(CAO_SAMPLES));

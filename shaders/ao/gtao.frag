@@ -15,15 +15,19 @@
 //   AO = sum_slices |n_p| a / sum_slices |n_p| a_open (see the departures).
 // Slices are rotated per pixel by the noise tile (angles spread over
 // [0, pi/CAO_SLICES)), steps jittered per pixel; CAO_STEPS steps per side
-// out to the projected radius of R.
+// out to the projected radius of R. With CAO_FRAME_NOISE (noise=frame) the
+// rotation and jitter also move per frame, as XeGTAO's noise index does
+// (ssao_common.glsl, docs/DESIGN.md 4.1).
 // Departures, labelled:
 //   - falloff: none. Samples within R count fully, beyond R not at all: that
 //     is what the reference measures (rays of length R, docs/DESIGN.md 1);
 //   - no thickness heuristic (the paper's guess at thin occluders), no
 //     multi-bounce and no specular occlusion: plain AO only;
-//   - no denoising: the paper's 4x4 spatial + temporal filter is out of
-//     scope (single frames, no history), and in this comparison GTAO is kept
-//     noise-limited: it ignores desc.blur_radius (see src/cao_ssao.c);
+//   - no temporal filter (single frames, no history); the spatial one is
+//     optional and off by default (gtao:denoise=N runs XeGTAO's edge-aware
+//     3x3 filter, denoise.frag, N times after this pass), so the default
+//     GTAO is compared noise-limited; it ignores desc.blur_radius (see
+//     src/lib/cao_ssao.c);
 //   - the outer integral: the paper averages |n_p| a over slices, which is
 //     1 for an open surface only on average over slice angles (it relies on
 //     temporal accumulation); with 2 slices and one frame a single pixel
@@ -136,10 +140,10 @@ void main()
     vec3 P = cao_view_pos_at(p, d);
     vec3 N = cao_normal(p);
     vec3 V = -normalize(P);
-    vec4 rnd = cao_noise(p);
+    vec3 rnd = cao_rotation_noise(p); // this frame's (direction, jitter)
     const float turn = CAO_PI_F / float(CAO_SLICES);
     vec2 turn_cs = vec2(cos(turn), sin(turn));
-    vec2 dir = rnd.xy * inversesqrt(max(dot(rnd.xy, rnd.xy), 1e-12));
+    vec2 dir = rnd.xy;
     vec2 vis = vec2(0.0);
     for (int i = 0; i < CAO_SLICES; i++) {
         vis += slice_visibility(p, P, N, V, dir, radius_px, rnd.z);

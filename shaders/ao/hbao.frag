@@ -9,7 +9,8 @@
 //   ignored. This per-step attenuation is the talk's; without W it collapses
 //   to 1 - (1/N_d) sum (sin h - sin t). Angles are elevations above the view
 //   plane (view-space z is the zenith), as in the talk.
-// N_d = CAO_DIRECTIONS directions, rotated per pixel by the noise tile;
+// N_d = CAO_DIRECTIONS directions, rotated per pixel by the noise tile (and
+// per frame with CAO_FRAME_NOISE, noise=frame: ssao_common.glsl);
 // N_s = CAO_STEPS steps each, the first one jittered, out to the projected
 // radius of R, samples snapped to pixel centres (as NVIDIA's SDK 10 sample).
 // The tangent t comes from the G-buffer normal: the tangent of the surface
@@ -112,10 +113,10 @@ void main()
     float step_px = radius_px / float(n_steps + 1);
     vec3 P = cao_view_pos_at(p, d);
     vec3 N = cao_normal(p);
-    vec4 rnd = cao_noise(p);
+    vec3 rnd = cao_rotation_noise(p); // this frame's (direction, jitter)
     const float turn = 2.0 * CAO_PI_F / float(CAO_DIRECTIONS);
     vec2 turn_cs = vec2(cos(turn), sin(turn));
-    vec2 dir = rnd.xy * inversesqrt(max(dot(rnd.xy, rnd.xy), 1e-12));
+    vec2 dir = rnd.xy;
     float occ = 0.0;
     for (int i = 0; i < CAO_DIRECTIONS; i++) {
         occ += occlusion_along(p, P, N, dir, step_px, rnd.z, n_steps);

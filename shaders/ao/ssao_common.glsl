@@ -14,6 +14,10 @@
 // out completely; a 64x64 random texture leaves low-frequency noise that a
 // 9-tap blur cannot remove. (HBAO+ interleaves a 4x4 pattern too.) The size,
 // CAO_NOISE_SIZE, is in cao_constants.h, read by the C side that fills it.
+// Per-frame noise (CAO_FRAME_NOISE, the knob noise=frame; docs/DESIGN.md
+// 4.1): u_frame_noise offsets the tile each frame, set by the runner from
+// cao_frame.frame_index (src/lib/cao_frame_noise.c); frame 0's offset is
+// exactly none. Without CAO_FRAME_NOISE (noise=fixed) the tile is used as is.
 
 layout(binding = 2) uniform sampler2D u_noise;
 
@@ -23,6 +27,32 @@ vec4 cao_noise(ivec2 p)
     return texelFetch(u_noise, p & ivec2(CAO_NOISE_SIZE - 1), 0);
 }
 
+// Rotates 2D vector v by the angle whose (cos, sin) is cs.
+vec2 cao_rotate(vec2 v, vec2 cs)
+{
+    return vec2(cs.x * v.x - cs.y * v.y, cs.y * v.x + cs.x * v.y);
+}
+
+#if defined(CAO_FRAME_NOISE) && !defined(CAO_NOISE_PLANES)
+// hbao, gtao: (cos, sin) of this frame's turn of every pixel's rotation (a
+// share of the tile's angle range), and the shift of the step jitter.
+uniform vec3 u_frame_noise;
+#endif
+
+// hbao, gtao: the pixel's first direction (unit, .xy) and its step jitter in
+// [0, 1) (.z), the tile's turned and shifted for this frame.
+vec3 cao_rotation_noise(ivec2 p)
+{
+    vec4 rnd = cao_noise(p);
+    vec2 dir = rnd.xy * inversesqrt(max(dot(rnd.xy, rnd.xy), 1e-12));
+    float jitter = rnd.z;
+#if defined(CAO_FRAME_NOISE) && !defined(CAO_NOISE_PLANES)
+    dir = cao_rotate(dir, u_frame_noise.xy);
+    jitter = fract(jitter + u_frame_noise.z);
+#endif
+    return vec3(dir, jitter);
+}
+
 // Continuous pixel coordinates of view-space point v (v.z < 0): the inverse
 // of cao_view_pos, ndc = v.xy * P[0][0],P[1][1] / d - P[2][0],P[2][1].
 vec2 cao_project(vec3 v)
@@ -30,10 +60,4 @@ vec2 cao_project(vec3 v)
     float d = -v.z;
     vec2 ndc = v.xy * u_proj.xy / d - u_proj.zw;
     return (ndc * 0.5 + 0.5) * vec2(u_size);
-}
-
-// Rotates 2D vector v by the angle whose (cos, sin) is cs.
-vec2 cao_rotate(vec2 v, vec2 cs)
-{
-    return vec2(cs.x * v.x - cs.y * v.y, cs.y * v.x + cs.x * v.y);
 }

@@ -94,5 +94,23 @@
 /* Side of the noise tile (rotations, jitters): 4x4, the period the 4 px
    blur averages (shaders/ao/ssao_common.glsl). */
 #define CAO_NOISE_SIZE 4
+/* noise=frame: frame f offsets every pixel's rotation and jitter by the
+   (f mod PERIOD)-th point of a low-discrepancy sequence (src/lib/
+   cao_frame_noise.c), so a TAA history of up to PERIOD frames sees that many
+   well-spread patterns; 64 as XeGTAO (its NoiseIndex = frame % 64). */
+#define CAO_NOISE_FRAME_PERIOD 64
+
+/* gtao:denoise=N: XeGTAO's edge-aware 3x3 filter (shaders/ao/denoise.frag).
+   Its DenoiseBlurBeta (the centre's weight in the last pass; earlier passes
+   use a fifth of it, blurring harder) and its diagonal weight, both
+   XeGTAO's defaults; the edge test's relative depth tolerance (an edge
+   weight is 1.25 - |slope-corrected depth step| / (0.011 d), clamped) and
+   the leak that lets a pixel with 3-4 edges borrow a little from its
+   neighbours (threshold 2.5 edges, strength 0.5), XeGTAO's constants. */
+#define CAO_DENOISE_BETA 1.2f
+#define CAO_DENOISE_DIAGONAL 0.425f
+#define CAO_DENOISE_EDGE_REL_DEPTH 0.011f
+#define CAO_DENOISE_LEAK_THRESHOLD 2.5f
+#define CAO_DENOISE_LEAK_STRENGTH 0.5f
 
 #endif

@@ -14,7 +14,9 @@
  *       Morishima; see docs/DESIGN.md sections 2-3). One full-screen pass, no
  *       noise, no blur.
  *     - CAO_METHOD_HBAO, _CRYTEK, _GTAO: the screen-space baselines that the
- *       curvature methods are compared with.
+ *       curvature methods are compared with. Their noise moves with
+ *       cao_frame.frame_index (desc.noise); GTAO can be followed by XeGTAO's
+ *       edge-aware denoiser (desc.denoise_passes).
  *   Background pixels (depth <= 0) get AO = 1 and cost no sampling work.
  *
  * WHAT IT DOES NOT
@@ -188,6 +190,18 @@ typedef enum cao_switch {
     CAO_OFF,
 } cao_switch;
 
+/* How hbao, gtao and crytek pick their per-pixel noise from frame to frame
+ * (docs/DESIGN.md 4.1). */
+typedef enum cao_noise_mode {
+    CAO_NOISE_DEFAULT = 0, /* = CAO_NOISE_FRAME */
+    /* the tile's rotations and jitters are offset by cao_frame.frame_index
+       (a low-discrepancy sequence with period CAO_NOISE_FRAME_PERIOD of
+       cao_constants.h): what a renderer that accumulates over frames (TAA)
+       ships. Frame 0 is exactly the CAO_NOISE_FIXED picture. */
+    CAO_NOISE_FRAME,
+    CAO_NOISE_FIXED, /* the same tile every frame: frame_index is ignored */
+} cao_noise_mode;
+
 /* Defaults (what a 0 in cao_desc means) and limits of every knob, named
  * once: cao_desc_defaults, cao_create's checks and the tools' help text all
  * read these (through cao_knob_info_of). */
@@ -207,6 +221,7 @@ typedef enum cao_switch {
 #define CAO_MAX_SLICES 64
 #define CAO_DEFAULT_BLUR_RADIUS 4 /* hbao, crytek */
 #define CAO_MAX_BLUR_RADIUS 32
+#define CAO_MAX_DENOISE_PASSES 3 /* gtao, as XeGTAO's 0..3 */
 #define CAO_DEFAULT_SEED 1u
 #define CAO_MAX_SIZE 16384 /* width and height */
 
@@ -240,6 +255,11 @@ typedef struct cao_desc {
     int slices;      /* gtao */
     int blur_radius; /* hbao, crytek: px; < 0 turns the blur off */
     uint32_t seed;   /* noise texture seed */
+    /* hbao, gtao, crytek: 0: CAO_NOISE_FRAME */
+    cao_noise_mode noise;
+    /* gtao: passes of the depth-aware 3x3 denoiser after the AO pass
+       (XeGTAO's, docs/DESIGN.md 4.2), 0..CAO_MAX_DENOISE_PASSES; 0: none */
+    int denoise_passes;
 
     /* GL function loader; NULL: eglGetProcAddress, looked up at run time
        (the library links no GL or EGL library). Pass OSMesaGetProcAddress
@@ -262,6 +282,13 @@ typedef struct cao_frame {
     float proj[16]; /* column-major projection matrix used for the G-buffer */
     uint32_t output_texture; /* optional GL_R16F/R32F target of the same size;
                                 0: the library's own (cao_output_texture) */
+    /* The frame's number, 0 = the first: with noise CAO_NOISE_FRAME, hbao,
+       gtao and crytek offset their noise by it (period
+       CAO_NOISE_FRAME_PERIOD), so that an average over frames (TAA) sees
+       more directions than one tile holds. Frame 0, and any frame with
+       CAO_NOISE_FIXED, gives the still-frame picture. The curvature methods
+       and floor ignore it (their output does not depend on it, to the bit). */
+    uint32_t frame_index;
 } cao_frame;
 
 /* What a context allocated and compiled (for --report-resources). */
@@ -271,7 +298,9 @@ typedef struct cao_resources {
     int passes; /* full-screen passes per cao_render */
     const char *pass_names[8];
     size_t texture_bytes; /* GPU memory of textures the library owns */
-    int noise_textures, blur_targets;
+    int noise_textures;
+    int blur_targets; /* scratch R16F targets (hbao/crytek blur, gtao denoise)
+                       */
 } cao_resources;
 
 typedef struct cao_context cao_context;
@@ -330,6 +359,8 @@ typedef enum cao_knob {
     CAO_KNOB_CREASE,  /* "crease": on | off */
     CAO_KNOB_SHAPE,   /* "shape": ball | quadric */
     CAO_KNOB_CONTACT, /* "contact": on | off */
+    CAO_KNOB_NOISE,   /* "noise": frame | fixed */
+    CAO_KNOB_DENOISE, /* "denoise": 0..3 passes */
     CAO_KNOB_COUNT_
 } cao_knob;
 

@@ -23,7 +23,11 @@ curvao_check_shaders(TARGET curvao_ao_shader_check DIRS ${ao_dir} ${api_dir}
            "${ao_dir}/hbao.frag|CAO_DIRECTIONS=4,CAO_STEPS=3"
            "${ao_dir}/crytek.frag|CAO_SAMPLES=64"
            "${ao_dir}/gtao.frag|CAO_SLICES=8,CAO_STEPS=16"
-           "${ao_dir}/blur.frag|CAO_BLUR_RADIUS=1")
+           "${ao_dir}/blur.frag|CAO_BLUR_RADIUS=1"
+           "${ao_dir}/hbao.frag|CAO_FRAME_NOISE=1"
+           "${ao_dir}/crytek.frag|CAO_FRAME_NOISE=1"
+           "${ao_dir}/gtao.frag|CAO_FRAME_NOISE=1"
+           "${ao_dir}/denoise.frag|CAO_DENOISE_FINAL=1")
 set(embedded ${CMAKE_BINARY_DIR}/generated/cao_shaders.c)
 curvao_embed_shaders(OUT ${embedded} FUNC cao__shader_find FILES ${ao_shaders})
 
@@ -39,6 +43,7 @@ target_include_directories(curvao_gl_api INTERFACE ${PROJECT_SOURCE_DIR}/src/gl)
 
 add_library(curvao_lib
   cao_context.c cao_methods.c cao_render.c cao_curv.c cao_ssao.c
+  cao_frame_noise.c
   curvao_math.c cao_closed_forms.c $<TARGET_OBJECTS:curvao_gl> ${embedded})
 add_library(curvao::curvao ALIAS curvao_lib)
 # Nothing is embedded before every pass has been validated.

@@ -74,7 +74,8 @@ bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
                     unit2,
                     unit3,
                     target,
-                    glGetUniformLocation(program, "u_proj")};
+                    glGetUniformLocation(program, "u_proj"),
+                    glGetUniformLocation(program, "u_frame_noise")};
     set_size_uniform(ctx, program);
     return true;
 }

@@ -86,6 +86,9 @@ typedef struct cao__pass {
     cao__source unit2, unit3;
     cao__target target;
     GLint proj_location; /* u_proj, set every frame; -1 if unused */
+    /* u_frame_noise (noise=frame only), set every frame from
+       cao_frame.frame_index; -1 if the program has none */
+    GLint frame_location;
 } cao__pass;
 
 struct cao_context {
@@ -156,6 +159,13 @@ void cao__uniform2f(GLuint program, const char *name, float x, float y);
 cao_result cao__setup_curvature(cao_context *ctx);
 cao_result cao__setup_ssao(cao_context *ctx);
 cao_result cao__setup_floor(cao_context *ctx);
+
+/* Per-frame noise (cao_frame_noise.c): the angle range the method's noise
+ * tile spreads its rotations over (2 pi / directions, pi / slices; 0 for
+ * other tiles), and the frame's offset uploaded to a pass that reads it. */
+double cao__noise_angle_range(const cao_context *ctx);
+void cao__frame_noise_upload(const cao_context *ctx, const cao__pass *pass,
+                             uint32_t frame_index);
 
 /* The framebuffer for (colour, depth), from the context's cache or made
  * now; 0 after refusing the call (cao_render.c). */

@@ -61,7 +61,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                           "Bavoil/Sainz horizon-based AO + bilateral blur",
                           KNOB(CAO_KNOB_DIRECTIONS) | KNOB(CAO_KNOB_STEPS) |
                               KNOB(CAO_KNOB_BIAS_DEG) |
-                              KNOB(CAO_KNOB_BLUR_RADIUS) | KNOB(CAO_KNOB_SEED)},
+                              KNOB(CAO_KNOB_BLUR_RADIUS) | KNOB(CAO_KNOB_SEED) |
+                              KNOB(CAO_KNOB_NOISE)},
                          "hbao.frag",
                          cao__setup_ssao,
                          CAO__MODEL_NONE,
@@ -72,7 +73,7 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                             "Mittring 2007 sphere-sampling SSAO + blur",
                             KNOB(CAO_KNOB_SAMPLES) |
                                 KNOB(CAO_KNOB_BLUR_RADIUS) |
-                                KNOB(CAO_KNOB_SEED)},
+                                KNOB(CAO_KNOB_SEED) | KNOB(CAO_KNOB_NOISE)},
                            "crytek.frag",
                            cao__setup_ssao,
                            CAO__MODEL_NONE,
@@ -82,7 +83,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
     [CAO_METHOD_GTAO] = {{CAO_METHOD_GTAO, "gtao", CAO_FAMILY_SSAO,
                           "Jimenez et al. 2016 ground-truth-based AO",
                           KNOB(CAO_KNOB_SLICES) | KNOB(CAO_KNOB_STEPS) |
-                              KNOB(CAO_KNOB_SEED)},
+                              KNOB(CAO_KNOB_SEED) | KNOB(CAO_KNOB_NOISE) |
+                              KNOB(CAO_KNOB_DENOISE)},
                          "gtao.frag",
                          cao__setup_ssao,
                          CAO__MODEL_NONE,
@@ -118,6 +120,7 @@ static const char *const k_estimator_names[] = {"fit", "div", NULL};
 static const char *const k_source_names[] = {"screen", "texture", NULL};
 static const char *const k_switch_names[] = {"on", "off", NULL};
 static const char *const k_shape_names[] = {"ball", "quadric", NULL};
+static const char *const k_noise_names[] = {"frame", "fixed", NULL};
 
 /* Knobs: public info, where the value lives in cao_desc, its default. */
 typedef struct knob_def {
@@ -202,6 +205,17 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                           offsetof(cao_desc, contact),
                           false,
                           CAO_ON},
+    [CAO_KNOB_NOISE] = {{"noise", "frame or fixed", 1, 2, 1, k_noise_names,
+                         NULL, 0, 0},
+                        "noise",
+                        offsetof(cao_desc, noise),
+                        false,
+                        CAO_NOISE_FRAME},
+    /* 0 is a real setting (off) and also the default, so it needs no
+       zero_stored_as. */
+    [CAO_KNOB_DENOISE] =
+        INT_KNOB(denoise_passes, "denoise", "an integer 0..3 (passes; 0 = off)",
+                 0, CAO_MAX_DENOISE_PASSES, 0),
 };
 
 const cao__method_def *cao__method_def_of(cao_method m)

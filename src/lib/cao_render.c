@@ -386,6 +386,7 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
         glUseProgram(pass->program);
         if (pass->proj_location >= 0)
             glProgramUniform4fv(pass->program, pass->proj_location, 1, proj);
+        cao__frame_noise_upload(ctx, pass, frame->frame_index);
         glBindTextureUnit(2, source_texture(ctx, frame, pass->unit2));
         glBindTextureUnit(3, source_texture(ctx, frame, pass->unit3));
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);

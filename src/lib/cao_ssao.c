@@ -1,6 +1,6 @@
 /* cao_ssao.c - set-up of the screen-space baselines (the SSAO family of the
  * method table): hbao.frag or crytek.frag + blur.frag twice, gtao.frag
- * alone.
+ * alone or followed by 1-3 denoise.frag passes.
  *
  * What it does: compiles the method's programs
  * with the knobs that bound loops as #defines, sets their constant uniforms
@@ -9,13 +9,19 @@
  * adds the passes:
  *     hbao/crytek, blur on:  ao -> temp0, blur-h temp0 -> temp1,
  *                            blur-v temp1 -> output
- *     blur off, and gtao:    ao -> output
+ *     blur off, gtao:        ao -> output
+ *     gtao:denoise=N:        ao -> temp0, then N denoise passes between
+ *                            temp0 and temp1, the last -> output
+ * With noise=frame (the default) the AO program is compiled with
+ * CAO_FRAME_NOISE and reads u_frame_noise, which the runner sets from
+ * cao_frame.frame_index (cao_frame_noise.c); noise=fixed compiles the
+ * shader without it, exactly as before per-frame noise existed.
  * What it does not: run anything (cao_module.c runs the passes) or set the
  * per-frame uniforms u_proj and u_size (the runner sets them).
  *
- * GTAO ignores desc.blur_radius: the paper's denoiser (4x4 spatial plus
- * temporal) is out of scope, and a bilateral blur borrowed from HBAO would
- * change what the comparison measures, so GTAO is compared noise-limited.
+ * GTAO ignores desc.blur_radius: its own filter is the denoiser (XeGTAO's
+ * edge-aware 3x3, docs/DESIGN.md 4.2), off by default so that the default
+ * GTAO is compared noise-limited as before.
  *
  * Noise tile: 4x4 RGBA16F (see shaders/ssao_common.glsl for why 4x4). For
  * hbao and gtao the 16 rotations and the 16 jitters are each a shuffled set
@@ -140,8 +146,8 @@ static float bias_radians(float bias_deg)
     return bias_deg > 0.0f ? bias_deg * (float)(M_PI / 180.0) : 0.0f;
 }
 
-/* The #defines of the method's loop bounds: every knob it reads that the
- * shader takes at compile time. */
+/* The #defines of the method's loop bounds (every knob it reads that the
+ * shader takes at compile time) and of per-frame noise. */
 static void knob_defines(const cao_context *ctx, char *out, size_t n)
 {
     static const struct {
@@ -158,6 +164,9 @@ static void knob_defines(const cao_context *ctx, char *out, size_t n)
             len += (size_t)snprintf(
                 out + len, n - len, "#define %s %d\n", k_defines[i].define,
                 (int)cao_knob_get(&ctx->desc, k_defines[i].knob));
+    if (ctx->def->info.knobs & (1u << CAO_KNOB_NOISE) &&
+        ctx->desc.noise == CAO_NOISE_FRAME && len < n)
+        snprintf(out + len, n - len, "#define CAO_FRAME_NOISE 1\n");
 }
 
 /* The method's AO program, with its constant uniforms set; 0 on error. */
@@ -181,10 +190,8 @@ static cao_result make_noise(cao_context *ctx)
     switch (ctx->def->noise) {
     case CAO__NOISE_PLANES: fill_plane_noise(d->seed, texels); break;
     case CAO__NOISE_ROTATION_DIRECTIONS:
-        fill_rotation_noise(d->seed, 2.0 * M_PI / d->directions, texels);
-        break;
-    case CAO__NOISE_ROTATION_SLICES: /* a slice covers both sides */
-        fill_rotation_noise(d->seed, M_PI / d->slices, texels);
+    case CAO__NOISE_ROTATION_SLICES:
+        fill_rotation_noise(d->seed, cao__noise_angle_range(ctx), texels);
         break;
     default: return CAO_OK;
     }
@@ -207,12 +214,48 @@ static bool method_blurs(const cao_context *ctx)
     return ctx->def->blurs && ctx->desc.blur_radius > 0;
 }
 
+static int denoise_passes(const cao_context *ctx)
+{
+    return ctx->def->info.knobs & (1u << CAO_KNOB_DENOISE)
+               ? ctx->desc.denoise_passes
+               : 0;
+}
+
+/* ao -> temp0, then n denoise passes alternating temp0 -> temp1 -> temp0,
+ * the last into the output. XeGTAO blurs harder in the passes before the
+ * last (a fifth of the centre weight): two programs, the final one made
+ * with CAO_DENOISE_FINAL; only the final one when n = 1. */
+static cao_result add_denoise_passes(cao_context *ctx, GLuint ao, int n)
+{
+    GLuint mid = n > 1 ? cao__program(ctx, "denoise.frag", NULL) : 0;
+    GLuint last =
+        (n == 1 || mid)
+            ? cao__program(ctx, "denoise.frag", "#define CAO_DENOISE_FINAL 1\n")
+            : 0;
+    if (!last || !cao__temp_target(ctx, 0) ||
+        (n > 1 && !cao__temp_target(ctx, 1)))
+        return ctx->status;
+    cao__add_pass(ctx, ctx->def->info.name, CAO_PASS_AO, ao, CAO__SRC_NOISE,
+                  CAO__SRC_NONE, CAO__DST_TEMP0);
+    static const cao__source k_src[2] = {CAO__SRC_TEMP0, CAO__SRC_TEMP1};
+    static const cao__target k_dst[2] = {CAO__DST_TEMP1, CAO__DST_TEMP0};
+    for (int i = 0; i < n; i++) {
+        bool final = i == n - 1;
+        cao__add_pass(ctx, final ? "denoise" : "denoise-pre", CAO_PASS_BLUR,
+                      final ? last : mid, k_src[i % 2], CAO__SRC_NONE,
+                      final ? CAO__DST_OUTPUT : k_dst[i % 2]);
+    }
+    return ctx->status;
+}
+
 cao_result cao__setup_ssao(cao_context *ctx)
 {
     GLuint ao = make_ao_program(ctx);
     if (!ao || make_noise(ctx) != CAO_OK)
         return ctx->status;
     const char *name = ctx->def->info.name;
+    if (denoise_passes(ctx) > 0)
+        return add_denoise_passes(ctx, ao, denoise_passes(ctx));
     if (!method_blurs(ctx)) {
         cao__add_pass(ctx, name, CAO_PASS_AO, ao, CAO__SRC_NOISE, CAO__SRC_NONE,
                       CAO__DST_OUTPUT);

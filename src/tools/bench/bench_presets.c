@@ -37,6 +37,7 @@ static const char *const k_full_methods[] = {"curv",
                                              "crytek",
                                              "crytek:samples=8",
                                              "gtao",
+                                             "gtao:denoise=1",
                                              "gtao:slices=4,steps=6",
                                              "gtao:slices=1,steps=2"};
 static const char *const k_quick_methods[] = {"curv",
