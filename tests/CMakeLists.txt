@@ -55,8 +55,9 @@ foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test
           test_reference_io test_gbuffer test_scene_errors test_hostile_scene
           test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
-          test_stiff test_bench_metrics test_bench_temporal test_sample test_curv
-          test_hostile_outputs test_scene_path test_scene_path_frames)
+          test_stiff test_bench_metrics test_bench_temporal test_sample
+          test_curv test_hostile_outputs test_scene_path test_scene_path_frames
+          test_noise)
   curvao_test(${t})
 endforeach()
 
