@@ -45,6 +45,8 @@ extern const bench_list bench_sheet_methods;
 bool bench_scene_seen_before(const bench_run *run, size_t i, bench_kind kind);
 /* The settings of README's summary table (bench_summary.c). */
 extern const bench_list bench_summary_methods;
+/* Its motion table's settings (path rows). */
+extern const bench_list bench_summary_path_methods;
 /* AO radius factors of the radius sweep. */
 extern const double bench_radius_factors[];
 extern const int bench_radius_factor_count;

@@ -44,15 +44,6 @@ static bool write_frames_csv(const bench_run *run, char *err, size_t n)
     return ok;
 }
 
-static bool scene_seen(const bench_run *run, size_t i)
-{
-    for (size_t j = 0; j < i; j++)
-        if (run->rows[j].kind == BENCH_KIND_PATH &&
-            strcmp(run->rows[j].scene, run->rows[i].scene) == 0)
-            return true;
-    return false;
-}
-
 /* frametime_<scene>: one data block per trace of the scene. */
 static bool plot_frametime(const bench_run *run, const char *scene,
                            const char *plots, const char *images, FILE *gp)
@@ -165,7 +156,8 @@ bool bench_write_path_outputs(const bench_env *e, char *err, size_t errlen)
     bool ok = true;
     for (size_t i = 0; ok && i < run->count; i++) {
         const bench_row *r = &run->rows[i];
-        if (r->kind != BENCH_KIND_PATH || scene_seen(run, i))
+        if (r->kind != BENCH_KIND_PATH ||
+            bench_scene_seen_before(run, i, BENCH_KIND_PATH))
             continue;
         ok = plot_frametime(run, r->scene, plots, e->images_dir, gp) &&
              plot_flicker(run, r->scene, plots, e->images_dir, gp);
@@ -196,7 +188,7 @@ void bench_print_path_markdown(const bench_run *run, FILE *f)
         const bench_row *r = &run->rows[i];
         if (r->kind != BENCH_KIND_PATH)
             continue;
-        if (!scene_seen(run, i)) {
+        if (!bench_scene_seen_before(run, i, BENCH_KIND_PATH)) {
             if (!any)
                 fputs("\n## Camera paths: frame time and temporal stability\n"
                       "\nFrame = G-buffer + AO + composite along the whole "

@@ -70,6 +70,8 @@ static const char *const k_path_methods[] = {
     "hbao"};
 static const char *const k_quick_path_methods[] = {"curv", "gtao",
                                                    "gtao:denoise=1"};
+static const char *const k_summary_path_methods[] = {
+    "curv", "curv-ball:source=mesh", "gtao", "gtao:denoise=1", "hbao"};
 static const char *const k_summary_methods[] = {
     "curv", "curv-ball:step=auto", "gtao:slices=1,steps=2", "gtao", "hbao"};
 _Static_assert(sizeof k_sheet_methods / sizeof *k_sheet_methods ==
@@ -117,6 +119,8 @@ const bench_list bench_sheet_methods = {k_sheet_methods,
                                         COUNT(k_sheet_methods)};
 const bench_list bench_summary_methods = {k_summary_methods,
                                           COUNT(k_summary_methods)};
+const bench_list bench_summary_path_methods = {k_summary_path_methods,
+                                               COUNT(k_summary_path_methods)};
 
 const double bench_radius_factors[] = {0.25, 0.5, 1.0, 2.0, 4.0};
 const int bench_radius_factor_count = COUNT(bench_radius_factors);

@@ -8,12 +8,12 @@
 #include <stdio.h>
 #include <string.h>
 
-static const bench_row *find_row(const bench_run *run, const char *scene,
-                                 const char *setting)
+static const bench_row *find_row(const bench_run *run, bench_kind kind,
+                                 const char *scene, const char *setting)
 {
     for (size_t i = 0; i < run->count; i++) {
         const bench_row *r = &run->rows[i];
-        if (r->kind == BENCH_KIND_MAIN && strcmp(r->scene, scene) == 0 &&
+        if (r->kind == kind && strcmp(r->scene, scene) == 0 &&
             strcmp(r->setting, setting) == 0)
             return r;
     }
@@ -27,6 +27,48 @@ static void summary_cell(FILE *f, const bench_row *r)
         return;
     }
     fprintf(f, " %.3f · ×%.1f |", r->all.rmse, r->ratio_to_floor);
+}
+
+static void motion_cell(FILE *f, const bench_row *r)
+{
+    if (!r || !isfinite(r->flicker_excess)) {
+        fputs(" – |", f);
+        return;
+    }
+    fprintf(f, " %+.4f · %.1f |", r->flicker_excess, r->fps_low1);
+}
+
+/* The path suite's counterpart: flicker excess over the reference and the
+ * 1 % low fps along the path, when the run has PATH rows. */
+static void print_motion_summary(const bench_run *run, FILE *f)
+{
+    const bench_list *m = &bench_summary_path_methods;
+    bool header = false;
+    for (size_t i = 0; i < run->count; i++) {
+        const bench_row *r = &run->rows[i];
+        if (r->kind != BENCH_KIND_PATH ||
+            bench_scene_seen_before(run, i, BENCH_KIND_PATH))
+            continue;
+        if (!header) {
+            fprintf(f,
+                    "\nUnder motion (each scene's camera_path, %dx%d): "
+                    "flicker excess over the reference's · 1 %% low fps "
+                    "(G-buffer + AO + composite).\n\n| scene |",
+                    r->width, r->height);
+            for (int k = 0; k < m->count; k++)
+                fprintf(f, " `%s` |", m->items[k]);
+            fputs("\n|---|", f);
+            for (int k = 0; k < m->count; k++)
+                fputs("---:|", f);
+            fputc('\n', f);
+            header = true;
+        }
+        fprintf(f, "| %s |", r->scene);
+        for (int k = 0; k < m->count; k++)
+            motion_cell(f,
+                        find_row(run, BENCH_KIND_PATH, r->scene, m->items[k]));
+        fputc('\n', f);
+    }
 }
 
 void bench_print_summary(const bench_run *run, FILE *f)
@@ -49,9 +91,11 @@ void bench_print_summary(const bench_run *run, FILE *f)
             continue;
         fprintf(f, "| %s |", r->scene);
         for (int k = 0; k < m->count; k++)
-            summary_cell(f, find_row(run, r->scene, m->items[k]));
+            summary_cell(f,
+                         find_row(run, BENCH_KIND_MAIN, r->scene, m->items[k]));
         fputc('\n', f);
     }
+    print_motion_summary(run, f);
 }
 
 bool bench_write_summary(const bench_run *run, const char *path, char *err,
