@@ -1,7 +1,8 @@
 /* fuzz_scene.c - libFuzzer target: scene JSON text -> scene_load_string ->
- * scene_free. The input is any bytes; it is handed to the parser as a
- * NUL-terminated string (so text after an embedded NUL is what the parser
- * would see from a file too: scene_load reads the file into such a string).
+ * the camera path sampled -> scene_free. The input is any bytes; it is
+ * handed to the parser as a NUL-terminated string (so text after an embedded
+ * NUL is what the parser would see from a file too: scene_load reads the file
+ * into such a string).
  *
  * Meshes: mesh_load is wrapped at link time (-Wl,--wrap=mesh_load, see
  * fuzz/CMakeLists.txt); __wrap_mesh_load below never touches the file
@@ -12,6 +13,7 @@
 #include "mesh_load.h"
 #include "scene.h"
 
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -44,6 +46,20 @@ bool __wrap_mesh_load(shape_builder *b, const char *path, float fit, char *why,
     return true;
 }
 
+/* A loaded camera path is evaluated too, under the sanitizers, before and
+ * past its ends included: every camera on it must be finite. */
+static void sample_path(const scene *s)
+{
+    double d = scene_path_duration(s);
+    for (int i = -1; i <= 17; i++) {
+        scene_camera c;
+        scene_camera_at(s, d * i / 16.0, &c);
+        for (int k = 0; k < 3; k++)
+            if (!isfinite(c.eye[k]) || !isfinite(c.target[k]))
+                abort();
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -56,9 +72,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     scene s;
     scene_error err;
     /* A directory that does not exist: relative mesh paths resolve under it. */
-    if (scene_load_string("/nonexistent/fuzz/scene.json", text, &s, &err))
+    if (scene_load_string("/nonexistent/fuzz/scene.json", text, &s, &err)) {
+        sample_path(&s);
         scene_free(&s);
-    else if (memchr(err.msg, '\0', sizeof err.msg) == NULL)
+    } else if (memchr(err.msg, '\0', sizeof err.msg) == NULL)
         abort(); /* the one-line message must be terminated */
     free(text);
     return 0;

@@ -72,6 +72,10 @@ static const bad_case k_cases[] = {
     {"{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0], \"fov_y_deg\": "
      "190}, " AO ", \"objects\": [" PLANE "]}",
      "camera.fov_y_deg", "(0, 180), got 190"},
+    {"{" CAMERA ", \"camera_path\": {\"orbit\": {\"center\": [0,0,0], "
+     "\"radius\": 0, \"height\": 1, \"seconds\": 4}}, " AO
+     ", \"objects\": [" PLANE "]}",
+     "camera_path.orbit.radius", "expected a finite number > 0, got 0"},
 };
 
 static void test_messages_name_file_path_and_expectation(void **state)

@@ -213,6 +213,32 @@ static void test_exactly_degenerate_time_stays_finite(void **state)
     scene_free(&s);
 }
 
+/* Keys 1e-30 s then 1e6 s apart at the coordinate bound: the spline's
+ * overshoot is held to +-SCENE_MAX_COORD, every camera finite. */
+static void test_uneven_keys_stay_finite(void **state)
+{
+    (void)state;
+    static const double t[4] = {0, 1e-30, 1e6 - 1, 1e6};
+    static const double eye[4][3] = {
+        {1e12, 1, 0}, {-1e12, 1, 0}, {1e12, 1, 0}, {-1e12, 1, 1}};
+    static const double target[4][3] = {
+        {0, 0, 0}, {0, 0, 1e12}, {0, 0, -1e12}, {0, 0, 0}};
+    char json[4096];
+    key_json(json, sizeof json, eye, target, t, 4);
+    scene s;
+    load(json, &s);
+    for (int j = 0; j <= 1000; j++) {
+        double at = j < 10 ? 1e-31 * j : 1e6 * j / 1000.0;
+        scene_camera c;
+        scene_camera_at(&s, at, &c);
+        for (int k = 0; k < 3; k++) {
+            assert_true(fabsf(c.eye[k]) <= SCENE_MAX_COORD);
+            assert_true(fabsf(c.target[k]) <= SCENE_MAX_COORD);
+        }
+    }
+    scene_free(&s);
+}
+
 static void test_clamps_outside_the_path(void **state)
 {
     (void)state;
@@ -542,6 +568,7 @@ int main(void)
         cmocka_unit_test(test_quadratic_motion_reproduced),
         cmocka_unit_test(test_two_keys_are_linear),
         cmocka_unit_test(test_clamps_outside_the_path),
+        cmocka_unit_test(test_uneven_keys_stay_finite),
         cmocka_unit_test(test_exactly_degenerate_time_stays_finite),
         cmocka_unit_test(test_no_path_is_the_still_camera),
         cmocka_unit_test(test_orbit_is_the_analytic_circle),

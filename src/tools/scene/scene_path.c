@@ -90,9 +90,15 @@ static void spline_point(const scene_path *p, uint32_t i, double t, int target,
     double ma[3], mb[3];
     key_tangent(p, i, target, ma);
     key_tangent(p, i + 1, target, mb);
-    for (int j = 0; j < 3; j++)
-        out[j] = (float)(h00 * key_point(a, target)[j] + h10 * dt * ma[j] +
-                         h01 * key_point(b, target)[j] + h11 * dt * mb[j]);
+    for (int j = 0; j < 3; j++) {
+        double x = h00 * key_point(a, target)[j] + h10 * dt * ma[j] +
+                   h01 * key_point(b, target)[j] + h11 * dt * mb[j];
+        /* Keys very unevenly spaced in time (1e-30 s then 1e6 s) overshoot
+           without bound: held to the scene's coordinate bound, which the
+           rest of the tools assume (an inf eye would also fail the basis
+           check and fall back to the key). */
+        out[j] = (float)fmax(-SCENE_MAX_COORD, fmin(SCENE_MAX_COORD, x));
+    }
 }
 
 static double path_duration(const scene_path *p)
