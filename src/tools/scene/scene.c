@@ -464,8 +464,7 @@ void scene_use_camera_at(scene *s, double t)
 {
     scene_camera cam;
     scene_camera_at(s, t, &cam);
-    s->camera = cam;
-    s->content_hash = content_hash(s);
+    scene_with_camera(s, &cam, s);
 }
 
 static bool load_fail(scene_error *err, const char *path, const char *what)
@@ -585,7 +584,8 @@ const char *scene_asset_path(const char *name, char *buf, size_t n)
 
 void scene_with_camera(const scene *s, const scene_camera *cam, scene *out)
 {
-    *out = *s;
+    if (out != s)
+        *out = *s;
     out->camera = *cam;
     out->content_hash = content_hash(out);
 }
