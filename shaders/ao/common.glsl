@@ -13,6 +13,7 @@
 layout(binding = 0) uniform sampler2D u_depth;  // R32F linear view depth
 layout(binding = 1) uniform sampler2D u_normal; // RGBA16F normal in .xyz
 uniform vec4 u_proj;    // projection (P[0][0], P[1][1], P[2][0], P[2][1])
+uniform vec4 u_proj2;   // projection (P[3][0], P[3][1], P[2][3], P[3][3])
 uniform ivec2 u_size;   // G-buffer size in pixels
 uniform float u_radius; // AO radius R, world units
 
@@ -46,12 +47,44 @@ vec3 cao_normal(ivec2 p)
     return n * inversesqrt(l2);
 }
 
-// View-space position of a pixel centre at linear depth d.
-// x_view = (ndc_x + P[2][0]) * d / P[0][0], likewise y; z_view = -d.
+// Clip w of a view-space point at linear depth d: P[2][3] z + P[3][3] with
+// z = -d; d for a perspective projection, 1 for an orthographic one
+// (docs/DESIGN.md 11).
+float cao_clip_w(float d)
+{
+    return u_proj2.w - u_proj2.z * d;
+}
+
+// View-space position of a pixel centre at linear depth d, for perspective
+// and orthographic projections alike (docs/DESIGN.md 11):
+// x_view = (ndc_x w + P[2][0] d - P[3][0]) / P[0][0], likewise y; z = -d.
+// Perspective (w = d, P[3][0] = 0): (ndc_x + P[2][0]) d / P[0][0].
 vec3 cao_view_pos(vec2 pixel_centre, float d)
 {
     vec2 ndc = pixel_centre / vec2(u_size) * 2.0 - 1.0;
-    return vec3((ndc + u_proj.zw) * d / u_proj.xy, -d);
+    return vec3((ndc * cao_clip_w(d) + u_proj.zw * d - u_proj2.xy) / u_proj.xy,
+                -d);
+}
+
+// The view ray of a pixel centre: cao_view_pos is affine in d, so the
+// point at depth d is origin + d * direction. Perspective: origin 0 (the
+// eye), direction the point at depth 1; orthographic: origin on the near
+// side at depth 0, direction (0, 0, -1). The direction's z is -1.
+vec3 cao_view_ray_origin(vec2 pixel_centre)
+{
+    return cao_view_pos(pixel_centre, 0.0);
+}
+
+vec3 cao_view_ray_dir(vec2 pixel_centre)
+{
+    return cao_view_pos(pixel_centre, 1.0) - cao_view_pos(pixel_centre, 0.0);
+}
+
+// Unit vector from a view-space point toward the camera: -P/|P| for a
+// perspective projection, +Z for an orthographic one.
+vec3 cao_to_eye_at(ivec2 p)
+{
+    return -normalize(cao_view_ray_dir(vec2(p) + 0.5));
 }
 
 vec3 cao_view_pos_at(ivec2 p, float d)
@@ -59,10 +92,11 @@ vec3 cao_view_pos_at(ivec2 p, float d)
     return cao_view_pos(vec2(p) + 0.5, d);
 }
 
-// Projected length in pixels of a world-space length at depth d (vertical).
+// Projected length in pixels of a world-space length at depth d (vertical);
+// independent of d for an orthographic projection (clip w = 1).
 float cao_pixels_per_unit(float d)
 {
-    return 0.5 * float(u_size.y) * u_proj.y / d;
+    return 0.5 * float(u_size.y) * u_proj.y / cao_clip_w(d);
 }
 
 void cao_write_ao(float ao)

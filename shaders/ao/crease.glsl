@@ -176,11 +176,13 @@ ivec2 cao_crease_tap_distance(ivec2 p, vec3 pc, vec3 nc)
 {
     ivec2 px;
     for (int a = 0; a < 2; ++a) {
-        vec3 ray = cao_view_pos(
-            vec2(p) + 0.5 + (a == 0 ? vec2(1.0, 0.0) : vec2(0.0, 1.0)), 1.0);
-        float t =
-            dot(nc, pc) / dot(nc, ray); // the plane through pc along that ray
-        float len = t > 0.0 ? length(ray * t - pc) : 0.0;
+        // The view ray (origin o, direction ray) of the neighbour: from the
+        // eye, or parallel when orthographic (common.glsl).
+        vec2 q = vec2(p) + 0.5 + (a == 0 ? vec2(1.0, 0.0) : vec2(0.0, 1.0));
+        vec3 o = cao_view_ray_origin(q), ray = cao_view_ray_dir(q);
+        float t = dot(nc, pc - o) /
+                  dot(nc, ray); // the plane through pc along that ray
+        float len = t > 0.0 ? length(o + ray * t - pc) : 0.0;
         float n = len > 0.0 ? CAO_CREASE_FAR * u_radius / len
                             : float(CAO_CREASE_MAX_PX);
         px[a] = int(clamp(n, 1.0, float(CAO_CREASE_MAX_PX)) + 0.5);

@@ -135,7 +135,7 @@ void main()
     }
     vec3 P = cao_view_pos_at(p, d);
     vec3 N = cao_normal(p);
-    vec3 V = -normalize(P);
+    vec3 V = cao_to_eye_at(p); // -P/|P|; +Z when orthographic
     vec4 rnd = cao_noise(p);
     const float turn = CAO_PI_F / float(CAO_SLICES);
     vec2 turn_cs = vec2(cos(turn), sin(turn));

@@ -47,14 +47,17 @@
 
 uniform float u_bias_rad;
 
-// The surface tangent at P in the slice plane through the eye and screen
-// direction dir, pointing the way the samples go; its sine of elevation.
-float sin_tangent(vec3 P, vec3 N, vec2 dir)
+// The surface tangent at P in the slice plane through P's view ray (unit
+// direction V, from the camera) and screen direction dir, pointing the way
+// the samples go; its sine of elevation. Departure from the sample: the
+// plane is spanned by V, not by P, so that an orthographic view (parallel
+// rays) gets the right slice too (docs/DESIGN.md 11); for a perspective
+// one V = P / |P| and nothing changes.
+float sin_tangent(vec3 V, vec3 N, vec2 dir)
 {
     vec3 D = vec3(dir, 0.0);
-    vec3 V = normalize(P);
     vec3 ortho = D - dot(D, V) * V; // the slice's direction at P, across V
-    vec3 T = cross(cross(P, D), N);
+    vec3 T = cross(cross(V, D), N);
     if (!(dot(T, T) > 1e-20)) // tangent plane holds the view ray: edge-on
         T = ortho;
     if (dot(T, ortho) < 0.0)
@@ -67,7 +70,7 @@ float occlusion_along(ivec2 p, vec3 P, vec3 N, vec2 dir, float step_px,
                       float jitter, int n_steps)
 {
     float R2 = u_radius * u_radius;
-    float t = asin(clamp(sin_tangent(P, N, dir), -1.0, 1.0));
+    float t = asin(clamp(sin_tangent(-cao_to_eye_at(p), N, dir), -1.0, 1.0));
     float sin_h = sin(min(t + u_bias_rad, 0.5 * CAO_PI_F));
     float occ = 0.0;
     vec2 centre = vec2(p) + 0.5;

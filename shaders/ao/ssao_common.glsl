@@ -24,11 +24,12 @@ vec4 cao_noise(ivec2 p)
 }
 
 // Continuous pixel coordinates of view-space point v (v.z < 0): the inverse
-// of cao_view_pos, ndc = v.xy * P[0][0],P[1][1] / d - P[2][0],P[2][1].
+// of cao_view_pos, ndc = (v.xy P[0][0],P[1][1] - d P[2][0],P[2][1] +
+// P[3][0],P[3][1]) / w(d) (perspective: v.xy P / d - P[2][*]).
 vec2 cao_project(vec3 v)
 {
     float d = -v.z;
-    vec2 ndc = v.xy * u_proj.xy / d - u_proj.zw;
+    vec2 ndc = (v.xy * u_proj.xy - d * u_proj.zw + u_proj2.xy) / cao_clip_w(d);
     return (ndc * 0.5 + 0.5) * vec2(u_size);
 }
 

@@ -90,12 +90,21 @@
  *   expected in cao_last_error) a texture that is not a GL_TEXTURE_2D
  *   (arrays, cube maps, rectangles and multisample textures are refused),
  *   has another size than the context, or another internal format than:
- *     depth_texture      GL_R32F or GL_R16F
+ *     depth_texture      GL_R32F or GL_R16F (depth_kind CAO_DEPTH_LINEAR);
+ *                        GL_DEPTH_COMPONENT16/24/32/32F,
+ *                        GL_DEPTH24_STENCIL8 or GL_DEPTH32F_STENCIL8
+ *                        (CAO_DEPTH_HARDWARE; compare mode GL_NONE)
  *     normal_texture     GL_RGB16F, GL_RGB32F, GL_RGBA16F or GL_RGBA32F
  *     curvature_texture  GL_RG32F or GL_RG16F
  *     zbuffer_texture    GL_DEPTH_COMPONENT16/24/32/32F, GL_DEPTH24_STENCIL8
  *                        or GL_DEPTH32F_STENCIL8
  *     output_texture     GL_R16F or GL_R32F
+ *   depth_kind other than CAO_DEPTH_LINEAR or _HARDWARE, and a proj with a
+ *   NaN or Inf, a zero P[0][0] or P[1][1], or no inverse (for hardware
+ *   depth: z and w rows that cannot be solved for depth), are refused the
+ *   same way, naming frame.depth_kind or frame.proj.
+ *   zbuffer_texture: its background is the far value proj implies (1, or 0
+ *   for reverse-Z), as for hardware depth.
  *   An input that is also the output (frame.output_texture, or
  *   cao_output_texture when that is 0) is refused: a feedback loop. A
  *   texture is checked when a frame names it for the first time (per role,
@@ -247,9 +256,25 @@ typedef struct cao_desc {
     void *(*get_proc_address)(const char *name);
 } cao_desc;
 
+/* What cao_frame.depth_texture holds (docs/DESIGN.md 11). */
+typedef enum cao_depth_kind {
+    /* GL_R32F/R16F positive linear view depth, 0 = background */
+    CAO_DEPTH_LINEAR = 0,
+    /* the depth buffer itself (GL_DEPTH_COMPONENT16/24/32/32F,
+       GL_DEPTH24_STENCIL8, GL_DEPTH32F_STENCIL8) as written with frame.proj:
+       standard or reverse-Z, finite or infinite far, perspective or
+       orthographic all follow from proj. Background = the far value the
+       buffer was cleared to (window depth 1, or 0 where proj maps far to 0
+       as reverse-Z does). A prefilter pass linearises it into the library's
+       own R32F target, which every method then reads; pass, program and
+       target exist only once a frame of this kind was rendered. */
+    CAO_DEPTH_HARDWARE = 1,
+} cao_depth_kind;
+
 typedef struct cao_frame {
     /* formats accepted: THE FRAME'S TEXTURES at the top of this file */
-    uint32_t depth_texture; /* GL_R32F linear view depth, > 0; 0 = background */
+    uint32_t depth_texture; /* by depth_kind: GL_R32F linear view depth, > 0,
+                               0 = background; or the hardware depth buffer */
     uint32_t
         normal_texture; /* view-space unit normals in .xyz, RGB(A)16F/32F */
     uint32_t curvature_texture; /* GL_RG32F kappa1, kappa2 (source=texture) */
@@ -259,9 +284,22 @@ typedef struct cao_frame {
                                    depth test before any shading; without it
                                    each pass returns early on them (a branch,
                                    which CPU rasterisers do not skip). */
-    float proj[16]; /* column-major projection matrix used for the G-buffer */
+    /* column-major projection matrix used for the G-buffer: perspective or
+       orthographic (any P with P[0][3] = P[1][3] = 0, as both are); finite
+       and invertible, else the frame is refused */
+    float proj[16];
     uint32_t output_texture; /* optional GL_R16F/R32F target of the same size;
                                 0: the library's own (cao_output_texture) */
+    /* CAO_DEPTH_LINEAR (0, default): depth_texture is GL_R32F positive linear
+       view depth. CAO_DEPTH_HARDWARE: depth_texture is the depth buffer
+       (GL_DEPTH_COMPONENT16/24/32F, or DEPTH24_STENCIL8) as written with
+       frame.proj; reverse-Z, infinite far and orthographic follow from
+       proj. */
+    uint32_t depth_kind;
+    /* nonzero: the depth was written with glClipControl(GL_LOWER_LEFT,
+       GL_ZERO_TO_ONE) (reverse-Z setups); 0: GL's default -1..1 NDC depth.
+       Read only with CAO_DEPTH_HARDWARE. glDepthRange is assumed (0, 1). */
+    uint32_t depth_zero_to_one;
 } cao_frame;
 
 /* What a context allocated and compiled (for --report-resources). */

@@ -31,6 +31,9 @@
     X(PFNGLREADPIXELSPROC, ReadPixels)                                         \
     X(PFNGLPIXELSTOREIPROC, PixelStorei)                                       \
     X(PFNGLDEPTHFUNCPROC, DepthFunc)                                           \
+    X(PFNGLDEPTHRANGEFPROC, DepthRangef)                                       \
+    X(PFNGLCLIPCONTROLPROC, ClipControl)                                       \
+    X(PFNGLGETFLOATVPROC, GetFloatv)                                           \
     X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
     X(PFNGLCOLORMASKPROC, ColorMask)                                           \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)                                         \
@@ -124,6 +127,9 @@ bool cao__gl_load(void *(*get_proc)(const char *name), const char **missing);
 #define glReadPixels cao__gl.ReadPixels
 #define glPixelStorei cao__gl.PixelStorei
 #define glDepthFunc cao__gl.DepthFunc
+#define glDepthRangef cao__gl.DepthRangef
+#define glClipControl cao__gl.ClipControl
+#define glGetFloatv cao__gl.GetFloatv
 #define glDepthMask cao__gl.DepthMask
 #define glColorMask cao__gl.ColorMask
 #define glDrawArrays cao__gl.DrawArrays

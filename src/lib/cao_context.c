@@ -74,7 +74,8 @@ bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
                     unit2,
                     unit3,
                     target,
-                    glGetUniformLocation(program, "u_proj")};
+                    glGetUniformLocation(program, "u_proj"),
+                    glGetUniformLocation(program, "u_proj2")};
     set_size_uniform(ctx, program);
     return true;
 }
@@ -202,6 +203,7 @@ static void delete_targets(cao_context *ctx)
     GLuint tex[3] = {ctx->output_tex, ctx->temp_tex[0], ctx->temp_tex[1]};
     glDeleteTextures(3, tex);
     ctx->output_tex = ctx->temp_tex[0] = ctx->temp_tex[1] = 0;
+    cao__prefilter_delete(ctx);
     cao__delete_framebuffers(ctx);
 }
 
@@ -227,6 +229,7 @@ cao_result cao_resize(cao_context *ctx, int width, int height)
     for (int i = 0; i < 2; i++)
         if (temp[i])
             cao__temp_target(ctx, i);
+    cao__prefilter_resize(ctx);
     for (int i = 0; i < ctx->program_count; i++)
         set_size_uniform(ctx, ctx->programs[i]);
     return CAO_OK;
@@ -274,9 +277,11 @@ cao_result cao_get_resources(const cao_context *ctx, cao_resources *out)
     out->programs = ctx->program_count;
     for (int i = 0; i < ctx->program_count; i++)
         out->program_names[i] = ctx->program_names[i];
-    out->passes = ctx->pass_count;
+    /* The hardware-depth prefilter runs before the method's passes. */
+    if (ctx->linearize_program)
+        out->pass_names[out->passes++] = "linearize";
     for (int i = 0; i < ctx->pass_count; i++)
-        out->pass_names[i] = ctx->passes[i].name;
+        out->pass_names[out->passes++] = ctx->passes[i].name;
     out->texture_bytes = ctx->texture_bytes;
     out->noise_textures = ctx->noise_tex != 0;
     out->blur_targets = (ctx->temp_tex[0] != 0) + (ctx->temp_tex[1] != 0);

@@ -85,7 +85,8 @@ typedef struct cao__pass {
     GLuint program;
     cao__source unit2, unit3;
     cao__target target;
-    GLint proj_location; /* u_proj, set every frame; -1 if unused */
+    GLint proj_location;  /* u_proj, set every frame; -1 if unused */
+    GLint proj2_location; /* u_proj2 (common.glsl), likewise */
 } cao__pass;
 
 struct cao_context {
@@ -124,6 +125,11 @@ struct cao_context {
         int role;
     } checked[CAO__MAX_CHECKED];
     int checked_next;
+
+    /* Hardware depth (cao_prefilter.c): made at the first frame with
+       CAO_DEPTH_HARDWARE, so a context fed linear depth has none. */
+    GLuint linearize_program;
+    GLuint linear_depth_tex; /* R32F, the size of the output */
 };
 
 /* Records a creation error (first one wins: the context stays failed) and
@@ -163,5 +169,25 @@ GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth);
 void cao__delete_framebuffers(cao_context *ctx);
 /* Forgets which caller textures were checked (cao_render.c). */
 void cao__forget_checked(cao_context *ctx);
+
+/* ---- Hardware depth and the projection (cao_prefilter.c) --------------- */
+/* The projection's uniforms: u_proj (P[0][0], P[1][1], P[2][0], P[2][1])
+   and u_proj2 (P[3][0], P[3][1], P[2][3], P[3][3]), common.glsl. */
+void cao__proj_uniforms(const float proj[16], float u_proj[4],
+                        float u_proj2[4]);
+/* frame.depth_kind and frame.proj usable (finite, invertible, and for
+   hardware depth z/w rows solvable); refuses the call otherwise. */
+cao_result cao__check_projection(cao_context *ctx, const cao_frame *f);
+/* The window depth that means background under proj: 1, or 0 where proj
+   maps far to 0 (reverse-Z). */
+float cao__far_window_depth(const float proj[16], bool zero_to_one);
+/* The linear depth the passes read: the caller's texture, or for hardware
+   depth the prefilter's target after running it (run = false: the target
+   as last written). 0 after recording an error. */
+GLuint cao__linear_depth(cao_context *ctx, const cao_frame *f, bool run);
+/* The prefilter's target at the context's size again (cao_resize), and its
+   bytes added to texture_bytes; and deleting it. */
+void cao__prefilter_resize(cao_context *ctx);
+void cao__prefilter_delete(cao_context *ctx);
 
 #endif

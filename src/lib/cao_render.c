@@ -11,6 +11,7 @@
 typedef struct saved_state {
     GLint fbo, viewport[4], program, vao, active_texture, depth_func;
     GLboolean depth_test, depth_mask;
+    GLfloat depth_range[2];
 } saved_state;
 
 static saved_state save_state(void)
@@ -22,6 +23,7 @@ static saved_state save_state(void)
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vao);
     glGetIntegerv(GL_ACTIVE_TEXTURE, &s.active_texture);
     glGetIntegerv(GL_DEPTH_FUNC, &s.depth_func);
+    glGetFloatv(GL_DEPTH_RANGE, s.depth_range);
     GLint mask = GL_TRUE;
     glGetIntegerv(GL_DEPTH_WRITEMASK, &mask);
     s.depth_mask = mask ? GL_TRUE : GL_FALSE;
@@ -44,6 +46,7 @@ static void restore_state(const saved_state *s)
     glBindVertexArray((GLuint)s->vao);
     glActiveTexture((GLenum)s->active_texture);
     glDepthFunc((GLenum)s->depth_func);
+    glDepthRangef(s->depth_range[0], s->depth_range[1]);
     glDepthMask(s->depth_mask);
     if (s->depth_test)
         glEnable(GL_DEPTH_TEST);
@@ -134,7 +137,8 @@ cao_pass_kind cao_pass_kind_of(const cao_context *ctx, int index)
  * anew. Aliasing (an input that is also the output) is checked every frame,
  * by name only. */
 typedef enum tex_role {
-    ROLE_DEPTH = 1,
+    ROLE_DEPTH = 1, /* linear depth (CAO_DEPTH_LINEAR) */
+    ROLE_HW_DEPTH,  /* a depth buffer (CAO_DEPTH_HARDWARE) */
     ROLE_NORMAL,
     ROLE_CURVATURE,
     ROLE_ZBUFFER,
@@ -148,7 +152,16 @@ typedef struct role_def {
 } role_def;
 
 static const role_def k_roles[] = {
-    [ROLE_DEPTH] = {"depth_texture", "GL_R32F or GL_R16F", {GL_R32F, GL_R16F}},
+    [ROLE_DEPTH] = {"depth_texture",
+                    "GL_R32F or GL_R16F (linear depth, frame.depth_kind "
+                    "CAO_DEPTH_LINEAR)",
+                    {GL_R32F, GL_R16F}},
+    [ROLE_HW_DEPTH] = {"depth_texture",
+                       "a GL_DEPTH_COMPONENT* or GL_DEPTH*_STENCIL8 format "
+                       "(a depth buffer, frame.depth_kind CAO_DEPTH_HARDWARE)",
+                       {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24,
+                        GL_DEPTH_COMPONENT32, GL_DEPTH_COMPONENT32F,
+                        GL_DEPTH24_STENCIL8, GL_DEPTH32F_STENCIL8}},
     [ROLE_NORMAL] = {"normal_texture",
                      "GL_RGB16F, GL_RGB32F, GL_RGBA16F or GL_RGBA32F",
                      {GL_RGB16F, GL_RGB32F, GL_RGBA16F, GL_RGBA32F}},
@@ -315,14 +328,19 @@ static cao_result validate_frame(cao_context *ctx, const cao_frame *f)
                            "frame.output_texture: texture %u is the "
                            "library's scratch target (a feedback loop)",
                            f->output_texture);
+    if (f->depth_kind != CAO_DEPTH_LINEAR &&
+        f->depth_kind != CAO_DEPTH_HARDWARE)
+        return cao__check_projection(ctx, f); /* refuses, naming the field */
     bool curv = ctx->desc.source == CAO_SOURCE_TEXTURE;
-    if (check_texture(ctx, f->depth_texture, ROLE_DEPTH, true) ||
+    tex_role depth_role =
+        f->depth_kind == CAO_DEPTH_HARDWARE ? ROLE_HW_DEPTH : ROLE_DEPTH;
+    if (check_texture(ctx, f->depth_texture, depth_role, true) ||
         check_texture(ctx, f->normal_texture, ROLE_NORMAL, true) ||
         check_texture(ctx, f->curvature_texture, ROLE_CURVATURE, curv) ||
         check_texture(ctx, f->zbuffer_texture, ROLE_ZBUFFER, false) ||
         check_texture(ctx, f->output_texture, ROLE_OUTPUT, false))
         return CAO_ERROR_INVALID_ARGUMENT;
-    return CAO_OK;
+    return cao__check_projection(ctx, f);
 }
 
 cao_result cao_render(cao_context *ctx, const cao_frame *frame)
@@ -348,27 +366,38 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
     if (validate_frame(ctx, frame) != CAO_OK)
         return CAO_ERROR_INVALID_ARGUMENT;
     saved_state saved = save_state();
-    const GLuint zbuffer = frame->zbuffer_texture;
-    if (zbuffer) {
-        /* The triangle lies on the far plane: GL_GREATER passes exactly the
-           pixels whose stored depth is nearer, i.e. geometry. */
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_GREATER);
-        glDepthMask(GL_FALSE);
-    } else {
-        glDisable(GL_DEPTH_TEST);
-    }
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);
     glBindVertexArray(ctx->vao);
     glViewport(0, 0, ctx->desc.width, ctx->desc.height);
-    glBindTextureUnit(0, frame->depth_texture);
+    /* Hardware depth: the prefilter runs with a range that starts at the
+       first pass, so a pass-by-pass profile counts it in pass 0. */
+    const GLuint depth = cao__linear_depth(ctx, frame, first == 0 && count > 0);
+    if (!depth) {
+        restore_state(&saved);
+        return ctx->status != CAO_OK ? ctx->status : CAO_ERROR_INVALID_ARGUMENT;
+    }
+    const GLuint zbuffer = frame->zbuffer_texture;
+    if (zbuffer) {
+        /* The triangle lies on the far plane: GL_GREATER passes exactly the
+           pixels whose stored depth is nearer, i.e. geometry. Reverse-Z
+           (far at window depth 0): the triangle is moved to 0 by the depth
+           range and GL_LESS does the same. */
+        bool reverse =
+            cao__far_window_depth(frame->proj, frame->depth_zero_to_one) == 0;
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(reverse ? GL_LESS : GL_GREATER);
+        glDepthRangef(0.0f, reverse ? 0.0f : 1.0f);
+        glDepthMask(GL_FALSE);
+    } else {
+        glDisable(GL_DEPTH_TEST);
+    }
+    glBindTextureUnit(0, depth);
     glBindTextureUnit(1, frame->normal_texture);
-    /* (P[0][0], P[1][1], P[2][0], P[2][1]): what view-position
-       reconstruction needs (common.glsl). */
-    const float proj[4] = {frame->proj[0], frame->proj[5], frame->proj[8],
-                           frame->proj[9]};
+    /* What view-position reconstruction needs (common.glsl). */
+    float proj[4], proj2[4];
+    cao__proj_uniforms(frame->proj, proj, proj2);
     cao_result result = CAO_OK;
     for (int i = first; i < first + count && result == CAO_OK; i++) {
         const cao__pass *pass = &ctx->passes[i];
@@ -386,6 +415,8 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
         glUseProgram(pass->program);
         if (pass->proj_location >= 0)
             glProgramUniform4fv(pass->program, pass->proj_location, 1, proj);
+        if (pass->proj2_location >= 0)
+            glProgramUniform4fv(pass->program, pass->proj2_location, 1, proj2);
         glBindTextureUnit(2, source_texture(ctx, frame, pass->unit2));
         glBindTextureUnit(3, source_texture(ctx, frame, pass->unit3));
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
