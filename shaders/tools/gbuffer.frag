@@ -9,6 +9,7 @@ in vec3 v_view_normal;
 in vec2 v_curvature;
 #endif
 uniform vec3 u_albedo;
+uniform mat4 u_proj; // as in gbuffer.vert: P[2][3] = 0 means orthographic
 
 layout(location = 0) out vec4 o_normal;
 layout(location = 1) out float o_depth;
@@ -24,7 +25,10 @@ void main()
     vec3 n = normalize(v_view_normal);
     // Seen from behind, the surface faces the other way: flip the normal so
     // it faces the camera (docs/DESIGN.md section 1).
-    bool flipped = dot(n, -v_view_pos) < 0.0;
+    // The camera is along -v_view_pos, or along +Z for parallel
+    // (orthographic) rays.
+    vec3 to_eye = u_proj[2][3] == 0.0 ? vec3(0.0, 0.0, 1.0) : -v_view_pos;
+    bool flipped = dot(n, to_eye) < 0.0;
     if (flipped)
         n = -n;
     o_normal = vec4(n, 1.0);

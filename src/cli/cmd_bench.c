@@ -45,6 +45,8 @@ static const char k_usage[] =
     "  --seconds S         time budget per measurement (default 1.5)\n"
     "  --target-stderr E   reference accuracy (default 0.01; quick 0.02)\n"
     "  --backend NAME      egl (default) or osmesa\n"
+    "  --depth KIND        depth handed to the library: linear (default), hw\n"
+    "                      or hw-reverse (as for render)\n"
     "  --quick             small sizes, fewer presets and frames (CI)\n"
     "  --report-resources  print passes, programs and bytes per method\n"
     "  --help              this text\n";
@@ -74,6 +76,7 @@ static int parse_args(int argc, char **argv, bench_opts *o)
         {"seconds", required_argument, NULL, 't'},
         {"target-stderr", required_argument, NULL, 'e'},
         {"backend", required_argument, NULL, 'b'},
+        {"depth", required_argument, NULL, 'd'},
         {"quick", no_argument, NULL, 'q'},
         {"report-resources", no_argument, NULL, 'r'},
         {"help", no_argument, NULL, 'h'},
@@ -130,6 +133,7 @@ static int parse_args(int argc, char **argv, bench_opts *o)
             bad = *end || !(o->target_stderr > 0);
             break;
         case 'b': bad = !ctx_backend_from_name(optarg, &o->backend); break;
+        case 'd': bad = !pipe_parse_depth(optarg, &o->depth); break;
         case 'q': o->quick = true; break;
         case 'r': o->report_resources = true; break;
         case 'h': print_usage(stdout); return -1;

@@ -28,6 +28,10 @@ static const char k_usage[] =
     "  --method SPEC       an AO method and its settings (methods below);\n"
     "                      default: the scene's \"ao.method\" when it has one\n"
     "  --gbuffer           also write normal.exr, depth.exr, gbuffer.png\n"
+    "  --depth KIND        the depth the AO library is given: linear (the\n"
+    "                      G-buffer's R32F linear depth, default), hw (the\n"
+    "                      depth buffer, standard) or hw-reverse (reverse-Z,\n"
+    "                      infinite far, glClipControl ZERO_TO_ONE)\n"
     "  --report-resources  print passes, programs and GPU bytes allocated\n"
     "  --help              this text\n";
 
@@ -44,6 +48,7 @@ typedef struct render_opts {
     ctx_backend backend;
     bool has_method, gbuffer, report;
     pipe_method method;
+    pipe_depth depth;
 } render_opts;
 
 static int parse_args(int argc, char **argv, render_opts *o)
@@ -55,6 +60,7 @@ static int parse_args(int argc, char **argv, render_opts *o)
         {"backend", required_argument, NULL, 'b'},
         {"method", required_argument, NULL, 'm'},
         {"gbuffer", no_argument, NULL, 'g'},
+        {"depth", required_argument, NULL, 'd'},
         {"report-resources", no_argument, NULL, 'r'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
@@ -75,6 +81,15 @@ static int parse_args(int argc, char **argv, render_opts *o)
             o->out = optarg;
             break;
         case 'g': o->gbuffer = true; break;
+        case 'd':
+            if (!pipe_parse_depth(optarg, &o->depth)) {
+                fprintf(stderr,
+                        "curvao render: --depth: expected linear, hw or "
+                        "hw-reverse, got \"%s\"\n",
+                        optarg);
+                return CLI_USAGE;
+            }
+            break;
         case 'r': o->report = true; break;
         case 'h': print_usage(stdout); return -1;
         case 'z':
@@ -280,8 +295,8 @@ static int render(const render_opts *o, const scene *s)
         o->has_method && o->method.mesh_source ? o->method.smooth : -1;
     render_images im = {o->width, o->height, NULL, NULL,
                         NULL,     NULL,      NULL, NULL};
-    bool ok = pipe_view_create(s, o->width, o->height, true, smooth, &v, err,
-                               sizeof err);
+    bool ok = pipe_view_create_depth(s, o->width, o->height, true, smooth,
+                                     o->depth, &v, err, sizeof err);
     if (ok) {
         if (!o->has_method) {
             im.shaded = alloc_px(&im, 3);

@@ -97,7 +97,12 @@ bool viewer_save_state(const viewer *vw, const char *path, char *err, size_t n)
     cJSON_AddItemToObject(cam, "eye", vec3_json(c->eye));
     cJSON_AddItemToObject(cam, "target", vec3_json(c->target));
     cJSON_AddItemToObject(cam, "up", vec3_json(c->up));
-    cJSON_AddNumberToObject(cam, "fov_y_deg", (double)c->fov_y_deg);
+    if (c->projection == SCENE_ORTHOGRAPHIC) {
+        cJSON_AddStringToObject(cam, "projection", "orthographic");
+        cJSON_AddNumberToObject(cam, "height", (double)c->ortho_height);
+    } else {
+        cJSON_AddNumberToObject(cam, "fov_y_deg", (double)c->fov_y_deg);
+    }
     cJSON_AddNumberToObject(cam, "near", (double)c->near_z);
     cJSON_AddNumberToObject(cam, "far", (double)c->far_z);
     cJSON_ReplaceItemInObject(root, "camera", cam);

@@ -10,6 +10,7 @@
 #define CURVAO_BENCH_EXEC_H
 
 #include "ctx.h"
+#include "pipeline.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -38,6 +39,7 @@ typedef struct bench_opts {
     float target_stderr;
     int max_spp;
     ctx_backend backend;
+    pipe_depth depth; /* what the library is given as depth (--depth) */
 } bench_opts;
 
 /* Zeroes o, then: the stiff set on (its default directory), sweeps and

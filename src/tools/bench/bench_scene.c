@@ -66,8 +66,8 @@ bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
               sd->ref_stats.from_cache ? "from cache" : "traced",
               sd->ref_stats.cache_key, sd->ref_stats.mrays_per_s);
     /* No albedo: the timed frames carry only what AO needs. */
-    if (!pipe_view_create(&sd->s, w, h, false, -1, &sd->view, err,
-                          sizeof err)) {
+    if (!pipe_view_create_depth(&sd->s, w, h, false, -1, e->o->depth, &sd->view,
+                                err, sizeof err)) {
         bench_log("bench: %s: %s", sd->name, err);
         return false;
     }
@@ -76,8 +76,11 @@ bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
     comp_read(sd->view.gbuffer.depth_tex, GL_RED, w, h, 1, sd->depth);
     sd->geometry = bench_geometry_mask(sd->depth, sd->ref.depth, n);
     sd->edge = bench_edge_band(sd->depth, w, h, BENCH_EDGE_BAND_PX);
-    sd->radius_px = sd->s.ao_radius * 0.5 * h * sd->view.proj[5] /
-                    median_depth(sd->depth, n);
+    /* R in pixels at the median depth: over clip w (the depth itself when
+       perspective, 1 when orthographic). */
+    const float *P = sd->view.proj;
+    sd->radius_px = sd->s.ao_radius * 0.5 * h * P[5] /
+                    (P[15] - P[11] * median_depth(sd->depth, n));
     return true;
 }
 
@@ -86,8 +89,9 @@ bool bench_scene_mesh_view(bench_scene *sd, float smooth)
     if (sd->has_mesh_view)
         return true;
     char err[1024];
-    if (!pipe_view_create(&sd->s, sd->w, sd->h, false, smooth, &sd->mesh_view,
-                          err, sizeof err)) {
+    if (!pipe_view_create_depth(&sd->s, sd->w, sd->h, false, smooth,
+                                sd->view.depth, &sd->mesh_view, err,
+                                sizeof err)) {
         bench_log("bench: %s: %s", sd->name, err);
         return false;
     }

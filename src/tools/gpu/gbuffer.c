@@ -59,6 +59,7 @@ bool gbuf_create(const gbuf_desc *desc, const scene *s, gbuf *out, char *err,
     gbuf *g = out;
     g->width = desc->width;
     g->height = desc->height;
+    g->depth = desc->depth;
     g->scene = s;
     GLuint colors[4];
     int n = 0;
@@ -93,14 +94,18 @@ bool gbuf_create(const gbuf_desc *desc, const scene *s, gbuf *out, char *err,
 
 void gbuf_draw(const gbuf *g, const float view[16], const float proj[16])
 {
-    static const float zero[4] = {0, 0, 0, 0}, one = 1.0f;
+    static const float zero[4] = {0, 0, 0, 0};
+    const bool reverse = g->depth == GBUF_DEPTH_REVERSE;
+    const float far_value = reverse ? 0.0f : 1.0f;
     glBindFramebuffer(GL_FRAMEBUFFER, g->fbo);
     glViewport(0, 0, g->width, g->height);
     for (int i = 0; i < g->attachments; i++)
         glClearNamedFramebufferfv(g->fbo, GL_COLOR, i, zero);
-    glClearNamedFramebufferfv(g->fbo, GL_DEPTH, 0, &one);
+    glClearNamedFramebufferfv(g->fbo, GL_DEPTH, 0, &far_value);
+    if (reverse) /* float depth keeps its precision near 0, i.e. far away */
+        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(reverse ? GL_GREATER : GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_CULL_FACE);
     glUseProgram(g->program);
@@ -122,6 +127,8 @@ void gbuf_draw(const gbuf *g, const float view[16], const float proj[16])
     }
     glBindVertexArray(0);
     glDisable(GL_DEPTH_TEST);
+    if (reverse)
+        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
 }
 
 void gbuf_destroy(gbuf *g)

@@ -11,11 +11,22 @@
 #include "cao_gl.h"
 #include "scene.h"
 
+/* How the depth buffer (zbuffer_tex) is written; the linear depth
+ * attachment is written in every case (the tools' metrics read it). */
+typedef enum gbuf_depth {
+    GBUF_DEPTH_STANDARD = 0, /* -1..1 NDC, cleared to 1, GL_LESS */
+    /* reverse-Z: glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE) during the
+       draw, cleared to 0, GL_GREATER; pass a reverse-Z projection (near
+       maps to 1, far or infinity to 0) */
+    GBUF_DEPTH_REVERSE,
+} gbuf_depth;
+
 typedef struct gbuf_desc {
     int width, height;
     bool albedo; /* an albedo attachment (for shaded output) */
     const float *vertex_curvature; /* 2 floats per vertex, or NULL: then no
                                       curvature attribute or attachment */
+    gbuf_depth depth;
 } gbuf_desc;
 
 typedef struct gbuf {
@@ -25,6 +36,7 @@ typedef struct gbuf {
     const scene *scene;
     size_t texture_bytes, buffer_bytes;
     int attachments;
+    gbuf_depth depth;
 } gbuf;
 
 bool gbuf_create(const gbuf_desc *desc, const scene *s, gbuf *out, char *err,

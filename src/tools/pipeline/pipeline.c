@@ -258,19 +258,67 @@ static bool compute_vertex_curvature(const scene *s, float smooth, pipe_view *v,
     return ok;
 }
 
+bool pipe_parse_depth(const char *name, pipe_depth *out)
+{
+    static const pipe_depth all[] = {PIPE_DEPTH_LINEAR, PIPE_DEPTH_HW,
+                                     PIPE_DEPTH_HW_REVERSE};
+    for (size_t i = 0; name && i < sizeof all / sizeof all[0]; i++)
+        if (strcmp(name, pipe_depth_name(all[i])) == 0)
+            return *out = all[i], true;
+    return false;
+}
+
+const char *pipe_depth_name(pipe_depth d)
+{
+    switch (d) {
+    case PIPE_DEPTH_HW: return "hw";
+    case PIPE_DEPTH_HW_REVERSE: return "hw-reverse";
+    default: return "linear";
+    }
+}
+
+/* The z row of proj for reverse-Z with glClipControl ZERO_TO_ONE: near maps
+ * to 1 and infinity to 0 (z_ndc = near / d) for a perspective camera; near
+ * to 1 and far to 0 for an orthographic one (z_ndc = (far - d) / (far -
+ * near): no infinite far plane with parallel rays). x, y, w rows unchanged. */
+static void reverse_z_proj(const scene_camera *c, float p[16])
+{
+    double n = c->near_z, f = c->far_z;
+    if (c->projection == SCENE_ORTHOGRAPHIC) {
+        p[10] = (float)(1.0 / (f - n)); /* P[2][2] */
+        p[14] = (float)(f / (f - n));   /* P[3][2] */
+    } else {
+        p[10] = 0.0f;
+        p[14] = (float)n;
+    }
+}
+
 bool pipe_view_create(const scene *s, int width, int height, bool albedo,
                       float mesh_smooth, pipe_view *out, char *err,
                       size_t errlen)
 {
+    return pipe_view_create_depth(s, width, height, albedo, mesh_smooth,
+                                  PIPE_DEPTH_LINEAR, out, err, errlen);
+}
+
+bool pipe_view_create_depth(const scene *s, int width, int height, bool albedo,
+                            float mesh_smooth, pipe_depth depth, pipe_view *out,
+                            char *err, size_t errlen)
+{
     memset(out, 0, sizeof *out);
     out->width = width;
     out->height = height;
+    out->depth = depth;
     scene_view_matrix(&s->camera, out->view);
     scene_proj_matrix(&s->camera, width, height, out->proj);
+    if (depth == PIPE_DEPTH_HW_REVERSE)
+        reverse_z_proj(&s->camera, out->proj);
     if (mesh_smooth >= 0 &&
         !compute_vertex_curvature(s, mesh_smooth, out, err, errlen))
         return false;
-    gbuf_desc gd = {width, height, albedo, out->vertex_curvature};
+    gbuf_desc gd = {width, height, albedo, out->vertex_curvature,
+                    depth == PIPE_DEPTH_HW_REVERSE ? GBUF_DEPTH_REVERSE
+                                                   : GBUF_DEPTH_STANDARD};
     if (!gbuf_create(&gd, s, &out->gbuffer, err, errlen)) {
         free(out->vertex_curvature);
         out->vertex_curvature = NULL;
@@ -306,6 +354,11 @@ cao_frame pipe_frame(const pipe_view *v)
     f.curvature_texture = v->gbuffer.curvature_tex;
     f.zbuffer_texture = v->gbuffer.zbuffer_tex;
     memcpy(f.proj, v->proj, sizeof f.proj);
+    if (v->depth != PIPE_DEPTH_LINEAR) {
+        f.depth_kind = CAO_DEPTH_HARDWARE;
+        f.depth_texture = v->gbuffer.zbuffer_tex;
+        f.depth_zero_to_one = v->depth == PIPE_DEPTH_HW_REVERSE;
+    }
     return f;
 }
 

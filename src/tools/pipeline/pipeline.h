@@ -37,11 +37,26 @@ bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
  * (source, smooth) and raytrace with its own. */
 void pipe_print_method_help(FILE *f);
 
+/* What the AO library is handed as depth (--depth; docs/DESIGN.md 11). */
+typedef enum pipe_depth {
+    PIPE_DEPTH_LINEAR = 0, /* "linear": the G-buffer's R32F linear depth */
+    PIPE_DEPTH_HW,         /* "hw": the depth buffer, standard -1..1 NDC */
+    /* "hw-reverse": the depth buffer, reverse-Z with an infinite far plane
+       (a finite one when orthographic), glClipControl ZERO_TO_ONE, cleared
+       to 0, GL_GREATER */
+    PIPE_DEPTH_HW_REVERSE,
+} pipe_depth;
+
+/* "linear", "hw", "hw-reverse"; false (and *out untouched) otherwise. */
+bool pipe_parse_depth(const char *name, pipe_depth *out);
+const char *pipe_depth_name(pipe_depth d);
+
 /* One scene on one context: G-buffer (+ per-vertex curvature when a method
  * needs it), camera matrices. */
 typedef struct pipe_view {
     int width, height;
-    float view[16], proj[16];
+    pipe_depth depth;
+    float view[16], proj[16]; /* proj: as the depth buffer was written */
     gbuf gbuffer;
     float *vertex_curvature; /* NULL unless a method reads it */
     double vcurv_s;          /* per-vertex curvature precompute, seconds */
@@ -50,6 +65,11 @@ typedef struct pipe_view {
 bool pipe_view_create(const scene *s, int width, int height, bool albedo,
                       float mesh_smooth, pipe_view *out, char *err,
                       size_t errlen);
+/* The same, with the depth buffer written and handed to the library as
+ * depth says (pipe_view_create: PIPE_DEPTH_LINEAR). */
+bool pipe_view_create_depth(const scene *s, int width, int height, bool albedo,
+                            float mesh_smooth, pipe_depth depth, pipe_view *out,
+                            char *err, size_t errlen);
 void pipe_view_destroy(pipe_view *v);
 
 /* The method is of the curvature family (the library's method table). */

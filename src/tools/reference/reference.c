@@ -2,7 +2,8 @@
  *
  * What it does: one Embree triangle geometry holding exactly the scene's
  * triangles; per pixel a primary ray through the pixel centre (tnear/tfar =
- * the camera's near/far planes, as the rasteriser clips); at the hit, AO rays
+ * the camera's near/far planes, as the rasteriser clips; rays parallel to the
+ * view direction for an orthographic camera); at the hit, AO rays
  * in packets of 16 (rtcOccluded16), cosine-distributed about the interpolated
  * shading normal, length R, binary visibility, no falloff. Pixels are shared
  * out in 16x16 tiles through an atomic counter to the tools' thread pool
@@ -101,6 +102,10 @@ typedef struct ref_camera {
     float eye[3];
     double right[3], up[3], fwd[3]; /* world space, rows of the view matrix */
     double sx, sy, ox, oy; /* view-space x = (ndc_x + ox) * sx at depth 1 */
+    /* orthographic: parallel rays, view-space x = (ndc_x - tx) * sx on the
+       camera's plane (tx = P[3][0]), direction fwd + ox sx right + ... */
+    bool ortho;
+    double tx, ty;
     float near_z, far_z;
 } ref_camera;
 
@@ -121,19 +126,35 @@ static void camera_from_scene(const scene_camera *c, int w, int h,
     out->sy = 1.0 / (double)p[5];
     out->ox = (double)p[8];
     out->oy = (double)p[9];
+    out->ortho = c->projection == SCENE_ORTHOGRAPHIC;
+    out->tx = (double)p[12];
+    out->ty = (double)p[13];
     out->near_z = c->near_z;
     out->far_z = c->far_z;
 }
 
-/* World-space direction through pixel (x, y), forward component exactly 1. */
-static void camera_ray_dir(const ref_camera *c, int x, int y, int w, int h,
-                           double d[3])
+/* World-space origin and direction of the primary ray through pixel (x, y),
+ * the direction's forward component exactly 1 (so t is linear depth): from
+ * the eye for a perspective camera; parallel rays from the camera's plane
+ * for an orthographic one (view x = (ndc_x - P[3][0]) / P[0][0]), as the
+ * rasteriser's matrix maps them. */
+static void camera_ray(const ref_camera *c, int x, int y, int w, int h,
+                       double org[3], double d[3])
 {
     double ndc_x = (2.0 * x + 1.0) / (double)w - 1.0;
     double ndc_y = 1.0 - (2.0 * y + 1.0) / (double)h;
     double vx = (ndc_x + c->ox) * c->sx, vy = (ndc_y + c->oy) * c->sy;
-    for (int i = 0; i < 3; i++)
+    double px = 0, py = 0;
+    if (c->ortho) {
+        px = (ndc_x - c->tx) * c->sx;
+        py = (ndc_y - c->ty) * c->sy;
+        vx = c->ox * c->sx;
+        vy = c->oy * c->sy;
+    }
+    for (int i = 0; i < 3; i++) {
+        org[i] = (double)c->eye[i] + px * c->right[i] + py * c->up[i];
         d[i] = c->fwd[i] + vx * c->right[i] + vy * c->up[i];
+    }
 }
 
 /* ------------------------------------------------------------------ */
@@ -170,14 +191,14 @@ static bool trace_primary(const ref_job *job, struct RTCIntersectContext *ctx,
                           int x, int y, ref_hit *hit)
 {
     const ref_image *img = job->img;
-    double d[3];
-    camera_ray_dir(&job->cam, x, y, img->width, img->height, d);
+    double d[3], org[3];
+    camera_ray(&job->cam, x, y, img->width, img->height, org, d);
 
     struct RTCRayHit rh;
     memset(&rh, 0, sizeof rh);
-    rh.ray.org_x = job->cam.eye[0];
-    rh.ray.org_y = job->cam.eye[1];
-    rh.ray.org_z = job->cam.eye[2];
+    rh.ray.org_x = (float)org[0];
+    rh.ray.org_y = (float)org[1];
+    rh.ray.org_z = (float)org[2];
     rh.ray.dir_x = (float)d[0];
     rh.ray.dir_y = (float)d[1];
     rh.ray.dir_z = (float)d[2];

@@ -13,6 +13,7 @@
 #include <fcntl.h>
 #include <libgen.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -397,7 +398,11 @@ static uint64_t content_hash(const scene *s)
     h = fnv1a(h, s->mesh.positions, 3 * sizeof(float) * s->mesh.vertex_count);
     h = fnv1a(h, s->mesh.normals, 3 * sizeof(float) * s->mesh.vertex_count);
     h = fnv1a(h, s->mesh.indices, sizeof(uint32_t) * s->mesh.index_count);
-    h = fnv1a(h, &s->camera, sizeof s->camera);
+    h = fnv1a(h, &s->camera, offsetof(scene_camera, projection));
+    if (s->camera.projection == SCENE_ORTHOGRAPHIC) {
+        h = fnv1a(h, &s->camera.projection, sizeof s->camera.projection);
+        h = fnv1a(h, &s->camera.ortho_height, sizeof s->camera.ortho_height);
+    }
     return fnv1a(h, &s->ao_radius, sizeof s->ao_radius);
 }
 

@@ -36,10 +36,20 @@
 /* Scene files larger than this are refused before they are read. */
 #define SCENE_MAX_FILE_BYTES (64l << 20)
 
+typedef enum scene_projection {
+    SCENE_PERSPECTIVE = 0,
+    SCENE_ORTHOGRAPHIC, /* parallel rays along the view direction */
+} scene_projection;
+
 typedef struct scene_camera {
     float eye[3], target[3], up[3];
-    float fov_y_deg;     /* vertical field of view, degrees, in (0, 180) */
+    float fov_y_deg;     /* vertical field of view, degrees, in (0, 180);
+                            perspective only */
     float near_z, far_z; /* clip planes, 0 < near < far */
+    /* Hashed only when orthographic (scene.c), so perspective scenes keep
+       the content hash, and cached references, they had before. */
+    scene_projection projection;
+    float ortho_height; /* world-space height of the view volume */
 } scene_camera;
 
 /* One object's range in the shared triangle list. */

@@ -7,10 +7,46 @@
 #include <math.h>
 #include <string.h>
 
+/* "projection": "perspective" (default) or "orthographic" with "height",
+ * the world-space height of the view volume. An orthographic camera has no
+ * field of view: "fov_y_deg" with it is an error (it would be silently
+ * ignored otherwise), as is "height" with a perspective one. */
+static bool scene_parse_projection(const sj_ctx *c, const cJSON *o,
+                                   scene_camera *cam)
+{
+    const char *name = NULL;
+    if (!sj_string(c, o, "projection", "camera", false, &name))
+        return false;
+    bool has_fov = cJSON_GetObjectItemCaseSensitive(o, "fov_y_deg") != NULL;
+    bool has_height = cJSON_GetObjectItemCaseSensitive(o, "height") != NULL;
+    if (!name || strcmp(name, "perspective") == 0) {
+        cam->projection = SCENE_PERSPECTIVE;
+        if (has_height)
+            return sj_fail(c, "camera.height",
+                           "only for \"projection\": \"orthographic\" "
+                           "(a perspective camera has fov_y_deg)");
+        return true;
+    }
+    if (strcmp(name, "orthographic") != 0)
+        return sj_fail(c, "camera.projection",
+                       "expected \"perspective\" or \"orthographic\", got "
+                       "\"%s\"",
+                       name);
+    cam->projection = SCENE_ORTHOGRAPHIC;
+    if (has_fov)
+        return sj_fail(c, "camera.fov_y_deg",
+                       "not used by an orthographic camera: remove it (the "
+                       "view's size is \"height\")");
+    cam->fov_y_deg = 45; /* unused; keeps the perspective range check */
+    return sj_number(c, o, "height", "camera", true, 0, 0, SCENE_MAX_COORD,
+                     true, &cam->ortho_height);
+}
+
 bool scene_parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam)
 {
-    static const char *const keys[] = {"eye",  "target", "up", "fov_y_deg",
-                                       "near", "far",    NULL};
+    static const char *const keys[] = {"eye",        "target", "up",
+                                       "fov_y_deg",  "near",   "far",
+                                       "projection", "height", NULL};
     static const float up[3] = {0, 1, 0};
     const cJSON *o;
     if (!sj_object(c, root, "camera", "", true, &o) ||
@@ -28,6 +64,8 @@ bool scene_parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam)
                    true, &cam->near_z) ||
         !sj_number(c, o, "far", "camera", false, 100, 0, SCENE_MAX_COORD, true,
                    &cam->far_z))
+        return false;
+    if (!scene_parse_projection(c, o, cam))
         return false;
     if (!(cam->fov_y_deg > 0 && cam->fov_y_deg < 180))
         return sj_fail(c, "camera.fov_y_deg",
@@ -72,7 +110,13 @@ void scene_proj_matrix(const scene_camera *cam, int width, int height,
                        float out[16])
 {
     mat4 m;
-    glm_perspective(glm_rad(cam->fov_y_deg), (float)width / (float)height,
-                    cam->near_z, cam->far_z, m);
+    float aspect = (float)width / (float)height;
+    if (cam->projection == SCENE_ORTHOGRAPHIC) {
+        float hh = 0.5f * cam->ortho_height, hw = hh * aspect;
+        glm_ortho(-hw, hw, -hh, hh, cam->near_z, cam->far_z, m);
+    } else {
+        glm_perspective(glm_rad(cam->fov_y_deg), aspect, cam->near_z,
+                        cam->far_z, m);
+    }
     memcpy(out, m, sizeof m);
 }

@@ -6,7 +6,9 @@
 
 #include "scene_json.h"
 
-/* root's required "camera": eye, target, up (default 0 1 0), fov_y_deg in
+/* root's required "camera": eye, target, up (default 0 1 0), "projection"
+ * ("perspective" default, or "orthographic" with "height" and no
+ * fov_y_deg), fov_y_deg in
  * (0, 180), near < far, a finite, non-degenerate basis. */
 bool scene_parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam);
 
