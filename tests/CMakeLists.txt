@@ -56,7 +56,7 @@ foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test
           test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
           test_stiff test_bench_metrics test_sample test_curv
-          test_hostile_outputs)
+          test_hostile_outputs test_depth_kinds test_ortho)
   curvao_test(${t})
 endforeach()
 

@@ -1,0 +1,277 @@
+/* test_depth_kinds.c - hardware depth input (cao_frame.depth_kind,
+ * docs/DESIGN.md 11): the same scene handed to the library as R32F linear
+ * depth, as the standard depth buffer and as a reverse-Z, infinite-far,
+ * ZERO_TO_ONE depth buffer gives the same AO for every method of the
+ * method table; the prefilter's pass, program and target exist only for
+ * hardware depth; bad depth kinds, formats and projections are refused
+ * with a message naming the field. */
+#include "harness.h"
+
+#include "glh.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { W = 192, H = 108 };
+
+/* The bar: the linearised depth differs from the G-buffer's linear depth
+   only by float rounding (measured: up to ~5e-6 relative for the standard
+   buffer at near/far 0.05/100, where a float window depth near 1 is coarse;
+   far less for reverse-Z), which moves smooth AO by far less than 1e-3.
+   Where a method takes a per-pixel yes/no decision on depth (crytek's
+   sample-behind-depth test, curv's crease and contact taps), rounding can
+   flip it: such pixels may differ by more, but at most CONVENTION_FLIP_SHARE
+   of the image and never by more than CONVENTION_FLIP_MAX. Measured
+   (192x108, this scene): crytek 58 px up to 1.8e-3 with the standard
+   buffer, curv 1 px 4.0e-3 with either; every other method and pixel is
+   within 7.5e-4. */
+#define CONVENTION_TOL 1e-3
+#define CONVENTION_FLIP_SHARE 0.005
+#define CONVENTION_FLIP_MAX 1e-2
+
+static const pipe_depth k_depths[3] = {PIPE_DEPTH_LINEAR, PIPE_DEPTH_HW,
+                                       PIPE_DEPTH_HW_REVERSE};
+
+/* The mixed scene (sphere on a plane, torus, box, contacts) and a crease: a
+   90-degree wedge just above the floor (no coplanar faces to z-fight). */
+static void mixed_scene(scene *s)
+{
+    th_scene(th_mixed_scene_json(
+                 96, ", {\"type\": \"wedge\", \"size\": [2, 1], "
+                     "\"angle_deg\": 90, \"transform\": {\"translate\": [1.7, "
+                     "0.02, 2.1], \"rotate_deg\": [0, -30, 0]}}"),
+             s);
+}
+
+static void view_with(const scene *s, pipe_depth depth, pipe_view *v)
+{
+    char err[1024];
+    th_context();
+    if (!pipe_view_create_depth(s, W, H, false, -1, depth, v, err, sizeof err))
+        fail_msg("G-buffer (%s): %s", pipe_depth_name(depth), err);
+}
+
+/* An orthographic view of a sphere on a floor and a crease (its reverse-Z
+   buffer has a finite far plane: parallel rays have no infinite one). */
+static const char *k_ortho_scene =
+    "{\"camera\": {\"eye\": [0.3, 3, 5], \"target\": [0, 0.4, 0], "
+    "\"projection\": \"orthographic\", \"height\": 4, \"near\": 0.5, "
+    "\"far\": 30}, \"ao\": {\"radius\": 0.6}, \"objects\": ["
+    "{\"type\": \"plane\", \"size\": [12, 12]},"
+    "{\"type\": \"sphere\", \"radius\": 1, \"segments\": 96,"
+    " \"transform\": {\"translate\": [-1, 1, 0]}},"
+    "{\"type\": \"wedge\", \"size\": [2, 1], \"angle_deg\": 90,"
+    " \"transform\": {\"translate\": [1.5, 0.02, 0.5], \"rotate_deg\": "
+    "[0, -30, 0]}}]}";
+
+/* Every method of the table on the three depth conventions of s. */
+static void compare_conventions(const scene *sc, const char *label)
+{
+    const scene s = *sc;
+    printf("%s\n", label);
+    pipe_view v[3];
+    for (int k = 0; k < 3; k++)
+        view_with(&s, k_depths[k], &v[k]);
+    int methods = 0, over = 0; /* every method is printed before failing */
+    long most_occluded = 0;
+    double worst_all = 0;
+    for (int m = 1; m < CAO_METHOD_COUNT_; m++) {
+        const cao_method_info *info = cao_method_info_of((cao_method)m);
+        if (!info)
+            continue;
+        methods++;
+        float *ao[3];
+        for (int k = 0; k < 3; k++)
+            ao[k] = th_run(&s, &v[k], info->name);
+        double worst[2] = {0, 0};
+        long geometry = 0, beyond[2] = {0, 0};
+        for (size_t i = 0; i < (size_t)W * H; i++) {
+            for (int k = 1; k < 3; k++) {
+                double e = fabs((double)ao[k][i] - ao[0][i]);
+                worst[k - 1] = fmax(worst[k - 1], e);
+                beyond[k - 1] += e > CONVENTION_TOL;
+            }
+            geometry += ao[0][i] < 1.0f;
+        }
+        printf("%-11s max |AO - AO_linear|: hw %.2e (%ld px > %g), "
+               "hw-reverse %.2e (%ld px); %ld occluded px\n",
+               info->name, worst[0], beyond[0], CONVENTION_TOL, worst[1],
+               beyond[1], geometry);
+        for (int k = 0; k < 2; k++)
+            over += worst[k] > CONVENTION_FLIP_MAX ||
+                    beyond[k] > CONVENTION_FLIP_SHARE * W * H;
+        if (info->family != CAO_FAMILY_FLOOR)
+            assert_true(geometry > 0); /* the AO was not all open */
+        most_occluded = geometry > most_occluded ? geometry : most_occluded;
+        worst_all = fmax(worst_all, fmax(worst[0], worst[1]));
+        for (int k = 0; k < 3; k++)
+            free(ao[k]);
+    }
+    printf("%d methods, worst %.2e\n", methods, worst_all);
+    assert_true(methods >= 8);
+    assert_int_equal(over, 0);
+    assert_true(most_occluded > W * H / 10); /* the scene has contacts */
+    for (int k = 0; k < 3; k++)
+        pipe_view_destroy(&v[k]);
+}
+
+static void test_conventions_give_the_same_ao(void **state)
+{
+    (void)state;
+    scene s;
+    mixed_scene(&s);
+    compare_conventions(&s, "perspective, mixed scene and a wedge:");
+    scene_free(&s);
+}
+
+static void test_orthographic_conventions_give_the_same_ao(void **state)
+{
+    (void)state;
+    scene s;
+    th_scene(k_ortho_scene, &s);
+    compare_conventions(&s, "orthographic, sphere on a floor and a wedge:");
+    scene_free(&s);
+}
+
+static bool has_name(const char *const *names, int n, const char *name)
+{
+    for (int i = 0; i < n; i++)
+        if (names[i] && strcmp(names[i], name) == 0)
+            return true;
+    return false;
+}
+
+static void render_ok(cao_context *ao, const cao_frame *f)
+{
+    if (cao_render(ao, f) != CAO_OK)
+        fail_msg("cao_render: %s", cao_last_error(ao));
+}
+
+/* Only a hardware-depth frame makes the prefilter: its program, its pass
+   (before the method's) and its R32F target. */
+static void test_prefilter_only_for_hardware_depth(void **state)
+{
+    (void)state;
+    scene s;
+    mixed_scene(&s);
+    pipe_view lin, hw;
+    view_with(&s, PIPE_DEPTH_LINEAR, &lin);
+    view_with(&s, PIPE_DEPTH_HW_REVERSE, &hw);
+    cao_context *ao = th_create("gtao", &s, &lin);
+    cao_resources before, after_linear, after_hw;
+    assert_int_equal(cao_get_resources(ao, &before), CAO_OK);
+    cao_frame f = pipe_frame(&lin);
+    render_ok(ao, &f);
+    assert_int_equal(cao_get_resources(ao, &after_linear), CAO_OK);
+    assert_int_equal(after_linear.programs, before.programs);
+    assert_int_equal(after_linear.passes, before.passes);
+    assert_true(after_linear.texture_bytes == before.texture_bytes);
+    assert_false(has_name(after_linear.program_names, after_linear.programs,
+                          "linearize.frag"));
+    assert_false(
+        has_name(after_linear.pass_names, after_linear.passes, "linearize"));
+
+    cao_frame fh = pipe_frame(&hw);
+    assert_int_equal(fh.depth_kind, CAO_DEPTH_HARDWARE);
+    render_ok(ao, &fh);
+    render_ok(ao, &fh); /* a second frame makes nothing more */
+    assert_int_equal(cao_get_resources(ao, &after_hw), CAO_OK);
+    assert_int_equal(after_hw.programs, before.programs + 1);
+    assert_true(
+        has_name(after_hw.program_names, after_hw.programs, "linearize.frag"));
+    assert_int_equal(after_hw.passes, before.passes + 1);
+    assert_string_equal(after_hw.pass_names[0], "linearize");
+    assert_true(after_hw.texture_bytes ==
+                before.texture_bytes + (size_t)W * H * sizeof(float));
+    /* cao_resize keeps it, at the new size */
+    assert_int_equal(cao_resize(ao, W / 2, H / 2), CAO_OK);
+    cao_resources resized;
+    assert_int_equal(cao_get_resources(ao, &resized), CAO_OK);
+    assert_true(has_name(resized.pass_names, resized.passes, "linearize"));
+    cao_destroy(ao);
+    pipe_view_destroy(&hw);
+    pipe_view_destroy(&lin);
+    scene_free(&s);
+}
+
+/* A refused frame: INVALID_ARGUMENT, a message holding each of want, and
+   the context still renders a good frame. */
+static void expect_refused(cao_context *ao, const cao_frame *bad,
+                           const cao_frame *good, const char *want1,
+                           const char *want2)
+{
+    assert_int_equal(cao_render(ao, bad), CAO_ERROR_INVALID_ARGUMENT);
+    const char *msg = cao_last_error(ao);
+    printf("refused: %s\n", msg);
+    assert_non_null(strstr(msg, want1));
+    if (want2)
+        assert_non_null(strstr(msg, want2));
+    render_ok(ao, good);
+}
+
+static void test_bad_depth_inputs_are_refused(void **state)
+{
+    (void)state;
+    scene s;
+    mixed_scene(&s);
+    pipe_view lin, hw;
+    view_with(&s, PIPE_DEPTH_LINEAR, &lin);
+    view_with(&s, PIPE_DEPTH_HW, &hw);
+    cao_context *ao = th_create("curv-ball", &s, &lin);
+    const cao_frame good = pipe_frame(&lin), good_hw = pipe_frame(&hw);
+
+    cao_frame f = good; /* hardware kind, R32F linear depth */
+    f.depth_kind = CAO_DEPTH_HARDWARE;
+    expect_refused(ao, &f, &good, "frame.depth_texture", "GL_R32F");
+    f = good_hw; /* linear kind, a depth buffer */
+    f.depth_kind = CAO_DEPTH_LINEAR;
+    expect_refused(ao, &f, &good, "frame.depth_texture",
+                   "GL_DEPTH_COMPONENT32F");
+    f = good;
+    f.depth_kind = 7;
+    expect_refused(ao, &f, &good, "frame.depth_kind", "got 7");
+    for (int k = 0; k < 2; k++) {
+        const cao_frame *base = k ? &good_hw : &good;
+        f = *base; /* singular: the x column repeats the y column */
+        f.proj[0] = 0.5f;
+        f.proj[4] = 0.5f;
+        f.proj[1] = f.proj[5];
+        expect_refused(ao, &f, base, "frame.proj", "invertible");
+        f = *base;
+        memset(f.proj, 0, sizeof f.proj);
+        expect_refused(ao, &f, base, "frame.proj", NULL);
+        f = *base;
+        f.proj[14] = NAN;
+        expect_refused(ao, &f, base, "frame.proj[14]", "finite");
+        f = *base;
+        f.proj[10] = INFINITY;
+        expect_refused(ao, &f, base, "frame.proj[10]", "finite");
+    }
+    /* z and w rows that cannot be solved for depth (w proportional to z):
+       refused for hardware depth only */
+    f = good_hw;
+    f.proj[10] = -1.0f; /* P[2][2] = P[2][3] */
+    f.proj[14] = 0.0f;  /* P[3][2] = P[3][3] = 0 */
+    expect_refused(ao, &f, &good_hw, "frame.proj", NULL);
+    cao_destroy(ao);
+    pipe_view_destroy(&hw);
+    pipe_view_destroy(&lin);
+    scene_free(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_conventions_give_the_same_ao),
+        cmocka_unit_test(test_orthographic_conventions_give_the_same_ao),
+        cmocka_unit_test(test_prefilter_only_for_hardware_depth),
+        cmocka_unit_test(test_bad_depth_inputs_are_refused),
+    };
+    return cmocka_run_group_tests(tests, NULL, th_group_teardown);
+}
