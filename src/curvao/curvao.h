@@ -1,8 +1,9 @@
 /* curvao.h - screen-space ambient occlusion from curvature, and its peers.
  *
  * WHAT IT DOES
- *   Given a deferred G-buffer (linear view depth and view-space normals, as
- *   GL textures you own) and the projection, writes ambient occlusion (AO,
+ *   Given a deferred G-buffer (linear view depth or the hardware depth
+ *   buffer, and view-space normals, as GL textures you own) and the
+ *   projection (perspective or orthographic), writes ambient occlusion (AO,
  *   cosine-weighted visibility in [0,1], 1 = open) into a GL texture:
  *     - CAO_METHOD_CURV (the default): curvature at the scale of R plus the
  *       creases and contacts that curvature cannot see, each in closed form
@@ -294,11 +295,12 @@ typedef struct cao_frame {
        view depth. CAO_DEPTH_HARDWARE: depth_texture is the depth buffer
        (GL_DEPTH_COMPONENT16/24/32F, or DEPTH24_STENCIL8) as written with
        frame.proj; reverse-Z, infinite far and orthographic follow from
-       proj. */
+       proj (cao_depth_kind above; docs/DESIGN.md 11). */
     uint32_t depth_kind;
     /* nonzero: the depth was written with glClipControl(GL_LOWER_LEFT,
        GL_ZERO_TO_ONE) (reverse-Z setups); 0: GL's default -1..1 NDC depth.
-       Read only with CAO_DEPTH_HARDWARE. glDepthRange is assumed (0, 1). */
+       Read for CAO_DEPTH_HARDWARE and to tell which end of zbuffer_texture
+       is far. glDepthRange is assumed (0, 1). */
     uint32_t depth_zero_to_one;
 } cao_frame;
 
