@@ -88,8 +88,12 @@ bool comp_curvature(const gbuf *g, const float proj[16], int estimator,
                            "curv_debug.frag", defines, err, errlen);
     if (!p)
         return false;
+    /* common.glsl's u_proj and u_proj2 (docs/DESIGN.md 11), as the
+       library sets them */
     const float pp[4] = {proj[0], proj[5], proj[8], proj[9]};
+    const float pp2[4] = {proj[12], proj[13], proj[11], proj[15]};
     glProgramUniform4fv(p, glGetUniformLocation(p, "u_proj"), 1, pp);
+    glProgramUniform4fv(p, glGetUniformLocation(p, "u_proj2"), 1, pp2);
     GLint loc = glGetUniformLocation(p, "u_tap_step");
     if (loc >= 0)
         glProgramUniform1i(p, loc, tap_step);
