@@ -13,6 +13,7 @@
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <cmocka.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,14 +27,15 @@ enum { W = 192, H = 108 };
    far less for reverse-Z), which moves smooth AO by far less than 1e-3.
    Where a method takes a per-pixel yes/no decision on depth (crytek's
    sample-behind-depth test, curv's crease and contact taps), rounding can
-   flip it: such pixels may differ by more, but at most CONVENTION_FLIP_SHARE
-   of the image and never by more than CONVENTION_FLIP_MAX. Measured
+   flip it, by any amount (one tap or sample changes sides): such pixels
+   may differ by more, but at most CONVENTION_FLIP_SHARE of the image, and
+   the mean difference stays below CONVENTION_MEAN_TOL. Measured
    (192x108, this scene): crytek 58 px up to 1.8e-3 with the standard
    buffer, curv 1 px 4.0e-3 with either; every other method and pixel is
-   within 7.5e-4. */
+   within 7.5e-4; means at most 7.6e-6. */
 #define CONVENTION_TOL 1e-3
 #define CONVENTION_FLIP_SHARE 0.005
-#define CONVENTION_FLIP_MAX 1e-2
+#define CONVENTION_MEAN_TOL 1e-4
 
 static const pipe_depth k_depths[3] = {PIPE_DEPTH_LINEAR, PIPE_DEPTH_HW,
                                        PIPE_DEPTH_HW_REVERSE};
@@ -89,22 +91,23 @@ static void compare_conventions(const scene *sc, const char *label)
         float *ao[3];
         for (int k = 0; k < 3; k++)
             ao[k] = th_run(&s, &v[k], info->name);
-        double worst[2] = {0, 0};
+        double worst[2] = {0, 0}, sum[2] = {0, 0};
         long geometry = 0, beyond[2] = {0, 0};
         for (size_t i = 0; i < (size_t)W * H; i++) {
             for (int k = 1; k < 3; k++) {
                 double e = fabs((double)ao[k][i] - ao[0][i]);
                 worst[k - 1] = fmax(worst[k - 1], e);
+                sum[k - 1] += e;
                 beyond[k - 1] += e > CONVENTION_TOL;
             }
             geometry += ao[0][i] < 1.0f;
         }
-        printf("%-11s max |AO - AO_linear|: hw %.2e (%ld px > %g), "
-               "hw-reverse %.2e (%ld px); %ld occluded px\n",
-               info->name, worst[0], beyond[0], CONVENTION_TOL, worst[1],
-               beyond[1], geometry);
+        printf("%-11s |AO - AO_linear|: hw max %.2e mean %.1e (%ld px > %g), "
+               "hw-reverse max %.2e mean %.1e (%ld px); %ld occluded px\n",
+               info->name, worst[0], sum[0] / (W * H), beyond[0],
+               CONVENTION_TOL, worst[1], sum[1] / (W * H), beyond[1], geometry);
         for (int k = 0; k < 2; k++)
-            over += worst[k] > CONVENTION_FLIP_MAX ||
+            over += sum[k] / (W * H) > CONVENTION_MEAN_TOL ||
                     beyond[k] > CONVENTION_FLIP_SHARE * W * H;
         if (info->family != CAO_FAMILY_FLOOR)
             assert_true(geometry > 0); /* the AO was not all open */
@@ -200,6 +203,111 @@ static void test_prefilter_only_for_hardware_depth(void **state)
     scene_free(&s);
 }
 
+/* Window depth of linear depth d under proj, in double (the inverse of
+   docs/DESIGN.md 11's formula): standard -1..1 NDC. */
+static double window_depth(const float *P, double d)
+{
+    double z = -d, zc = P[10] * z + P[14], wc = P[11] * z + P[15];
+    return 0.5 * (zc / wc) + 0.5;
+}
+
+/* The other depth-buffer formats: the G-buffer's linear depth turned into
+   window depth in double and uploaded as GL_DEPTH24_STENCIL8 (24-bit fixed
+   point) and GL_DEPTH_COMPONENT16; AO from them against AO from the linear
+   depth. The library must read each format's depth (normalised), whatever
+   its storage. Measured: 24-bit mean 1.6e-6, one pixel 1.0e-2 (a horizon
+   sample crossing R); 16 bits are coarse at near 0.05 (a step is ~1e-2
+   relative at d = 5): mean 4.0e-4, 1240 px beyond 1e-3, up to 0.66, so it
+   is held to its mean only. Also: the GL state the
+   library promises to restore includes the depth range it changes. */
+static void test_depth24_and_16_buffers(void **state)
+{
+    (void)state;
+    scene s;
+    mixed_scene(&s);
+    pipe_view v;
+    view_with(&s, PIPE_DEPTH_LINEAR, &v);
+    size_t n = (size_t)W * H;
+    float *lin = malloc(n * sizeof *lin);
+    uint32_t *d24 = malloc(n * sizeof *d24);
+    uint16_t *d16 = malloc(n * sizeof *d16);
+    assert_true(lin && d24 && d16);
+    glh_read_texture(v.gbuffer.depth_tex, GL_RED, W, H, 1, lin);
+    for (size_t i = 0; i < n; i++) {
+        double zw = lin[i] > 0 ? window_depth(v.proj, lin[i]) : 1.0;
+        d24[i] = (uint32_t)lround(zw * 16777215.0) << 8; /* stencil 0 */
+        d16[i] = (uint16_t)lround(zw * 65535.0);
+    }
+    GLuint t24 = glh_texture(GL_DEPTH24_STENCIL8, W, H);
+    GLuint t16 = glh_texture(GL_DEPTH_COMPONENT16, W, H);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(t24, 0, 0, 0, W, H, GL_DEPTH_STENCIL,
+                        GL_UNSIGNED_INT_24_8, d24);
+    glTextureSubImage2D(t16, 0, 0, 0, W, H, GL_DEPTH_COMPONENT,
+                        GL_UNSIGNED_SHORT, d16);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    const char *spec = "gtao";
+    float *ref = th_run(&s, &v, spec);
+    const GLuint tex[2] = {t24, t16};
+    for (int k = 0; k < 2; k++) {
+        cao_frame f = pipe_frame(&v);
+        f.depth_kind = CAO_DEPTH_HARDWARE;
+        f.depth_texture = tex[k];
+        f.zbuffer_texture = 0;
+        glDepthRangef(0.25f, 0.75f);
+        pipe_method m;
+        char err[256];
+        assert_true(pipe_parse_method(spec, &m, err, sizeof err));
+        m.desc.width = W;
+        m.desc.height = H;
+        m.desc.radius = s.ao_radius;
+        m.desc.get_proc_address = ctx_loader(th_context());
+        cao_context *ao = NULL;
+        assert_int_equal(cao_create(&m.desc, &ao), CAO_OK);
+        GLuint out = glh_texture(GL_R32F, W, H);
+        f.output_texture = out;
+        render_ok(ao, &f);
+        float range[2];
+        glGetFloatv(GL_DEPTH_RANGE, range);
+        assert_true(range[0] == 0.25f && range[1] == 0.75f);
+        glDepthRangef(0.0f, 1.0f);
+        float *got = malloc(n * sizeof *got);
+        assert_non_null(got);
+        glh_read_texture(out, GL_RED, W, H, 1, got);
+        /* th_run reads top row first; flip to GL order */
+        double worst = 0, sum = 0;
+        long beyond = 0;
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++) {
+                double e =
+                    fabs((double)got[y * W + x] - ref[(H - 1 - y) * W + x]);
+                worst = fmax(worst, e);
+                sum += e;
+                beyond += e > CONVENTION_TOL;
+            }
+        printf("%s: %s max |AO - AO_linear| %.2e, mean %.2e, %ld px > %g\n",
+               k ? "GL_DEPTH_COMPONENT16" : "GL_DEPTH24_STENCIL8", spec, worst,
+               sum / (double)n, beyond, CONVENTION_TOL);
+        if (k == 0) { /* the smooth bar, decision pixels as above */
+            assert_true(sum / (double)n <= CONVENTION_MEAN_TOL);
+            assert_true(beyond <= CONVENTION_FLIP_SHARE * W * H);
+        } else { /* 16 bits: only on average (a misread format is ~0.1) */
+            assert_true(sum / (double)n <= 1e-3);
+        }
+        free(got);
+        glDeleteTextures(1, &out);
+        cao_destroy(ao);
+    }
+    glDeleteTextures(1, &t24);
+    glDeleteTextures(1, &t16);
+    free(ref);
+    free(lin);
+    free(d24);
+    free(d16);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
 /* A refused frame: INVALID_ARGUMENT, a message holding each of want, and
    the context still renders a good frame. */
 static void expect_refused(cao_context *ao, const cao_frame *bad,
@@ -271,6 +379,7 @@ int main(void)
         cmocka_unit_test(test_conventions_give_the_same_ao),
         cmocka_unit_test(test_orthographic_conventions_give_the_same_ao),
         cmocka_unit_test(test_prefilter_only_for_hardware_depth),
+        cmocka_unit_test(test_depth24_and_16_buffers),
         cmocka_unit_test(test_bad_depth_inputs_are_refused),
     };
     return cmocka_run_group_tests(tests, NULL, th_group_teardown);
