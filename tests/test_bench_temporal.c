@@ -28,7 +28,12 @@
 
 static bench_cam camera_at(float x)
 {
-    scene_camera c = {{x, 0, 0}, {x, 0, -1}, {0, 1, 0}, 60.0f, 0.1f, 100.0f};
+    scene_camera c = {.eye = {x, 0, 0},
+                      .target = {x, 0, -1},
+                      .up = {0, 1, 0},
+                      .fov_y_deg = 60.0f,
+                      .near_z = 0.1f,
+                      .far_z = 100.0f};
     bench_cam b;
     scene_view_matrix(&c, b.view);
     scene_proj_matrix(&c, W, H, b.proj);

@@ -31,6 +31,10 @@ static const char k_usage[] =
     "  --time T            render the camera T seconds along the scene's\n"
     "                      \"camera_path\" (0 <= T <= its duration)\n"
     "  --gbuffer           also write normal.exr, depth.exr, gbuffer.png\n"
+    "  --depth KIND        the depth the AO library is given: linear (the\n"
+    "                      G-buffer's R32F linear depth, default), hw (the\n"
+    "                      depth buffer, standard) or hw-reverse (reverse-Z,\n"
+    "                      infinite far, glClipControl ZERO_TO_ONE)\n"
     "  --report-resources  print passes, programs and GPU bytes allocated\n"
     "  --help              this text\n";
 
@@ -48,6 +52,7 @@ typedef struct render_opts {
     bool has_method, gbuffer, report, has_time;
     double time; /* --time: seconds along the scene's camera path */
     pipe_method method;
+    pipe_depth depth;
 } render_opts;
 
 static int parse_args(int argc, char **argv, render_opts *o)
@@ -60,6 +65,7 @@ static int parse_args(int argc, char **argv, render_opts *o)
         {"method", required_argument, NULL, 'm'},
         {"time", required_argument, NULL, 't'},
         {"gbuffer", no_argument, NULL, 'g'},
+        {"depth", required_argument, NULL, 'd'},
         {"report-resources", no_argument, NULL, 'r'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
@@ -93,6 +99,15 @@ static int parse_args(int argc, char **argv, render_opts *o)
             break;
         }
         case 'g': o->gbuffer = true; break;
+        case 'd':
+            if (!pipe_parse_depth(optarg, &o->depth)) {
+                fprintf(stderr,
+                        "curvao render: --depth: expected linear, hw or "
+                        "hw-reverse, got \"%s\"\n",
+                        optarg);
+                return CLI_USAGE;
+            }
+            break;
         case 'r': o->report = true; break;
         case 'h': print_usage(stdout); return -1;
         case 'z':
@@ -298,8 +313,8 @@ static int render(const render_opts *o, const scene *s)
         o->has_method && o->method.mesh_source ? o->method.smooth : -1;
     render_images im = {o->width, o->height, NULL, NULL,
                         NULL,     NULL,      NULL, NULL};
-    bool ok = pipe_view_create(s, o->width, o->height, true, smooth, &v, err,
-                               sizeof err);
+    bool ok = pipe_view_create_depth(s, o->width, o->height, true, smooth,
+                                     o->depth, &v, err, sizeof err);
     if (ok) {
         if (!o->has_method) {
             im.shaded = alloc_px(&im, 3);

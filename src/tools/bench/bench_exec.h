@@ -10,6 +10,7 @@
 #define CURVAO_BENCH_EXEC_H
 
 #include "ctx.h"
+#include "pipeline.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -50,6 +51,7 @@ typedef struct bench_opts {
     int path_method_count;
     int path_frames, path_width, path_height;
     int motion_frames, motion_width, motion_height, motion_ref_spp;
+    pipe_depth depth; /* what the library is given as depth (--depth) */
 } bench_opts;
 
 /* Zeroes o, then: the stiff set on (its default directory), sweeps,

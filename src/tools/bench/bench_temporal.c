@@ -1,5 +1,5 @@
 /* bench_temporal.c - see bench_temporal.h. The definitions are README's
- * ("Temporal stability") and docs/DESIGN.md section 11; an independent
+ * ("Camera paths and temporal stability") and docs/DESIGN.md section 12; an independent
  * script can recompute every number from the EXRs the path suite writes. */
 #include "bench_temporal.h"
 #include "bench.h"

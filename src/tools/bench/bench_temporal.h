@@ -1,5 +1,5 @@
 /* bench_temporal.h - temporal stability metrics from images (README "How
- * things are measured", docs/DESIGN.md section 11): reprojecting one
+ * things are measured", docs/DESIGN.md section 12): reprojecting one
  * frame's AO into the next with depth and the two cameras, the frame-to-
  * frame flicker over the pixels that survive the disocclusion test, and the
  * per-pixel noise of a still camera. CPU only, no GL; the path suite
