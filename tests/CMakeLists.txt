@@ -56,7 +56,7 @@ foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test
           test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
           test_stiff test_bench_metrics test_sample test_curv
-          test_hostile_outputs)
+          test_hostile_outputs test_depth_only test_halfres)
   curvao_test(${t})
 endforeach()
 
@@ -99,11 +99,12 @@ if(TARGET curvao_cli)
     ENVIRONMENT "${CURVAO_SCRIPT_ENV}")
 endif()
 
-# The integration sample (built against the public header alone) runs and
-# its AO image has the expected content.
+# The integration samples (built against the public header alone) run and
+# their AO images have the expected content.
 if(TARGET curvao_sample AND TARGET test_sample)
-  target_compile_definitions(test_sample PRIVATE CURVAO_SAMPLE_PATH="$<TARGET_FILE:curvao_sample>")
-  add_dependencies(test_sample curvao_sample)
+  target_compile_definitions(test_sample PRIVATE CURVAO_SAMPLE_PATH="$<TARGET_FILE:curvao_sample>"
+    CURVAO_DEPTH_ONLY_SAMPLE_PATH="$<TARGET_FILE:curvao_depth_only_sample>")
+  add_dependencies(test_sample curvao_sample curvao_depth_only_sample)
 endif()
 
 # The installed package: find_package(curvao) builds and runs the sample.

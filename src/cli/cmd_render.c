@@ -172,7 +172,7 @@ static bool run_library(const render_opts *o, const scene *s,
         cao_destroy(ao);
         return false;
     }
-    cao_frame f = pipe_frame(v);
+    cao_frame f = pipe_frame_for(&o->method, v);
     bool ok = cao_render(ao, &f) == CAO_OK && ctx_check(o->method.spec, err, n);
     if (ok && o->report)
         pipe_print_resources(o->method.spec, ao, v);

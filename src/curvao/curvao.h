@@ -80,7 +80,8 @@
  *   finite number in [1e-30, 1e30] (t_h's range); and every knob, also the
  *   ones the method does not read, must be 0 (the default) or in its
  *   documented range (cao_knob_info_of(k)->min..max, or its special value:
- *   CAO_TAP_STEP_AUTO, bias_deg / blur_radius < 0). So estimator = 99,
+ *   CAO_TAP_STEP_AUTO, bias_deg / blur_radius < 0); resolution_scale 0, 1
+ *   or 0.5. So estimator = 99, resolution_scale = 0.25,
  *   source = 99, tap_step = -5, t_h = inf or NaN are refused with the
  *   field's name, whatever the method. A knob in range that the method
  *   does not read is ignored (its value has no effect).
@@ -92,6 +93,7 @@
  *   has another size than the context, or another internal format than:
  *     depth_texture      GL_R32F or GL_R16F
  *     normal_texture     GL_RGB16F, GL_RGB32F, GL_RGBA16F or GL_RGBA32F
+ *                        (or 0: normals reconstructed from depth)
  *     curvature_texture  GL_RG32F or GL_RG16F
  *     zbuffer_texture    GL_DEPTH_COMPONENT16/24/32/32F, GL_DEPTH24_STENCIL8
  *                        or GL_DEPTH32F_STENCIL8
@@ -241,6 +243,15 @@ typedef struct cao_desc {
     int blur_radius; /* hbao, crytek: px; < 0 turns the blur off */
     uint32_t seed;   /* noise texture seed */
 
+    /* The size the AO passes run at, as a share of width/height: 1 or 0.5;
+       0: 1. At 0.5 a depth-aware downsample (checkerboard min/max depth of
+       each 2x2, with its normal) feeds the method at half size (a blur
+       too), and a joint bilateral upsample guided by the full-resolution
+       depth and normals writes full-size AO (docs/DESIGN.md 11.2). The
+       half-size targets and the two passes exist only at 0.5. Any other
+       value is refused. */
+    float resolution_scale;
+
     /* GL function loader; NULL: eglGetProcAddress, looked up at run time
        (the library links no GL or EGL library). Pass OSMesaGetProcAddress
        (cast), glfwGetProcAddress, ... for other contexts. */
@@ -250,8 +261,12 @@ typedef struct cao_desc {
 typedef struct cao_frame {
     /* formats accepted: THE FRAME'S TEXTURES at the top of this file */
     uint32_t depth_texture; /* GL_R32F linear view depth, > 0; 0 = background */
-    uint32_t
-        normal_texture; /* view-space unit normals in .xyz, RGB(A)16F/32F */
+    /* view-space unit normals in .xyz, RGB(A)16F/32F; 0: reconstructed from
+       depth_texture by a prefilter pass (docs/DESIGN.md 11.1). The first
+       frame with 0 compiles that pass and allocates its RGBA16F target
+       (cao_get_resources then lists them, cao_pass_count grows by one and
+       pass 0 is "normals"); a later frame that gives normals skips it. */
+    uint32_t normal_texture;
     uint32_t curvature_texture; /* GL_RG32F kappa1, kappa2 (source=texture) */
     uint32_t zbuffer_texture;   /* optional: the G-buffer's depth buffer
                                    (GL_DEPTH_COMPONENT*, cleared to 1). With
@@ -293,6 +308,11 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
 void cao_destroy(cao_context *ctx);
 
 uint32_t cao_output_texture(const cao_context *ctx); /* GL_R16F AO */
+/* The normals reconstructed from depth (GL_RGBA16F, view space, .xyz) by
+ * the last frame that gave normal_texture = 0; 0 before any such frame or
+ * for a NULL context. Yours to read (a forward renderer may light with
+ * them), not to write. */
+uint32_t cao_reconstructed_normals(const cao_context *ctx);
 /* The message of the most recent failure ("" if none): a failed create
  * (the context then refuses everything) or a refused call (bad frame,
  * texture of the wrong size; the context stays usable). */
@@ -376,6 +396,10 @@ cao_result cao_knob_set(cao_desc *desc, cao_knob k, const char *value,
 typedef enum cao_pass_kind {
     CAO_PASS_AO = 1, /* computes AO (or the floor value) */
     CAO_PASS_BLUR,   /* filters the AO of an earlier pass */
+    /* prepares the method's input: normals from depth, the half-size
+       downsample (docs/DESIGN.md 11) */
+    CAO_PASS_PREFILTER,
+    CAO_PASS_UPSAMPLE, /* half-size AO to full size (resolution_scale 0.5) */
 } cao_pass_kind;
 cao_pass_kind cao_pass_kind_of(const cao_context *ctx, int index); /* 0: none */
 

@@ -52,12 +52,17 @@ GLuint cao__program(cao_context *ctx, const char *frag_file,
 }
 
 /* u_size changes only with the context's size: set at set-up and resize,
- * not per frame. */
-static void set_size_uniform(const cao_context *ctx, GLuint program)
+ * not per frame. It is the size of what the pass reads on units 0 and 1. */
+void cao__set_pass_size(const cao_context *ctx, const cao__pass *pass)
 {
-    GLint loc = glGetUniformLocation(program, "u_size");
-    if (loc >= 0)
-        glProgramUniform2i(program, loc, ctx->desc.width, ctx->desc.height);
+    GLint loc = glGetUniformLocation(pass->program, "u_size");
+    if (loc < 0)
+        return;
+    if (pass->half_inputs)
+        glProgramUniform2i(pass->program, loc, ctx->work_w, ctx->work_h);
+    else
+        glProgramUniform2i(pass->program, loc, ctx->desc.width,
+                           ctx->desc.height);
 }
 
 bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
@@ -74,22 +79,41 @@ bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
                     unit2,
                     unit3,
                     target,
-                    glGetUniformLocation(program, "u_proj")};
-    set_size_uniform(ctx, program);
+                    glGetUniformLocation(program, "u_proj"),
+                    false,
+                    false};
+    cao__set_pass_size(ctx, &ctx->passes[ctx->pass_count - 1]);
     return true;
+}
+
+GLuint cao__owned_texture(cao_context *ctx, GLenum format, int w, int h)
+{
+    GLuint tex = glh_texture(format, w, h);
+    if (tex)
+        ctx->texture_bytes += glh_texel_bytes(format) * (size_t)w * (size_t)h;
+    return tex;
+}
+
+void cao__move_last_pass_first(cao_context *ctx)
+{
+    cao__pass last = ctx->passes[ctx->pass_count - 1];
+    memmove(&ctx->passes[1], &ctx->passes[0],
+            sizeof ctx->passes[0] * (size_t)(ctx->pass_count - 1));
+    ctx->passes[0] = last;
 }
 
 static void make_target(cao_context *ctx, GLuint *tex)
 {
-    *tex = glh_texture(GL_R16F, ctx->desc.width, ctx->desc.height);
-    ctx->texture_bytes += glh_texel_bytes(GL_R16F) * (size_t)ctx->desc.width *
-                          (size_t)ctx->desc.height;
+    *tex = cao__owned_texture(ctx, GL_R16F, ctx->desc.width, ctx->desc.height);
 }
 
+/* Scratch targets are read and written by the method's own passes, so they
+   have its working size (half at resolution_scale 0.5). */
 bool cao__temp_target(cao_context *ctx, int index)
 {
     if (!ctx->temp_tex[index])
-        make_target(ctx, &ctx->temp_tex[index]);
+        ctx->temp_tex[index] =
+            cao__owned_texture(ctx, GL_R16F, ctx->work_w, ctx->work_h);
     return true;
 }
 
@@ -194,14 +218,23 @@ cao_result cao_create(const cao_desc *desc, cao_context **out)
                          (const char *)version, (int)major, (int)minor);
     ctx->vao = glh_empty_vao();
     make_target(ctx, &ctx->output_tex);
-    return ctx->def->setup(ctx);
+    cao__halfres_work_size(ctx);
+    if (ctx->def->setup(ctx) != CAO_OK)
+        return ctx->status;
+    return cao__halfres_on(ctx) ? cao__halfres_setup(ctx) : CAO_OK;
 }
 
+/* Every size-dependent texture (glDeleteTextures ignores 0). */
 static void delete_targets(cao_context *ctx)
 {
-    GLuint tex[3] = {ctx->output_tex, ctx->temp_tex[0], ctx->temp_tex[1]};
-    glDeleteTextures(3, tex);
+    GLuint tex[7] = {ctx->output_tex,     ctx->temp_tex[0],
+                     ctx->temp_tex[1],    ctx->normals_tex,
+                     ctx->half_depth_tex, ctx->half_normal_tex,
+                     ctx->half_ao_tex};
+    glDeleteTextures(7, tex);
     ctx->output_tex = ctx->temp_tex[0] = ctx->temp_tex[1] = 0;
+    ctx->half_depth_tex = ctx->half_normal_tex = ctx->half_ao_tex = 0;
+    /* normals_tex is remade below if it existed: keep the name as a flag */
     cao__delete_framebuffers(ctx);
 }
 
@@ -224,11 +257,14 @@ cao_result cao_resize(cao_context *ctx, int width, int height)
     /* Size-independent textures (noise) stay; targets are made anew. */
     ctx->texture_bytes = ctx->noise_bytes;
     make_target(ctx, &ctx->output_tex);
+    cao__halfres_work_size(ctx);
     for (int i = 0; i < 2; i++)
         if (temp[i])
             cao__temp_target(ctx, i);
-    for (int i = 0; i < ctx->program_count; i++)
-        set_size_uniform(ctx, ctx->programs[i]);
+    cao__normals_resize(ctx);
+    cao__halfres_resize(ctx);
+    for (int i = 0; i < ctx->pass_count; i++)
+        cao__set_pass_size(ctx, &ctx->passes[i]);
     return CAO_OK;
 }
 
@@ -240,6 +276,7 @@ void cao_destroy(cao_context *ctx)
        no GL context to call. */
     if (cao__gl.loaded && ctx->status != CAO_ERROR_NO_CONTEXT) {
         delete_targets(ctx);
+        ctx->normals_tex = 0;
         if (ctx->noise_tex)
             glDeleteTextures(1, &ctx->noise_tex);
         if (ctx->quadric_tex)
@@ -255,6 +292,11 @@ void cao_destroy(cao_context *ctx)
 uint32_t cao_output_texture(const cao_context *ctx)
 {
     return ctx ? ctx->output_tex : 0;
+}
+
+uint32_t cao_reconstructed_normals(const cao_context *ctx)
+{
+    return ctx ? ctx->normals_tex : 0;
 }
 
 const char *cao_last_error(const cao_context *ctx)

@@ -19,24 +19,30 @@
 /* The library's embedded shaders (shaders/ao, generated). */
 const char *cao__shader_find(const char *name);
 
-#define CAO__MAX_PASSES 4
+/* normals + downsample + AO + two blurs + upsample = 6 at most */
+#define CAO__MAX_PASSES 8
 #define CAO__MAX_PROGRAMS 8
 #define CAO__MAX_FBOS 8
 #define CAO__MAX_CHECKED 8
 
 typedef enum cao__source {
     CAO__SRC_NONE = 0,
-    CAO__SRC_CURVATURE, /* frame->curvature_texture */
-    CAO__SRC_NOISE,     /* ctx->noise_tex */
-    CAO__SRC_TEMP0,     /* ctx->temp_tex[0] */
-    CAO__SRC_TEMP1,     /* ctx->temp_tex[1] */
-    CAO__SRC_QUADRIC,   /* ctx->quadric_tex: the two-curvature table */
+    CAO__SRC_CURVATURE,     /* frame->curvature_texture */
+    CAO__SRC_NOISE,         /* ctx->noise_tex */
+    CAO__SRC_TEMP0,         /* ctx->temp_tex[0] */
+    CAO__SRC_TEMP1,         /* ctx->temp_tex[1] */
+    CAO__SRC_QUADRIC,       /* ctx->quadric_tex: the two-curvature table */
+    CAO__SRC_HALF_AO,       /* ctx->half_ao_tex: the AO at half size */
+    CAO__SRC_HALF_GEOMETRY, /* ctx->half_normal_tex: normal .xyz, depth .w */
 } cao__source;
 
 typedef enum cao__target {
     CAO__DST_OUTPUT = 0, /* the caller's output texture or the library's */
     CAO__DST_TEMP0,
     CAO__DST_TEMP1,
+    CAO__DST_NORMALS, /* ctx->normals_tex (normals from depth) */
+    CAO__DST_HALF,    /* ctx->half_depth_tex + ctx->half_normal_tex (MRT) */
+    CAO__DST_HALF_AO, /* ctx->half_ao_tex */
 } cao__target;
 
 /* The occlusion model a curvature method applies (the oracle and the
@@ -86,6 +92,12 @@ typedef struct cao__pass {
     cao__source unit2, unit3;
     cao__target target;
     GLint proj_location; /* u_proj, set every frame; -1 if unused */
+    /* Units 0 and 1 hold the half-size depth and normals (and u_size is
+       the half size) rather than the full-size ones: the method's own
+       passes at resolution_scale 0.5 (cao_halfres.c). */
+    bool half_inputs;
+    bool skip_with_normals; /* the normals pass: not run when the frame
+                               gives normals (cao_normals.c) */
 } cao__pass;
 
 struct cao_context {
@@ -98,13 +110,20 @@ struct cao_context {
     GLuint output_tex; /* the library's own output */
     GLuint noise_tex;
     GLuint quadric_tex; /* curv with shape=quadric only */
-    GLuint temp_tex[2];
+    GLuint temp_tex[2]; /* at the working size (work_w x work_h) */
+    /* The size the method's passes run at: width x height times
+       desc.resolution_scale, rounded up (cao_halfres.c). */
+    int work_w, work_h;
+    GLuint normals_tex;     /* RGBA16F, after a depth-only frame */
+    GLuint half_depth_tex;  /* R32F, resolution_scale 0.5 only */
+    GLuint half_normal_tex; /* RGBA32F normal .xyz, depth .w; 0.5 only */
+    GLuint half_ao_tex;     /* R16F, 0.5 only */
     /* Framebuffers by (colour texture, depth texture): the output, the
        scratch targets and up to a few caller outputs, each with or without
        the caller's z-buffer. Rebuilt lazily; a benchmark alternating two
        outputs must not time FBO creation. */
     struct cao__fbo_entry {
-        GLuint color, depth, fbo;
+        GLuint color, color2, depth, fbo; /* color2: 0 but for the MRT */
     } fbos[CAO__MAX_FBOS];
     int fbo_next;
 
@@ -143,8 +162,14 @@ GLuint cao__program(cao_context *ctx, const char *frag_file,
 bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
                    GLuint program, cao__source unit2, cao__source unit3,
                    cao__target target);
-/* A scratch R16F target the size of the output (index 0 or 1). */
+/* Moves the pass just added to the front (a prefilter the others read). */
+void cao__move_last_pass_first(cao_context *ctx);
+/* A scratch R16F target at the working size (index 0 or 1). */
 bool cao__temp_target(cao_context *ctx, int index);
+/* A texture the context owns, counted in texture_bytes; 0 on failure. */
+GLuint cao__owned_texture(cao_context *ctx, GLenum format, int w, int h);
+/* Sets a pass's u_size: the size of the images on its units 0 and 1. */
+void cao__set_pass_size(const cao_context *ctx, const cao__pass *pass);
 /* Sets a float/int uniform by name if the program has it. */
 void cao__uniform1f(GLuint program, const char *name, float v);
 void cao__uniform1i(GLuint program, const char *name, int v);
@@ -157,9 +182,25 @@ cao_result cao__setup_curvature(cao_context *ctx);
 cao_result cao__setup_ssao(cao_context *ctx);
 cao_result cao__setup_floor(cao_context *ctx);
 
-/* The framebuffer for (colour, depth), from the context's cache or made
- * now; 0 after refusing the call (cao_render.c). */
-GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth);
+/* Normals from depth (cao_normals.c): the pass, program and target are
+ * made by the first frame without normals; cao__normals_resize remakes
+ * the target at a new size. */
+cao_result cao__normals_ensure(cao_context *ctx);
+void cao__normals_resize(cao_context *ctx);
+
+/* Half resolution (cao_halfres.c): the working size from the desc, and
+ * after the method's set-up the downsample, the redirection of the
+ * method's passes to half size and the upsample. */
+void cao__halfres_work_size(cao_context *ctx);
+cao_result cao__halfres_setup(cao_context *ctx);
+void cao__halfres_resize(cao_context *ctx);
+bool cao__halfres_on(const cao_context *ctx);
+
+/* The framebuffer for (colours, depth), from the context's cache or made
+ * now; 0 after refusing the call (cao_render.c). color2 is 0 but for the
+ * downsample's second target. */
+GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint color2,
+                            GLuint depth);
 void cao__delete_framebuffers(cao_context *ctx);
 /* Forgets which caller textures were checked (cao_render.c). */
 void cao__forget_checked(cao_context *ctx);

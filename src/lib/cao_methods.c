@@ -335,6 +335,8 @@ cao_desc cao_desc_defaults(const cao_desc *desc)
         d.method = CAO_METHOD_CURV;
     if (d.radius == 0)
         d.radius = CAO_DEFAULT_RADIUS;
+    if (d.resolution_scale == 0)
+        d.resolution_scale = 1.0f;
     for (int k = 0; k < CAO_KNOB_COUNT_; k++)
         if (cao_knob_get(&d, (cao_knob)k) == 0)
             knob_store(&d, (cao_knob)k,
@@ -375,6 +377,15 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n)
                  "desc.radius: expected a finite number in [%g, %g], "
                  "got %g",
                  th->min, th->max, (double)d->radius);
+        return false;
+    }
+    /* Two sizes only: the downsample and upsample are 2x2 filters
+       (docs/DESIGN.md 11.2). */
+    if (d->resolution_scale != 1.0f && d->resolution_scale != 0.5f) {
+        snprintf(why, n,
+                 "desc.resolution_scale: expected 1 or 0.5 (0 = 1), "
+                 "got %g",
+                 (double)d->resolution_scale);
         return false;
     }
     /* Every knob, read or not: a knob the method does not read is ignored,

@@ -60,6 +60,8 @@ static GLuint source_texture(const cao_context *ctx, const cao_frame *f,
     case CAO__SRC_TEMP0: return ctx->temp_tex[0];
     case CAO__SRC_TEMP1: return ctx->temp_tex[1];
     case CAO__SRC_QUADRIC: return ctx->quadric_tex;
+    case CAO__SRC_HALF_AO: return ctx->half_ao_tex;
+    case CAO__SRC_HALF_GEOMETRY: return ctx->half_normal_tex;
     default: return 0;
     }
 }
@@ -71,14 +73,44 @@ static GLuint target_texture(const cao_context *ctx, const cao_frame *f,
         return ctx->temp_tex[0];
     if (dst == CAO__DST_TEMP1)
         return ctx->temp_tex[1];
+    if (dst == CAO__DST_NORMALS)
+        return ctx->normals_tex;
+    if (dst == CAO__DST_HALF)
+        return ctx->half_depth_tex;
+    if (dst == CAO__DST_HALF_AO)
+        return ctx->half_ao_tex;
     return f->output_texture ? f->output_texture : ctx->output_tex;
 }
 
-GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth)
+/* The output and the normals are full size; the rest are the method's
+   scratch at its working size (cao_halfres.c). */
+static bool target_is_full_size(const cao_context *ctx, cao__target dst)
+{
+    return dst == CAO__DST_OUTPUT || dst == CAO__DST_NORMALS ||
+           (ctx->work_w == ctx->desc.width && ctx->work_h == ctx->desc.height);
+}
+
+/* Units 0 and 1: the depth and normals a pass reads (the caller's, the
+   reconstructed normals, or the half-size pair). */
+static void bind_geometry(const cao_context *ctx, const cao_frame *f,
+                          const cao__pass *pass)
+{
+    if (pass->half_inputs) {
+        glBindTextureUnit(0, ctx->half_depth_tex);
+        glBindTextureUnit(1, ctx->half_normal_tex);
+        return;
+    }
+    glBindTextureUnit(0, f->depth_texture);
+    glBindTextureUnit(1,
+                      f->normal_texture ? f->normal_texture : ctx->normals_tex);
+}
+
+GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint color2,
+                            GLuint depth)
 {
     for (int i = 0; i < CAO__MAX_FBOS; i++)
         if (ctx->fbos[i].fbo && ctx->fbos[i].color == color &&
-            ctx->fbos[i].depth == depth)
+            ctx->fbos[i].color2 == color2 && ctx->fbos[i].depth == depth)
             return ctx->fbos[i].fbo;
     struct cao__fbo_entry *e = &ctx->fbos[ctx->fbo_next];
     ctx->fbo_next = (ctx->fbo_next + 1) % CAO__MAX_FBOS;
@@ -86,14 +118,16 @@ GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth)
         glDeleteFramebuffers(1, &e->fbo);
     char err[256];
     e->color = color;
+    e->color2 = color2;
     e->depth = depth;
-    e->fbo = glh_framebuffer(&color, 1, depth, err, sizeof err);
+    GLuint colors[2] = {color, color2};
+    e->fbo = glh_framebuffer(colors, color2 ? 2 : 1, depth, err, sizeof err);
     if (!e->fbo) {
         cao__refuse(ctx,
                     "frame.output_texture/zbuffer_texture: %s (a "
                     "colour-renderable and a depth format?)",
                     err);
-        e->color = e->depth = 0;
+        e->color = e->color2 = e->depth = 0;
     }
     return e->fbo;
 }
@@ -316,8 +350,9 @@ static cao_result validate_frame(cao_context *ctx, const cao_frame *f)
                            "library's scratch target (a feedback loop)",
                            f->output_texture);
     bool curv = ctx->desc.source == CAO_SOURCE_TEXTURE;
+    /* normal_texture 0: reconstructed from depth (cao_normals.c) */
     if (check_texture(ctx, f->depth_texture, ROLE_DEPTH, true) ||
-        check_texture(ctx, f->normal_texture, ROLE_NORMAL, true) ||
+        check_texture(ctx, f->normal_texture, ROLE_NORMAL, false) ||
         check_texture(ctx, f->curvature_texture, ROLE_CURVATURE, curv) ||
         check_texture(ctx, f->zbuffer_texture, ROLE_ZBUFFER, false) ||
         check_texture(ctx, f->output_texture, ROLE_OUTPUT, false))
@@ -325,18 +360,40 @@ static cao_result validate_frame(cao_context *ctx, const cao_frame *f)
     return CAO_OK;
 }
 
-cao_result cao_render(cao_context *ctx, const cao_frame *frame)
-{
-    return cao_render_passes(ctx, frame, 0, cao_pass_count(ctx));
-}
+static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
+                             int first, int count);
 
-cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
-                             int first, int count)
+/* Checks the frame; the first valid depth-only frame adds the normals pass
+   (pass 0) before any range is read, so that it runs in this frame too. */
+static cao_result prepare(cao_context *ctx, const cao_frame *frame)
 {
     if (!ctx)
         return CAO_ERROR_INVALID_ARGUMENT;
     if (ctx->status != CAO_OK)
         return ctx->status;
+    if (validate_frame(ctx, frame) != CAO_OK)
+        return CAO_ERROR_INVALID_ARGUMENT;
+    if (!frame->normal_texture && !ctx->normals_tex)
+        return cao__normals_ensure(ctx);
+    return CAO_OK;
+}
+
+cao_result cao_render(cao_context *ctx, const cao_frame *frame)
+{
+    cao_result r = prepare(ctx, frame);
+    return r != CAO_OK ? r : run_passes(ctx, frame, 0, ctx->pass_count);
+}
+
+cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
+                             int first, int count)
+{
+    cao_result r = prepare(ctx, frame);
+    return r != CAO_OK ? r : run_passes(ctx, frame, first, count);
+}
+
+static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
+                             int first, int count)
+{
     /* count > pass_count - first, not first + count > pass_count: the
        sum can overflow (first = INT_MAX). */
     if (first < 0 || count < 0 || first > ctx->pass_count ||
@@ -345,8 +402,6 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
                            "passes: first %d, count %d: expected a range "
                            "within [0, %d)",
                            first, count, ctx->pass_count);
-    if (validate_frame(ctx, frame) != CAO_OK)
-        return CAO_ERROR_INVALID_ARGUMENT;
     saved_state saved = save_state();
     const GLuint zbuffer = frame->zbuffer_texture;
     if (zbuffer) {
@@ -362,9 +417,6 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);
     glBindVertexArray(ctx->vao);
-    glViewport(0, 0, ctx->desc.width, ctx->desc.height);
-    glBindTextureUnit(0, frame->depth_texture);
-    glBindTextureUnit(1, frame->normal_texture);
     /* (P[0][0], P[1][1], P[2][0], P[2][1]): what view-position
        reconstruction needs (common.glsl). */
     const float proj[4] = {frame->proj[0], frame->proj[5], frame->proj[8],
@@ -372,13 +424,29 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
     cao_result result = CAO_OK;
     for (int i = first; i < first + count && result == CAO_OK; i++) {
         const cao__pass *pass = &ctx->passes[i];
+        if (pass->skip_with_normals && frame->normal_texture)
+            continue;
+        /* The caller's z-buffer is full size: half-size passes do without
+           it and return early on background (their inputs hold 0 there). */
+        bool full = target_is_full_size(ctx, pass->target);
+        GLuint z = full ? zbuffer : 0;
+        if (zbuffer && !full)
+            glDisable(GL_DEPTH_TEST);
+        else if (zbuffer)
+            glEnable(GL_DEPTH_TEST);
         GLuint fbo = cao__framebuffer_for(
-            ctx, target_texture(ctx, frame, pass->target), zbuffer);
+            ctx, target_texture(ctx, frame, pass->target),
+            pass->target == CAO__DST_HALF ? ctx->half_normal_tex : 0, z);
         if (!fbo) {
             result = CAO_ERROR_INVALID_ARGUMENT;
             break;
         }
-        if (zbuffer) {
+        if (full)
+            glViewport(0, 0, ctx->desc.width, ctx->desc.height);
+        else
+            glViewport(0, 0, ctx->work_w, ctx->work_h);
+        bind_geometry(ctx, frame, pass);
+        if (z) {
             /* Rejected pixels keep this: background AO = 1. */
             static const float open[4] = {1, 1, 1, 1};
             glClearNamedFramebufferfv(fbo, GL_COLOR, 0, open);

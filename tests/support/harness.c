@@ -130,7 +130,7 @@ float *th_run(const scene *s, const pipe_view *v, const char *spec)
     m.desc.width = v->width;
     m.desc.height = v->height;
     m.desc.radius = s->ao_radius;
-    cao_frame f = pipe_frame(v);
+    cao_frame f = pipe_frame_for(&m, v);
     return run_desc(&m.desc, &f, v->width, v->height, spec, true);
 }
 

@@ -78,7 +78,8 @@ typedef struct bench_timing {
 void bench_make_targets(bench_env *e, int slot, int w, int h, GLenum format);
 /* Times the AO context's passes on the view, alternating targets. */
 bench_timing bench_time_method(const bench_env *e, cao_context *ao,
-                               const pipe_view *v, const GLuint targets[2]);
+                               const pipe_method *m, const pipe_view *v,
+                               const GLuint targets[2]);
 
 /* --- bench_scene.c ------------------------------------------------------ */
 

@@ -79,7 +79,7 @@ bool bench_measure(bench_env *e, const bench_scene *sd, const pipe_view *v,
     }
     if (e->o->report_resources)
         pipe_print_resources(m->spec, ao, v);
-    *t = bench_time_method(e, ao, v, e->targets[slot]);
+    *t = bench_time_method(e, ao, m, v, e->targets[slot]);
     if (ao_out) {
         *ao_out = bench_alloc_image(v->width, v->height, 1);
         /* Every timed frame renders the same image (and there are more

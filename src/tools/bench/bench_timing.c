@@ -65,15 +65,20 @@ static double gl_timer_median(cao_context *ao, cao_frame *f, double wall_ms,
 }
 
 bench_timing bench_time_method(const bench_env *e, cao_context *ao,
-                               const pipe_view *v, const GLuint targets[2])
+                               const pipe_method *m, const pipe_view *v,
+                               const GLuint targets[2])
 {
     const bench_opts *o = e->o;
     double ao_ms[BENCH_MAX_FRAMES], blur_ms[BENCH_MAX_FRAMES];
     double frame_ms[BENCH_MAX_FRAMES], gbuf_ms[BENCH_MAX_FRAMES];
     double total_ms[BENCH_MAX_FRAMES];
-    int n = 0, passes = cao_pass_count(ao);
     bool has_blur = false;
-    cao_frame f = pipe_frame(v);
+    cao_frame f = pipe_frame_for(m, v);
+    /* One untimed frame first: a depth-only frame adds the library's
+       normals pass, which the per-pass loop below must count. */
+    f.output_texture = targets[1];
+    cao_render(ao, &f);
+    int n = 0, passes = cao_pass_count(ao);
     volatile float sink = 0;
     double start = 0;
     for (int i = 0; n < o->frames; i++) {

@@ -75,23 +75,45 @@ static bool k_source(pipe_method *m, const char *v)
     return m->mesh_source || strcmp(v, "screen") == 0;
 }
 
+/* normals=depth: the frame gives the library no normal texture, so it
+   reconstructs normals from depth (cao_frame.normal_texture = 0). */
+static bool k_normals(pipe_method *m, const char *v)
+{
+    m->normals_from_depth = strcmp(v, "depth") == 0;
+    return m->normals_from_depth || strcmp(v, "gbuffer") == 0;
+}
+/* scale=0.5: cao_desc.resolution_scale (the library checks the value too;
+   the two it takes are spelled out here for the message). */
+static bool k_scale(pipe_method *m, const char *v)
+{
+    if (strcmp(v, "1") != 0 && strcmp(v, "0.5") != 0)
+        return false;
+    m->desc.resolution_scale = strcmp(v, "1") == 0 ? 1.0f : 0.5f;
+    return true;
+}
+
+#define PIPE_AO_KEYS                                                           \
+    {"normals", "gbuffer or depth (reconstructed from depth)", k_normals},     \
+    {                                                                          \
+        "scale", "1 or 0.5 (the AO at half resolution)", k_scale               \
+    }
 static const tool_key k_curv_keys[] = {
     {"source", "screen or mesh", k_source},
     {"smooth", "a number 0..1000 (fraction of R)", k_smooth},
+    PIPE_AO_KEYS,
     {NULL, NULL, NULL}};
+static const tool_key k_ao_keys[] = {PIPE_AO_KEYS, {NULL, NULL, NULL}};
 static const tool_key k_ray_keys[] = {
     {"spp", "an integer 1..1048576", k_spp},
     {"stderr", "a number in (0, 1]", k_stderr},
     {"seed", "an integer 0..2^30", k_seed},
     {NULL, NULL, NULL}};
-static const tool_key k_no_keys[] = {{NULL, NULL, NULL}};
-
 static const tool_key *tool_keys_for(const pipe_method *m)
 {
     if (m->kind == PIPE_KIND_RAYTRACE)
         return k_ray_keys;
     const cao_method_info *mi = cao_method_info_of(m->desc.method);
-    return mi && mi->family == CAO_FAMILY_CURVATURE ? k_curv_keys : k_no_keys;
+    return mi && mi->family == CAO_FAMILY_CURVATURE ? k_curv_keys : k_ao_keys;
 }
 
 /* A tool key replaces the library's knob of the same name (source=mesh
@@ -296,6 +318,14 @@ cao_result pipe_create_ao(const pipe_method *m, const scene *s,
     d.radius = s->ao_radius;
     d.get_proc_address = ctx_loader(c);
     return cao_create(&d, out);
+}
+
+cao_frame pipe_frame_for(const pipe_method *m, const pipe_view *v)
+{
+    cao_frame f = pipe_frame(v);
+    if (m && m->normals_from_depth)
+        f.normal_texture = 0;
+    return f;
 }
 
 cao_frame pipe_frame(const pipe_view *v)

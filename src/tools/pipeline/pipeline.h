@@ -24,6 +24,9 @@ typedef struct pipe_method {
     pipe_kind kind;
     cao_desc desc;    /* method and parameters; radius/size filled later */
     bool mesh_source; /* curv-*:source=mesh (per-vertex curvature) */
+    /* normals=depth: frames give no normal texture, the library
+       reconstructs them from depth */
+    bool normals_from_depth;
     float smooth; /* per-vertex smoothing radius as a fraction of R; <0 off */
     int spp;      /* raytrace */
     float target_stderr;
@@ -60,6 +63,9 @@ cao_result pipe_create_ao(const pipe_method *m, const scene *s,
                           const pipe_view *v, const ctx *c, cao_context **out);
 /* cao_frame for the view's G-buffer. */
 cao_frame pipe_frame(const pipe_view *v);
+/* The same as the method's runs see it: without normals for
+   normals=depth. m may be NULL (pipe_frame). */
+cao_frame pipe_frame_for(const pipe_method *m, const pipe_view *v);
 
 void pipe_print_resources(const char *label, const cao_context *ao,
                           const pipe_view *v);

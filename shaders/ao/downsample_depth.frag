@@ -1,0 +1,66 @@
+// downsample_depth.frag - the half-size G-buffer of resolution_scale 0.5
+// (docs/DESIGN.md 11.2): one sample of each 2x2 block, chosen by depth, with
+// its normal.
+//
+// Implements the nearest-depth (min) downsample of half-resolution SSAO: of
+// the four full-size samples the nearest, so that near objects keep their
+// silhouettes and the surface behind them is what the upsample falls back
+// from. Measured against the checkerboard min/max variant (AMD CACAO's) on
+// spheres and dragon at 640x360: the same RMSE within 0.001 for curv and
+// gtao, but the alternation of two surfaces where they meet at a crease or
+// a contact turns into dotted AO for curvature methods, which difference
+// neighbouring normals; min keeps neighbours on one surface.
+// Departure, labelled: the chosen sample sits half a full-size pixel off the
+// half-size pixel centre that the method reconstructs it at; its depth is
+// moved along its own tangent plane to that centre's ray (exact on planes,
+// so a slanted floor stays flat at half size), clamped to the block's depth
+// range, and left as it is where the ray grazes the plane
+// (CAO_DOWNSAMPLE_GRAZING).
+// Writes: location 0 R32F depth (0 = background), location 1 RGBA32F normal
+// .xyz and the same depth in .w (what upsample_ao.frag reads).
+#include "common.glsl"
+
+// |cos| between the centre's ray and the tangent plane's normal below which
+// the plane is not followed: 0.1 is 84 degrees, where half a pixel along
+// the plane moves depth by 5 % (docs/DESIGN.md 3's silhouette threshold)
+// at typical fields of view.
+#define CAO_DOWNSAMPLE_GRAZING 0.1
+
+layout(location = 1) out vec4 o_geometry;
+uniform ivec2 u_half_size;
+
+void main()
+{
+    ivec2 h = ivec2(gl_FragCoord.xy);
+    float best = 0.0, lo = 0.0, hi = 0.0;
+    ivec2 best_p = 2 * h;
+    for (int i = 0; i < 4; i++) {
+        ivec2 q = 2 * h + ivec2(i & 1, i >> 1);
+        float dq = cao_depth(q); // 0 outside the image
+        if (cao_is_background(dq))
+            continue;
+        bool first = best == 0.0;
+        if (first || dq < best) {
+            best = dq;
+            best_p = q;
+        }
+        lo = first ? dq : min(lo, dq);
+        hi = first ? dq : max(hi, dq);
+    }
+    if (best == 0.0) {
+        o_color = vec4(0.0);
+        o_geometry = vec4(0.0, 0.0, 1.0, 0.0);
+        return;
+    }
+    vec3 n = cao_normal(best_p);
+    vec3 s = cao_view_pos_at(best_p, best);
+    // The half-size pixel centre's ray, t * ray at linear depth t.
+    vec2 ndc = (vec2(h) + 0.5) / vec2(u_half_size) * 2.0 - 1.0;
+    vec3 ray = vec3((ndc + u_proj.zw) / u_proj.xy, -1.0);
+    float cosine = dot(n, ray);
+    float t = best;
+    if (abs(cosine) > CAO_DOWNSAMPLE_GRAZING * length(ray))
+        t = clamp(dot(n, s) / cosine, lo, hi);
+    o_color = vec4(t);
+    o_geometry = vec4(n, t);
+}
