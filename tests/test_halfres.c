@@ -173,8 +173,8 @@ static cao_context *create_at(const char *spec, float scale, int w, int h)
 
 /* At scale 1 (and 0): no downsample, no upsample, no half-size target. At
    0.5: downsample first, upsample last, the method's passes between, and
-   the half-size R32F depth, RGBA32F normals+depth and R16F AO (and the
-   blur's scratch targets at half size). */
+   the half-size R32F depth, RGBA16F normals, R16F AO and 32-bit
+   depth buffer (and the blur's scratch targets at half size). */
 static void test_resources_only_at_half(void **state)
 {
     (void)state;
@@ -207,7 +207,7 @@ static void test_resources_only_at_half(void **state)
         assert_int_equal(half.blur_targets, full.blur_targets);
         assert_int_equal(half.texture_bytes, full.texture_bytes - blur * W * H +
                                                  blur * half_px +
-                                                 half_px * (4 + 16 + 2));
+                                                 half_px * (4 + 8 + 2 + 4));
         cao_destroy(a);
         cao_destroy(b);
         cao_destroy(c);

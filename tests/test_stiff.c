@@ -24,7 +24,9 @@ static const char *const k_methods[] = {"curv-ball",
                                         "crytek",
                                         "gtao",
                                         "curv",
-                                        "curv:shape=quadric"};
+                                        "curv:shape=quadric",
+                                        "curv:normals=depth,scale=0.5",
+                                        "gtao:normals=depth,scale=0.5"};
 
 static void load(const char *name, scene *s)
 {

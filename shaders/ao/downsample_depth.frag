@@ -6,18 +6,21 @@
 // the four full-size samples the nearest, so that near objects keep their
 // silhouettes and the surface behind them is what the upsample falls back
 // from. Measured against the checkerboard min/max variant (AMD CACAO's) on
-// spheres and dragon at 640x360: the same RMSE within 0.001 for curv and
-// gtao, but the alternation of two surfaces where they meet at a crease or
-// a contact turns into dotted AO for curvature methods, which difference
-// neighbouring normals; min keeps neighbours on one surface.
+// spheres at 640x360: about the same RMSE (curv 0.1121 against 0.1116,
+// gtao 0.0748 against 0.0761), but the alternation of two surfaces where
+// they meet at a crease or a contact turns into dotted AO for curvature
+// methods, which difference neighbouring normals; min keeps neighbours on
+// one surface.
 // Departure, labelled: the chosen sample sits half a full-size pixel off the
 // half-size pixel centre that the method reconstructs it at; its depth is
 // moved along its own tangent plane to that centre's ray (exact on planes,
 // so a slanted floor stays flat at half size), clamped to the block's depth
 // range, and left as it is where the ray grazes the plane
 // (CAO_DOWNSAMPLE_GRAZING).
-// Writes: location 0 R32F depth (0 = background), location 1 RGBA32F normal
-// .xyz and the same depth in .w (what upsample_ao.frag reads).
+// Writes: location 0 R32F depth (0 = background), location 1 RGBA16F normal
+// .xyz, and the
+// half-size depth buffer: 0 on geometry, 1 on background, which the
+// method's passes test against to skip background (fullscreen.vert).
 #include "common.glsl"
 
 // |cos| between the centre's ray and the tangent plane's normal below which
@@ -26,7 +29,7 @@
 // at typical fields of view.
 #define CAO_DOWNSAMPLE_GRAZING 0.1
 
-layout(location = 1) out vec4 o_geometry;
+layout(location = 1) out vec4 o_normal;
 uniform ivec2 u_half_size;
 
 void main()
@@ -49,9 +52,11 @@ void main()
     }
     if (best == 0.0) {
         o_color = vec4(0.0);
-        o_geometry = vec4(0.0, 0.0, 1.0, 0.0);
+        o_normal = vec4(0.0, 0.0, 1.0, 0.0);
+        gl_FragDepth = 1.0;
         return;
     }
+    gl_FragDepth = 0.0;
     vec3 n = cao_normal(best_p);
     vec3 s = cao_view_pos_at(best_p, best);
     // The half-size pixel centre's ray, t * ray at linear depth t.
@@ -62,5 +67,5 @@ void main()
     if (abs(cosine) > CAO_DOWNSAMPLE_GRAZING * length(ray))
         t = clamp(dot(n, s) / cosine, lo, hi);
     o_color = vec4(t);
-    o_geometry = vec4(n, t);
+    o_normal = vec4(n, 0.0);
 }

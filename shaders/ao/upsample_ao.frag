@@ -2,30 +2,26 @@
 // 0.5 (docs/DESIGN.md 11.2), guided by the full-size depth and normals.
 //
 // Implements joint bilateral upsampling (Kopf, Cohen, Lischinski,
-// Uyttendaele, SIGGRAPH 2007), in the depth-and-normal-aware form SSAO
-// implementations use: the four nearest half-size samples with their
-// bilinear weights, times a range weight that falls off with the distance
-// between the two tangent planes (a sample on another surface gets none) and
-// with the angle between the normals (a sample on the other face of a
-// crease gets little).
-// Departures, labelled: the geometric distance is the larger of the two
-// point-to-tangent-plane distances, relative to depth (unit-free, and zero
-// along any plane however slanted, where a depth difference is not); where
-// every weight vanishes (a full-size pixel on a surface no half-size sample
-// kept) the sample nearest in that distance gives the AO alone.
+// Uyttendaele, SIGGRAPH 2007), in the depth-aware form SSAO implementations
+// use: the four nearest half-size samples with their bilinear weights, times
+// a range weight that falls off with the sample's distance from the
+// full-size pixel's tangent plane (a sample on another surface gets none).
+// Departures, labelled: the distance is to the tangent plane, relative to
+// depth (unit-free, and zero along any plane however slanted, where a depth
+// difference is not); where every weight vanishes (a full-size pixel on a
+// surface no half-size sample kept) the sample nearest to that plane gives
+// the AO alone. The four samples come from two textureGather calls, so the
+// pass reads four texels per pixel (llvmpipe's cost is in the fetches).
 // Background: AO = 1.
 #include "common.glsl"
 
 // A relative plane distance of 1 % halves the weight, 3 % leaves 2^-9: a
-// smooth surface's neighbours half a pixel apart stay far below it, depth
-// steps at silhouettes are above 5 % (docs/DESIGN.md 3).
+// smooth surface's samples half a pixel away stay far below it, depth steps
+// at silhouettes are above 5 % (docs/DESIGN.md 3).
 #define CAO_UPSAMPLE_DEPTH_TOLERANCE 0.01
-// cos^8: 25 degrees between normals halves a weight, a 90-degree crease
-// removes it.
-#define CAO_UPSAMPLE_NORMAL_POWER 8.0
 
 layout(binding = 2) uniform sampler2D u_half_ao;
-layout(binding = 3) uniform sampler2D u_half_geometry; // normal .xyz, depth .w
+layout(binding = 3) uniform sampler2D u_half_depth; // R32F, 0 = background
 
 void main()
 {
@@ -37,31 +33,37 @@ void main()
     }
     vec3 n = cao_normal(p);
     vec3 c = cao_view_pos_at(p, d);
-    ivec2 hs = textureSize(u_half_ao, 0);
-    vec2 hpos = (vec2(p) + 0.5) * vec2(hs) / vec2(u_size) - 0.5;
-    ivec2 h0 = ivec2(floor(hpos));
-    vec2 f = hpos - vec2(h0);
-    float sum = 0.0, wsum = 0.0, nearest = 1e30, nearest_ao = 1.0;
-    for (int i = 0; i < 4; i++) {
-        ivec2 o = ivec2(i & 1, i >> 1);
-        ivec2 q = clamp(h0 + o, ivec2(0), hs - 1);
-        vec4 g = texelFetch(u_half_geometry, q, 0);
-        if (cao_is_background(g.w))
-            continue;
-        vec2 ndc = (vec2(q) + 0.5) / vec2(hs) * 2.0 - 1.0;
-        vec3 s = vec3((ndc + u_proj.zw) * g.w / u_proj.xy, -g.w);
-        float dist = max(abs(dot(n, s - c)), abs(dot(g.xyz, c - s))) / d;
-        float ao = texelFetch(u_half_ao, q, 0).r;
-        if (dist < nearest) {
-            nearest = dist;
-            nearest_ao = ao;
-        }
-        vec2 b = mix(1.0 - f, f, vec2(o));
-        float r = dist / CAO_UPSAMPLE_DEPTH_TOLERANCE;
-        float w = b.x * b.y * exp2(-r * r) *
-                  pow(max(dot(n, g.xyz), 0.0), CAO_UPSAMPLE_NORMAL_POWER);
-        sum += w * ao;
-        wsum += w;
+    vec2 hs = vec2(textureSize(u_half_ao, 0));
+    vec2 hpos = (vec2(p) + 0.5) * hs / vec2(u_size) - 0.5;
+    vec2 h0 = floor(hpos);
+    vec2 f = hpos - h0;
+    // textureGather's order: (0,1), (1,1), (1,0), (0,0) from h0.
+    vec2 uv = (h0 + 1.0) / hs;
+    vec4 ao = textureGather(u_half_ao, uv, 0);
+    vec4 z = textureGather(u_half_depth, uv, 0);
+    const vec4 ox = vec4(0.0, 1.0, 1.0, 0.0), oy = vec4(1.0, 1.0, 0.0, 0.0);
+    // The texels gathered at the border are clamped ones: their centres.
+    vec4 qx = clamp(h0.x + ox, 0.0, hs.x - 1.0);
+    vec4 qy = clamp(h0.y + oy, 0.0, hs.y - 1.0);
+    // Each sample's view position is z * ray; its distance from the
+    // pixel's tangent plane |n . (z ray) - n . c|.
+    vec4 rx = ((qx + 0.5) * (2.0 / hs.x) - 1.0 + u_proj.z) / u_proj.x;
+    vec4 ry = ((qy + 0.5) * (2.0 / hs.y) - 1.0 + u_proj.w) / u_proj.y;
+    vec4 dist = abs(z * (n.x * rx + n.y * ry - n.z) - dot(n, c)) / d;
+    vec4 valid = vec4(greaterThan(z, vec4(0.0)));
+    vec4 r = dist / CAO_UPSAMPLE_DEPTH_TOLERANCE;
+    vec4 w = mix(vec4(1.0 - f.x), vec4(f.x), ox) *
+             mix(vec4(1.0 - f.y), vec4(f.y), oy) * exp2(-r * r) * valid;
+    float wsum = dot(w, vec4(1.0));
+    if (wsum > 1e-4) {
+        cao_write_ao(dot(w, ao) / wsum);
+        return;
     }
-    cao_write_ao(wsum > 1e-4 ? sum / wsum : nearest_ao);
+    vec4 dv = mix(vec4(1e30), dist, valid);
+    float m = min(min(dv.x, dv.y), min(dv.z, dv.w));
+    float nearest = dv.x == m   ? ao.x
+                    : dv.y == m ? ao.y
+                    : dv.z == m ? ao.z
+                                : ao.w;
+    cao_write_ao(m < 1e30 ? nearest : 1.0);
 }

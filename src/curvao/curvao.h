@@ -2,8 +2,10 @@
  *
  * WHAT IT DOES
  *   Given a deferred G-buffer (linear view depth and view-space normals, as
- *   GL textures you own) and the projection, writes ambient occlusion (AO,
- *   cosine-weighted visibility in [0,1], 1 = open) into a GL texture:
+ *   GL textures you own; or depth alone, the normals then reconstructed) and
+ *   the projection, writes ambient occlusion (AO, cosine-weighted
+ *   visibility in [0,1], 1 = open) into a GL texture, at full or half
+ *   resolution (cao_desc.resolution_scale):
  *     - CAO_METHOD_CURV (the default): curvature at the scale of R plus the
  *       creases and contacts that curvature cannot see, each in closed form
  *       (docs/DESIGN.md sections 2 and 10). One full-screen pass, no noise,
@@ -244,12 +246,12 @@ typedef struct cao_desc {
     uint32_t seed;   /* noise texture seed */
 
     /* The size the AO passes run at, as a share of width/height: 1 or 0.5;
-       0: 1. At 0.5 a depth-aware downsample (checkerboard min/max depth of
-       each 2x2, with its normal) feeds the method at half size (a blur
-       too), and a joint bilateral upsample guided by the full-resolution
+       0: 1. At 0.5 a depth-aware downsample (the nearest depth of each
+       2x2, with its normal) feeds the method at ceil(w/2) x ceil(h/2) (its
+       blur too), and a joint bilateral upsample guided by the full-size
        depth and normals writes full-size AO (docs/DESIGN.md 11.2). The
        half-size targets and the two passes exist only at 0.5. Any other
-       value is refused. */
+       value is refused (desc.resolution_scale: expected 1 or 0.5). */
     float resolution_scale;
 
     /* GL function loader; NULL: eglGetProcAddress, looked up at run time

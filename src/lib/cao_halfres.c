@@ -21,15 +21,19 @@ void cao__halfres_work_size(cao_context *ctx)
 
 static void make_half_targets(cao_context *ctx)
 {
-    /* Depth stays 32-bit: the method reconstructs positions from it. The
-       normals carry the depth again in .w for the upsample, which thus
-       reads one texture per tap; RGBA32F for the same reason. */
+    /* Depth stays 32-bit: the method reconstructs positions from it. */
     ctx->half_depth_tex =
         cao__owned_texture(ctx, GL_R32F, ctx->work_w, ctx->work_h);
     ctx->half_normal_tex =
-        cao__owned_texture(ctx, GL_RGBA32F, ctx->work_w, ctx->work_h);
+        cao__owned_texture(ctx, GL_RGBA16F, ctx->work_w, ctx->work_h);
     ctx->half_ao_tex =
         cao__owned_texture(ctx, GL_R16F, ctx->work_w, ctx->work_h);
+    /* The downsample marks background in it, so that the method's passes
+       skip those pixels by the depth test as full-size passes do with the
+       caller's z-buffer (llvmpipe runs both sides of a branch: an early
+       return on background saves nothing there). */
+    ctx->half_zbuffer = cao__owned_texture(ctx, GL_DEPTH_COMPONENT32F,
+                                           ctx->work_w, ctx->work_h);
 }
 
 static void set_half_size(cao_context *ctx)
@@ -68,7 +72,8 @@ static bool add_downsample_first(cao_context *ctx)
 cao_result cao__halfres_setup(cao_context *ctx)
 {
     make_half_targets(ctx);
-    if (!ctx->half_depth_tex || !ctx->half_normal_tex || !ctx->half_ao_tex)
+    if (!ctx->half_depth_tex || !ctx->half_normal_tex || !ctx->half_ao_tex ||
+        !ctx->half_zbuffer)
         return cao__fail(ctx, CAO_ERROR_GL,
                          "resolution_scale 0.5: could not allocate the "
                          "%dx%d targets",
@@ -79,7 +84,7 @@ cao_result cao__halfres_setup(cao_context *ctx)
     GLuint up = cao__program(ctx, "upsample_ao.frag", NULL);
     if (!up ||
         !cao__add_pass(ctx, "upsample", CAO_PASS_UPSAMPLE, up, CAO__SRC_HALF_AO,
-                       CAO__SRC_HALF_GEOMETRY, CAO__DST_OUTPUT))
+                       CAO__SRC_HALF_DEPTH, CAO__DST_OUTPUT))
         return ctx->status;
     set_half_size(ctx);
     return CAO_OK;

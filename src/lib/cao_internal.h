@@ -27,13 +27,13 @@ const char *cao__shader_find(const char *name);
 
 typedef enum cao__source {
     CAO__SRC_NONE = 0,
-    CAO__SRC_CURVATURE,     /* frame->curvature_texture */
-    CAO__SRC_NOISE,         /* ctx->noise_tex */
-    CAO__SRC_TEMP0,         /* ctx->temp_tex[0] */
-    CAO__SRC_TEMP1,         /* ctx->temp_tex[1] */
-    CAO__SRC_QUADRIC,       /* ctx->quadric_tex: the two-curvature table */
-    CAO__SRC_HALF_AO,       /* ctx->half_ao_tex: the AO at half size */
-    CAO__SRC_HALF_GEOMETRY, /* ctx->half_normal_tex: normal .xyz, depth .w */
+    CAO__SRC_CURVATURE,  /* frame->curvature_texture */
+    CAO__SRC_NOISE,      /* ctx->noise_tex */
+    CAO__SRC_TEMP0,      /* ctx->temp_tex[0] */
+    CAO__SRC_TEMP1,      /* ctx->temp_tex[1] */
+    CAO__SRC_QUADRIC,    /* ctx->quadric_tex: the two-curvature table */
+    CAO__SRC_HALF_AO,    /* ctx->half_ao_tex: the AO at half size */
+    CAO__SRC_HALF_DEPTH, /* ctx->half_depth_tex */
 } cao__source;
 
 typedef enum cao__target {
@@ -116,8 +116,10 @@ struct cao_context {
     int work_w, work_h;
     GLuint normals_tex;     /* RGBA16F, after a depth-only frame */
     GLuint half_depth_tex;  /* R32F, resolution_scale 0.5 only */
-    GLuint half_normal_tex; /* RGBA32F normal .xyz, depth .w; 0.5 only */
+    GLuint half_normal_tex; /* RGBA16F, 0.5 only */
     GLuint half_ao_tex;     /* R16F, 0.5 only */
+    GLuint half_zbuffer;    /* DEPTH_COMPONENT32F: 0 on geometry, 1 on
+                               background, for the half-size depth test */
     /* Framebuffers by (colour texture, depth texture): the output, the
        scratch targets and up to a few caller outputs, each with or without
        the caller's z-buffer. Rebuilt lazily; a benchmark alternating two

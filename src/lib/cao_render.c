@@ -61,7 +61,7 @@ static GLuint source_texture(const cao_context *ctx, const cao_frame *f,
     case CAO__SRC_TEMP1: return ctx->temp_tex[1];
     case CAO__SRC_QUADRIC: return ctx->quadric_tex;
     case CAO__SRC_HALF_AO: return ctx->half_ao_tex;
-    case CAO__SRC_HALF_GEOMETRY: return ctx->half_normal_tex;
+    case CAO__SRC_HALF_DEPTH: return ctx->half_depth_tex;
     default: return 0;
     }
 }
@@ -103,6 +103,27 @@ static void bind_geometry(const cao_context *ctx, const cao_frame *f,
     glBindTextureUnit(0, f->depth_texture);
     glBindTextureUnit(1,
                       f->normal_texture ? f->normal_texture : ctx->normals_tex);
+}
+
+/* The depth buffer a pass is drawn with, and the depth state for it. The
+   fullscreen triangle lies on the far plane (fullscreen.vert): GL_GREATER
+   passes exactly the pixels whose stored depth is nearer, i.e. geometry.
+   Full-size passes test against the caller's z-buffer, if any; half-size
+   ones against the library's half-size one, which the downsample writes
+   (GL_ALWAYS, 0 on geometry, 1 on background). */
+static GLuint depth_test_for(const cao_context *ctx, const cao__pass *pass,
+                             bool full, GLuint zbuffer)
+{
+    GLuint z = full ? zbuffer : ctx->half_zbuffer;
+    bool writes = pass->target == CAO__DST_HALF;
+    if (!z) {
+        glDisable(GL_DEPTH_TEST);
+        return 0;
+    }
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(writes ? GL_ALWAYS : GL_GREATER);
+    glDepthMask(writes ? GL_TRUE : GL_FALSE);
+    return z;
 }
 
 GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint color2,
@@ -404,15 +425,6 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
                            first, count, ctx->pass_count);
     saved_state saved = save_state();
     const GLuint zbuffer = frame->zbuffer_texture;
-    if (zbuffer) {
-        /* The triangle lies on the far plane: GL_GREATER passes exactly the
-           pixels whose stored depth is nearer, i.e. geometry. */
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_GREATER);
-        glDepthMask(GL_FALSE);
-    } else {
-        glDisable(GL_DEPTH_TEST);
-    }
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);
@@ -426,14 +438,8 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         const cao__pass *pass = &ctx->passes[i];
         if (pass->skip_with_normals && frame->normal_texture)
             continue;
-        /* The caller's z-buffer is full size: half-size passes do without
-           it and return early on background (their inputs hold 0 there). */
         bool full = target_is_full_size(ctx, pass->target);
-        GLuint z = full ? zbuffer : 0;
-        if (zbuffer && !full)
-            glDisable(GL_DEPTH_TEST);
-        else if (zbuffer)
-            glEnable(GL_DEPTH_TEST);
+        GLuint z = depth_test_for(ctx, pass, full, zbuffer);
         GLuint fbo = cao__framebuffer_for(
             ctx, target_texture(ctx, frame, pass->target),
             pass->target == CAO__DST_HALF ? ctx->half_normal_tex : 0, z);
@@ -446,7 +452,7 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         else
             glViewport(0, 0, ctx->work_w, ctx->work_h);
         bind_geometry(ctx, frame, pass);
-        if (z) {
+        if (z && pass->target != CAO__DST_HALF) {
             /* Rejected pixels keep this: background AO = 1. */
             static const float open[4] = {1, 1, 1, 1};
             glClearNamedFramebufferfv(fbo, GL_COLOR, 0, open);

@@ -19,12 +19,16 @@ static const char *const k_default_scenes[] = {
     "bench/scenes/suzanne.json", "bench/scenes/dragon.json"};
 
 /* Presets: the first of each method is its default, shown in the sheets. */
-/* curv's ablation rows switch off one term each (docs/DESIGN.md 10). */
+/* curv's ablation rows switch off one term each (docs/DESIGN.md 10); the
+   normals=depth and scale=0.5 rows price depth-only input and half
+   resolution for curv and gtao (docs/DESIGN.md 11). */
 static const char *const k_full_methods[] = {"curv",
                                              "curv:crease=off",
                                              "curv:contact=off",
                                              "curv:crease=off,contact=off",
                                              "curv:shape=quadric",
+                                             "curv:normals=depth",
+                                             "curv:scale=0.5",
                                              "curv-ball",
                                              "curv-ball:est=div",
                                              "curv-ball:step=auto",
@@ -38,7 +42,9 @@ static const char *const k_full_methods[] = {"curv",
                                              "crytek:samples=8",
                                              "gtao",
                                              "gtao:slices=4,steps=6",
-                                             "gtao:slices=1,steps=2"};
+                                             "gtao:slices=1,steps=2",
+                                             "gtao:normals=depth",
+                                             "gtao:scale=0.5"};
 static const char *const k_quick_methods[] = {"curv",
                                               "curv-ball",
                                               "curv-ball:est=div",
