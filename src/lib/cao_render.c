@@ -63,6 +63,8 @@ static GLuint source_texture(const cao_context *ctx, const cao_frame *f,
     case CAO__SRC_TEMP0: return ctx->temp_tex[0];
     case CAO__SRC_TEMP1: return ctx->temp_tex[1];
     case CAO__SRC_QUADRIC: return ctx->quadric_tex;
+    case CAO__SRC_HALF_AO: return ctx->half_ao_tex;
+    case CAO__SRC_HALF_DEPTH: return ctx->half_depth_tex;
     default: return 0;
     }
 }
@@ -74,14 +76,69 @@ static GLuint target_texture(const cao_context *ctx, const cao_frame *f,
         return ctx->temp_tex[0];
     if (dst == CAO__DST_TEMP1)
         return ctx->temp_tex[1];
+    if (dst == CAO__DST_NORMALS)
+        return ctx->normals_tex;
+    if (dst == CAO__DST_HALF)
+        return ctx->half_depth_tex;
+    if (dst == CAO__DST_HALF_AO)
+        return ctx->half_ao_tex;
     return f->output_texture ? f->output_texture : ctx->output_tex;
 }
 
-GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth)
+/* The output and the normals are full size; the rest are the method's
+   scratch at its working size (cao_halfres.c). */
+static bool target_is_full_size(const cao_context *ctx, cao__target dst)
+{
+    return dst == CAO__DST_OUTPUT || dst == CAO__DST_NORMALS ||
+           (ctx->work_w == ctx->desc.width && ctx->work_h == ctx->desc.height);
+}
+
+/* Units 0 and 1: the depth and normals a pass reads (the caller's, the
+   reconstructed normals, or the half-size pair). */
+static void bind_geometry(const cao_context *ctx, const cao_frame *f,
+                          const cao__pass *pass, GLuint linear_depth)
+{
+    if (pass->half_inputs) {
+        glBindTextureUnit(0, ctx->half_depth_tex);
+        glBindTextureUnit(1, ctx->half_normal_tex);
+        return;
+    }
+    glBindTextureUnit(0, linear_depth);
+    glBindTextureUnit(1,
+                      f->normal_texture ? f->normal_texture : ctx->normals_tex);
+}
+
+/* The depth buffer a pass is drawn with, and the depth state for it. The
+   fullscreen triangle lies on the far plane (fullscreen.vert): GL_GREATER
+   passes exactly the pixels whose stored depth is nearer, i.e. geometry.
+   Full-size passes test against the caller's z-buffer, if any: reverse-Z
+   (far at window depth 0) moves the triangle to 0 by the depth range and
+   GL_LESS does the same. Half-size passes test against the library's
+   half-size one, which the downsample writes (GL_ALWAYS, 0 on geometry, 1 on
+   background, standard depth range). */
+static GLuint depth_test_for(const cao_context *ctx, const cao__pass *pass,
+                             bool full, GLuint zbuffer, bool reverse)
+{
+    GLuint z = full ? zbuffer : ctx->half_zbuffer;
+    bool writes = pass->target == CAO__DST_HALF;
+    if (!z) {
+        glDisable(GL_DEPTH_TEST);
+        return 0;
+    }
+    bool rev = full && reverse;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(writes ? GL_ALWAYS : (rev ? GL_LESS : GL_GREATER));
+    glDepthRangef(0.0f, rev ? 0.0f : 1.0f);
+    glDepthMask(writes ? GL_TRUE : GL_FALSE);
+    return z;
+}
+
+GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint color2,
+                            GLuint depth)
 {
     for (int i = 0; i < CAO__MAX_FBOS; i++)
         if (ctx->fbos[i].fbo && ctx->fbos[i].color == color &&
-            ctx->fbos[i].depth == depth)
+            ctx->fbos[i].color2 == color2 && ctx->fbos[i].depth == depth)
             return ctx->fbos[i].fbo;
     struct cao__fbo_entry *e = &ctx->fbos[ctx->fbo_next];
     ctx->fbo_next = (ctx->fbo_next + 1) % CAO__MAX_FBOS;
@@ -89,14 +146,16 @@ GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth)
         glDeleteFramebuffers(1, &e->fbo);
     char err[256];
     e->color = color;
+    e->color2 = color2;
     e->depth = depth;
-    e->fbo = glh_framebuffer(&color, 1, depth, err, sizeof err);
+    GLuint colors[2] = {color, color2};
+    e->fbo = glh_framebuffer(colors, color2 ? 2 : 1, depth, err, sizeof err);
     if (!e->fbo) {
         cao__refuse(ctx,
                     "frame.output_texture/zbuffer_texture: %s (a "
                     "colour-renderable and a depth format?)",
                     err);
-        e->color = e->depth = 0;
+        e->color = e->color2 = e->depth = 0;
     }
     return e->fbo;
 }
@@ -334,8 +393,9 @@ static cao_result validate_frame(cao_context *ctx, const cao_frame *f)
     bool curv = ctx->desc.source == CAO_SOURCE_TEXTURE;
     tex_role depth_role =
         f->depth_kind == CAO_DEPTH_HARDWARE ? ROLE_HW_DEPTH : ROLE_DEPTH;
+    /* normal_texture 0: reconstructed from depth (cao_normals.c) */
     if (check_texture(ctx, f->depth_texture, depth_role, true) ||
-        check_texture(ctx, f->normal_texture, ROLE_NORMAL, true) ||
+        check_texture(ctx, f->normal_texture, ROLE_NORMAL, false) ||
         check_texture(ctx, f->curvature_texture, ROLE_CURVATURE, curv) ||
         check_texture(ctx, f->zbuffer_texture, ROLE_ZBUFFER, false) ||
         check_texture(ctx, f->output_texture, ROLE_OUTPUT, false))
@@ -343,18 +403,40 @@ static cao_result validate_frame(cao_context *ctx, const cao_frame *f)
     return cao__check_projection(ctx, f);
 }
 
-cao_result cao_render(cao_context *ctx, const cao_frame *frame)
-{
-    return cao_render_passes(ctx, frame, 0, cao_pass_count(ctx));
-}
+static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
+                             int first, int count);
 
-cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
-                             int first, int count)
+/* Checks the frame; the first valid depth-only frame adds the normals pass
+   (pass 0) before any range is read, so that it runs in this frame too. */
+static cao_result prepare(cao_context *ctx, const cao_frame *frame)
 {
     if (!ctx)
         return CAO_ERROR_INVALID_ARGUMENT;
     if (ctx->status != CAO_OK)
         return ctx->status;
+    if (validate_frame(ctx, frame) != CAO_OK)
+        return CAO_ERROR_INVALID_ARGUMENT;
+    if (!frame->normal_texture && !ctx->normals_tex)
+        return cao__normals_ensure(ctx);
+    return CAO_OK;
+}
+
+cao_result cao_render(cao_context *ctx, const cao_frame *frame)
+{
+    cao_result r = prepare(ctx, frame);
+    return r != CAO_OK ? r : run_passes(ctx, frame, 0, ctx->pass_count);
+}
+
+cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
+                             int first, int count)
+{
+    cao_result r = prepare(ctx, frame);
+    return r != CAO_OK ? r : run_passes(ctx, frame, first, count);
+}
+
+static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
+                             int first, int count)
+{
     /* count > pass_count - first, not first + count > pass_count: the
        sum can overflow (first = INT_MAX). */
     if (first < 0 || count < 0 || first > ctx->pass_count ||
@@ -363,8 +445,6 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
                            "passes: first %d, count %d: expected a range "
                            "within [0, %d)",
                            first, count, ctx->pass_count);
-    if (validate_frame(ctx, frame) != CAO_OK)
-        return CAO_ERROR_INVALID_ARGUMENT;
     saved_state saved = save_state();
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
@@ -372,42 +452,42 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
     glBindVertexArray(ctx->vao);
     glViewport(0, 0, ctx->desc.width, ctx->desc.height);
     /* Hardware depth: the prefilter runs with a range that starts at the
-       first pass, so a pass-by-pass profile counts it in pass 0. */
+       first pass, so a pass-by-pass profile counts it in pass 0; every
+       later pass (the normals from depth, the half-size downsample, the
+       method's own) reads the linear depth it wrote. */
     const GLuint depth = cao__linear_depth(ctx, frame, first == 0 && count > 0);
     if (!depth) {
         restore_state(&saved);
         return ctx->status != CAO_OK ? ctx->status : CAO_ERROR_INVALID_ARGUMENT;
     }
     const GLuint zbuffer = frame->zbuffer_texture;
-    if (zbuffer) {
-        /* The triangle lies on the far plane: GL_GREATER passes exactly the
-           pixels whose stored depth is nearer, i.e. geometry. Reverse-Z
-           (far at window depth 0): the triangle is moved to 0 by the depth
-           range and GL_LESS does the same. */
-        bool reverse =
-            cao__far_window_depth(frame->proj, frame->depth_zero_to_one) == 0;
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(reverse ? GL_LESS : GL_GREATER);
-        glDepthRangef(0.0f, reverse ? 0.0f : 1.0f);
-        glDepthMask(GL_FALSE);
-    } else {
-        glDisable(GL_DEPTH_TEST);
-    }
-    glBindTextureUnit(0, depth);
-    glBindTextureUnit(1, frame->normal_texture);
+    /* Reverse-Z: the caller's z-buffer is far at window depth 0. */
+    const bool reverse =
+        zbuffer &&
+        cao__far_window_depth(frame->proj, frame->depth_zero_to_one) == 0;
     /* What view-position reconstruction needs (common.glsl). */
     float proj[4], proj2[4];
     cao__proj_uniforms(frame->proj, proj, proj2);
     cao_result result = CAO_OK;
     for (int i = first; i < first + count && result == CAO_OK; i++) {
         const cao__pass *pass = &ctx->passes[i];
+        if (pass->skip_with_normals && frame->normal_texture)
+            continue;
+        bool full = target_is_full_size(ctx, pass->target);
+        GLuint z = depth_test_for(ctx, pass, full, zbuffer, reverse);
         GLuint fbo = cao__framebuffer_for(
-            ctx, target_texture(ctx, frame, pass->target), zbuffer);
+            ctx, target_texture(ctx, frame, pass->target),
+            pass->target == CAO__DST_HALF ? ctx->half_normal_tex : 0, z);
         if (!fbo) {
             result = CAO_ERROR_INVALID_ARGUMENT;
             break;
         }
-        if (zbuffer) {
+        if (full)
+            glViewport(0, 0, ctx->desc.width, ctx->desc.height);
+        else
+            glViewport(0, 0, ctx->work_w, ctx->work_h);
+        bind_geometry(ctx, frame, pass, depth);
+        if (z && pass->target != CAO__DST_HALF) {
             /* Rejected pixels keep this: background AO = 1. */
             static const float open[4] = {1, 1, 1, 1};
             glClearNamedFramebufferfv(fbo, GL_COLOR, 0, open);
