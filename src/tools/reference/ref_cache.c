@@ -297,6 +297,16 @@ bool ref_cache_load(const char *cache_dir, const char *key, int w, int h,
     return false;
 }
 
+bool ref_cache_lookup(const scene *s, const ref_desc *d, ref_image *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!s || !d || !d->cache_dir || d->width <= 0 || d->height <= 0)
+        return false;
+    char key[17];
+    ref_cache_key(s, d, key);
+    return ref_cache_load(d->cache_dir, key, d->width, d->height, out);
+}
+
 #ifndef CURVAO_CACHE_DIR
 #define CURVAO_CACHE_DIR ".cache/reference"
 #endif

@@ -151,6 +151,7 @@ typedef struct ref_job {
     uint64_t tile_stride; /* tile_stride(): the order tiles are traced in */
     atomic_int next_tile;
     atomic_uint_fast64_t rays, ao_rays, pixels_done;
+    atomic_int *cancel, *progress; /* ref_desc's, NULL = none */
     /* progress */
     bool quiet, tty, printed;
     int last_decile;
@@ -331,6 +332,8 @@ static void report_progress(ref_job *job, uint64_t pixels)
 {
     uint64_t total = (uint64_t)job->img->width * (uint64_t)job->img->height;
     uint64_t done = atomic_fetch_add(&job->pixels_done, pixels) + pixels;
+    if (job->progress)
+        atomic_store(job->progress, (int)(done * 1000 / total));
     if (job->quiet)
         return;
     double t = util_now_s(), elapsed = t - job->t0;
@@ -418,6 +421,8 @@ static void *worker(void *arg)
     rtcInitIntersectContext(&ca);
     ca.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     for (;;) {
+        if (job->cancel && atomic_load(job->cancel))
+            break;
         int k = atomic_fetch_add(&job->next_tile, 1);
         if (k >= job->tile_count)
             break;
@@ -504,6 +509,8 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
         atomic_init(&job.ao_rays, 0);
         atomic_init(&job.pixels_done, 0);
         job.quiet = d->quiet;
+        job.cancel = d->cancel;
+        job.progress = d->progress;
         job.tty = isatty(STDERR_FILENO) != 0;
         job.last_decile = 0;
         job.t0 = t1;
@@ -519,6 +526,9 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
             fputc('\n', stderr);
         if (e.msg[0]) {
             util_set_error(err, n, "ref_render: %s", e.msg);
+            ok = false;
+        } else if (d->cancel && atomic_load(d->cancel)) {
+            util_set_error(err, n, "ref_render: cancelled");
             ok = false;
         }
         st->bvh_build_s = t1 - t0;

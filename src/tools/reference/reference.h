@@ -21,6 +21,7 @@
 #ifndef CURVAO_REFERENCE_H
 #define CURVAO_REFERENCE_H
 
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -40,6 +41,12 @@ typedef struct ref_desc {
     bool quiet;            /* no progress and no summary on stderr */
     const char *cache_dir; /* NULL = no cache; else entries cache_dir/<key>/ */
     int bvh_quality;       /* ref_bvh_quality; does not change the image */
+    /* For a caller on another thread (the viewer's worker), NULL = none;
+       neither changes the image or the cache key. Once *cancel is non-zero
+       no new tile starts and ref_render fails with "cancelled" (nothing
+       cached); *progress gets the share of pixels traced, in 1/1000. */
+    atomic_int *cancel;
+    atomic_int *progress;
 } ref_desc;
 
 typedef enum ref_bvh_quality {
@@ -78,6 +85,10 @@ void ref_image_free(ref_image *img);
 /* Writes ao.exr, stderr.exr, depth.exr (1 channel) and normal.exr (3) into
  * dir, creating dir and its parents if they do not exist. */
 bool ref_write_dir(const ref_image *img, const char *dir, char *err, size_t n);
+
+/* The cache alone: true with *out filled when d->cache_dir holds the render
+ * ref_render(s, d) would give; never traces (false, *out zeroed, else). */
+bool ref_cache_lookup(const scene *s, const ref_desc *d, ref_image *out);
 
 /* The cache key of a render, 16 hex digits + NUL (what ref_stats reports). */
 void ref_cache_key(const scene *s, const ref_desc *d, char key[17]);
