@@ -113,6 +113,27 @@ void viewer_on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
         glfwSetWindowShouldClose(w, GLFW_TRUE);
 }
 
+/* A left press within a few pixels of the split's divider line grabs it. */
+static bool on_divider(const viewer *vw, double x, int button)
+{
+    int w, h;
+    glfwGetWindowSize(vw->win, &w, &h);
+    return vw->ui.split && button == GLFW_MOUSE_BUTTON_LEFT &&
+           fabs(x - (double)vw->ui.divider * (double)w) <= 6.0;
+}
+
+static void drag_divider(viewer *vw, double x)
+{
+    int w, h;
+    glfwGetWindowSize(vw->win, &w, &h);
+    float d = w > 0 ? (float)(x / w) : 0.5f;
+    d = fmaxf(0.0f, fminf(1.0f, d));
+    if (d != vw->ui.divider) {
+        vw->ui.divider = d;
+        vw->pic_dirty = true; /* the composite only: both AO are kept */
+    }
+}
+
 void viewer_handle_mouse(viewer *vw)
 {
     double x, y;
@@ -129,10 +150,14 @@ void viewer_handle_mouse(viewer *vw)
     } else if (vw->button < 0) {
         /* a drag starts outside the panel, or not at all; motion before
            the press is not part of it */
-        vw->button = ui_wants_mouse() ? -2 : pressed;
+        vw->button = ui_wants_mouse()             ? -2
+                     : on_divider(vw, x, pressed) ? VIEW_DRAG_DIVIDER
+                                                  : pressed;
         dx = dy = 0;
     }
-    if (vw->button == GLFW_MOUSE_BUTTON_LEFT && (dx != 0 || dy != 0))
+    if (vw->button == VIEW_DRAG_DIVIDER) {
+        drag_divider(vw, x);
+    } else if (vw->button == GLFW_MOUSE_BUTTON_LEFT && (dx != 0 || dy != 0))
         viewer_orbit(vw, dx, dy);
     else if (vw->button > 0 && (dx != 0 || dy != 0))
         pan(vw, dx, dy);

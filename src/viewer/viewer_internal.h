@@ -7,12 +7,15 @@
 #include "cao_gl.h"
 #include "curvao.h"
 #include "pipeline.h"
+#include "reference.h"
 #include "scene.h"
 #include "ui.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <pthread.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stddef.h>
 
@@ -27,13 +30,38 @@ typedef enum view_anim {
 
 typedef struct view_opts {
     const char *scene, *method, *save_prefix, *screenshot, *save_state,
-        *window_shot;
+        *window_shot, *split; /* split: the right side's method spec */
     int width, height, frames, display;
-    bool stats;
+    float divider;    /* the split's x, 0..1 */
+    float t_h_frac;   /* test hook: T_h / R slider moved at frame 2; NaN none */
+    float curv_range; /* 0: 2 / R */
+    bool stats, live_error, wait_reference;
     view_anim anim;
 } view_opts;
 
+/* The reference worker (viewer_ref.c): one pthread tracing the view at a
+ * quarter of the window, cancelled when the view changes. */
+typedef struct view_ref {
+    pthread_t thread;
+    bool running;
+    atomic_int cancel, progress, finished;
+    scene s; /* shallow copy: the job's camera and R */
+    ref_desc d;
+    ref_image img; /* the job's result */
+    bool ok;
+    char err[256];
+    unsigned long gen; /* the view generation it traces */
+    ref_image have;    /* the ready reference, top row first */
+    unsigned long have_gen;
+    bool failed; /* a job for failed_gen failed (not cancelled) */
+    unsigned long failed_gen;
+    double t0;                  /* when the job started */
+    scene_camera loaded_camera; /* the scene file's: the cache is keyed on it */
+    float loaded_radius;
+} view_ref;
+
 #define VIEW_AO_CACHE 8
+#define VIEW_DRAG_DIVIDER 100
 
 typedef struct ao_slot {
     cao_desc desc;
@@ -51,19 +79,34 @@ typedef struct viewer {
     bool have_view;
     float view_radius; /* R the per-vertex curvature was smoothed at */
     cao_context *ao;   /* one of cache[] */
+    cao_context *ao_b; /* the split's right side, one of cache[] */
+    pipe_method method_b;
     ao_slot cache[VIEW_AO_CACHE];
     unsigned long tick;
     int ao_cache_hits;
     GLuint shade_prog, aoview_prog, vao, pic_tex, pic_fbo;
+    /* made at the first use of a false-colour display (viewer_display.c) */
+    GLuint diverge_prog, curv_prog, curv_tex, curv_fbo, err_tex[2];
+    int curv_estimator; /* what curv_prog was compiled for */
+    bool curv_dirty, metrics_dirty;
+    /* the live error (viewer_ref.c) */
+    view_ref ref;
+    unsigned long view_gen; /* bumped on every camera or R change */
+    double view_changed_t;
+    unsigned long masks_gen;
+    float *depth_cpu, *ao_cpu, *ref_up, *err_cpu; /* full size, top first */
+    unsigned char *geometry, *edge;
+    int ref_ready_frames;
     /* not in the library's GL table: loaded here */
     void (*blit)(GLuint, GLuint, GLint, GLint, GLint, GLint, GLint, GLint,
                  GLint, GLint, GLbitfield, GLenum);
+    void (*scissor)(GLint, GLint, GLsizei, GLsizei);
     bool gbuf_dirty, ao_dirty, pic_dirty;
     /* orbit about the target */
     float yaw, pitch, dist;
     double mouse_x, mouse_y;
     double scroll;
-    int button; /* -1: none */
+    int button; /* -1: none, VIEW_DRAG_DIVIDER: the split's divider */
     bool want_save, want_ao_toggle;
     int save_count;
     double ao_ms[VIEW_TIMING_FRAMES];
@@ -89,8 +132,27 @@ void viewer_handle_mouse(viewer *vw);
 bool viewer_gl_setup(viewer *vw, char *err, size_t n);
 void viewer_gl_teardown(viewer *vw);
 bool viewer_make_ao(viewer *vw);
+bool viewer_make_ao_b(viewer *vw);
 bool viewer_make_view(viewer *vw, char *err, size_t n);
 void viewer_redraw(viewer *vw);
+
+/* viewer_display.c: the kept picture from the G-buffer and AO (one side, or
+ * the split's two), the curvature pass and the false-colour displays. */
+void viewer_display_draw(viewer *vw);
+void viewer_display_curvature(viewer *vw);
+void viewer_display_upload_error(viewer *vw, int side, const float *err_top);
+void viewer_display_teardown(viewer *vw);
+
+/* viewer_ref.c: the live error: the reference (cache or worker thread),
+ * the metrics against it (the bench's), the signed error images. */
+void viewer_ref_init(viewer *vw);
+void viewer_ref_poll(viewer *vw);
+void viewer_ref_metrics(viewer *vw);
+bool viewer_ref_pending(const viewer *vw);
+void viewer_ref_shutdown(viewer *vw);
+
+/* viewer_args.c: the command line. */
+int viewer_parse_args(int argc, char **argv, view_opts *o);
 
 /* viewer_state.c: the state JSON and the screenshots. */
 bool viewer_save_state(const viewer *vw, const char *path, char *err, size_t n);

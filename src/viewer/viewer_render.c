@@ -17,36 +17,38 @@ static void *gl_loader(const char *name)
     return (void *)glfwGetProcAddress(name);
 }
 
-/* The AO context for the panel's desc and R: cao_create (programs built,
- * and llvmpipe compiles them again at their first draw), or one of the last
+/* The AO context for desc and R: cao_create (programs built, and llvmpipe
+ * compiles them again at their first draw), or one of the last
  * VIEW_AO_CACHE contexts when the desc is one seen before (an integer slider
- * dragged back and forth, a method flipped and back). */
-bool viewer_make_ao(viewer *vw)
+ * dragged back and forth, a method flipped and back). `keep` (the other
+ * side of the split) is never the one evicted. */
+static bool ao_for(viewer *vw, const cao_desc *want, cao_context *keep,
+                   cao_context **out)
 {
     cao_desc d;
     memset(&d, 0, sizeof d);
-    d = vw->ui.desc;
+    d = *want;
     d.width = vw->o.width;
     d.height = vw->o.height;
     d.radius = vw->ui.radius;
     d.get_proc_address = gl_loader;
     vw->tick++;
     vw->ao_dirty = true;
-    ao_slot *lru = &vw->cache[0];
+    ao_slot *lru = NULL;
     for (int i = 0; i < VIEW_AO_CACHE; i++) {
         ao_slot *sl = &vw->cache[i];
         if (sl->ao && memcmp(&sl->desc, &d, sizeof d) == 0) {
             sl->used = vw->tick;
-            vw->ao = sl->ao;
+            *out = sl->ao;
             vw->ao_cache_hits++;
             return true;
         }
-        if (sl->used < lru->used)
+        if ((!sl->ao || sl->ao != keep) && (!lru || sl->used < lru->used))
             lru = sl;
     }
     cao_destroy(lru->ao);
     memset(lru, 0, sizeof *lru);
-    vw->ao = NULL;
+    *out = NULL;
     cao_context *ao = NULL;
     if (cao_create(&d, &ao) != CAO_OK) {
         snprintf(vw->message, sizeof vw->message, "cao_create: %s",
@@ -57,15 +59,37 @@ bool viewer_make_ao(viewer *vw)
     lru->desc = d;
     lru->ao = ao;
     lru->used = vw->tick;
-    vw->ao = ao;
+    *out = ao;
     vw->message[0] = '\0';
     return true;
+}
+
+bool viewer_make_ao(viewer *vw)
+{
+    return ao_for(vw, &vw->ui.desc, vw->ui.split ? vw->ao_b : NULL, &vw->ao);
+}
+
+/* The split's right side; none (and nothing made) when the split is off. */
+bool viewer_make_ao_b(viewer *vw)
+{
+    if (!vw->ui.split) {
+        vw->ao_b = NULL;
+        vw->pic_dirty = true;
+        return true;
+    }
+    return ao_for(vw, &vw->ui.desc_b, vw->ao, &vw->ao_b);
+}
+
+static bool wants_mesh_curvature(const viewer *vw)
+{
+    return vw->ui.desc.source == CAO_SOURCE_TEXTURE ||
+           (vw->ui.split && vw->ui.desc_b.source == CAO_SOURCE_TEXTURE);
 }
 
 /* The G-buffer; with per-vertex curvature when the method reads it. */
 bool viewer_make_view(viewer *vw, char *err, size_t n)
 {
-    bool mesh = vw->ui.desc.source == CAO_SOURCE_TEXTURE;
+    bool mesh = wants_mesh_curvature(vw);
     /* per-vertex curvature is smoothed at a fraction of R: recomputed when
        R changes, as `render` of the saved state would */
     if (vw->have_view && (vw->v.vertex_curvature != NULL) == mesh &&
@@ -100,6 +124,35 @@ static double median_ms(const viewer *vw)
     return n ? (n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2])) : 0;
 }
 
+static double timed_render(viewer *vw, cao_context *ao)
+{
+    cao_frame f = pipe_frame(&vw->v);
+    glFinish();
+    double t0 = util_now_s();
+    cao_result r = cao_render(ao, &f);
+    glFinish();
+    if (r != CAO_OK)
+        snprintf(vw->message, sizeof vw->message, "cao_render: %s",
+                 cao_last_error(ao));
+    return 1e3 * (util_now_s() - t0);
+}
+
+/* The AO pass (both sides when split); the panel's ms is the left's. */
+static void run_ao(viewer *vw)
+{
+    double ms = timed_render(vw, vw->ao);
+    if (vw->ui.split && vw->ao_b)
+        timed_render(vw, vw->ao_b);
+    vw->ao_ms[vw->ao_i] = ms;
+    vw->ao_i = (vw->ao_i + 1) % VIEW_TIMING_FRAMES;
+    if (vw->ao_n < VIEW_TIMING_FRAMES)
+        vw->ao_n++;
+    vw->ui.ao_ms = median_ms(vw);
+    vw->ui.ao_runs++;
+    vw->pic_dirty = true;
+    vw->metrics_dirty = true;
+}
+
 void viewer_redraw(viewer *vw)
 {
     if (vw->gbuf_dirty) {
@@ -108,51 +161,24 @@ void viewer_redraw(viewer *vw)
         vw->ui.gbuf_runs++;
         vw->gbuf_dirty = false;
         vw->ao_dirty = true;
+        vw->curv_dirty = true;
+        vw->view_gen++;
+        vw->view_changed_t = util_now_s();
     }
-    if (vw->ao_dirty && vw->ao) {
-        cao_frame f = pipe_frame(&vw->v);
-        glFinish();
-        double t0 = util_now_s();
-        cao_result r = cao_render(vw->ao, &f);
-        glFinish();
-        double ms = 1e3 * (util_now_s() - t0);
-        if (r != CAO_OK)
-            snprintf(vw->message, sizeof vw->message, "cao_render: %s",
-                     cao_last_error(vw->ao));
-        vw->ao_ms[vw->ao_i] = ms;
-        vw->ao_i = (vw->ao_i + 1) % VIEW_TIMING_FRAMES;
-        if (vw->ao_n < VIEW_TIMING_FRAMES)
-            vw->ao_n++;
-        vw->ui.ao_ms = median_ms(vw);
-        vw->ui.ao_runs++;
-        vw->pic_dirty = true;
-    }
+    if (vw->ao_dirty && vw->ao)
+        run_ao(vw);
     vw->ao_dirty = false;
+    int mode = vw->ui.display;
+    if ((mode == UI_DISPLAY_K1 || mode == UI_DISPLAY_K2) && vw->curv_dirty)
+        viewer_display_curvature(vw);
+    if (vw->ui.error.on && vw->metrics_dirty)
+        viewer_ref_metrics(vw);
     if (vw->pic_dirty) {
-        GLuint ao_tex = vw->ao ? cao_output_texture(vw->ao) : 0;
-        bool ao_only = vw->ui.display == UI_DISPLAY_AO && ao_tex;
-        GLuint p = ao_only ? vw->aoview_prog : vw->shade_prog;
-        glBindFramebuffer(GL_FRAMEBUFFER, vw->pic_fbo);
-        glViewport(0, 0, vw->o.width, vw->o.height);
-        glDisable(GL_DEPTH_TEST);
-        glDisable(GL_BLEND);
-        glDisable(GL_SCISSOR_TEST);
-        glUseProgram(p);
-        GLint loc = glGetUniformLocation(p, "u_size");
-        if (loc >= 0)
-            glProgramUniform2i(p, loc, vw->o.width, vw->o.height);
-        const GLuint units[4] = {vw->v.gbuffer.depth_tex,
-                                 vw->v.gbuffer.normal_tex,
-                                 vw->v.gbuffer.albedo_tex, ao_tex};
-        for (GLuint u = 0; u < 4; u++)
-            glBindTextureUnit(u, units[u]);
-        glBindVertexArray(vw->vao);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glBindVertexArray(0);
-        glUseProgram(0);
+        viewer_display_draw(vw);
         vw->pic_dirty = false;
     }
 }
+
 bool viewer_gl_setup(viewer *vw, char *err, size_t n)
 {
     const char *missing = NULL;
@@ -163,8 +189,11 @@ bool viewer_gl_setup(viewer *vw, char *err, size_t n)
     vw->blit = (void (*)(GLuint, GLuint, GLint, GLint, GLint, GLint, GLint,
                          GLint, GLint, GLint, GLbitfield,
                          GLenum))glfwGetProcAddress("glBlitNamedFramebuffer");
-    if (!vw->blit) {
-        snprintf(err, n, "OpenGL function glBlitNamedFramebuffer is missing");
+    vw->scissor = (void (*)(GLint, GLint, GLsizei, GLsizei))glfwGetProcAddress(
+        "glScissor");
+    if (!vw->blit || !vw->scissor) {
+        snprintf(err, n, "OpenGL function %s is missing",
+                 vw->blit ? "glScissor" : "glBlitNamedFramebuffer");
         return false;
     }
     vw->shade_prog =
@@ -184,10 +213,11 @@ bool viewer_gl_setup(viewer *vw, char *err, size_t n)
 
 void viewer_gl_teardown(viewer *vw)
 {
+    viewer_display_teardown(vw);
     for (int i = 0; i < VIEW_AO_CACHE; i++)
         cao_destroy(vw->cache[i].ao);
     memset(vw->cache, 0, sizeof vw->cache);
-    vw->ao = NULL;
+    vw->ao = vw->ao_b = NULL;
     if (vw->have_view)
         pipe_view_destroy(&vw->v);
     vw->have_view = false;
