@@ -501,6 +501,78 @@ static void test_view_live_error(void **state)
     assert_true(worst <= 0.02);
 }
 
+/* The test scene with a camera_path (keyframes, 3 s). */
+static const char k_path_scene[] =
+    "{\"camera\": {\"eye\": [0.4, 1.1, 2.6], \"target\": [0, 0.4, 0],\n"
+    "            \"up\": [0, 1, 0], \"fov_y_deg\": 45, \"near\": 0.05,\n"
+    "            \"far\": 50},\n"
+    " \"camera_path\": {\"keyframes\": [\n"
+    "   {\"t\": 0, \"eye\": [0.4, 1.1, 2.6], \"target\": [0, 0.4, 0]},\n"
+    "   {\"t\": 1.5, \"eye\": [1.8, 1.3, 1.9], \"target\": [0, 0.3, 0]},\n"
+    "   {\"t\": 3, \"eye\": [2.4, 0.9, -0.4], \"target\": [0, 0.3, 0]}]},\n"
+    " \"ao\": {\"radius\": 0.3},\n"
+    " \"objects\": [\n"
+    "  {\"type\": \"plane\", \"size\": [6, 6]},\n"
+    "  {\"type\": \"sphere\", \"radius\": 0.4, \"segments\": 48,\n"
+    "   \"transform\": {\"translate\": [-0.5, 0.4, 0]}},\n"
+    "  {\"type\": \"torus\", \"major\": 0.35, \"minor\": 0.12, \"segments\": "
+    "48,\n"
+    "   \"transform\": {\"translate\": [0.5, 0.12, 0.2]}}]}\n";
+
+/* Playback: the viewer at path time t (--time, or wherever --play got to,
+ * which it prints) shows what `render --time t` draws; playing moves the
+ * camera every frame. */
+static void test_view_camera_path(void **state)
+{
+    (void)state;
+    char scene[512], cmd[2048], shot[512], log[512], out[512], png[600];
+    snprintf(scene, sizeof scene, "%s/path.json", g_dir);
+    FILE *f = fopen(scene, "w");
+    assert_non_null(f);
+    fputs(k_path_scene, f);
+    fclose(f);
+    for (int play = 0; play < 2; play++) {
+        snprintf(shot, sizeof shot, "%s/path-%d.png", g_dir, play);
+        snprintf(log, sizeof log, "%s/path-%d.log", g_dir, play);
+        snprintf(cmd, sizeof cmd,
+                 XVFB "%s view --scene %s --size 320x180 --method "
+                      "hbao:dirs=4,steps=4 %s --frames 6 --stats "
+                      "--screenshot %s > %s",
+                 CURVAO_CLI_PATH, scene, play ? "--play" : "--time 1.7", shot,
+                 log);
+        assert_int_equal(run(cmd), 0);
+        double t = -1, dur = -1;
+        int gbuf = -1;
+        f = fopen(log, "r");
+        assert_non_null(f);
+        char line[512];
+        while (fgets(line, sizeof line, f)) {
+            sscanf(line, "view: camera path at %lf s of %lf", &t, &dur);
+            const char *g = strstr(line, "G-buffer draws ");
+            if (g)
+                sscanf(g, "G-buffer draws %d", &gbuf);
+        }
+        fclose(f);
+        print_message("path (%s): t = %.9g of %g, G-buffer draws %d\n",
+                      play ? "play" : "--time 1.7", t, dur, gbuf);
+        assert_true(dur == 3.0 && t >= 0 && t <= 3.0);
+        if (!play)
+            assert_true(fabs(t - 1.7) < 1e-6);
+        else
+            assert_true(gbuf >= 5); /* a new camera every frame */
+        snprintf(out, sizeof out, "%s/path-render-%d", g_dir, play);
+        snprintf(cmd, sizeof cmd,
+                 "%s render --scene %s --size 320x180 --method "
+                 "hbao:dirs=4,steps=4 --time %.9g --out %s",
+                 CURVAO_CLI_PATH, scene, t, out);
+        assert_int_equal(run(cmd), 0);
+        snprintf(png, sizeof png, "%s/shaded.png", out);
+        double d = max_diff(shot, png);
+        print_message("path: max |view - render --time| = %.6f\n", d);
+        assert_true(d <= 1.0 / 255 + 1e-6);
+    }
+}
+
 int main(void)
 {
     const char *why = no_x_reason();
@@ -521,6 +593,7 @@ int main(void)
         cmocka_unit_test(test_view_t_h_slider),
         cmocka_unit_test(test_view_curvature_display),
         cmocka_unit_test(test_view_live_error),
+        cmocka_unit_test(test_view_camera_path),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -5,7 +5,8 @@
 # all C++ is in ui.cpp behind ui.h. viewer_internal.h is private to the room.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(curvao_viewer STATIC viewer.c viewer_args.c viewer_camera.c
-            viewer_render.c viewer_display.c viewer_ref.c viewer_state.c ui.cpp)
+            viewer_render.c viewer_display.c viewer_ref.c viewer_path.c viewer_state.c
+            ui.cpp)
 target_include_directories(curvao_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(curvao_viewer PUBLIC curvao_pipeline curvao_bench
                       curvao_reference curvao::curvao

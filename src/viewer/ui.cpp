@@ -247,6 +247,22 @@ static unsigned error_widgets(ui_model *m)
     return changed;
 }
 
+static unsigned path_widgets(ui_path *p)
+{
+    unsigned changed = 0;
+    if (!p->has)
+        return 0;
+    if (ImGui::Button(p->playing ? "pause (P)" : "play (P)")) {
+        p->playing = !p->playing;
+        changed |= UI_CHANGED_PATH;
+    }
+    ImGui::SameLine();
+    if (ImGui::SliderFloat("path s", &p->t, 0.0f, p->duration, "%.2f"))
+        changed |= UI_CHANGED_PATH;
+    ImGui::Separator();
+    return changed;
+}
+
 unsigned ui_frame(ui_model *m)
 {
     ImGui_ImplOpenGL3_NewFrame();
@@ -263,6 +279,7 @@ unsigned ui_frame(ui_model *m)
                            ImGuiSliderFlags_Logarithmic))
         changed |= UI_CHANGED_RADIUS;
     ImGui::Separator();
+    changed |= path_widgets(&m->path);
     if (ImGui::Checkbox("split compare", &m->split))
         changed |= UI_CHANGED_SPLIT;
     if (m->split) {

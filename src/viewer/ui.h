@@ -36,6 +36,14 @@ typedef struct ui_error {
     char status[320]; /* where the reference came from */
 } ui_error;
 
+/* The scene's "camera_path" (viewer_path.c): played at real time. */
+typedef struct ui_path {
+    bool has;       /* the scene has one (else no widgets) */
+    float duration; /* seconds */
+    float t;        /* seconds along it */
+    bool playing;
+} ui_path;
+
 /* What the panel shows and edits. */
 typedef struct ui_model {
     cao_desc desc; /* method and knobs as stored (0 = default) */
@@ -48,6 +56,7 @@ typedef struct ui_model {
     cao_desc desc_b;
     float divider; /* the split's x, 0..1 of the width */
     ui_error error;
+    ui_path path;
     double ao_ms; /* median AO pass, ms (glFinish timing) */
     double fps;
     int ao_runs;         /* AO passes run so far */
@@ -63,6 +72,7 @@ enum {
     UI_SAVE = 8,
     UI_CHANGED_SPLIT = 16, /* split on/off, desc_b or one of its knobs */
     UI_CHANGED_ERROR = 32, /* live error on/off */
+    UI_CHANGED_PATH = 64,  /* the path's time slider, play / pause */
 };
 
 /* The T_h slider's two faces (docs/DESIGN.md, "The viewer"): world units,

@@ -62,6 +62,10 @@ static void print_anim_report(const viewer *vw)
            vw->ui.split ? " (split)" : "", vw->o.width, vw->o.height,
            vw->anim_frames, dt, vw->anim_frames / dt, vw->ui.ao_ms, vw->ao_n,
            vw->ui.ao_runs, vw->ui.gbuf_runs, vw->ao_cache_hits);
+    if (vw->ui.path.has)
+        printf("view: camera path at %.9g s of %.9g%s\n", (double)vw->ui.path.t,
+               (double)vw->ui.path.duration,
+               vw->ui.path.playing ? " (playing)" : "");
     const ui_error *e = &vw->ui.error;
     if (e->on)
         printf("view: live error: %s\n", e->status);
@@ -177,9 +181,10 @@ static bool frame_step(viewer *vw, int frame, bool last, char *err, size_t n)
     if (!apply_changes(vw, ch, err, n))
         return false;
     viewer_handle_mouse(vw);
+    viewer_path_step(vw, ch);
     bool busy = ch || vw->gbuf_dirty || vw->ao_dirty || vw->pic_dirty ||
-                vw->button != -1 || vw->want_save || ui_wants_mouse() ||
-                ui_wants_keyboard();
+                vw->ui.path.playing || vw->button != -1 || vw->want_save ||
+                ui_wants_mouse() || ui_wants_keyboard();
     vw->idle_frames = busy ? 0 : vw->idle_frames + 1;
     viewer_redraw(vw);
     if ((ch & UI_SAVE) || vw->want_save) {
@@ -213,6 +218,7 @@ static int run(viewer *vw)
         snprintf(err, sizeof err, "%s", vw->message);
     ok = ok && vw->ao && (!vw->ui.split || vw->ao_b);
     viewer_ref_init(vw);
+    viewer_path_init(vw);
     glfwGetCursorPos(vw->win, &vw->mouse_x, &vw->mouse_y);
     vw->button = -1;
     vw->fps_t0 = util_now_s();
@@ -272,6 +278,13 @@ static bool parse_methods(viewer *vw)
                     opt);
             return false;
         }
+    }
+    if ((vw->o.play || !isnan(vw->o.time)) && !scene_has_path(&vw->s)) {
+        fprintf(stderr,
+                "curvao view: %s: %s has no \"camera_path\" (expected a "
+                "scene with one)\n",
+                vw->o.play ? "--play" : "--time", vw->o.scene);
+        return false;
     }
     const cao_method_info *mi = cao_method_info_of(vw->method.desc.method);
     if (!isnan(vw->o.t_h_frac) && !(mi && (mi->knobs & (1u << CAO_KNOB_T_H)))) {

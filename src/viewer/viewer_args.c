@@ -36,6 +36,9 @@ static const char k_usage[] =
     "                      error (AO - reference, false colour)\n"
     "  --curv-range K      |kappa| at the ends of the colour map (2 / R)\n"
     "  --live-error        trace the reference and show RMSE and edge RMSE\n"
+    "  --time T            start T seconds along the scene's camera_path\n"
+    "  --play              start playing the camera_path (P or the panel's\n"
+    "                      button plays / pauses; a drag takes over)\n"
     "  --save PREFIX       where F12 / S saves: PREFIX-N.png and "
     "PREFIX-N.json\n"
     "                      (default curvao-view)\n"
@@ -44,7 +47,7 @@ static const char k_usage[] =
     "divider it moves the divider), right or middle drag pans, the wheel\n"
     "zooms. keys: F12 or S saves the picture and the state (`curvao render\n"
     "--scene PREFIX-N.json --size WxH` reproduces it), A toggles AO only /\n"
-    "shaded, Escape or Q closes.\n"
+    "shaded, P plays / pauses the camera path, Escape or Q closes.\n"
     "\n"
     "test mode (no input needed):\n"
     "  --frames N          draw N frames, then exit 0\n"
@@ -138,6 +141,7 @@ static void defaults(view_opts *o)
     o->save_prefix = "curvao-view";
     o->divider = 0.5f;
     o->t_h_frac = NAN;
+    o->time = NAN;
 }
 
 int viewer_parse_args(int argc, char **argv, view_opts *o)
@@ -161,6 +165,8 @@ int viewer_parse_args(int argc, char **argv, view_opts *o)
         {"t-h-fraction", required_argument, NULL, 'T'},
         {"window-shot", required_argument, NULL, 'w'},
         {"stats", no_argument, NULL, 'S'},
+        {"play", no_argument, NULL, 'P'},
+        {"time", required_argument, NULL, 'U'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
     defaults(o);
@@ -180,6 +186,13 @@ int viewer_parse_args(int argc, char **argv, view_opts *o)
         case 'S': o->stats = true; break;
         case 'E': o->live_error = true; break;
         case 'W': o->wait_reference = true; break;
+        case 'P': o->play = true; break;
+        case 'U': {
+            float t;
+            ok = parse_float("--time", optarg, 0.0f, 1e6f, &t);
+            o->time = t;
+            break;
+        }
         case 'h': fputs(k_usage, stdout); return -1;
         case 'z':
             ok = util_parse_size(optarg, &o->width, &o->height);

@@ -109,6 +109,8 @@ void viewer_on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
         vw->want_save = true;
     else if (key == GLFW_KEY_A)
         vw->want_ao_toggle = true;
+    else if (key == GLFW_KEY_P)
+        vw->want_play_toggle = true;
     else if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q)
         glfwSetWindowShouldClose(w, GLFW_TRUE);
 }
@@ -162,6 +164,7 @@ void viewer_handle_mouse(viewer *vw)
     else if (vw->button > 0 && (dx != 0 || dy != 0))
         pan(vw, dx, dy);
     if (vw->scroll != 0) {
+        viewer_path_pause(vw);
         zoom(vw, vw->scroll);
         vw->scroll = 0;
     }

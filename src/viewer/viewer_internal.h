@@ -35,7 +35,8 @@ typedef struct view_opts {
     float divider;    /* the split's x, 0..1 */
     float t_h_frac;   /* test hook: T_h / R slider moved at frame 2; NaN none */
     float curv_range; /* 0: 2 / R */
-    bool stats, live_error, wait_reference;
+    double time;      /* --time: seconds along the camera path; NaN none */
+    bool stats, live_error, wait_reference, play;
     view_anim anim;
 } view_opts;
 
@@ -107,7 +108,9 @@ typedef struct viewer {
     double mouse_x, mouse_y;
     double scroll;
     int button; /* -1: none, VIEW_DRAG_DIVIDER: the split's divider */
-    bool want_save, want_ao_toggle;
+    bool want_save, want_ao_toggle, want_play_toggle;
+    scene_camera still_camera; /* the scene file's: the path is about it */
+    double path_clock;         /* wall clock of the last path step */
     int save_count;
     double ao_ms[VIEW_TIMING_FRAMES];
     int ao_n, ao_i;
@@ -150,6 +153,11 @@ void viewer_ref_poll(viewer *vw);
 void viewer_ref_metrics(viewer *vw);
 bool viewer_ref_pending(const viewer *vw);
 void viewer_ref_shutdown(viewer *vw);
+
+/* viewer_path.c: the scene's camera path, played at real time. */
+void viewer_path_init(viewer *vw);
+void viewer_path_step(viewer *vw, unsigned changed);
+void viewer_path_pause(viewer *vw);
 
 /* viewer_args.c: the command line. */
 int viewer_parse_args(int argc, char **argv, view_opts *o);
