@@ -1,9 +1,9 @@
-// view_diverge.frag - the viewer's false-colour displays (docs/DESIGN.md,
-// "The viewer"): one channel of a value texture (kappa1 or kappa2 from
+// view_diverge.frag - the viewer's false-colour displays (docs/DESIGN.md
+// section 11): one channel of a value texture (kappa1 or kappa2 from
 // curv_debug.frag, or the signed error AO - reference) through a diverging
 // map, blue for -u_range, grey for 0, red for +u_range, clamped beyond.
-// Not an AO method and no paper equation: a display. ui.cpp's legend draws
-// the same three colours.
+// Implements no paper section or equation (a display, not AO); ui.cpp's
+// legend and tests/test_viewer.c use the same three colours.
 #include "common.glsl"
 
 layout(binding = 4) uniform sampler2D u_value;

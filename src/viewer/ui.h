@@ -14,7 +14,7 @@ extern "C" {
 
 typedef struct GLFWwindow GLFWwindow;
 
-/* What the picture shows (docs/DESIGN.md, "The viewer"): render's
+/* What the picture shows (docs/DESIGN.md section 11): render's
  * shaded.png, its ao.png, a principal curvature (curv_debug.frag) or the
  * signed error AO - reference, the last two in a diverging colour map. */
 enum {
@@ -75,7 +75,7 @@ enum {
     UI_CHANGED_PATH = 64,  /* the path's time slider, play / pause */
 };
 
-/* The T_h slider's two faces (docs/DESIGN.md, "The viewer"): world units,
+/* The T_h slider's two faces (docs/DESIGN.md section 11): world units,
  * or a fraction of R (stored as world units, the knob's unit). Both the
  * panel and the test mode's --t-h-fraction go through these. */
 bool ui_set_t_h(cao_desc *d, float t_h);

@@ -1,4 +1,4 @@
-/* viewer_display.c - the kept picture (docs/DESIGN.md, "The viewer"): the
+/* viewer_display.c - the kept picture (docs/DESIGN.md section 11): the
  * display mode's full-screen pass over the G-buffer and AO, once, or on
  * each side of the split's divider (scissored, each side with its own AO
  * context's output); the curvature pass (curv_debug.frag, the estimator the

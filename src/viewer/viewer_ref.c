@@ -1,4 +1,4 @@
-/* viewer_ref.c - the live error (docs/DESIGN.md, "The viewer"): the
+/* viewer_ref.c - the live error (docs/DESIGN.md section 11): the
  * ray-traced reference of the current view and R, from the reference cache
  * where the bench left one for this camera, else traced on demand at a
  * quarter of the window (each way, VIEW_REF_SPP rays per pixel) by one
@@ -17,8 +17,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define VIEW_REF_SCALE 4 /* the traced reference: 1/4 of the window each way   \
-                          */
+#define VIEW_REF_SCALE                                                         \
+    4 /* the traced reference: 1/4 of the window each way                      \
+       */
 #define VIEW_REF_SPP                                                           \
     256 /* stderr <= 0.5/16 per pixel: well under the errors                   \
            of the methods compared (bench: 0.03 - 0.2) */
