@@ -573,6 +573,51 @@ static void test_view_camera_path(void **state)
     }
 }
 
+/* Made only when used: a plain session makes none of the displays'
+ * programs, the split's context or the reference thread; each option
+ * makes its own and nothing else. */
+static void test_view_made_when_used(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *extra, *want;
+    } k_cases[] = {
+        {"--display shaded", "curvature pass 0, false colour 0, error "
+                             "textures 0, right AO context 0, reference "
+                             "jobs 0"},
+        {"--display k2", "curvature pass 1, false colour 1, error textures "
+                         "0, right AO context 0, reference jobs 0"},
+        {"--split gtao --display ao", "curvature pass 0, false colour 0, "
+                                      "error textures 0, right AO context "
+                                      "1, reference jobs 0"},
+        {"--live-error --wait-reference", "curvature pass 0, false colour "
+                                          "0, error textures 0, right AO "
+                                          "context 0, reference jobs 1"},
+        {"--display error --wait-reference", "curvature pass 0, false "
+                                             "colour 1, error textures 1, "
+                                             "right AO context 0, reference "
+                                             "jobs 1"},
+    };
+    for (size_t i = 0; i < sizeof k_cases / sizeof k_cases[0]; i++) {
+        char cmd[2048], log[512], line[512], made[512] = "";
+        snprintf(log, sizeof log, "%s/made-%zu.log", g_dir, i);
+        snprintf(cmd, sizeof cmd,
+                 XVFB "%s view --scene %s/scene.json --size 160x90 --method "
+                      "curv %s --frames 3 --stats > %s",
+                 CURVAO_CLI_PATH, g_dir, k_cases[i].extra, log);
+        assert_int_equal(run(cmd), 0);
+        FILE *f = fopen(log, "r");
+        assert_non_null(f);
+        while (fgets(line, sizeof line, f))
+            if (strncmp(line, "view: made: ", 12) == 0)
+                snprintf(made, sizeof made, "%s", line + 12);
+        fclose(f);
+        made[strcspn(made, "\n")] = '\0';
+        print_message("%s: %s\n", k_cases[i].extra, made);
+        assert_string_equal(made, k_cases[i].want);
+    }
+}
+
 int main(void)
 {
     const char *why = no_x_reason();
@@ -594,6 +639,7 @@ int main(void)
         cmocka_unit_test(test_view_curvature_display),
         cmocka_unit_test(test_view_live_error),
         cmocka_unit_test(test_view_camera_path),
+        cmocka_unit_test(test_view_made_when_used),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

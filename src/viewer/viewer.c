@@ -62,6 +62,12 @@ static void print_anim_report(const viewer *vw)
            vw->ui.split ? " (split)" : "", vw->o.width, vw->o.height,
            vw->anim_frames, dt, vw->anim_frames / dt, vw->ui.ao_ms, vw->ao_n,
            vw->ui.ao_runs, vw->ui.gbuf_runs, vw->ao_cache_hits);
+    /* what exists beyond the plain view: made only when used */
+    printf("view: made: curvature pass %d, false colour %d, error textures "
+           "%d, right AO context %d, reference jobs %d\n",
+           vw->curv_prog != 0, vw->diverge_prog != 0,
+           (vw->err_tex[0] != 0) + (vw->err_tex[1] != 0), vw->ao_b != NULL,
+           vw->ref.jobs);
     if (vw->ui.path.has)
         printf("view: camera path at %.9g s of %.9g%s\n", (double)vw->ui.path.t,
                (double)vw->ui.path.duration,

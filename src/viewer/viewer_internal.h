@@ -57,6 +57,7 @@ typedef struct view_ref {
     bool failed; /* a job for failed_gen failed (not cancelled) */
     unsigned long failed_gen;
     double t0;                  /* when the job started */
+    int jobs;                   /* jobs started so far */
     scene_camera loaded_camera; /* the scene file's: the cache is keyed on it */
     float loaded_radius;
 } view_ref;

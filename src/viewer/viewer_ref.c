@@ -110,6 +110,7 @@ static void start_job(viewer *vw)
     r->gen = vw->view_gen;
     r->t0 = util_now_s();
     r->running = pthread_create(&r->thread, NULL, ref_worker, r) == 0;
+    r->jobs += r->running;
     snprintf(vw->ui.error.status, sizeof vw->ui.error.status,
              r->running ? "tracing the reference: %dx%d, %d spp, 1 thread"
                         : "cannot start the reference thread",
@@ -160,7 +161,9 @@ void viewer_ref_poll(viewer *vw)
         ref_image_free(&r->have);
         vw->metrics_dirty = true;
     }
-    if ((r->failed && r->failed_gen == vw->view_gen) || from_cache(vw))
+    /* a G-buffer draw is due: it bumps view_gen, so wait for that view */
+    if (vw->gbuf_dirty || (r->failed && r->failed_gen == vw->view_gen) ||
+        from_cache(vw))
         return;
     if (!vw->o.frames &&
         util_now_s() - vw->view_changed_t < VIEW_REF_SETTLE_S) {
