@@ -308,6 +308,9 @@ static void init_model(viewer *vw)
     ui_model *m = &vw->ui;
     m->desc = vw->method.desc;
     m->desc_b = vw->method_b.desc;
+    if (!vw->o.split)
+        m->desc_b.method = CAO_METHOD_GTAO; /* what the panel's split offers
+                                               first: the strongest baseline */
     m->split = vw->o.split != NULL;
     m->divider = vw->o.divider;
     m->radius = vw->s.ao_radius;
