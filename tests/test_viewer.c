@@ -7,8 +7,9 @@
  * halves against `render` of each method; inside a sphere (kappa1 = kappa2
  * = 1/r, closed form): the T_h slider against the C oracle, the kappa
  * displays against the colour map of 1/r; the live error against `curvao
- * reference` of the same view. Skipped with a message where xvfb-run is
- * missing or no X server starts. */
+ * reference` of the same view; camera path playback against `render
+ * --time`; what each option makes; the divider dragged with xdotool. Skipped
+ * with a message where xvfb-run is missing or no X server starts. */
 #include "curvao_math.h"
 #include "img.h"
 
@@ -573,6 +574,71 @@ static void test_view_camera_path(void **state)
     }
 }
 
+/* The divider dragged with the mouse (xdotool): the saved picture splits
+ * where the drag ended, left of it method A's render, right of it B's. */
+static const char k_divider_session[] =
+    "set -e\n"
+    "\"$1\" view --scene \"$2\" --size 640x360 --method curv:step=auto "
+    "--split hbao:dirs=4,steps=4 --divider 0.75 --display ao --save "
+    "\"$3/dv\" &\n"
+    "pid=$!\n"
+    "w=\n"
+    "for i in $(seq 1 150); do\n"
+    "  w=$(xdotool search --name 'curvao view' 2>/dev/null | head -1) || true\n"
+    "  [ -n \"$w\" ] && break\n"
+    "  sleep 0.2\n"
+    "done\n"
+    "[ -n \"$w\" ] || { kill $pid; exit 3; }\n"
+    "sleep 1\n"
+    "xdotool mousemove --window \"$w\" 480 300 mousedown 1\n"
+    "for x in 500 520 540 560; do\n"
+    "  xdotool mousemove --window \"$w\" $x 300; sleep 0.2\n"
+    "done\n"
+    "sleep 1\n" /* a frame sees the button still down at x = 560 */
+    "xdotool mouseup 1\n"
+    "sleep 1\n"
+    "xdotool key --window \"$w\" F12\n"
+    "sleep 1\n"
+    "xdotool key --window \"$w\" Escape\n"
+    "wait $pid\n";
+
+static void test_view_divider_drag(void **state)
+{
+    (void)state;
+    if (run("command -v xdotool >/dev/null 2>&1") != 0) {
+        print_message("SKIP: xdotool not installed\n");
+        skip();
+    }
+    char path[512], cmd[2048], shot[512], png[2][600];
+    snprintf(path, sizeof path, "%s/divider.sh", g_dir);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(k_divider_session, f);
+    fclose(f);
+    snprintf(cmd, sizeof cmd, XVFB "bash %s %s %s/scene.json %s", path,
+             CURVAO_CLI_PATH, g_dir, g_dir);
+    assert_int_equal(run(cmd), 0);
+    for (int i = 0; i < 2; i++) {
+        snprintf(cmd, sizeof cmd,
+                 "%s render --scene %s/scene.json --size 640x360 --method %s "
+                 "--out %s/dv-%c",
+                 CURVAO_CLI_PATH, g_dir,
+                 i ? "hbao:dirs=4,steps=4" : "curv:step=auto", g_dir, 'a' + i);
+        assert_int_equal(run(cmd), 0);
+        snprintf(png[i], sizeof png[i], "%s/dv-%c/ao.png", g_dir, 'a' + i);
+    }
+    snprintf(shot, sizeof shot, "%s/dv-1.png", g_dir);
+    double left = max_diff_cols(shot, png[0], 0, 560),
+           right = max_diff_cols(shot, png[1], 560, 640),
+           moved = max_diff_cols(shot, png[1], 480, 560);
+    print_message("divider drag: [0, 560) vs A %.6f, [560, 640) vs B %.6f; "
+                  "[480, 560) vs B %.4f (was B's before the drag)\n",
+                  left, right, moved);
+    assert_true(left <= 1.0 / 255 + 1e-6);
+    assert_true(right <= 1.0 / 255 + 1e-6);
+    assert_true(moved > 4.0 / 255);
+}
+
 /* Made only when used: a plain session makes none of the displays'
  * programs, the split's context or the reference thread; each option
  * makes its own and nothing else. */
@@ -640,6 +706,7 @@ int main(void)
         cmocka_unit_test(test_view_live_error),
         cmocka_unit_test(test_view_camera_path),
         cmocka_unit_test(test_view_made_when_used),
+        cmocka_unit_test(test_view_divider_drag),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
