@@ -454,9 +454,11 @@ static unsigned char *band_mask(const view *w, int side)
 }
 
 /* The undenoised band means are the reference: filtered across the edge,
- * a band would move towards the other side's value by a share of the
- * contrast (a plain 3x3 box: about a third on the first pixel row). */
-#define SILHOUETTE_MAX_SHIFT 0.1 /* of the contrast across the edge */
+ * a band moves towards the other side's value by a share of the contrast
+ * (a plain 3x3 box: about a third on the first pixel row; XeGTAO's own leak,
+ * unrestricted, moved the sphere's band by 7 % of it after one pass and 17 %
+ * after three; denoise.frag's restricted one by 0.2 % and 0.9 %). */
+#define SILHOUETTE_MAX_SHIFT 0.05 /* of the contrast across the edge */
 
 static void test_denoise_keeps_edges(void **state)
 {
