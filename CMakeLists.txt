@@ -25,15 +25,19 @@ set(CURVAO_WARNINGS -Wall -Wextra -Werror)
 set(CURVAO_C_WARNINGS ${CURVAO_WARNINGS} -Wconversion -Wno-sign-conversion)
 if(CURVAO_SANITIZE)
   # Undefined behaviour aborts the test that hits it instead of scrolling past.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow (a float -> int conversion out of range, issue 15's
+  # cylinder) is named: neither GCC's nor clang's "undefined" group holds it.
+  # CI builds this with GCC and with clang (.ci/run); tests/CMakeLists.txt
+  # preloads each compiler's runtime its own way.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 if(CURVAO_FUZZ)
   # The fuzz targets (fuzz/, .ci/fuzz.sh): everything they link is built with
-  # the fuzzer's coverage and ASan+UBSan, float-cast-overflow named (GCC's
-  # UBSan lacks it); the targets themselves add -fsanitize=fuzzer at link.
+  # the fuzzer's coverage and ASan+UBSan, float-cast-overflow named (not in
+  # "undefined"); the targets themselves add -fsanitize=fuzzer at link.
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "CURVAO_FUZZ needs clang (CC=clang CXX=clang++)")
   endif()

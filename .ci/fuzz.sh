@@ -8,10 +8,9 @@
 #
 # Needs the project's build dependencies (bench/setup.sh installs them; .ci/run
 # calls this after the tests). Environment:
-#   CURVAO_FUZZ_TIME        seconds per target (default 45; the issue caps it at 60)
-#   CURVAO_FUZZ_CLANG_TESTS 1: also build the test suite under clang's
-#                           sanitizers in build-clang-asan and run ctest (off:
-#                           see the note at the end).
+#   CURVAO_FUZZ_TIME   seconds per target (default 45; the issue caps it at 60)
+#   CURVAO_CMAKE_ARGS  extra configure options (e.g. a ccache launcher)
+# The test suite under clang's sanitizers is .ci/run's last step.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -34,8 +33,9 @@ if ! have_fuzzer; then
   have_fuzzer || { echo "fuzz: clang has no libFuzzer runtime" >&2; exit 1; }
 fi
 
+# shellcheck disable=SC2086
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCURVAO_FUZZ=ON >/dev/null
+  ${CURVAO_CMAKE_ARGS:-} -DCURVAO_FUZZ=ON >/dev/null
 cmake --build "$build" --target "${targets[@]}" -j"$(nproc)"
 
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -62,23 +62,6 @@ for t in "${targets[@]}"; do
     echo "fuzz: $t ok, ${runs:-?} runs, corpus $(find "$run/corpus" -type f | wc -l) files" >&2
   fi
 done
-
-# The suite under clang's sanitizers (catches float->int overflow GCC's
-# UBSan misses). Opt-in: measured on 2 shared cores, the build alone took
-# 372 s and the unit tests 251 s, well past the budget (fuzz/README.md).
-# tests/CMakeLists.txt preloads `$CC -print-file-name=libasan.so`, which for
-# clang is GCC's runtime ("incompatible ASan runtimes" in every unit test):
-# CURVAO_MESA_SWRAST=OFF drops that preload, and with it the Mesa leak
-# workaround, so leaks are not checked here (the GCC ASan run checks them).
-if [ "${CURVAO_FUZZ_CLANG_TESTS:-0}" = 1 ]; then
-  cab=$root/build-clang-asan
-  CC=clang CXX=clang++ cmake -S "$root" -B "$cab" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCURVAO_SANITIZE=ON -DCMAKE_C_FLAGS=-fsanitize=float-cast-overflow \
-    -DCURVAO_MESA_SWRAST=OFF >/dev/null
-  cmake --build "$cab" -j"$(nproc)"
-  (cd "$cab" && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j1) ||
-    failed+=(clang-asan-tests)
-fi
 
 echo "fuzz: $((SECONDS - start))s" >&2
 if [ ${#failed[@]} -gt 0 ]; then

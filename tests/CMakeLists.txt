@@ -13,16 +13,31 @@ if(CURVAO_SANITIZE)
   # Mesa leaks a few allocations per context (OSMesa, and llvmpipe inside
   # swrast_dri.so). eglTerminate unloads swrast_dri.so before the leak check,
   # so its frames cannot be named and no suppression matches them; preloading
-  # it (after the ASan runtime, which must come first) keeps it mapped.
-  execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
-                  OUTPUT_VARIABLE CURVAO_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  # it keeps it mapped. The ASan runtime differs per compiler: GCC's is a
+  # shared libasan.so that must come first in the initial library list, so it
+  # is preloaded ahead of swrast_dri.so; clang links its own runtime
+  # statically into every executable (`clang -print-file-name=libasan.so`
+  # names GCC's, and a second runtime aborts with "incompatible ASan
+  # runtimes"), so only swrast_dri.so is preloaded.
   find_file(CURVAO_MESA_SWRAST swrast_dri.so
             PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
+  set(CURVAO_ASAN_PRELOAD "")
+  if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE CURVAO_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(EXISTS "${CURVAO_ASAN_RUNTIME}")
+      set(CURVAO_ASAN_PRELOAD "${CURVAO_ASAN_RUNTIME} ")
+    else()
+      set(CURVAO_MESA_SWRAST OFF) # swrast first would refuse to start ASan
+    endif()
+  elseif(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    set(CURVAO_MESA_SWRAST OFF) # an unknown runtime: no preload
+  endif()
   list(APPEND CURVAO_TEST_ENV
        "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
-  if(CURVAO_MESA_SWRAST AND EXISTS "${CURVAO_ASAN_RUNTIME}")
+  if(CURVAO_MESA_SWRAST)
     list(APPEND CURVAO_TEST_ENV
-         "LD_PRELOAD=${CURVAO_ASAN_RUNTIME} ${CURVAO_MESA_SWRAST}")
+         "LD_PRELOAD=${CURVAO_ASAN_PRELOAD}${CURVAO_MESA_SWRAST}")
   endif()
   # The preload would put bash and gnuplot under LeakSanitizer too: scripted
   # tests check memory errors, not leaks (the unit tests check those).
