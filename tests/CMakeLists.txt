@@ -71,9 +71,12 @@ foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test
           test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
           test_stiff test_bench_metrics test_sample test_curv
-          test_hostile_outputs)
+          test_hostile_outputs test_bench_failures)
   curvao_test(${t})
 endforeach()
+# A method that fails inside a bench scene: the failure comes from the
+# library, reached through this link-time seam (the test's header comment).
+target_link_options(test_bench_failures PRIVATE -Wl,--wrap=pipe_create_ao)
 
 # The library's contract as an application sees it: like the sample, the
 # public header and the library alone (its own EGL context and G-buffer),

@@ -1,5 +1,7 @@
 /* test_hostile_outputs.c - what a hostile or unlucky user does to the
- * outputs (issue 15): the benchmark's exit codes and default paths, the
+ * outputs (issue 15): the benchmark's exit codes (bad input, including a
+ * smoothing over its work bound; a run that fails inside a scene is
+ * test_bench_failures.c) and default paths, the
  * reference cache's corrupt and wrong-content entries and the temporaries of
  * killed runs, and whole-directory atomic output directories (outdir.h).
  *
@@ -320,6 +322,21 @@ static void test_bench_bad_scene_exits_2_before_work(void **state)
         assert_false(exists(out)); /* nothing written */
         assert_int_equal(count_tmp(root), 0);
     }
+    /* So is a per-vertex smoothing over vcurv's work bound on a good scene
+       (a 512-segment sphere covered by the radius: ~1.7e10 visits). */
+    char sphere[512];
+    snprintf(sphere, sizeof sphere, "%s/sphere.json", root);
+    write_text(sphere, "{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0]},"
+                       " \"ao\": {\"radius\": 0.5}, \"objects\": [{\"type\": "
+                       "\"sphere\", \"radius\": 1, \"segments\": 512}]}");
+    snprintf(args, sizeof args,
+             "--quick --no-stiff --no-sweeps --no-precompute --size 96x54 "
+             "--method curv --method curv-ball:source=mesh,smooth=1000 "
+             "--scene '%s' --scene '%s' --out '%s'",
+             good, sphere, out);
+    assert_int_equal(run_bench(args), 2);
+    assert_false(exists(out));
+    assert_int_equal(count_tmp(root), 0);
     /* A bad stiff directory is bad input too. */
     snprintf(args, sizeof args,
              "--quick --no-sweeps --no-precompute --size 96x54 --method curv "

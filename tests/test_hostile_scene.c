@@ -238,6 +238,15 @@ static void test_numbers_checked_as_floats(void **state)
     expect_refused("{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0], "
                    "\"near\": 1e-46}, " AO ", \"objects\": [" PLANE "]}",
                    "camera.near", "32-bit float");
+    /* a subnormal field of view is named with its range, not as ">= -1e30" */
+    expect_refused("{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0], "
+                   "\"fov_y_deg\": 1e-40}, " AO ", \"objects\": [" PLANE "]}",
+                   "camera.fov_y_deg", "(0, 180");
+    /* a normal float, but below the library's range for R (curvao.h), which
+       cao_create would refuse after the output was begun (exit 1) */
+    expect_refused("{" CAMERA ", \"ao\": {\"radius\": 1e-31}, \"objects\": "
+                   "[" PLANE "]}",
+                   "ao.radius", ">= 1e-30");
     /* derived: each coordinate in range, the products not */
     expect_refused(SCENE_WITH("{\"type\": \"plane\", \"size\": [1e12,1e12], "
                               "\"transform\": {\"scale\": 1e12}}"),
@@ -331,12 +340,13 @@ static int run(const char *args)
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-static void expect_cli_refused(const char *cmd, const char *opts,
-                               const char *word)
+/* cmd on a scene of this text: exit 2, word in the message, no output. */
+static void expect_cli_refused_in(const char *json, const char *cmd,
+                                  const char *opts, const char *word)
 {
     char scene_path[256], out[256], args[6144], msg[1024] = "";
-    snprintf(scene_path, sizeof scene_path, "%s/good.json", g_dir);
-    write_file(scene_path, SCENE_WITH(PLANE), strlen(SCENE_WITH(PLANE)));
+    snprintf(scene_path, sizeof scene_path, "%s/custom.json", g_dir);
+    write_file(scene_path, json, strlen(json));
     snprintf(out, sizeof out, "%s/out", g_dir);
     snprintf(args, sizeof args, "%s --scene '%s' --size 16x16 --out '%s' %s",
              cmd, scene_path, out, opts);
@@ -356,6 +366,12 @@ static void expect_cli_refused(const char *cmd, const char *opts,
     assert_int_not_equal(stat(out, &st), 0);
 }
 
+static void expect_cli_refused(const char *cmd, const char *opts,
+                               const char *word)
+{
+    expect_cli_refused_in(SCENE_WITH(PLANE), cmd, opts, word);
+}
+
 static void test_cli_options_bounded(void **state)
 {
     (void)state;
@@ -370,6 +386,31 @@ static void test_cli_options_bounded(void **state)
     expect_cli_refused("reference", "--seed 4294967296", "--seed");
     expect_cli_refused("reference", "--target-stderr inf", "--target-stderr");
     expect_cli_refused("reference", "--threads 99999999999", "--threads");
+}
+
+/* A per-vertex smoothing whose work is over vcurv's bound: a 512-segment
+ * sphere (about 130k vertices) with a radius that covers it means every
+ * vertex visits every other, ~1.7e10 visits. render refuses it before any
+ * output, naming the knob, the bound and a smooth that fits. */
+static void test_cli_smoothing_work_bounded(void **state)
+{
+    (void)state;
+    expect_cli_refused_in(
+        SCENE_WITH("{\"type\": \"sphere\", \"radius\": 1, \"segments\": "
+                   "512}"),
+        "render", "--method curv-ball:source=mesh,smooth=1000",
+        "smooth: expected a smoothing whose work fits the bound of 1e+09");
+    /* The control: the default smoothing (R / 4) on the same scene runs. */
+    char scene_path[256], out[256], args[2048];
+    snprintf(scene_path, sizeof scene_path, "%s/custom.json", g_dir);
+    snprintf(out, sizeof out, "%s/out-ok", g_dir);
+    snprintf(args, sizeof args,
+             "render --scene '%s' --size 16x16 --out '%s' --method "
+             "curv-ball:source=mesh",
+             scene_path, out);
+    assert_int_equal(run(args), 0);
+    struct stat st;
+    assert_int_equal(stat(out, &st), 0);
 }
 
 static void test_cli_out_root_and_too_long(void **state)
@@ -425,6 +466,7 @@ int main(void)
         cmocka_unit_test(test_json_strictness),
         cmocka_unit_test(test_scene_file_not_text_or_not_regular),
         cmocka_unit_test(test_cli_options_bounded),
+        cmocka_unit_test(test_cli_smoothing_work_bounded),
         cmocka_unit_test(test_cli_out_root_and_too_long),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

@@ -14,7 +14,10 @@
  *   vertices) gets curvature at its edges only when welded; a flat-shaded
  *   icosphere gets mean curvature near -1/rho when welded; a shared mesh
  *   is left bit for bit as it was, and a sphere with a split seam (equal
- *   normals on both sides) matches the shared sphere.
+ *   normals on both sides) matches the shared sphere. The smoothing's work
+ *   estimate against a brute-force count of disc vertices on a flat grid
+ *   (exact when every vertex is sampled), and a radius over the bound
+ *   refused with the output untouched.
  *
  * WHAT IT DOES NOT
  *   Time anything (the dragon timing is a separate throwaway program).
@@ -823,6 +826,108 @@ static void test_weld_keeps_smooth_meshes(void **state)
     free_mesh(&shared);
 }
 
+/* Ground truth for the smoothing's work on a flat grid: the walk from a
+ * vertex reaches every grid vertex of its disc (a convex region of the
+ * grid), so its visits are the vertices within the radius, counted here by
+ * brute force with the same float comparison. */
+static double disc_pairs(const test_mesh *t, float radius)
+{
+    double sum = 0;
+    float r2 = radius * radius;
+    for (uint32_t a = 0; a < t->vertex_count; a++)
+        for (uint32_t b = 0; b < t->vertex_count; b++) {
+            const float *p = t->positions + 3 * (size_t)a;
+            const float *q = t->positions + 3 * (size_t)b;
+            float d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+            sum += d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2;
+        }
+    return sum;
+}
+
+static vcurv_stats smooth_work(const test_mesh *t, float radius, double bound)
+{
+    vcurv_mesh m = view_of(t);
+    vcurv_desc d = {.smooth_radius = radius, .max_smooth_visits = bound};
+    vcurv_stats st;
+    memset(&st, 0xff, sizeof st);
+    char err[256] = "";
+    assert_true(vcurv_smooth_work(&m, &d, &st, err, sizeof err));
+    return st;
+}
+
+static void test_smooth_work_estimate(void **state)
+{
+    (void)state;
+    /* 256 vertices: every one is sampled, so the estimate is exact. No
+       grid distance equals 3.5 spacings (i^2 + j^2 = 12.25 has no integer
+       solution), so the float comparison decides no tie. */
+    test_mesh small = make_plane(16, 0.1);
+    float r = 0.35f;
+    vcurv_stats st = smooth_work(&small, r, 0);
+    assert_true(st.smooth_visits == disc_pairs(&small, r));
+    assert_int_equal(st.estimated_vertices, 256);
+    assert_true(st.smooth_visits_bound == VCURV_MAX_SMOOTH_VISITS);
+    assert_false(st.over_bound);
+    free_mesh(&small);
+    /* 4096 vertices, 256 sampled: within a few percent. */
+    test_mesh big = make_plane(64, 0.1);
+    r = 0.55f;
+    double exact = disc_pairs(&big, r);
+    st = smooth_work(&big, r, 0);
+    print_message("  smoothing work: estimated %.0f, exact %.0f\n",
+                  st.smooth_visits, exact);
+    assert_true(fabs(st.smooth_visits / exact - 1) < 0.05);
+    /* No smoothing, no work. */
+    st = smooth_work(&big, 0, 0);
+    assert_true(st.smooth_visits == 0);
+    assert_false(st.over_bound);
+    free_mesh(&big);
+}
+
+static void test_smooth_over_bound_is_refused(void **state)
+{
+    (void)state;
+    test_mesh t = make_plane(64, 0.1);
+    float r = 0.55f;
+    double exact = disc_pairs(&t, r);
+    vcurv_mesh m = view_of(&t);
+    float *k = malloc(sizeof(float) * 2 * t.vertex_count);
+    assert_non_null(k);
+    for (uint32_t i = 0; i < 2 * t.vertex_count; i++)
+        k[i] = 42.0f;
+    /* Over a bound of half the work: refused, output untouched. */
+    vcurv_desc d = {.smooth_radius = r, .max_smooth_visits = exact / 2};
+    vcurv_stats st = {0};
+    char err[256] = "";
+    assert_false(vcurv_compute(&m, &d, k, &st, err, sizeof err));
+    print_message("  %s\n", err);
+    assert_non_null(strstr(err, "smooth_radius 0.55"));
+    assert_non_null(strstr(err, "bound"));
+    assert_true(st.over_bound);
+    assert_true(st.smooth_visits > exact / 2);
+    for (uint32_t i = 0; i < 2 * t.vertex_count; i++)
+        assert_true(k[i] == 42.0f);
+    /* Under a bound of twice the work: computed. */
+    d.max_smooth_visits = 2 * exact;
+    assert_true(vcurv_compute(&m, &d, k, &st, err, sizeof err));
+    assert_false(st.over_bound);
+    assert_true(k[0] != 42.0f);
+    d.max_smooth_visits = -1; /* a bad bound is a bad argument */
+    assert_false(vcurv_compute(&m, &d, k, &st, err, sizeof err));
+    assert_non_null(strstr(err, "max_smooth_visits"));
+    free(k);
+    free_mesh(&t);
+    /* The default bound: a radius covering a 50k-vertex grid means every
+       vertex visits every other, 2.5e9 > 1e9. The estimate stops sampling
+       once it is over, so this is quick. */
+    t = make_plane(224, 0.01);
+    vcurv_stats big = smooth_work(&t, 100.0f, 0);
+    assert_true(big.over_bound);
+    assert_true(big.smooth_visits > VCURV_MAX_SMOOTH_VISITS);
+    assert_true(big.smooth_visits <= (double)t.vertex_count * t.vertex_count);
+    free_mesh(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -840,6 +945,8 @@ int main(void)
         cmocka_unit_test(test_flat_cube_needs_welding),
         cmocka_unit_test(test_flat_icosphere_welded_is_a_sphere),
         cmocka_unit_test(test_weld_keeps_smooth_meshes),
+        cmocka_unit_test(test_smooth_work_estimate),
+        cmocka_unit_test(test_smooth_over_bound_is_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

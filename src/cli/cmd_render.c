@@ -330,6 +330,12 @@ int cli_cmd_render(int argc, char **argv)
         }
         o.has_method = true;
     }
+    char err[1024];
+    if (o.has_method && !pipe_check_method(&o.method, &s, err, sizeof err)) {
+        fprintf(stderr, "curvao render: %s\n", err);
+        scene_free(&s);
+        return CLI_USAGE;
+    }
     rc = render(&o, &s);
     scene_free(&s);
     return rc;

@@ -82,7 +82,7 @@ curvao_wing(bench SOURCES bench/bench_exec.c bench/bench_presets.c
             bench/bench_timing.c bench/bench_scene.c bench/bench_run.c
             bench/bench_images.c bench/bench_sweep.c bench/bench_suite.c
             bench/bench_metrics.c bench/bench_report.c bench/bench_summary.c
-            bench/bench_plot.c bench/bench_sheet.c
+            bench/bench_plot.c bench/bench_sheet.c bench/bench_failures.c
             LINKS curvao_pipeline curvao_reference)
 # The default scenes and stiff set are found in the source tree, not the
 # working directory.

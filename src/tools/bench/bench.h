@@ -69,6 +69,17 @@ typedef struct bench_precompute {
     int threads;
 } bench_precompute;
 
+/* A run that failed inside the session (a scene that did not load or
+ * trace, a method whose per-vertex curvature, context, passes or images
+ * failed, a precompute): listed by the reports beside the rows, and it makes
+ * the session's status BENCH_STATUS_RUN_FAILED (bench_exec.h). */
+typedef struct bench_failure {
+    char scene[64];    /* scene name (file stem) */
+    char stage[32];    /* "main", "resolution 640x360", "radius x2", ... */
+    char setting[160]; /* the method spec; empty when the scene failed */
+    char error[512];   /* the one-line message that was logged */
+} bench_failure;
+
 typedef struct bench_run {
     char id[64];   /* e.g. 20261212-2315 */
     char dir[512]; /* bench/results/<id> */
@@ -77,9 +88,15 @@ typedef struct bench_run {
     size_t count, cap;
     bench_precompute precompute[16];
     size_t precompute_count;
+    bench_failure *failures;
+    size_t failure_count, failure_cap;
 } bench_run;
 
 bench_row *bench_add_row(bench_run *run);
+/* Appends a failure (strings cut to their fields); false when out of
+ * memory. bench_failures.c. */
+bool bench_add_failure(bench_run *run, const char *scene, const char *stage,
+                       const char *setting, const char *error);
 void bench_run_free(bench_run *run);
 
 /* Metrics. All images top row first, same size. mask: 1 = counted. */

@@ -108,7 +108,10 @@ static void name_run(bench_env *e)
         snprintf(e->images_dir, sizeof e->images_dir, "%s/images", e->run.dir);
 }
 
-static bool validate_scene(const char *path, char *err, size_t errlen)
+/* The scene loads, and every method of o takes it (pipe_check_method:
+ * a per-vertex smoothing over its work bound is bad input too). */
+static bool validate_scene(const bench_opts *o, const char *path, char *err,
+                           size_t errlen)
 {
     scene s;
     scene_error se;
@@ -116,8 +119,14 @@ static bool validate_scene(const char *path, char *err, size_t errlen)
         util_set_error(err, errlen, "%s", se.msg);
         return false;
     }
+    bool ok = true;
+    for (int i = 0; ok && i < o->method_count; i++) {
+        pipe_method m;
+        ok = pipe_parse_method(o->methods[i], &m, err, errlen) &&
+             pipe_check_method(&m, &s, err, errlen);
+    }
     scene_free(&s);
-    return true;
+    return ok;
 }
 
 bool bench_validate(const bench_opts *o, char *err, size_t errlen)
@@ -126,15 +135,28 @@ bool bench_validate(const bench_opts *o, char *err, size_t errlen)
         util_set_error(err, errlen, "no scene to run");
         return false;
     }
-    for (int i = 0; i < o->scene_count; i++)
-        if (!validate_scene(o->scenes[i], err, errlen))
+    for (int i = 0; i < o->method_count; i++) {
+        pipe_method m;
+        if (!pipe_parse_method(o->methods[i], &m, err, errlen))
             return false;
+        if (m.kind != PIPE_KIND_AO) {
+            util_set_error(err, errlen,
+                           "--method %s: raytrace is the reference, not a row",
+                           o->methods[i]);
+            return false;
+        }
+    }
+    for (int i = 0; i < o->scene_count; i++)
+        if (!validate_scene(o, o->scenes[i], err, errlen))
+            return false;
+    /* The stiff set runs the sheet's presets, not o's methods. */
+    bench_opts stiff_opts = {.method_count = 0};
     if (o->stiff_dir)
         for (int i = 0; i < bench_stiff_scene_count; i++) {
             char path[4096];
             snprintf(path, sizeof path, "%s/%s.json", o->stiff_dir,
                      bench_stiff_scenes[i].name);
-            if (!validate_scene(path, err, errlen)) {
+            if (!validate_scene(&stiff_opts, path, err, errlen)) {
                 size_t len = errlen ? strlen(err) : 0;
                 if (len + 1 < errlen)
                     util_set_error(err + len, errlen - len, " (--stiff %s)",
@@ -233,15 +255,16 @@ bench_status bench_execute(const bench_opts *o, char *err, size_t errlen)
     double t0 = util_now_s();
     for (int i = 0; i < o->scene_count; i++) {
         bench_scene sd;
+        char why[1024];
         if (bench_scene_load(&e, o->scenes[i], o->width, o->height,
-                             o->target_stderr, &sd)) {
+                             o->target_stderr, &sd, why, sizeof why)) {
             bench_run_scene(&e, &sd);
             if (i == 0 && o->sweeps) {
                 bench_run_resolution_sweep(&e, &sd);
                 bench_run_radius_sweep(&e, &sd);
             }
         } else {
-            e.failures++;
+            bench_fail(&e, sd.name, "main", "", "%s", why);
         }
         bench_scene_free(&sd);
     }
@@ -263,7 +286,9 @@ bench_status bench_execute(const bench_opts *o, char *err, size_t errlen)
               e.final_images);
     bench_log("bench: %zu rows in %.0f s", e.run.count, util_now_s() - t0);
     if (e.failures)
-        bench_log("bench: %d scene(s) failed", e.failures);
+        bench_log("bench: %d run(s) failed (listed in results.json and "
+                  "results.md): exit status 1",
+                  e.failures);
     for (int s = 0; s < 2; s++)
         glDeleteTextures(2, e.targets[s]);
     bench_run_free(&e.run);

@@ -56,9 +56,9 @@ bool bench_parse_sizes(const char *list, bench_opts *o);
  * exists there, else under the executable's folder or one of its four
  * parents, else rel itself. */
 void bench_resolve_default(const char *rel, char *out, size_t n);
-/* Loads every scene and stiff scene o names (bench_execute does so before
- * any work): false with the first bad one's one-line message
- * ("FILE: JSON.PATH: expected ..."). */
+/* Parses every method spec and loads every scene and stiff scene o names
+ * (bench_execute does so before any work): false with the first bad one's
+ * one-line message ("FILE: JSON.PATH: expected ...", "--method SPEC: ..."). */
 bool bench_validate(const bench_opts *o, char *err, size_t errlen);
 
 typedef enum bench_status {
@@ -67,7 +67,8 @@ typedef enum bench_status {
     BENCH_STATUS_REPORT_FAILED, /* ran, but a report or plot failed (logged) */
     BENCH_STATUS_BAD_INPUT,     /* a bad scene or output directory: nothing
                                    run or written, err says which */
-    BENCH_STATUS_RUN_FAILED,    /* ran, but a scene failed (logged) */
+    BENCH_STATUS_RUN_FAILED,    /* ran, but a scene or a method run failed
+                                   (logged, and listed in the reports) */
 } bench_status;
 
 /* Validates o (bench_validate), then runs every scene x method, the
@@ -76,8 +77,9 @@ typedef enum bench_status {
  * directory (and of the images directory when it is not inside it) and
  * renames it into place at the end (outdir.h), so a killed run leaves no
  * partial results (the next run removes its temporary). A scene or a method
- * that fails is logged and skipped, not fatal; a failed scene makes the
- * status BENCH_STATUS_RUN_FAILED. */
+ * run that fails is logged, skipped and listed in results.json ("failures")
+ * and results.md ("Failed runs"); the other rows are still measured and
+ * written, and the status is BENCH_STATUS_RUN_FAILED. */
 bench_status bench_execute(const bench_opts *o, char *err, size_t errlen);
 
 #endif

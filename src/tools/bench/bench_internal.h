@@ -21,11 +21,25 @@ typedef struct bench_env {
     char images_dir[1024]; /* o->images_dir, or OUT/images: while running,
                               the temporary one (outdir.h) */
     char final_dir[512], final_images[1024]; /* where they end up */
-    int failures;         /* scenes that failed to load or render */
+    int failures;         /* runs that failed (bench_fail), even where recording
+                             one in run.failures ran out of memory */
     GLuint targets[2][2]; /* [size slot][alternate] */
 } bench_env;
 
 void bench_log(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* Logs "bench: SCENE: [SETTING: ]message" and records the failure for the
+ * reports (bench_failures.c); scene and setting may be empty. */
+void bench_fail(bench_env *e, const char *scene, const char *stage,
+                const char *setting, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+
+/* --- bench_failures.c: the failures in the reports ---------------------- */
+
+/* results.json's "failures" array ([] when none). */
+struct cJSON;
+bool bench_json_add_failures(const bench_run *run, struct cJSON *root);
+/* The Markdown report's "Failed runs" table (nothing when none). */
+void bench_print_failures(const bench_run *run, FILE *f);
 
 /* --- bench_presets.c ---------------------------------------------------- */
 
@@ -92,6 +106,7 @@ typedef struct bench_scene {
     pipe_view mesh_view; /* with per-vertex curvature; only if a preset
                             needs it */
     bool has_mesh_view;
+    float mesh_smooth; /* the smoothing (fraction of R) mesh_view has */
     ref_image ref;
     ref_stats ref_stats;
     float *depth; /* raster depth, top row first */
@@ -101,11 +116,16 @@ typedef struct bench_scene {
 } bench_scene;
 
 /* Loads the scene, its reference (traced or cached), its G-buffer and
- * masks; false after logging why. Free with bench_scene_free either way. */
+ * masks; false with why in err (the caller records it, bench_fail). Free
+ * with bench_scene_free either way. */
 bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
-                      float target_stderr, bench_scene *sd);
-/* The view with per-vertex curvature, made on first use. */
-bool bench_scene_mesh_view(bench_scene *sd, float smooth);
+                      float target_stderr, bench_scene *sd, char *err,
+                      size_t errlen);
+/* The view with per-vertex curvature smoothed by smooth (a fraction of R),
+ * made on first use and again when a method asks for another smoothing;
+ * false with why in err. */
+bool bench_scene_mesh_view(bench_scene *sd, float smooth, char *err,
+                           size_t errlen);
 void bench_scene_free(bench_scene *sd);
 /* "bench/scenes/room.json" -> "room". */
 void bench_scene_stem(const char *path, char *out, size_t n);
@@ -113,14 +133,20 @@ float *bench_alloc_image(int w, int h, int channels); /* zeroed */
 
 /* --- bench_run.c -------------------------------------------------------- */
 
-/* Parses spec, logging a failure. */
-bool bench_parse(const char *spec, pipe_method *m);
+/* Parses spec; false after recording the failure (bench_validate has
+ * parsed every spec of the options already, so only presets can fail). */
+bool bench_parse(bench_env *e, const bench_scene *sd, const char *stage,
+                 const char *spec, pipe_method *m);
 /* Creates the method on a view with the scene's radius times radius_scale,
  * times it on the slot's targets, and (if ao_out) reads the AO of the last
- * frame, top row first. False after logging why. */
-bool bench_measure(bench_env *e, const bench_scene *sd, const pipe_view *v,
-                   const pipe_method *m, float radius_scale, int slot,
-                   bench_timing *t, float **ao_out);
+ * frame, top row first. False after recording why as a failure of the
+ * stage ("main", "radius x2", ...; bench_fail). */
+bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
+                   const pipe_view *v, const pipe_method *m, float radius_scale,
+                   int slot, bench_timing *t, float **ao_out);
+/* A new row, or NULL after recording the failure (out of memory). */
+bench_row *bench_new_row(bench_env *e, const char *stage, const bench_scene *sd,
+                         const pipe_method *m);
 /* r comes from bench_add_row: zeroed, with the n/a fields at -1. */
 void bench_init_row(bench_row *r, bench_kind kind, const bench_scene *sd,
                     const pipe_method *m, int w, int h);

@@ -55,6 +55,9 @@ void bench_run_free(bench_run *run)
     free(run->rows);
     run->rows = NULL;
     run->count = run->cap = 0;
+    free(run->failures);
+    run->failures = NULL;
+    run->failure_count = run->failure_cap = 0;
 }
 
 /* Total order with NaN after everything, so qsort stays well defined on

@@ -2,7 +2,8 @@
  * run metadata and resolution repeated on every line, units in the column
  * names), results.json (the same fields, rows nested under the run's
  * metadata) and a Markdown summary (per scene a table of the MAIN rows, then
- * resolution, radius and stability tables). Files are written beside their
+ * resolution, radius and stability tables, and the runs that failed,
+ * bench_failures.c). Files are written beside their
  * final name and renamed into place, so a failed run leaves the previous
  * results whole. It computes nothing (bench_metrics.c) and draws nothing
  * (bench_plot.c, bench_sheet.c).
@@ -323,6 +324,7 @@ static cJSON *json_of_run(const bench_run *run)
                                      p->smooth_radius) &&
              cJSON_AddNumberToObject(o, "threads", p->threads);
     }
+    ok = ok && bench_json_add_failures(run, root);
     if (ok)
         return root;
     cJSON_Delete(root);
@@ -556,6 +558,7 @@ void bench_print_markdown(const bench_run *run, FILE *f)
     md_timing_table(run, f, BENCH_KIND_RADIUS, "Time against AO radius");
     md_stiff_table(run, f);
     md_precompute_table(run, f);
+    bench_print_failures(run, f);
 }
 
 static bool markdown_body(const bench_run *run, FILE *f)

@@ -8,12 +8,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-bool bench_parse(const char *spec, pipe_method *m)
+bool bench_parse(bench_env *e, const bench_scene *sd, const char *stage,
+                 const char *spec, pipe_method *m)
 {
     char err[512];
     if (pipe_parse_method(spec, m, err, sizeof err))
         return true;
-    bench_log("bench: %s", err);
+    bench_fail(e, sd->name, stage, spec, "%s", err);
     return false;
 }
 
@@ -64,16 +65,25 @@ void bench_fill_timing(bench_row *r, const bench_timing *t,
     r->gl_timer_ms = t->gl_timer_ms;
 }
 
-bool bench_measure(bench_env *e, const bench_scene *sd, const pipe_view *v,
-                   const pipe_method *m, float radius_scale, int slot,
-                   bench_timing *t, float **ao_out)
+bench_row *bench_new_row(bench_env *e, const char *stage, const bench_scene *sd,
+                         const pipe_method *m)
+{
+    bench_row *r = bench_add_row(&e->run);
+    if (!r)
+        bench_fail(e, sd->name, stage, m->spec, "out of memory for the row");
+    return r;
+}
+
+bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
+                   const pipe_view *v, const pipe_method *m, float radius_scale,
+                   int slot, bench_timing *t, float **ao_out)
 {
     char err[512];
     scene s = sd->s; /* shallow: only the radius changes */
     s.ao_radius *= radius_scale;
     cao_context *ao = NULL;
     if (pipe_create_ao(m, &s, v, e->c, &ao) != CAO_OK) {
-        bench_log("bench: %s: %s", m->spec, cao_last_error(ao));
+        bench_fail(e, sd->name, stage, m->spec, "%s", cao_last_error(ao));
         cao_destroy(ao);
         return false;
     }
@@ -89,26 +99,42 @@ bool bench_measure(bench_env *e, const bench_scene *sd, const pipe_view *v,
                       *ao_out);
     }
     cao_destroy(ao);
-    if (ctx_check(m->spec, err, sizeof err))
-        return true;
-    bench_log("bench: %s", err);
-    return false;
+    bool ok = ctx_check(m->spec, err, sizeof err);
+    if (!ok)
+        bench_fail(e, sd->name, stage, m->spec, "%s", err);
+    else if (ao_out && !*ao_out)
+        bench_fail(e, sd->name, stage, m->spec, "out of memory for its image");
+    ok = ok && (!ao_out || *ao_out);
+    if (!ok && ao_out) {
+        free(*ao_out);
+        *ao_out = NULL;
+    }
+    return ok;
 }
 
 /* One main row: the method on the scene's view (or its per-vertex one),
  * with error and images; the AO image goes to the sheet if it fills a
- * panel there. */
+ * panel there. A failure is recorded (bench_fail) and leaves no row. */
 static void run_method(bench_env *e, bench_scene *sd, const pipe_method *m,
                        bench_sheet_set *si)
 {
     bench_timing t;
-    if (m->mesh_source && !bench_scene_mesh_view(sd, m->smooth))
+    char err[1024];
+    if (m->mesh_source &&
+        !bench_scene_mesh_view(sd, m->smooth, err, sizeof err)) {
+        bench_fail(e, sd->name, "main", m->spec, "%s", err);
         return;
+    }
     float *ao = NULL;
-    if (!bench_measure(e, sd, m->mesh_source ? &sd->mesh_view : &sd->view, m, 1,
-                       0, &t, &ao))
+    if (!bench_measure(e, "main", sd,
+                       m->mesh_source ? &sd->mesh_view : &sd->view, m, 1, 0, &t,
+                       &ao))
         return;
-    bench_row *r = bench_add_row(&e->run);
+    bench_row *r = bench_new_row(e, "main", sd, m);
+    if (!r) {
+        free(ao);
+        return;
+    }
     bench_init_row(r, BENCH_KIND_MAIN, sd, m, sd->w, sd->h);
     r->radius_world = sd->s.ao_radius;
     r->radius_px = sd->radius_px;
@@ -136,21 +162,27 @@ void bench_run_scene(bench_env *e, bench_scene *sd)
     bench_timing t;
     pipe_method floor;
     bench_make_targets(e, 0, sd->w, sd->h, GL_R16F);
-    if (!bench_parse("floor", &floor) ||
-        !bench_measure(e, sd, &sd->view, &floor, 1, 0, &t, NULL))
+    if (!bench_parse(e, sd, "main", "floor", &floor) ||
+        !bench_measure(e, "main", sd, &sd->view, &floor, 1, 0, &t, NULL))
         return;
     sd->floor = t.ao;
-    bench_row *r = bench_add_row(&e->run);
+    bench_row *r = bench_new_row(e, "main", sd, &floor);
+    if (!r)
+        return;
     bench_init_row(r, BENCH_KIND_MAIN, sd, &floor, sd->w, sd->h);
     r->radius_world = sd->s.ao_radius;
     r->radius_px = sd->radius_px;
     bench_fill_timing(r, &t, &sd->floor);
     /* The parsed methods outlive the loop: the sheet's titles are theirs. */
     pipe_method *methods = calloc((size_t)o->method_count, sizeof *methods);
+    if (!methods) {
+        bench_fail(e, sd->name, "main", "", "out of memory for the methods");
+        return;
+    }
     bench_sheet_set si = {0};
     si.lambert = bench_lambert_image(sd);
-    for (int i = 0; methods && i < o->method_count; i++)
-        if (bench_parse(o->methods[i], &methods[i]))
+    for (int i = 0; i < o->method_count; i++)
+        if (bench_parse(e, sd, "main", o->methods[i], &methods[i]))
             run_method(e, sd, &methods[i], &si);
     bench_write_scene_inputs(e, sd);
     bench_write_scene_sheet(e, sd, &si);

@@ -37,9 +37,9 @@ static double median_depth(const float *depth, size_t n)
 }
 
 bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
-                      float target_stderr, bench_scene *sd)
+                      float target_stderr, bench_scene *sd, char *err,
+                      size_t errlen)
 {
-    char err[1024];
     scene_error se;
     memset(sd, 0, sizeof *sd);
     sd->path = path;
@@ -47,7 +47,7 @@ bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
     sd->h = h;
     bench_scene_stem(path, sd->name, sizeof sd->name);
     if (!scene_load(path, &sd->s, &se)) {
-        bench_log("bench: %s", se.msg);
+        snprintf(err, errlen, "%s", se.msg);
         return false;
     }
     bench_log("bench: %s: %u triangles (mesh load %.2f s)", sd->name,
@@ -58,40 +58,49 @@ bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
     rd.spp = e->o->max_spp;
     rd.target_stderr = target_stderr;
     rd.cache_dir = ref_cache_dir();
-    if (!ref_render(&sd->s, &rd, &sd->ref, &sd->ref_stats, err, sizeof err)) {
-        bench_log("bench: %s: reference: %s", sd->name, err);
+    char why[1024];
+    if (!ref_render(&sd->s, &rd, &sd->ref, &sd->ref_stats, why, sizeof why)) {
+        snprintf(err, errlen, "reference: %s", why);
         return false;
     }
     bench_log("bench: %s: reference %s (key %s, %.2f Mrays/s)", sd->name,
               sd->ref_stats.from_cache ? "from cache" : "traced",
               sd->ref_stats.cache_key, sd->ref_stats.mrays_per_s);
     /* No albedo: the timed frames carry only what AO needs. */
-    if (!pipe_view_create(&sd->s, w, h, false, -1, &sd->view, err,
-                          sizeof err)) {
-        bench_log("bench: %s: %s", sd->name, err);
+    if (!pipe_view_create(&sd->s, w, h, false, -1, &sd->view, err, errlen))
         return false;
-    }
     size_t n = (size_t)w * (size_t)h;
     sd->depth = bench_alloc_image(w, h, 1);
-    comp_read(sd->view.gbuffer.depth_tex, GL_RED, w, h, 1, sd->depth);
-    sd->geometry = bench_geometry_mask(sd->depth, sd->ref.depth, n);
-    sd->edge = bench_edge_band(sd->depth, w, h, BENCH_EDGE_BAND_PX);
+    if (sd->depth)
+        comp_read(sd->view.gbuffer.depth_tex, GL_RED, w, h, 1, sd->depth);
+    sd->geometry =
+        sd->depth ? bench_geometry_mask(sd->depth, sd->ref.depth, n) : NULL;
+    sd->edge =
+        sd->depth ? bench_edge_band(sd->depth, w, h, BENCH_EDGE_BAND_PX) : NULL;
+    if (!sd->geometry || !sd->edge) {
+        snprintf(err, errlen, "out of memory for the scene's masks");
+        return false;
+    }
     sd->radius_px = sd->s.ao_radius * 0.5 * h * sd->view.proj[5] /
                     median_depth(sd->depth, n);
     return true;
 }
 
-bool bench_scene_mesh_view(bench_scene *sd, float smooth)
+bool bench_scene_mesh_view(bench_scene *sd, float smooth, char *err,
+                           size_t errlen)
 {
-    if (sd->has_mesh_view)
+    if (sd->has_mesh_view && sd->mesh_smooth == smooth)
         return true;
-    char err[1024];
+    /* Another smoothing radius is another curvature: made anew, so that no
+       method reads the curvature of another's setting. */
+    if (sd->has_mesh_view)
+        pipe_view_destroy(&sd->mesh_view);
+    sd->has_mesh_view = false;
     if (!pipe_view_create(&sd->s, sd->w, sd->h, false, smooth, &sd->mesh_view,
-                          err, sizeof err)) {
-        bench_log("bench: %s: %s", sd->name, err);
+                          err, errlen))
         return false;
-    }
     sd->has_mesh_view = true;
+    sd->mesh_smooth = smooth;
     bench_log("bench: %s: per-vertex curvature %.3f s for %u vertices",
               sd->name, sd->mesh_view.vcurv_s, sd->s.mesh.vertex_count);
     return true;

@@ -41,8 +41,9 @@ void bench_run_stiff(bench_env *e)
         char path[1024];
         snprintf(path, sizeof path, "%s/%s.json", e->o->stiff_dir, ss->name);
         bench_scene sd;
-        if (!bench_scene_load(e, path, w, h, 0.02f, &sd)) {
-            e->failures++;
+        char err[1024];
+        if (!bench_scene_load(e, path, w, h, 0.02f, &sd, err, sizeof err)) {
+            bench_fail(e, sd.name, "stiff", "", "%s", err);
             bench_scene_free(&sd);
             continue;
         }
@@ -51,10 +52,15 @@ void bench_run_stiff(bench_env *e)
             bench_timing t;
             pipe_method m;
             float *ao = NULL;
-            if (!bench_parse(bench_sheet_methods.items[i], &m) ||
-                !bench_measure(e, &sd, &sd.view, &m, 1, 0, &t, &ao))
+            if (!bench_parse(e, &sd, "stiff", bench_sheet_methods.items[i],
+                             &m) ||
+                !bench_measure(e, "stiff", &sd, &sd.view, &m, 1, 0, &t, &ao))
                 continue;
-            bench_row *r = bench_add_row(&e->run);
+            bench_row *r = bench_new_row(e, "stiff", &sd, &m);
+            if (!r) {
+                free(ao);
+                continue;
+            }
             bench_init_row(r, BENCH_KIND_STIFF, &sd, &m, w, h);
             r->radius_world = sd.s.ao_radius;
             r->radius_px = sd.radius_px;
@@ -86,16 +92,18 @@ void bench_run_stiff(bench_env *e)
 #define BENCH_FULL_DRAGON_SCENE                                                \
     "bench/scenes/dragon_full.json" /* source tree */
 
-static double time_vcurv(const scene *s, float smooth, float *k)
+/* Seconds, or -1 after recording the failure. */
+static double time_vcurv(bench_env *e, const char *name, const scene *s,
+                         float smooth, float *k)
 {
     const scene_mesh *m = &s->mesh;
     vcurv_mesh vm = {m->positions, m->normals, m->indices, m->vertex_count,
                      m->index_count};
     vcurv_desc d = {.smooth_radius = smooth};
     vcurv_stats st;
-    char err[256];
+    char err[512];
     if (!vcurv_compute(&vm, &d, k, &st, err, sizeof err)) {
-        bench_log("bench: per-vertex curvature: %s", err);
+        bench_fail(e, name, "precompute", "", "per-vertex curvature: %s", err);
         return -1;
     }
     return st.seconds;
@@ -108,22 +116,26 @@ static void run_precompute(bench_env *e, const char *path)
         return;
     scene s;
     scene_error se;
+    char name[64];
+    bench_scene_stem(path, name, sizeof name);
     if (!scene_load(path, &s, &se)) {
-        bench_log("bench: precompute: %s", se.msg);
+        bench_fail(e, name, "precompute", "", "%s", se.msg);
         return;
     }
     float *k = malloc(2 * sizeof(float) * s.mesh.vertex_count);
     bench_precompute *p = &e->run.precompute[e->run.precompute_count];
     memset(p, 0, sizeof *p);
-    bench_scene_stem(path, p->scene, sizeof p->scene);
+    snprintf(p->scene, sizeof p->scene, "%s", name);
     p->triangles = s.mesh.index_count / 3;
     p->vertices = s.mesh.vertex_count;
     p->load_s = s.mesh_load_s;
     p->smooth_radius = 0.25 * s.ao_radius; /* the CLI's default smoothing */
     p->threads = (int)sysconf(_SC_NPROCESSORS_ONLN);
+    if (!k)
+        bench_fail(e, name, "precompute", "", "out of memory");
     if (k) {
-        p->vcurv_s = time_vcurv(&s, 0, k);
-        p->vcurv_smooth_s = time_vcurv(&s, (float)p->smooth_radius, k);
+        p->vcurv_s = time_vcurv(e, name, &s, 0, k);
+        p->vcurv_smooth_s = time_vcurv(e, name, &s, (float)p->smooth_radius, k);
         e->run.precompute_count++;
         bench_log("bench: %s: %u triangles, mesh load %.3f s, per-vertex "
                   "curvature %.3f s (smoothed %.3f s)",

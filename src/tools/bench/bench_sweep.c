@@ -3,14 +3,17 @@
  * exists at the main resolution and radius alone. */
 #include "bench_internal.h"
 
+#include <stdio.h>
+
 void bench_run_resolution_sweep(bench_env *e, bench_scene *sd)
 {
     for (int s = 0; s < e->o->size_count; s++) {
         int w = e->o->sizes[s][0], h = e->o->sizes[s][1];
         pipe_view v;
-        char err[1024];
+        char err[1024], stage[32];
+        snprintf(stage, sizeof stage, "resolution %dx%d", w, h);
         if (!pipe_view_create(&sd->s, w, h, false, -1, &v, err, sizeof err)) {
-            bench_log("bench: %s", err);
+            bench_fail(e, sd->name, stage, "", "%s", err);
             continue;
         }
         bench_make_targets(e, 1, w, h, GL_R16F);
@@ -18,12 +21,14 @@ void bench_run_resolution_sweep(bench_env *e, bench_scene *sd)
         for (int i = 0; i < bench_sweep_methods.count; i++) {
             bench_timing t;
             pipe_method m;
-            if (!bench_parse(bench_sweep_methods.items[i], &m) ||
-                !bench_measure(e, sd, &v, &m, 1, 1, &t, NULL))
+            if (!bench_parse(e, sd, stage, bench_sweep_methods.items[i], &m) ||
+                !bench_measure(e, stage, sd, &v, &m, 1, 1, &t, NULL))
                 continue;
             if (i == 0)
                 floor = t.ao;
-            bench_row *r = bench_add_row(&e->run);
+            bench_row *r = bench_new_row(e, stage, sd, &m);
+            if (!r)
+                continue;
             bench_init_row(r, BENCH_KIND_RESOLUTION, sd, &m, w, h);
             r->radius_world = sd->s.ao_radius;
             r->radius_px = sd->radius_px * h / sd->h;
@@ -43,10 +48,14 @@ void bench_run_radius_sweep(bench_env *e, bench_scene *sd)
             bench_timing t;
             pipe_method m;
             float scale = (float)bench_radius_factors[f];
-            if (!bench_parse(bench_sweep_methods.items[i], &m) ||
-                !bench_measure(e, sd, &sd->view, &m, scale, 0, &t, NULL))
+            char stage[32];
+            snprintf(stage, sizeof stage, "radius x%g", (double)scale);
+            if (!bench_parse(e, sd, stage, bench_sweep_methods.items[i], &m) ||
+                !bench_measure(e, stage, sd, &sd->view, &m, scale, 0, &t, NULL))
                 continue;
-            bench_row *r = bench_add_row(&e->run);
+            bench_row *r = bench_new_row(e, stage, sd, &m);
+            if (!r)
+                continue;
             bench_init_row(r, BENCH_KIND_RADIUS, sd, &m, sd->w, sd->h);
             r->radius_world = sd->s.ao_radius * scale;
             r->radius_px = sd->radius_px * scale;

@@ -6,6 +6,7 @@
 #include "vcurv.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -239,6 +240,44 @@ bool pipe_is_curvature(const pipe_method *m)
     return mi && mi->family == CAO_FAMILY_CURVATURE;
 }
 
+static vcurv_mesh vcurv_mesh_of(const scene *s)
+{
+    const scene_mesh *m = &s->mesh;
+    return (vcurv_mesh){m->positions, m->normals, m->indices, m->vertex_count,
+                        m->index_count};
+}
+
+bool pipe_check_method(const pipe_method *m, const scene *s, char *err,
+                       size_t errlen)
+{
+    if (m->kind != PIPE_KIND_AO || !m->mesh_source || !(m->smooth > 0))
+        return true;
+    vcurv_mesh vm = vcurv_mesh_of(s);
+    vcurv_desc d = {.smooth_radius = m->smooth * s->ao_radius};
+    vcurv_stats st;
+    char why[256];
+    if (!vcurv_smooth_work(&vm, &d, &st, why, sizeof why)) {
+        snprintf(err, errlen, "--method %s: %s: %s", m->spec, s->path, why);
+        return false;
+    }
+    if (!st.over_bound)
+        return true;
+    /* The work grows with the square of the radius while the disc is
+       small against the mesh: a radius that fits, with a margin. */
+    double fits =
+        0.9 * m->smooth * sqrt(st.smooth_visits_bound / st.smooth_visits);
+    snprintf(err, errlen,
+             "--method %s: smooth: expected a smoothing whose work fits the "
+             "bound of %.3g vertex visits (minutes of precompute at most); "
+             "smooth=%g (%g world units) on %s's mesh would visit about %.3g "
+             "(%.0f for each of its %u vertices); smooth=%.2g or less fits",
+             m->spec, st.smooth_visits_bound, (double)m->smooth,
+             (double)d.smooth_radius, s->path, st.smooth_visits,
+             st.smooth_visits / (double)st.estimated_vertices,
+             st.estimated_vertices, fits);
+    return false;
+}
+
 static bool compute_vertex_curvature(const scene *s, float smooth, pipe_view *v,
                                      char *err, size_t errlen)
 {
@@ -248,8 +287,7 @@ static bool compute_vertex_curvature(const scene *s, float smooth, pipe_view *v,
         snprintf(err, errlen, "out of memory for per-vertex curvature");
         return false;
     }
-    vcurv_mesh vm = {m->positions, m->normals, m->indices, m->vertex_count,
-                     m->index_count};
+    vcurv_mesh vm = vcurv_mesh_of(s);
     vcurv_desc d = {.smooth_radius = smooth * s->ao_radius};
     vcurv_stats st;
     double t0 = util_now_s();

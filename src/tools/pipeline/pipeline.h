@@ -37,6 +37,17 @@ bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
  * (source, smooth) and raytrace with its own. */
 void pipe_print_method_help(FILE *f);
 
+/* What pipe_view_create would refuse of the method on this scene as bad
+ * input rather than fail at: a per-vertex smoothing (source=mesh, smooth)
+ * whose estimated work on the scene's mesh exceeds vcurv's bound
+ * (VCURV_MAX_SMOOTH_VISITS). False with one line naming the spec, the knob,
+ * the bound, the estimate and a smooth that fits. Costs a weld and the
+ * sampled walks (vcurv_smooth_work); free for every other method. Tools
+ * call it before any output, so that such a spec exits 2 with nothing
+ * written. */
+bool pipe_check_method(const pipe_method *m, const scene *s, char *err,
+                       size_t errlen);
+
 /* One scene on one context: G-buffer (+ per-vertex curvature when a method
  * needs it), camera matrices. */
 typedef struct pipe_view {

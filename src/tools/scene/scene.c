@@ -35,8 +35,8 @@ static bool parse_ao(const sj_ctx *c, const cJSON *root, float *radius,
     const char *m = NULL;
     if (!sj_object(c, root, "ao", "", true, &o) ||
         !sj_only_keys(c, o, "ao", keys) ||
-        !sj_number(c, o, "radius", "ao", true, 0, 0, SCENE_MAX_COORD, true,
-                   radius) ||
+        !sj_number(c, o, "radius", "ao", true, 0, SCENE_MIN_AO_RADIUS,
+                   SCENE_MAX_COORD, false, radius) ||
         !sj_string(c, o, "method", "ao", false, &m))
         return false;
     if (m && strlen(m) >= method_len)

@@ -30,6 +30,10 @@
  * most SCENE_MAX_SHAPE_TRIANGLES triangles (a 4096-segment sphere), the
  * whole scene at most SCENE_MAX_TRIANGLES. */
 #define SCENE_MAX_COORD 1e12
+/* The smallest ao.radius: the library's (curvao.h: desc.radius, like t_h,
+ * in [1e-30, 1e30]), so that a scene every tool accepts is one the library
+ * runs, not a cao_create failure (exit 1) after the output was begun. */
+#define SCENE_MIN_AO_RADIUS 1e-30
 #define SCENE_MAX_ROTATE_DEG 1e6
 #define SCENE_MAX_SHAPE_TRIANGLES (1u << 24)
 #define SCENE_MAX_TRIANGLES (1u << 26)

@@ -117,10 +117,35 @@ static void build_corner_adjacency(const vcurv_mesh *m, uint32_t *offsets,
 
 /* ---- passes 2-4 on one mesh -------------------------------------------- */
 
+typedef enum est_status {
+    EST_OK = 0,
+    EST_OUT_OF_MEMORY,
+    EST_OVER_BOUND, /* the smoothing's estimated work (st->over_bound) */
+} est_status;
+
+/* Before pass 4 with smoothing: its work, estimated from sampled walks, into
+ * *st and checked against the bound. */
+static est_status check_smooth_work(const job *j, worker *w,
+                                    const vcurv_desc *d, vcurv_stats *st)
+{
+    double bound = d->max_smooth_visits > 0 ? d->max_smooth_visits
+                                            : VCURV_MAX_SMOOTH_VISITS;
+    double visits = vcurv_estimate_smooth_visits(j, w, bound);
+    st->smooth_visits = visits;
+    st->smooth_visits_bound = bound;
+    st->estimated_vertices = j->m->vertex_count;
+    st->over_bound = visits > bound;
+    return visits < 0       ? EST_OUT_OF_MEMORY
+           : st->over_bound ? EST_OVER_BOUND
+                            : EST_OK;
+}
+
 /* The estimate on m as given. isolated_out (may be NULL): 1 per vertex that
- * no valid face references. Counts go to *st; false when out of memory. */
-static bool estimate(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
-                     uint8_t *isolated_out, vcurv_stats *st)
+ * no valid face references. Counts go to *st. work_only: stop after the
+ * smoothing's work is estimated (k1k2_out is not written, may be NULL). */
+static est_status estimate(const vcurv_mesh *m, const vcurv_desc *d,
+                           float *k1k2_out, uint8_t *isolated_out,
+                           vcurv_stats *st, bool work_only)
 {
     uint32_t face_count = m->index_count / 3;
     float radius = d ? d->smooth_radius : 0.0f;
@@ -160,15 +185,24 @@ static bool estimate(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
             ok = workers[t].stamp != NULL;
         }
     }
+    est_status status = ok ? EST_OK : EST_OUT_OF_MEMORY;
     if (ok) {
         run_pass(&j, workers, nthreads, vcurv_face_range, face_count);
         run_pass(&j, workers, nthreads, vcurv_gather_range, m->vertex_count);
-        run_pass(&j, workers, nthreads,
-                 radius > 0.0f ? vcurv_smooth_range : vcurv_eigen_range,
-                 m->vertex_count);
         for (int t = 0; t < nthreads; t++)
             ok = ok && !workers[t].out_of_memory;
+        if (ok && radius > 0.0f)
+            status = check_smooth_work(&j, &workers[0], d, st);
+        if (ok && status == EST_OK && !work_only)
+            run_pass(&j, workers, nthreads,
+                     radius > 0.0f ? vcurv_smooth_range : vcurv_eigen_range,
+                     m->vertex_count);
+        for (int t = 0; t < nthreads; t++)
+            ok = ok && !workers[t].out_of_memory;
+        if (!ok)
+            status = EST_OUT_OF_MEMORY;
     }
+    ok = status == EST_OK;
     for (uint32_t v = 0; ok && isolated_out && v < m->vertex_count; v++)
         isolated_out[v] = !(verts[v].area > 0.0f);
     for (int t = 0; workers && t < nthreads; t++) {
@@ -185,7 +219,7 @@ static bool estimate(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
     free(faces);
     free(corners);
     free(offsets);
-    return ok;
+    return status;
 }
 
 /* ---- entry point ------------------------------------------------------- */
@@ -222,6 +256,11 @@ static bool check_arguments(const vcurv_mesh *m, const vcurv_desc *d,
                        "vcurv: weld_tolerance must be finite and >= 0");
         return false;
     }
+    if (d && !(d->max_smooth_visits >= 0.0 && isfinite(d->max_smooth_visits))) {
+        util_set_error(err, errlen,
+                       "vcurv: max_smooth_visits must be finite and >= 0");
+        return false;
+    }
     for (uint32_t i = 0; i < m->index_count; i++)
         if (m->indices[i] >= m->vertex_count) {
             util_set_error(err, errlen,
@@ -234,20 +273,23 @@ static bool check_arguments(const vcurv_mesh *m, const vcurv_desc *d,
 }
 
 /* The estimate on the welded mesh, scattered back to every vertex. */
-static bool estimate_welded(const vcurv_mesh *m, const vcurv_desc *d,
-                            float tolerance, float *k1k2_out, vcurv_stats *st)
+static est_status estimate_welded(const vcurv_mesh *m, const vcurv_desc *d,
+                                  float *k1k2_out, vcurv_stats *st,
+                                  bool work_only)
 {
     vcurv_welded w;
-    if (!vcurv_weld(m, tolerance, &w))
-        return false;
+    if (!vcurv_weld(m, d->weld_tolerance, &w))
+        return EST_OUT_OF_MEMORY;
     if (!w.map) /* nothing to merge */
-        return estimate(m, d, k1k2_out, NULL, st);
+        return estimate(m, d, k1k2_out, NULL, st, work_only);
     vcurv_mesh wm = {w.positions, w.normals, w.indices, w.vertex_count,
                      m->index_count};
     float *k = malloc(sizeof(float) * 2 * ((size_t)w.vertex_count + 1));
     uint8_t *isolated = malloc((size_t)w.vertex_count + 1);
-    bool ok = k && isolated && estimate(&wm, d, k, isolated, st);
-    if (ok) {
+    est_status status = k && isolated
+                            ? estimate(&wm, d, k, isolated, st, work_only)
+                            : EST_OUT_OF_MEMORY;
+    if (status == EST_OK && !work_only) {
         st->welded_vertices = m->vertex_count - w.vertex_count;
         st->isolated_vertices = 0; /* counted over the caller's vertices */
         for (uint32_t v = 0; v < m->vertex_count; v++) {
@@ -260,26 +302,52 @@ static bool estimate_welded(const vcurv_mesh *m, const vcurv_desc *d,
     free(isolated);
     free(k);
     vcurv_welded_free(&w);
-    return ok;
+    return status;
+}
+
+/* vcurv_compute, or with work_only the smoothing's work alone. */
+static bool run(const vcurv_mesh *m, const vcurv_desc *desc, float *k1k2_out,
+                vcurv_stats *stats, bool work_only, char *err, size_t errlen)
+{
+    double t0 = util_now_s();
+    static const float dummy_out[2];
+    if (!check_arguments(m, desc, work_only ? dummy_out : k1k2_out, err,
+                         errlen))
+        return false;
+    vcurv_desc d = desc ? *desc : (vcurv_desc){0};
+    vcurv_stats st = {0};
+    est_status status = d.no_weld
+                            ? estimate(m, &d, k1k2_out, NULL, &st, work_only)
+                            : estimate_welded(m, &d, k1k2_out, &st, work_only);
+    st.seconds = util_now_s() - t0;
+    if (stats && status != EST_OUT_OF_MEMORY)
+        *stats = st;
+    if (status == EST_OUT_OF_MEMORY) {
+        util_set_error(err, errlen, "vcurv: out of memory");
+        return false;
+    }
+    if (status == EST_OVER_BOUND && !work_only) {
+        /* Why: the pass would run for minutes to hours (vcurv.h, COST). */
+        util_set_error(err, errlen,
+                       "vcurv: smooth_radius %g: the smoothing would visit "
+                       "about %.3g vertices (%.0f per vertex of %u), over its "
+                       "bound of %.3g",
+                       (double)d.smooth_radius, st.smooth_visits,
+                       st.smooth_visits / (double)st.estimated_vertices,
+                       st.estimated_vertices, st.smooth_visits_bound);
+        return false;
+    }
+    return true;
 }
 
 bool vcurv_compute(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
                    vcurv_stats *stats, char *err, size_t errlen)
 {
-    double t0 = util_now_s();
-    if (!check_arguments(m, d, k1k2_out, err, errlen))
-        return false;
-    vcurv_stats st = {0};
-    bool ok = d && d->no_weld
-                  ? estimate(m, d, k1k2_out, NULL, &st)
-                  : estimate_welded(m, d, d ? d->weld_tolerance : 0.0f,
-                                    k1k2_out, &st);
-    if (!ok) {
-        util_set_error(err, errlen, "vcurv: out of memory");
-        return false;
-    }
-    st.seconds = util_now_s() - t0;
-    if (stats)
-        *stats = st;
-    return true;
+    return run(m, d, k1k2_out, stats, false, err, errlen);
+}
+
+bool vcurv_smooth_work(const vcurv_mesh *m, const vcurv_desc *d,
+                       vcurv_stats *stats, char *err, size_t errlen)
+{
+    return run(m, d, NULL, stats, true, err, errlen);
 }

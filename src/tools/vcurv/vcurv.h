@@ -31,6 +31,12 @@
  *   (serial, a hash grid) another ~60 bytes per vertex and a copy of the
  *   indices when something merges, and ~0.3 us per vertex. Time on the
  *   full Stanford dragon (871k triangles), 2 cores: ~0.11 s unsmoothed.
+ *   Smoothing costs one walk per vertex over the vertices of its disc, so
+ *   its work grows with the square of the radius in mesh edges (every
+ *   vertex times every other once the disc covers the mesh): before the
+ *   pass runs, the walks of 256 targets estimate the total, and a radius
+ *   whose estimate exceeds VCURV_MAX_SMOOTH_VISITS is refused with the
+ *   estimate in the message (vcurv_smooth_work gives the estimate alone).
  *   Deterministic: the result does not depend on the thread count.
  *
  * HOW TO USE
@@ -62,6 +68,16 @@ typedef struct vcurv_mesh {
     uint32_t index_count; /* multiple of 3 */
 } vcurv_mesh;
 
+/* The most vertex visits the smoothing pass may take (a visit: one source
+ * tensor rotated into a target's frame, weighted and added, its neighbours
+ * scanned; ~5e7 per second on 2 cores, measured on the dragons: the full
+ * one smoothed over R / 4 makes ~3.3e8 in 6.3 s, docs/DESIGN.md section 3).
+ * So about 20 s: 3x what the largest default smoothing the bench runs needs
+ * (that full dragon), 50x the 203k-triangle dragon's (~2e7), and far below
+ * the 4.7e9 visits (15 min on a busy machine) of smooth=4 on that dragon or
+ * the hours of a radius that covers a large mesh. */
+#define VCURV_MAX_SMOOTH_VISITS 1e9
+
 /* All zero (or desc NULL) = the defaults: no smoothing, all cores, welded
  * with the default tolerance. Initialise it with designated initialisers
  * ({.smooth_radius = r}); fields may be added. */
@@ -83,6 +99,9 @@ typedef struct vcurv_desc {
     /* Weld distance in world units; 0 = 1e-5 of the bounding-box diagonal
      * of the referenced vertices. Ignored when no_weld. */
     float weld_tolerance;
+    /* The smoothing pass's bound in vertex visits; 0 =
+     * VCURV_MAX_SMOOTH_VISITS. A larger estimate is refused. */
+    double max_smooth_visits;
 } vcurv_desc;
 
 typedef struct vcurv_stats {
@@ -93,16 +112,32 @@ typedef struct vcurv_stats {
     uint32_t boundary_vertices; /* on an edge that only one valid face uses
                                    (counted on the welded mesh) */
     uint32_t welded_vertices;   /* merged into another vertex (0: none) */
+    /* Smoothing: the pass's vertex visits as estimated before it ran (0
+     * without smoothing); over the bound, a lower bound above it. */
+    double smooth_visits;
+    double smooth_visits_bound;  /* the bound it was checked against */
+    uint32_t estimated_vertices; /* the vertices it ran on (welded) */
+    bool over_bound;             /* refused: the estimate exceeded the bound */
 } vcurv_stats;
 
 /* Writes 2 floats per vertex (k1 >= k2) to k1k2_out. desc and stats may be
  * NULL. Returns false (and a message in err, if err is not NULL) on invalid
  * arguments (NULL arrays, index_count not a multiple of 3, an index out of
- * range, negative or non-finite smooth_radius or weld_tolerance), with
- * k1k2_out untouched, or when out of memory, with k1k2_out possibly partly
- * written. */
+ * range, negative or non-finite smooth_radius, weld_tolerance or
+ * max_smooth_visits), with k1k2_out untouched; when the smoothing's
+ * estimated work exceeds its bound, with k1k2_out untouched and
+ * stats->over_bound set (stats is written then too); or when out of memory,
+ * with k1k2_out possibly partly written. */
 bool vcurv_compute(const vcurv_mesh *m, const vcurv_desc *d, float *k1k2_out,
                    vcurv_stats *stats, char *err, size_t errlen);
+
+/* The smoothing pass's work alone, as vcurv_compute would estimate it with
+ * the same mesh and desc (weld, adjacency, the sampled walks; a small part
+ * of the unsmoothed cost): stats->smooth_visits, smooth_visits_bound,
+ * estimated_vertices and over_bound. It fails only where vcurv_compute would
+ * for bad arguments or memory. */
+bool vcurv_smooth_work(const vcurv_mesh *m, const vcurv_desc *d,
+                       vcurv_stats *stats, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }

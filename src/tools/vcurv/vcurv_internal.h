@@ -29,6 +29,10 @@
 /* Below this many faces per extra thread, starting it costs more than it
  * saves. */
 #define VCURV_MIN_FACES_PER_THREAD 20000u
+/* Targets whose smoothing walks are sampled to estimate the pass's work:
+ * a relative standard error of a few percent on scanned meshes, for a cost
+ * of at most this many walks (a few ms on the dragon at smooth=4). */
+#define VCURV_SMOOTH_SAMPLES 256u
 /* A cap on desc.threads: more would only cost memory (a worker record each). */
 #define VCURV_MAX_THREADS 256
 /* A vertex's neighbour list is sorted by insertion up to this length,
@@ -209,6 +213,12 @@ void vcurv_write_eigenvalues(const float s[3], float *k1k2);
 bool vcurv_reserve_scratch(worker *w, size_t n);
 /* vcurv_smooth.c, pass 4 with smoothing. */
 void vcurv_smooth_range(const job *j, worker *w, uint32_t begin, uint32_t end);
+/* The vertices pass 4's walks take off their queues in all, estimated from
+ * the walks of VCURV_SMOOTH_SAMPLES targets spread over the vertices (all of
+ * them on a smaller mesh: then it is exact), after pass 3 on one worker
+ * (its stamps are left zero). Stops sampling once the estimate is sure to
+ * exceed bound (then it is a lower bound above it). -1 when out of memory. */
+double vcurv_estimate_smooth_visits(const job *j, worker *w, double bound);
 /* vcurv_weld.c: the mesh welded by position (see vcurv_weld). */
 typedef struct vcurv_welded {
     float *positions;  /* 3 per welded vertex: the representative's */

@@ -1,0 +1,217 @@
+/* test_bench_failures.c - a method run that fails inside a bench scene
+ * (issue 15): the session's status is BENCH_STATUS_RUN_FAILED (exit 1 from
+ * `curvao bench`, src/cli/cmd_bench.c), the other methods' rows are still
+ * measured and written, and the failure is listed in results.json
+ * ("failures") and results.md ("Failed runs").
+ *
+ * The failure is real library behaviour reached through a link-time seam:
+ * this executable links with -Wl,--wrap=pipe_create_ao, and for one spec
+ * the wrapper hands the library a desc with an unknown method, which
+ * cao_create refuses with its own message (as it would refuse any desc it
+ * cannot run). Nothing in src/ knows about the seam.
+ *
+ * What it does not: bad input (exit 2 before any work:
+ * test_hostile_outputs.c), timing.
+ */
+/* cmocka needs these first, in this order */
+// clang-format off
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+// clang-format on
+
+#include <cjson/cJSON.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "bench_exec.h"
+#include "outdir.h"
+#include "pipeline.h"
+
+/* The spec whose context creation fails; NULL: none. */
+static const char *g_fail_spec;
+
+cao_result __real_pipe_create_ao(const pipe_method *m, const scene *s,
+                                 const pipe_view *v, const ctx *c,
+                                 cao_context **out);
+cao_result __wrap_pipe_create_ao(const pipe_method *m, const scene *s,
+                                 const pipe_view *v, const ctx *c,
+                                 cao_context **out);
+
+cao_result __wrap_pipe_create_ao(const pipe_method *m, const scene *s,
+                                 const pipe_view *v, const ctx *c,
+                                 cao_context **out)
+{
+    if (!g_fail_spec || strcmp(m->spec, g_fail_spec) != 0)
+        return __real_pipe_create_ao(m, s, v, c, out);
+    pipe_method bad = *m;
+    bad.desc.method = (cao_method)999;
+    return __real_pipe_create_ao(&bad, s, v, c, out);
+}
+
+static char *read_all(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *text = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (text && fread(text, 1, (size_t)n, f) != (size_t)n) {
+        free(text);
+        text = NULL;
+    }
+    if (text)
+        text[n] = '\0';
+    fclose(f);
+    return text;
+}
+
+#define GOOD_SPEC "gtao:slices=1,steps=2"
+#define BAD_SPEC "crytek:samples=8"
+
+/* One quick session on the spheres at 96x54 with both specs into out. */
+static bench_status run_session(const char *out)
+{
+    bench_opts o;
+    bench_opts_init(&o);
+    o.scenes[o.scene_count++] = CURVAO_SOURCE_DIR "/bench/scenes/spheres.json";
+    o.methods[o.method_count++] = GOOD_SPEC;
+    o.methods[o.method_count++] = BAD_SPEC;
+    o.width = 96;
+    o.height = 54;
+    o.quick = true;
+    o.sweeps = false;
+    o.precompute = false;
+    o.stiff_dir = NULL;
+    o.frames = 2;
+    o.seconds = 0.02;
+    o.out_dir = out;
+    o.run_id = "failures-test";
+    bench_opts_defaults(&o);
+    char err[1024] = "";
+    bench_status st = bench_execute(&o, err, sizeof err);
+    if (err[0])
+        printf("  bench_execute: %s\n", err);
+    return st;
+}
+
+/* The rows' settings in results.json, and its failures array. */
+static void read_results(const char *out, cJSON **root, cJSON **failures,
+                         bool *good_row, bool *bad_row)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/results.json", out);
+    char *text = read_all(path);
+    assert_non_null(text);
+    *root = cJSON_Parse(text);
+    free(text);
+    assert_non_null(*root);
+    *failures = cJSON_GetObjectItemCaseSensitive(*root, "failures");
+    assert_true(cJSON_IsArray(*failures));
+    const cJSON *rows = cJSON_GetObjectItemCaseSensitive(*root, "rows");
+    assert_true(cJSON_IsArray(rows));
+    *good_row = *bad_row = false;
+    const cJSON *row;
+    cJSON_ArrayForEach(row, rows)
+    {
+        const char *s = cJSON_GetStringValue(
+            cJSON_GetObjectItemCaseSensitive(row, "setting"));
+        *good_row |= s && strcmp(s, GOOD_SPEC) == 0;
+        *bad_row |= s && strcmp(s, BAD_SPEC) == 0;
+    }
+}
+
+static void test_method_failure_is_exit_1_and_recorded(void **state)
+{
+    (void)state;
+    char root_dir[] = "/tmp/curvao-bench-fail-XXXXXX", out[512], path[1024];
+    assert_non_null(mkdtemp(root_dir));
+    snprintf(out, sizeof out, "%s/out", root_dir);
+
+    g_fail_spec = BAD_SPEC;
+    assert_int_equal(run_session(out), BENCH_STATUS_RUN_FAILED);
+    g_fail_spec = NULL;
+
+    cJSON *root, *failures;
+    bool good_row, bad_row;
+    read_results(out, &root, &failures, &good_row, &bad_row);
+    assert_true(good_row); /* the other method still measured */
+    assert_false(bad_row);
+    assert_int_equal(cJSON_GetArraySize(failures), 1);
+    const cJSON *f = cJSON_GetArrayItem(failures, 0);
+    const char *scene =
+        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "scene"));
+    const char *setting =
+        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "setting"));
+    const char *stage =
+        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "stage"));
+    const char *error =
+        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "error"));
+    assert_non_null(scene);
+    assert_non_null(setting);
+    assert_non_null(stage);
+    assert_non_null(error);
+    printf("  recorded: %s / %s / %s: %s\n", scene, stage, setting, error);
+    assert_string_equal(scene, "spheres");
+    assert_string_equal(setting, BAD_SPEC);
+    assert_string_equal(stage, "main");
+    assert_non_null(strstr(error, "desc.method")); /* the library's words */
+    cJSON_Delete(root);
+
+    /* The CSV holds the good row only; the Markdown lists the failure. */
+    snprintf(path, sizeof path, "%s/results.csv", out);
+    char *csv = read_all(path);
+    assert_non_null(csv);
+    assert_non_null(strstr(csv, "\"" GOOD_SPEC "\""));
+    assert_null(strstr(csv, BAD_SPEC));
+    free(csv);
+    snprintf(path, sizeof path, "%s/results.md", out);
+    char *md = read_all(path);
+    assert_non_null(md);
+    const char *section = strstr(md, "## Failed runs");
+    assert_non_null(section);
+    assert_non_null(strstr(section, "`" BAD_SPEC "`"));
+    assert_non_null(strstr(section, "desc.method"));
+    free(md);
+    assert_true(outdir_remove_tree(root_dir));
+}
+
+/* The control: the same session with nothing failing is OK, with an empty
+ * failures array, no such section, and both rows. */
+static void test_no_failure_is_ok(void **state)
+{
+    (void)state;
+    char root_dir[] = "/tmp/curvao-bench-fail-XXXXXX", out[512], path[1024];
+    assert_non_null(mkdtemp(root_dir));
+    snprintf(out, sizeof out, "%s/out", root_dir);
+    g_fail_spec = NULL;
+    assert_int_equal(run_session(out), BENCH_STATUS_OK);
+    cJSON *root, *failures;
+    bool good_row, bad_row;
+    read_results(out, &root, &failures, &good_row, &bad_row);
+    assert_true(good_row);
+    assert_true(bad_row);
+    assert_int_equal(cJSON_GetArraySize(failures), 0);
+    cJSON_Delete(root);
+    snprintf(path, sizeof path, "%s/results.md", out);
+    char *md = read_all(path);
+    assert_non_null(md);
+    assert_null(strstr(md, "## Failed runs"));
+    free(md);
+    assert_true(outdir_remove_tree(root_dir));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_method_failure_is_exit_1_and_recorded),
+        cmocka_unit_test(test_no_failure_is_ok),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
