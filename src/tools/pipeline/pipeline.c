@@ -268,7 +268,7 @@ bool pipe_check_method(const pipe_method *m, const scene *s, char *err,
         0.9 * m->smooth * sqrt(st.smooth_visits_bound / st.smooth_visits);
     snprintf(err, errlen,
              "--method %s: smooth: expected a smoothing whose work fits the "
-             "bound of %.3g vertex visits (minutes of precompute at most); "
+             "bound of %.3g vertex visits (about 20 s of precompute); "
              "smooth=%g (%g world units) on %s's mesh would visit about %.3g "
              "(%.0f for each of its %u vertices); smooth=%.2g or less fits",
              m->spec, st.smooth_visits_bound, (double)m->smooth,
