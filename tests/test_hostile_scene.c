@@ -238,10 +238,10 @@ static void test_numbers_checked_as_floats(void **state)
     expect_refused("{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0], "
                    "\"near\": 1e-46}, " AO ", \"objects\": [" PLANE "]}",
                    "camera.near", "32-bit float");
-    /* a subnormal field of view is named with its range, not as ">= -1e30" */
+    /* a subnormal field of view is named as such, not as ">= -1e30" */
     expect_refused("{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0], "
                    "\"fov_y_deg\": 1e-40}, " AO ", \"objects\": [" PLANE "]}",
-                   "camera.fov_y_deg", "(0, 180");
+                   "camera.fov_y_deg", "not representable as a 32-bit float");
     /* a normal float, but below the library's range for R (curvao.h), which
        cao_create would refuse after the output was begun (exit 1) */
     expect_refused("{" CAMERA ", \"ao\": {\"radius\": 1e-31}, \"objects\": "

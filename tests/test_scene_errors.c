@@ -45,7 +45,7 @@ static const bad_case k_cases[] = {
      ", \"objects\": [{\"type\": \"sphere\", \"radius\": -1}]}",
      "objects[0].radius", "expected a finite number > 0, got -1"},
     {"{" CAMERA ", \"ao\": {\"radius\": -0.5}, \"objects\": [" PLANE "]}",
-     "ao.radius", "expected a finite number > 0, got -0.5"},
+     "ao.radius", "expected a finite number >= 1e-30, got -0.5"},
     {"{" CAMERA
      ", \"ao\": {\"radius\": 0.5, \"method\": 3}, \"objects\": [" PLANE "]}",
      "ao.method", "expected a string"},

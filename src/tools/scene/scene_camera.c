@@ -21,9 +21,9 @@ bool scene_parse_camera(const sj_ctx *c, const cJSON *root, scene_camera *cam)
                 SCENE_MAX_COORD, cam->target) ||
         !sj_vec(c, o, "up", "camera", false, 3, up, -SCENE_MAX_COORD,
                 SCENE_MAX_COORD, cam->up) ||
-        /* (0, 180]: the message names the range; 180 itself is refused
-           below (the open interval) */
-        !sj_number(c, o, "fov_y_deg", "camera", false, 45, 0, 180, true,
+        /* its open interval (0, 180) is checked below; the lower bound here
+           only makes a subnormal's message say what it is */
+        !sj_number(c, o, "fov_y_deg", "camera", false, 45, 0, 1e30, false,
                    &cam->fov_y_deg) ||
         !sj_number(c, o, "near", "camera", false, 0.05, 0, SCENE_MAX_COORD,
                    true, &cam->near_z) ||
