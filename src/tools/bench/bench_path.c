@@ -231,7 +231,11 @@ static bool run_scene_paths(bench_env *e, const char *path)
     path_views timing = {0}, motion = {0};
     for (int i = 0; ok && i < o->path_method_count; i++) {
         pipe_method m;
-        if (!bench_parse(o->path_methods[i], &m) || m.kind != PIPE_KIND_AO) {
+        char err[512];
+        if (!pipe_parse_method(o->path_methods[i], &m, err, sizeof err) ||
+            m.kind != PIPE_KIND_AO) {
+            bench_log("bench: path %s: %s", o->path_methods[i],
+                      m.kind != PIPE_KIND_AO ? "not an AO method" : err);
             ok = false;
             break;
         }
@@ -270,8 +274,7 @@ static bool run_scene_paths(bench_env *e, const char *path)
 void bench_run_paths(bench_env *e)
 {
     for (int i = 0; i < e->o->scene_count; i++)
-        if (!run_scene_paths(e, e->o->scenes[i])) {
-            bench_log("bench: path suite failed on %s", e->o->scenes[i]);
-            e->failures++;
-        }
+        if (!run_scene_paths(e, e->o->scenes[i]))
+            bench_fail(e, e->o->scenes[i], "path", "",
+                       "the path suite failed (the lines above say why)");
 }
