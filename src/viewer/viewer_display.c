@@ -7,6 +7,7 @@
  * at the first use of those displays, never otherwise. */
 #include "viewer_internal.h"
 
+#include "composite.h"
 #include "glh.h"
 #include "gpu_shaders.h"
 
@@ -144,16 +145,8 @@ void viewer_display_curvature(viewer *vw)
     if (!ensure_curvature(vw, estimator))
         return;
     GLuint p = vw->curv_prog;
-    const float *proj = vw->v.proj;
-    const float pp[4] = {proj[0], proj[5], proj[8], proj[9]};
-    glProgramUniform4fv(p, glGetUniformLocation(p, "u_proj"), 1, pp);
-    GLint loc = glGetUniformLocation(p, "u_tap_step");
-    if (loc >= 0)
-        glProgramUniform1i(p, loc, tap_step);
-    loc = glGetUniformLocation(p, "u_radius");
-    if (loc >= 0)
-        glProgramUniform1f(p, loc, vw->ui.radius);
-    loc = glGetUniformLocation(p, "u_size");
+    comp_curvature_uniforms(p, vw->v.proj, tap_step, vw->ui.radius);
+    GLint loc = glGetUniformLocation(p, "u_size");
     if (loc >= 0)
         glProgramUniform2i(p, loc, vw->o.width, vw->o.height);
     glBindFramebuffer(GL_FRAMEBUFFER, vw->curv_fbo);

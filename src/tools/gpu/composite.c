@@ -78,16 +78,9 @@ bool comp_shade(const gbuf *g, GLuint ao_tex, float *rgb, char *err,
     return ok;
 }
 
-bool comp_curvature(const gbuf *g, const float proj[16], int estimator,
-                    int tap_step, float radius, float *k, char *err,
-                    size_t errlen)
+void comp_curvature_uniforms(GLuint p, const float proj[16], int tap_step,
+                             float radius)
 {
-    char defines[64];
-    snprintf(defines, sizeof defines, "#define CAO_ESTIMATOR %d\n", estimator);
-    GLuint p = glh_program(gpu_shader_find, "fullscreen.vert",
-                           "curv_debug.frag", defines, err, errlen);
-    if (!p)
-        return false;
     /* common.glsl's u_proj and u_proj2 (docs/DESIGN.md 11), as the
        library sets them */
     const float pp[4] = {proj[0], proj[5], proj[8], proj[9]};
@@ -100,6 +93,19 @@ bool comp_curvature(const gbuf *g, const float proj[16], int estimator,
     loc = glGetUniformLocation(p, "u_radius");
     if (loc >= 0)
         glProgramUniform1f(p, loc, radius);
+}
+
+bool comp_curvature(const gbuf *g, const float proj[16], int estimator,
+                    int tap_step, float radius, float *k, char *err,
+                    size_t errlen)
+{
+    char defines[64];
+    snprintf(defines, sizeof defines, "#define CAO_ESTIMATOR %d\n", estimator);
+    GLuint p = glh_program(gpu_shader_find, "fullscreen.vert",
+                           "curv_debug.frag", defines, err, errlen);
+    if (!p)
+        return false;
+    comp_curvature_uniforms(p, proj, tap_step, radius);
     const GLuint units[4] = {g->depth_tex, g->normal_tex, 0, 0};
     bool ok = run_pass(g, p, GL_RG32F, GL_RG, 2, units, k, err, errlen);
     glDeleteProgram(p);
