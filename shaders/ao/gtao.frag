@@ -139,7 +139,7 @@ void main()
     }
     vec3 P = cao_view_pos_at(p, d);
     vec3 N = cao_normal(p);
-    vec3 V = cao_to_eye_at(p);      // -P/|P|; +Z when orthographic
+    vec3 V = cao_to_eye_at(p);        // -P/|P|; +Z when orthographic
     vec3 rnd = cao_rotation_noise(p); // this frame's (direction, jitter)
     const float turn = CAO_PI_F / float(CAO_SLICES);
     vec2 turn_cs = vec2(cos(turn), sin(turn));

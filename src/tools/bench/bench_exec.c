@@ -116,8 +116,7 @@ static void name_run(bench_env *e)
  * a per-vertex smoothing over its work bound is bad input too); has_path
  * (if given) is set when it has a camera_path. */
 static bool validate_scene(const bench_opts *o, const char *path,
-                           bool *has_path, char *err,
-                           size_t errlen)
+                           bool *has_path, char *err, size_t errlen)
 {
     scene s;
     scene_error se;

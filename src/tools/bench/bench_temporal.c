@@ -1,6 +1,7 @@
 /* bench_temporal.c - see bench_temporal.h. The definitions are README's
- * ("Camera paths and temporal stability") and docs/DESIGN.md section 12; an independent
- * script can recompute every number from the EXRs the path suite writes. */
+ * ("Camera paths and temporal stability") and docs/DESIGN.md section 12; an
+ * independent script can recompute every number from the EXRs the path suite
+ * writes. */
 #include "bench_temporal.h"
 #include "bench.h"
 

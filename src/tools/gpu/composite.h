@@ -30,8 +30,8 @@ void comp_shader_draw(const comp_shader *c, const gbuf *g, GLuint ao_tex);
 void comp_shader_destroy(comp_shader *c); /* zeroed or created */
 /* The uniforms of curv_debug.frag (comp_curvature's, and the viewer's kept
  * pass): the projection as common.glsl reads it, tap step and R. */
-void comp_curvature_uniforms(GLuint program, const float proj[16],
-                             int tap_step, float radius);
+void comp_curvature_uniforms(GLuint program, const float proj[16], int tap_step,
+                             float radius);
 /* Reads level 0 of tex (GL order) into out, flipped to top row first. */
 void comp_read(GLuint tex, GLenum format, int width, int height, int channels,
                float *out);
