@@ -141,9 +141,12 @@ typedef struct wedge_result {
  * at distance s = -x from the edge, against 1 - wedge(s/R, beta); pixels
  * within R of the floor's outer rims, or whose tap circle leaves the image,
  * are left out. */
-static wedge_result measure_wedge_in(scene *sc, double angle, const char *spec)
+static wedge_result measure_wedge(int angle, const char *spec)
 {
-    scene s = *sc;
+    char name[32];
+    snprintf(name, sizeof name, "wedge_%d", angle);
+    scene s;
+    load_bench_scene(name, &s);
     pipe_view v;
     th_view(&s, WW, WH, &v);
     float *depth = th_read_depth(&v), *normal = th_read_normals(&v);
@@ -192,16 +195,6 @@ static wedge_result measure_wedge_in(scene *sc, double angle, const char *spec)
     free(normal);
     free(depth);
     pipe_view_destroy(&v);
-    return r;
-}
-
-static wedge_result measure_wedge(int angle, const char *spec)
-{
-    char name[32];
-    snprintf(name, sizeof name, "wedge_%d", angle);
-    scene s;
-    load_bench_scene(name, &s);
-    wedge_result r = measure_wedge_in(&s, angle, spec);
     scene_free(&s);
     return r;
 }
@@ -248,50 +241,6 @@ static void test_wedge_45_reported(void **state)
                    : " [reported only: FAILS the bar]");
     print_band(45, &r.far_, WEDGE_C_HI, WEDGE_C_FAR, " [reported only]");
     assert_true(r.near_.n >= 200);
-}
-
-/* Across the crease angle (20 degrees between the faces' normals, beta =
- * 160) the crease term hands over to the curvature term. Its decisions are
- * ramps (docs/DESIGN.md 10, soft decisions), so the error against the closed
- * form, which is continuous in beta, may not jump from one degree to the
- * next: a hard threshold jumps by the wedge's whole occlusion there (the
- * closed form's mean over the band at gamma = 20 degrees is ~0.015, at c =
- * 0.25 0.0148). The bar, 0.005 per degree, is a third of that. */
-#define WEDGE_STEP_TOL 0.005
-
-static void test_wedge_continuous_in_angle(void **state)
-{
-    (void)state;
-    double prev = 0.0, worst = 0.0;
-    int worst_at = 0;
-    for (int angle = 150; angle <= 170; angle++) {
-        char json[512];
-        snprintf(json, sizeof json,
-                 "{\"camera\": {\"eye\": [-2.621, 2.121, 0.4], "
-                 "\"target\": [-0.5, 0.0, 0.0], \"up\": [0, 1, 0], "
-                 "\"fov_y_deg\": 45, \"near\": 0.05, \"far\": 100}, "
-                 "\"ao\": {\"radius\": 0.5}, \"objects\": [{\"type\": "
-                 "\"wedge\", \"size\": [12, 6], \"angle_deg\": %d}]}",
-                 angle);
-        scene s;
-        scene_error e;
-        if (!scene_load_string("wedge", json, &s, &e))
-            fail_msg("%s", e.msg);
-        wedge_result r = measure_wedge_in(&s, angle, "curv");
-        scene_free(&s);
-        assert_true(r.near_.n >= 200);
-        double signed_err = r.near_.sum / (double)r.near_.n;
-        printf("curv wedge %3d deg: mean signed error %+.4f\n", angle,
-               signed_err);
-        if (angle > 150 && fabs(signed_err - prev) > worst) {
-            worst = fabs(signed_err - prev);
-            worst_at = angle;
-        }
-        prev = signed_err;
-    }
-    printf("largest change of the error per degree: %.4f at %d deg\n", worst,
-           worst_at);
-    assert_true(worst <= WEDGE_STEP_TOL);
 }
 
 /* ---- 2. deterministic, noise-free ------------------------------------ */
@@ -531,7 +480,6 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_wedge_against_closed_form),
         cmocka_unit_test(test_wedge_45_reported),
-        cmocka_unit_test(test_wedge_continuous_in_angle),
         cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_inside_sphere),
         cmocka_unit_test(test_open_plane),

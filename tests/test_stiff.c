@@ -130,16 +130,6 @@ static void test_scale_invariance(void **state)
                the paper's model changes with the unit of length. That is a
                finding the stability table reports, so here it must show. */
             assert_true(cs.mean > 1e-3 || cl.mean > 1e-3);
-        } else if (strstr(k_methods[m], "normals=depth")) {
-            /* Normals reconstructed from depth differences carry the depth's
-               float rounding, which differs between the scaled copies; curv's
-               decisions are ramps (docs/DESIGN.md 10), so that rounding moves
-               a few hundred pixels by a small amount instead of flipping a
-               handful: bounded here by count and size (measured 96 px, max
-               0.005). */
-            assert_true(cs.mean < 1e-4 && cl.mean < 1e-4);
-            assert_true(cs.moved <= W * H / 1000 && cl.moved <= W * H / 1000);
-            assert_true(cs.max < 0.02 && cl.max < 0.02);
         } else {
             assert_true(cs.mean < 1e-4 && cl.mean < 1e-4);
             assert_true(cs.moved <= W * H / 10000 && cl.moved <= W * H / 10000);

@@ -26,30 +26,7 @@
 //     CAO_CREASE_SAME_PLANE_COS and offsets within CAO_CREASE_SAME_PLANE_R x R)
 //     are one crease (the largest occlusion); different planes combine as
 //     independent occluders, 1 - prod(1 - o_i), which is exact for
-//     orthogonal walls meeting at a corner (0.75 at c = 0);
-//   - every one of these decisions is a ramp, not a threshold (docs/DESIGN.md
-//     section 10, "Soft decisions"): the crease angle, the bend angle, the
-//     edge-between test, the same-plane merge and the contact's reach each
-//     blend their two outcomes by a smoothstep over CAO_SOFT_* (cao_
-//     constants.h), so that a pixel's AO changes continuously as the camera
-//     moves and aliased normals do not toggle a term per pixel. The wedge
-//     and horizon closed forms are unchanged; within a ramp the AO is a
-//     convex mix of the two readings.
-
-// 0 below a, 1 above b, smooth between: the ramp of a decision "x > t",
-// a < t < b (a < b always: smoothstep is undefined for a >= b).
-float cao_ramp(float a, float b, float x)
-{
-    return smoothstep(a, b, x);
-}
-
-// Weight of "the normals differ by more than the crease angle": 1 for
-// cos(gamma) below CAO_SOFT_CREASE_COS_LO (25 degrees), 0 above
-// CAO_SOFT_CREASE_COS_HI (15 degrees).
-float cao_crease_weight(float cg)
-{
-    return 1.0 - cao_ramp(CAO_SOFT_CREASE_COS_LO, CAO_SOFT_CREASE_COS_HI, cg);
-}
+//     orthogonal walls meeting at a corner (0.75 at c = 0).
 
 // S(u) of the wedge form: the area-like term of a disk segment, pi at -1.
 float cao_segment(float u)
@@ -74,38 +51,36 @@ float cao_occlusion_wedge_cs(float c, float cg, float sg)
     return clamp(o, 0.0, 1.0);
 }
 
-// What a far tap reveals, as three shares of one (docs/DESIGN.md 10, soft
-// decisions): w.x that it lies on the pixel's own plane or out of reach
-// (nothing beyond the near contact), w.y that it is the far face of a
-// crease, with the wedge's occlusion o; the rest, 1 - w.x - w.y, that it
-// lies on another object (a contact). Today's rules are the limits of the
-// ramps: normals within the crease angle are the own plane; a crease has
-// its edge between the pixel and the tap (a floor point, the wall's foot,
-// the tap on the wall). Elsewhere the tap's plane is no face of a crease -
-// a sphere's tangent plane meets the floor beyond the tap - and
-// extrapolating it would darken what it does not reach.
+// The half-plane a tap reveals: its occlusion, or -1 when the tap does not
+// lie on a face that meets the pixel's plane at an edge between them (then
+// it may still be another object: cao_contact_from_tap), 0 when it is on
+// the pixel's own plane, turning away (a convex edge) or out of reach.
 // pc, nc: the pixel's view position and normal; pq, nq: the tap's.
-vec2 cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq, out float o)
+float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
 {
-    o = 0.0;
 #if CAO_CREASE != 1
-    return vec2(0.0); // crease=off: every tap is at most a contact
+    return -1.0; // crease=off: every tap is at most a contact
 #endif
     vec3 v = pq - pc;
     float reach = CAO_CREASE_REACH_R * u_radius;
     if (!(dot(v, v) <= reach * reach))
-        return vec2(1.0, 0.0);
+        return 0.0;
     float cg = clamp(dot(nc, nq), -1.0, 1.0); // cos(gamma), gamma = pi - beta
-    float w_other = cao_crease_weight(cg);    // not the pixel's own plane
+    if (cg > CAO_CREASE_COS)
+        return 0.0;
     vec3 w = nq - cg * nc; // the tap normal's part in the pixel's plane
     float sg = length(w);  // sin(gamma)
     if (!(sg > 1e-6))
-        return vec2(1.0 - w_other, 0.0); // parallel planes: no edge to meet
+        return -1.0; // parallel planes: no edge to meet
     // u = -w / sg points from the pixel toward the edge, along the pixel's
     // plane; the edge lies where the tap's plane meets the pixel's:
     // s = dot(nq, v) / dot(nq, u), dot(nq, u) = -sg.
     float along = -dot(w, v) / sg; // the tap's distance along u
     float s = dot(nq, v) / -sg;
+    // A crease has its edge between the pixel and the tap (a floor point,
+    // the wall's foot, the tap on the wall). Elsewhere the tap's plane is
+    // no face of a crease - a sphere's tangent plane meets the floor beyond
+    // the tap - and extrapolating it would darken what it does not reach.
     float slack = CAO_CREASE_SLACK_R * u_radius;
     // Departure: an overhang (beta < pi/2) leans back over the pixel's
     // plane and its taps project behind the edge (along < s), so it fails
@@ -114,13 +89,10 @@ vec2 cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq, out float o)
     // but broke scale invariance on the stiff set (821 floor pixels by the
     // spheres' undersides moved by up to 0.55 under 1e-4 scaling), so it is
     // not done.
-    // Both tests ramp over one more slack: s <= along + slack (between),
-    // s >= -slack.
-    float w_geom = (1.0 - cao_ramp(along + slack, along + 2.0 * slack, s)) *
-                   cao_ramp(-2.0 * slack, -slack, s);
-    if (w_geom > 0.0)
-        o = cao_occlusion_wedge_cs(max(s, 0.0) / u_radius, cg, sg);
-    return vec2(1.0 - w_other, w_other * w_geom);
+    bool between = s <= along + slack;
+    if (!(s >= -slack && between))
+        return -1.0;
+    return cao_occlusion_wedge_cs(max(s, 0.0) / u_radius, cg, sg);
 }
 
 // Contact: a tap on another surface (no crease between it and the pixel)
@@ -139,11 +111,7 @@ float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
     if (!(dist > 0.0 && dist < u_radius))
         return 0.0;
     float sin_h = max(dot(nc, v), 0.0) / dist;
-    // Departure (soft decisions): the reach R is a ramp over its last
-    // CAO_SOFT_CONTACT_REACH share, so a point leaving reach fades out.
-    float fade = 1.0 - cao_ramp((1.0 - CAO_SOFT_CONTACT_REACH) * u_radius,
-                                u_radius, dist);
-    return 0.25 * sin_h * sin_h * fade;
+    return 0.25 * sin_h * sin_h;
 }
 
 // One tap: what the terms need of it, read once and shared (the curvature
@@ -163,31 +131,6 @@ cao_tap cao_read_tap(ivec2 q)
     return cao_tap(true, dq, cao_view_pos_at(q, dq), cao_normal(q));
 }
 
-// The normal over a pixel's footprint: the mean of its own and its four
-// neighbours' normals that lie on its surface (depth within
-// CAO_EDGE_REL_DEPTH, normal within the crease angle's ramp). Departure (soft
-// decisions): the wedge reads the far tap's and the pixel's tangent planes, and
-// on sub-pixel triangles one G-buffer normal aliases from frame to frame; the
-// plus-shaped box filter is the pixel's footprint at one sample per pixel.
-vec3 cao_normal_footprint(ivec2 q, float dq)
-{
-    vec3 sum = cao_normal(q);
-    const ivec2 off[4] =
-        ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
-    vec3 n0 = sum;
-    for (int i = 0; i < 4; ++i) {
-        float dn = cao_depth(q + off[i]);
-        if (!cao_is_background(dn) && abs(dn - dq) <= CAO_EDGE_REL_DEPTH * dq) {
-            // not across a crease: a neighbour on the other face would tilt
-            // the plane the wedge is measured from
-            vec3 ni = cao_normal(q + off[i]);
-            sum += (1.0 - cao_crease_weight(dot(ni, n0))) * ni;
-        }
-    }
-    float l2 = dot(sum, sum);
-    return l2 > 1e-12 ? sum * inversesqrt(l2) : cao_normal(q);
-}
-
 // The taps in direction dir: the far one (far_px) is a crease (the same
 // surface turning, cao_wedge_from_tap), a contact or nothing; the near one
 // (the curvature fit's tap) can only be a contact: an occluder nearer than
@@ -199,41 +142,30 @@ float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, cao_tap near,
 {
     plane = vec4(0.0, 0.0, 0.0, -1e30);
     float contact = 0.0;
-    float bending = 0.0;
+    bool bending = false;
     if (near.valid) {
         contact = cao_contact_from_tap(pc, nc, near.pos);
         // The surface already turns at the near tap, gently (normal within
         // the curvature term's range): a smooth bend, which the curvature
         // term sees; the far tap's turn is the same bend, not a crease.
-        // Soft: the bend angle's ramp times "not yet a crease".
         float cn = dot(nc, near.n);
-        bending =
-            (1.0 - cao_ramp(CAO_SOFT_BEND_COS_LO, CAO_SOFT_BEND_COS_HI, cn)) *
-            (1.0 - cao_crease_weight(cn));
+        bending = cn < CAO_CREASE_BEND_COS && cn >= CAO_CREASE_COS;
     }
     cao_tap far = cao_read_tap(p + dir * far_px);
     if (!far.valid)
         return contact;
-    far.n = cao_normal_footprint(p + dir * far_px, far.depth);
-    float far_contact = max(contact, cao_contact_from_tap(pc, nc, far.pos));
-    float wedge;
-    vec2 w = cao_wedge_from_tap(pc, nc, far.pos, far.n, wedge) *
-             (1.0 - bending); // a bend reads the far tap as a contact
-    if (w.y > 0.0)
+    float occ = bending ? -1.0 : cao_wedge_from_tap(pc, nc, far.pos, far.n);
+    if (occ >= 0.0) {
         plane = vec4(far.n, dot(far.n, far.pos));
-    return w.x * contact + w.y * max(wedge, contact) +
-           (1.0 - w.x - w.y) * far_contact;
+        return max(occ, contact);
+    }
+    return max(contact, cao_contact_from_tap(pc, nc, far.pos));
 }
 
-// How far two planes are one (1) or distinct (0): the normals' angle and
-// the offsets' difference, each a ramp about its threshold.
-float cao_same_plane(vec4 a, vec4 b)
+bool cao_same_plane(vec4 a, vec4 b)
 {
-    float r = CAO_CREASE_SAME_PLANE_R * u_radius;
-    return cao_ramp(CAO_SOFT_SAME_PLANE_COS_LO, CAO_SOFT_SAME_PLANE_COS_HI,
-                    dot(a.xyz, b.xyz)) *
-           (1.0 - cao_ramp((1.0 - CAO_SOFT_SAME_PLANE) * r,
-                           (1.0 + CAO_SOFT_SAME_PLANE) * r, abs(a.w - b.w)));
+    return dot(a.xyz, b.xyz) > CAO_CREASE_SAME_PLANE_COS &&
+           abs(a.w - b.w) < CAO_CREASE_SAME_PLANE_R * u_radius;
 }
 
 // Pixels along each screen axis from the pixel to where its tangent plane
@@ -261,8 +193,7 @@ ivec2 cao_crease_tap_distance(ivec2 p, vec3 pc, vec3 nc)
 // Crease and contact occlusion at pixel p from one tap along each of the
 // four screen axes, far_px pixels away (per axis).
 // A plane found twice is one crease (its larger occlusion); distinct planes
-// combine as independent occluders; in between (cao_same_plane's ramps)
-// the smaller one counts by the share the planes are distinct.
+// combine as independent occluders.
 float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, cao_tap near[4],
                            ivec2 far_px)
 {
@@ -275,13 +206,10 @@ float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, cao_tap near[4],
                                  i < 2 ? far_px.x : far_px.y, planes[i]);
     for (int i = 1; i < 4; ++i) {
         for (int j = 0; j < i; ++j) {
-            float same = occs[i] > 0.0 && occs[j] > 0.0
-                             ? cao_same_plane(planes[i], planes[j])
-                             : 0.0;
-            if (same > 0.0) {
-                float lo = min(occs[i], occs[j]);
+            if (occs[i] > 0.0 && occs[j] > 0.0 &&
+                cao_same_plane(planes[i], planes[j])) {
                 occs[j] = max(occs[i], occs[j]);
-                occs[i] = (1.0 - same) * lo;
+                occs[i] = 0.0;
             }
         }
     }

@@ -8,15 +8,11 @@
 //     table (CAO_SHAPE 2, below) or the ball model (CAO_SHAPE 1: the exact
 //     occlusion of each normal slice's osculating sphere for rays of length
 //     R, averaged over slices, docs/DESIGN.md 2). Departure: taps across a
-//     crease (normal turning by more than CAO_CREASE_COS, 20 degrees) are
-//     rejected like taps across a depth edge, so the crease is left to the
-//     next term and not counted twice; the rejection is a ramp over 15-25
-//     degrees (CAO_SOFT_CREASE_COS_*, the crease term's own), a mix of two
-//     fits (cao_curv_soft_occlusion, docs/DESIGN.md 10).
+//     crease (normal turning by more than CAO_CREASE_COS) are rejected like
+//     taps across a depth edge, so the crease is left to the next term and
+//     not counted twice.
 //   - crease and contact (CAO_CREASE, crease.glsl): the wedge closed form of
-//     docs/DESIGN.md 2 from taps that lie on another plane, its decisions
-//     ramps and its normals read over the pixel's footprint (stable under
-//     camera motion, docs/DESIGN.md 10).
+//     docs/DESIGN.md 2 from taps that lie on another plane.
 // The two combine as independent occluders: 1 - (1 - o_curv)(1 - o_crease).
 // Deterministic: no noise texture, no blur, the same AO every frame.
 // Knobs: CAO_CREASE and CAO_CONTACT (#defines, 1 on / 2 off: the crease
@@ -64,14 +60,14 @@ float cao_occlusion_quadric(float k1, float k2)
 
 // A near tap is on the pixel's own surface, usable by the curvature fit:
 // curvature.glsl's same-surface test on the shared tap, and (crease on) a
-// normal within the crease angle, cos_min: a tap across a crease is left to
-// the crease term, like a tap across a depth edge.
-bool cao_curv_tap_usable(float dc, vec3 nc, cao_tap t, float cos_min)
+// normal within the crease angle: a tap across a crease is left to the
+// crease term, like a tap across a depth edge.
+bool cao_curv_tap_usable(float dc, vec3 nc, cao_tap t)
 {
     if (!t.valid || abs(t.depth - dc) > CAO_EDGE_REL_DEPTH * dc)
         return false;
 #ifdef CAO_CREASE_REJECT
-    return dot(t.n, nc) >= cos_min;
+    return dot(t.n, nc) >= CAO_CREASE_COS;
 #else
     return true;
 #endif
@@ -80,57 +76,13 @@ bool cao_curv_tap_usable(float dc, vec3 nc, cao_tap t, float cos_min)
 // One axis of the fit from its two taps: central difference if both are
 // usable, one-sided toward the one that is (cao_axis_difference's rule).
 bool cao_curv_axis(float dc, vec3 pc, vec3 nc, cao_tap hi, cao_tap lo,
-                   float cos_min, out vec3 dp, out vec3 dn)
+                   out vec3 dp, out vec3 dn)
 {
-    bool ok_hi = cao_curv_tap_usable(dc, nc, hi, cos_min);
-    bool ok_lo = cao_curv_tap_usable(dc, nc, lo, cos_min);
+    bool ok_hi = cao_curv_tap_usable(dc, nc, hi);
+    bool ok_lo = cao_curv_tap_usable(dc, nc, lo);
     dp = (ok_hi ? hi.pos : pc) - (ok_lo ? lo.pos : pc);
     dn = (ok_hi ? hi.n : nc) - (ok_lo ? lo.n : nc);
     return ok_hi || ok_lo;
-}
-
-// The fit with taps whose normals are within acos(cos_min) of the pixel's.
-cao_curv cao_curv_fit(float d, vec3 pc, vec3 nc, cao_tap near[4], float cos_min)
-{
-    vec3 dp0, dn0, dp1, dn1;
-    bool have0 = cao_curv_axis(d, pc, nc, near[0], near[1], cos_min, dp0, dn0);
-    bool have1 = cao_curv_axis(d, pc, nc, near[2], near[3], cos_min, dp1, dn1);
-    return cao_curvature_fit_axes(nc, have0, dp0, dn0, have1, dp1, dn1);
-}
-
-float cao_curv_occlusion(cao_curv k)
-{
-#if CAO_SHAPE == 2
-    return cao_occlusion_quadric(k.k1, k.k2);
-#else
-    return cao_occlusion_ball(k.k1, k.k2, u_radius);
-#endif
-}
-
-// The curvature term with the crease rejection as a ramp (docs/DESIGN.md
-// 10, soft decisions), the complement of the crease term's: the fit with
-// every tap within the ramp's far end (25 degrees) and the fit with only
-// those within its near end (15 degrees), mixed by the least acceptance of
-// a tap inside the ramp - continuous as a tap's normal turns through it.
-float cao_curv_soft_occlusion(float d, vec3 pc, vec3 nc, cao_tap near[4])
-{
-#ifdef CAO_CREASE_REJECT
-    float w = 1.0;
-    for (int i = 0; i < 4; ++i) {
-        float cn = dot(near[i].n, nc);
-        if (near[i].valid && cn >= CAO_SOFT_CREASE_COS_LO)
-            w = min(w, 1.0 - cao_crease_weight(cn));
-    }
-    float loose = cao_curv_occlusion(
-        cao_curv_fit(d, pc, nc, near, CAO_SOFT_CREASE_COS_LO));
-    if (!(w < 1.0))
-        return loose;
-    float strict = cao_curv_occlusion(
-        cao_curv_fit(d, pc, nc, near, CAO_SOFT_CREASE_COS_HI));
-    return mix(strict, loose, w);
-#else
-    return cao_curv_occlusion(cao_curv_fit(d, pc, nc, near, -2.0));
-#endif
 }
 
 void main()
@@ -150,14 +102,18 @@ void main()
     near[1] = cao_read_tap(p - ivec2(step, 0));
     near[2] = cao_read_tap(p + ivec2(0, step));
     near[3] = cao_read_tap(p - ivec2(0, step));
-    float occ = cao_curv_soft_occlusion(d, pc, nc, near);
+    vec3 dp0, dn0, dp1, dn1;
+    bool have0 = cao_curv_axis(d, pc, nc, near[0], near[1], dp0, dn0);
+    bool have1 = cao_curv_axis(d, pc, nc, near[2], near[3], dp1, dn1);
+    cao_curv k = cao_curvature_fit_axes(nc, have0, dp0, dn0, have1, dp1, dn1);
+#if CAO_SHAPE == 2
+    float occ = cao_occlusion_quadric(k.k1, k.k2);
+#else
+    float occ = cao_occlusion_ball(k.k1, k.k2, u_radius);
+#endif
 #if CAO_CREASE == 1 || CAO_CONTACT == 1
-    // The crease and contact term reads the pixel's normal over its
-    // footprint (crease.glsl, cao_normal_footprint; docs/DESIGN.md 10); the
-    // fit keeps the G-buffer's, whose differences it needs.
-    vec3 nf = cao_normal_footprint(p, d);
-    float oc = cao_crease_occlusion(p, pc, nf, near,
-                                    cao_crease_tap_distance(p, pc, nf));
+    float oc = cao_crease_occlusion(p, pc, nc, near,
+                                    cao_crease_tap_distance(p, pc, nc));
     occ = 1.0 - (1.0 - occ) * (1.0 - oc);
 #endif
     cao_write_ao(1.0 - occ);

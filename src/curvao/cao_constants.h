@@ -61,8 +61,7 @@
 
 /* A tap whose normal is within acos(CAO_CREASE_COS) of the pixel's lies on
    the pixel's own (gently curved) surface, left to the curvature term;
-   beyond it, on another plane. cos 20 degrees: the middle of the ramp
-   CAO_SOFT_CREASE_COS_* below, which the shaders use. */
+   beyond it, on another plane. cos 20 degrees. */
 #define CAO_CREASE_COS 0.9397f
 /* A near tap whose normal has turned by more than acos(CAO_CREASE_BEND_COS)
    (5 degrees) but less than the crease angle marks a smooth bend: its far
@@ -89,23 +88,6 @@
    (11 degrees) and their offsets within 0.1 R. */
 #define CAO_CREASE_SAME_PLANE_COS 0.98f
 #define CAO_CREASE_SAME_PLANE_R 0.1f
-/* Soft decisions (docs/DESIGN.md section 10): each threshold above is the
-   middle of a smoothstep ramp, so the AO of a pixel changes continuously as
-   the camera moves (a hard threshold on aliased normals toggled terms per
-   pixel: speckle under motion). Crease angle 20 +- 5 degrees (cos 25, cos
-   15); bend angle 5 +- 2 degrees (cos 7, cos 3); same plane 11.5 +- 2.5
-   degrees (cos 14, cos 9) and offsets 0.1 R +- 50 %; the contact's reach R
-   fades over its last 20 %. The ramps' widths are a few degrees / percent,
-   the scale of the normals' aliasing between frames; measured in section
-   10. */
-#define CAO_SOFT_CREASE_COS_LO 0.9063f
-#define CAO_SOFT_CREASE_COS_HI 0.9659f
-#define CAO_SOFT_BEND_COS_LO 0.99255f
-#define CAO_SOFT_BEND_COS_HI 0.99863f
-#define CAO_SOFT_SAME_PLANE_COS_LO 0.9703f
-#define CAO_SOFT_SAME_PLANE_COS_HI 0.9877f
-#define CAO_SOFT_SAME_PLANE 0.5f
-#define CAO_SOFT_CONTACT_REACH 0.2f
 
 /* ---- Screen-space baselines -------------------------------------------- */
 
