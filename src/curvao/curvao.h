@@ -111,7 +111,10 @@
  *   depth: z and w rows that cannot be solved for depth), are refused the
  *   same way, naming frame.depth_kind or frame.proj.
  *   zbuffer_texture: its background is the far value proj implies (1, or 0
- *   for reverse-Z), as for hardware depth.
+ *   for reverse-Z), as for hardware depth. It may be the same texture as a
+ *   CAO_DEPTH_HARDWARE depth_texture (a forward renderer's one buffer): only
+ *   the linearising pass samples that, with nothing attached, and later
+ *   passes attach it for a read-only depth test.
  *   An input that is also the output (frame.output_texture, or
  *   cao_output_texture when that is 0) is refused: a feedback loop. A
  *   texture is checked when a frame names it for the first time (per role,
@@ -317,7 +320,7 @@ typedef struct cao_frame {
     uint32_t normal_texture;
     uint32_t curvature_texture; /* GL_RG32F kappa1, kappa2 (source=texture) */
     uint32_t zbuffer_texture;   /* optional: the G-buffer's depth buffer
-                                   (GL_DEPTH_COMPONENT*, cleared to 1). With
+                                   (GL_DEPTH_COMPONENT*, cleared to far). With
                                    it, background pixels are rejected by the
                                    depth test before any shading; without it
                                    each pass returns early on them (a branch,

@@ -1,21 +1,22 @@
-/* depth_only_sample.c - curvao in a forward renderer that has a depth buffer
- * and no normal buffer: the shortest path to copy.
+/* depth_only_sample.c - curvao in a forward renderer that has nothing but a
+ * reverse-Z depth buffer: the shortest path to copy.
  *
  * Uses the public header and nothing else of the project. A forward pass
- * lights a box standing on a floor into a colour target; the only change
- * curvao asks of it is a second output with the fragment's linear view
- * depth (R32F, 0 = sky). cao_frame then gets that depth, the depth buffer
- * (optional: the sky skips all work) and normal_texture = 0: the library
- * reconstructs the normals from depth itself (docs/DESIGN.md 13.1). With
- * "half", the AO runs at half resolution and is upsampled
- * (cao_desc.resolution_scale = 0.5, docs/DESIGN.md 13.2). The AO goes to a
- * PGM; a renderer would multiply its ambient term by it in its next pass.
+ * lights a box standing on a floor into a colour target, with the depth
+ * set-up of most current engines: glClipControl(GL_LOWER_LEFT,
+ * GL_ZERO_TO_ONE), an infinite-far reverse-Z projection, depth cleared to 0
+ * and tested with GL_GREATER into a GL_DEPTH_COMPONENT32F texture. curvao
+ * asks nothing more of it - no normal or linear-depth output: cao_frame
+ * gets that depth buffer as it is (depth_kind = CAO_DEPTH_HARDWARE,
+ * depth_zero_to_one = 1; the library linearises it, docs/DESIGN.md 11),
+ * the same buffer again as zbuffer_texture (the sky skips all work; the
+ * library samples it only in the pass that linearises it and attaches it,
+ * read-only, only after), and normal_texture = 0 (normals reconstructed
+ * from depth, docs/DESIGN.md 13.1). With "half" the AO runs at half
+ * resolution and is upsampled (cao_desc.resolution_scale = 0.5,
+ * docs/DESIGN.md 13.2). The AO goes to a PGM; a renderer would multiply
+ * its ambient term by it in its next pass.
  *   usage: curvao_depth_only_sample [OUT.pgm] [METHOD] [half]
- *
- * Hardware depth: once the library takes the depth buffer itself
- * (cao_frame.depth_kind = CAO_DEPTH_HARDWARE, with depth_zero_to_one for a
- * reverse-Z [0,1] buffer), the second output goes too: depth_texture is the
- * depth buffer, and the frame names its kind.
  */
 #define GL_GLEXT_PROTOTYPES
 #include <EGL/egl.h>
@@ -30,19 +31,19 @@
 
 enum { W = 640, H = 360 };
 
-/* The forward pass: Lambert from a fixed light, plus linear depth. */
+/* The forward pass: Lambert from a fixed light. Nothing in it is for
+   curvao. */
 static const char *k_vs =
     "#version 450 core\n"
     "layout(location=0) in vec3 p; layout(location=1) in vec3 n;\n"
-    "uniform mat4 view, proj; out vec3 vp, wn;\n"
-    "void main(){ vec4 q = view*vec4(p,1); vp=q.xyz; wn=n;"
+    "uniform mat4 view, proj; out vec3 wn;\n"
+    "void main(){ vec4 q = view*vec4(p,1); wn=n;"
     " gl_Position=proj*q; }\n";
 static const char *k_fs =
-    "#version 450 core\n in vec3 vp, wn;\n"
+    "#version 450 core\n in vec3 wn;\n"
     "layout(location=0) out vec4 colour;\n"
-    "layout(location=1) out float linear_depth; // the line curvao needs\n"
     "void main(){ float l = max(dot(normalize(wn), normalize(vec3(.4,1,.3))),"
-    " 0.0); colour=vec4(vec3(.2 + .7*l),1); linear_depth=-vp.z; }\n";
+    " 0.0); colour=vec4(vec3(.2 + .7*l),1); }\n";
 
 static bool make_context(void)
 {
@@ -115,7 +116,10 @@ static GLuint program(void)
 }
 
 /* Column-major look-at from (2.5, 2, 3.5) to (0, 0.4, 0) and a 50-degree
- * perspective; a renderer has these already. */
+ * perspective; a renderer has these already. The projection is reverse-Z
+ * with an infinite far plane, for GL_ZERO_TO_ONE clip control: z_clip =
+ * zn and w_clip = d (the view depth), so window depth = zn / d: 1 at the
+ * near plane, 0 at infinity. */
 static void camera(float view[16], float proj[16])
 {
     const float eye[3] = {2.5f, 2, 3.5f}, at[3] = {0, 0.4f, 0};
@@ -136,8 +140,7 @@ static void camera(float view[16], float proj[16])
     u[0] = s[1] * f[2] - s[2] * f[1];
     u[1] = s[2] * f[0] - s[0] * f[2];
     u[2] = s[0] * f[1] - s[1] * f[0];
-    const float t = 1 / tanf(0.5f * 50 * 3.14159265f / 180), zn = 0.05f,
-                zf = 50;
+    const float t = 1 / tanf(0.5f * 50 * 3.14159265f / 180), zn = 0.05f;
     for (int i = 0; i < 16; i++)
         view[i] = proj[i] = 0;
     for (int k = 0; k < 3; k++) {
@@ -151,22 +154,18 @@ static void camera(float view[16], float proj[16])
     view[15] = 1;
     proj[0] = t * H / W;
     proj[5] = t;
-    proj[10] = (zf + zn) / (zn - zf);
-    proj[11] = -1;
-    proj[14] = 2 * zf * zn / (zn - zf);
+    proj[11] = -1; /* w_clip = -z_view = d */
+    proj[14] = zn; /* z_clip = zn (proj[10] = 0: no far plane) */
 }
 
-/* The forward pass into colour + linear depth + depth buffer (tex[0..2]). */
-static void draw_forward(const GLuint tex[3], const float view[16],
+/* The forward pass into colour (tex[0]) and reverse-Z depth (tex[1]). */
+static void draw_forward(const GLuint tex[2], const float view[16],
                          const float proj[16])
 {
     GLuint fbo, vao, vbo;
     glCreateFramebuffers(1, &fbo);
     glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, tex[0], 0);
-    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT1, tex[1], 0);
-    glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, tex[2], 0);
-    static const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glNamedFramebufferDrawBuffers(fbo, 2, bufs);
+    glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, tex[1], 0);
     static float verts[42 * 6];
     int nv = build_scene(verts);
     glCreateBuffers(1, &vbo);
@@ -185,11 +184,11 @@ static void draw_forward(const GLuint tex[3], const float view[16],
     glUniformMatrix4fv(glGetUniformLocation(prog, "proj"), 1, GL_FALSE, proj);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, W, H);
-    static const float sky[4] = {0.5f, 0.6f, 0.8f, 1}, zero[4] = {0}, one = 1;
+    static const float sky[4] = {0.5f, 0.6f, 0.8f, 1}, far_depth = 0;
     glClearBufferfv(GL_COLOR, 0, sky);
-    glClearBufferfv(GL_COLOR, 1, zero); /* linear depth 0 = sky */
-    glClearBufferfv(GL_DEPTH, 0, &one);
+    glClearBufferfv(GL_DEPTH, 0, &far_depth); /* reverse-Z: far is 0 */
     glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER); /* nearer is larger */
     glBindVertexArray(vao);
     glDrawArrays(GL_TRIANGLES, 0, nv);
 }
@@ -214,19 +213,21 @@ int main(int argc, char **argv)
         fprintf(stderr, "depth-only sample: no EGL context\n");
         return 1;
     }
-    GLuint tex[3]; /* colour, linear depth, depth buffer */
-    glCreateTextures(GL_TEXTURE_2D, 3, tex);
+    /* The renderer's own targets: colour and its reverse-Z depth buffer
+       (32-bit float keeps the precision reverse-Z is for). */
+    GLuint tex[2];
+    glCreateTextures(GL_TEXTURE_2D, 2, tex);
     glTextureStorage2D(tex[0], 1, GL_RGBA8, W, H);
-    glTextureStorage2D(tex[1], 1, GL_R32F, W, H);
-    glTextureStorage2D(tex[2], 1, GL_DEPTH_COMPONENT32F, W, H);
+    glTextureStorage2D(tex[1], 1, GL_DEPTH_COMPONENT32F, W, H);
+    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE); /* window depth = z_ndc */
     float view[16], proj[16];
     camera(view, proj);
     draw_forward(tex, view, proj);
 
-    /* The post-process: depth in, AO out; no normals anywhere. */
-    cao_desc desc = {0};
+    /* The post-process: the depth buffer in, AO out; no normals anywhere. */
+    cao_desc desc = {0}; /* zero = the documented defaults */
     desc.method = argc > 2 ? cao_method_from_name(argv[2]) : CAO_METHOD_DEFAULT;
-    desc.radius = 0.5f;
+    desc.radius = 0.5f; /* AO radius, world units */
     desc.width = W;
     desc.height = H;
     desc.resolution_scale = half ? 0.5f : 0; /* 0 = full resolution */
@@ -237,10 +238,12 @@ int main(int argc, char **argv)
         return 1;
     }
     cao_frame frame = {0};
-    frame.depth_texture = tex[1];
-    frame.normal_texture = 0; /* reconstructed from depth by the library */
-    frame.zbuffer_texture = tex[2];
-    memcpy(frame.proj, proj, sizeof frame.proj);
+    frame.depth_texture = tex[1];                /* the depth buffer itself */
+    frame.depth_kind = CAO_DEPTH_HARDWARE;       /* ... as written with proj */
+    frame.depth_zero_to_one = 1;                 /* ... under GL_ZERO_TO_ONE */
+    frame.normal_texture = 0;                    /* reconstructed from depth */
+    frame.zbuffer_texture = tex[1];              /* optional: skip the sky */
+    memcpy(frame.proj, proj, sizeof frame.proj); /* reverse-Z follows from it */
     if (cao_render(ao, &frame) != CAO_OK) {
         fprintf(stderr, "depth-only sample: %s\n", cao_last_error(ao));
         cao_destroy(ao);
