@@ -2,13 +2,15 @@
  * docs/DESIGN.md 11): the same scene handed to the library as R32F linear
  * depth, as the standard depth buffer and as a reverse-Z, infinite-far,
  * ZERO_TO_ONE depth buffer gives the same AO for every method of the
- * method table; the prefilter's pass, program and target exist only for
- * hardware depth; bad depth kinds, formats and projections are refused
- * with a message naming the field. */
+ * method table, also with no normal texture (normals from depth) at full
+ * and half resolution; the prefilter's pass, program and target exist
+ * only for hardware depth; bad depth kinds, formats and projections are
+ * refused with a message naming the field. */
 #include "harness.h"
 
 #include "glh.h"
 
+#include <float.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -72,11 +74,70 @@ static const char *k_ortho_scene =
     " \"transform\": {\"translate\": [1.5, 0.02, 0.5], \"rotate_deg\": "
     "[0, -30, 0]}}]}";
 
-/* Every method of the table on the three depth conventions of s. */
-static void compare_conventions(const scene *sc, const char *label)
+/* name, or name:options when options is not empty. */
+static void spec_of(const char *name, const char *options, char *out, size_t n)
+{
+    snprintf(out, n, "%s%s%s", name, *options ? ":" : "", options);
+}
+
+/* Which hardware conventions are held to the bar: both, or only reverse-Z
+   (the other is printed); HOLD_REVERSE_ROUNDING raises the bar's mean and
+   pixel count to what rounding alone does to the linear-depth AO
+   (rounding_floor), where that is more. */
+typedef enum held {
+    HOLD_BOTH = 1,
+    HOLD_REVERSE = 2,
+    HOLD_REVERSE_ROUNDING = 3,
+} held;
+
+/* What one float rounding of the input does to spec's AO on the linear
+   view v: its R32F depth perturbed by a relative FLT_EPSILON times a
+   fixed pseudo-random number in [-1, 1] per pixel (the size of the
+   rounding that separates any two ways of computing a depth), the AO's
+   mean and largest |change| and the pixels changed by more than
+   CONVENTION_TOL. The depth is put back. */
+static void rounding_floor(const scene *s, const pipe_view *v, const char *spec,
+                           double *mean, double *worst, long *beyond)
+{
+    size_t n = (size_t)W * H;
+    float *d = malloc(n * sizeof *d), *e = malloc(n * sizeof *e);
+    assert_true(d && e);
+    glh_read_texture(v->gbuffer.depth_tex, GL_RED, W, H, 1, d);
+    uint32_t seed = 12345;
+    for (size_t i = 0; i < n; i++) {
+        seed = seed * 1103515245u + 12345u; /* an LCG: fixed, portable */
+        double r = (double)((seed >> 8) & 0xffff) / 32767.5 - 1.0;
+        e[i] = d[i] > 0 ? (float)(d[i] * (1.0 + FLT_EPSILON * r)) : 0.0f;
+    }
+    float *base = th_run(s, v, spec);
+    glTextureSubImage2D(v->gbuffer.depth_tex, 0, 0, 0, W, H, GL_RED, GL_FLOAT,
+                        e);
+    float *moved = th_run(s, v, spec);
+    glTextureSubImage2D(v->gbuffer.depth_tex, 0, 0, 0, W, H, GL_RED, GL_FLOAT,
+                        d);
+    double sum = 0;
+    *beyond = 0;
+    *worst = 0;
+    for (size_t i = 0; i < n; i++) {
+        double x = fabs((double)moved[i] - base[i]);
+        sum += x;
+        *worst = fmax(*worst, x);
+        *beyond += x > CONVENTION_TOL;
+    }
+    *mean = sum / (double)n;
+    free(base);
+    free(moved);
+    free(d);
+    free(e);
+}
+
+/* Every method of the table on the three depth conventions of s, each with
+   the spec options given ("" for none). */
+static void compare_conventions(const scene *sc, const char *label,
+                                const char *options, held hold)
 {
     const scene s = *sc;
-    printf("%s\n", label);
+    printf("%s%s%s\n", label, *options ? " options " : "", options);
     pipe_view v[3];
     for (int k = 0; k < 3; k++)
         view_with(&s, k_depths[k], &v[k]);
@@ -88,9 +149,11 @@ static void compare_conventions(const scene *sc, const char *label)
         if (!info)
             continue;
         methods++;
+        char spec[128];
+        spec_of(info->name, options, spec, sizeof spec);
         float *ao[3];
         for (int k = 0; k < 3; k++)
-            ao[k] = th_run(&s, &v[k], info->name);
+            ao[k] = th_run(&s, &v[k], spec);
         double worst[2] = {0, 0}, sum[2] = {0, 0};
         long geometry = 0, beyond[2] = {0, 0};
         for (size_t i = 0; i < (size_t)W * H; i++) {
@@ -106,17 +169,30 @@ static void compare_conventions(const scene *sc, const char *label)
                "hw-reverse max %.2e mean %.1e (%ld px); %ld occluded px\n",
                info->name, worst[0], sum[0] / (W * H), beyond[0],
                CONVENTION_TOL, worst[1], sum[1] / (W * H), beyond[1], geometry);
-        for (int k = 0; k < 2; k++)
-            over += sum[k] / (W * H) > CONVENTION_MEAN_TOL ||
-                    beyond[k] > CONVENTION_FLIP_SHARE * W * H;
+        double mean_tol = CONVENTION_MEAN_TOL;
+        double count_tol = CONVENTION_FLIP_SHARE * W * H;
+        if (hold == HOLD_REVERSE_ROUNDING) {
+            double floor_mean, floor_worst;
+            long floor_beyond;
+            rounding_floor(&s, &v[0], spec, &floor_mean, &floor_worst,
+                           &floor_beyond);
+            printf("%-11s rounding alone: max %.2e mean %.1e (%ld px > %g)\n",
+                   "", floor_worst, floor_mean, floor_beyond, CONVENTION_TOL);
+            mean_tol = fmax(mean_tol, floor_mean);
+            count_tol = fmax(count_tol, (double)floor_beyond);
+        }
+        for (int k = hold == HOLD_BOTH ? 0 : 1; k < 2; k++) {
+            over += sum[k] / (W * H) > mean_tol || beyond[k] > count_tol;
+            worst_all = fmax(worst_all, worst[k]);
+        }
         if (info->family != CAO_FAMILY_FLOOR)
             assert_true(geometry > 0); /* the AO was not all open */
         most_occluded = geometry > most_occluded ? geometry : most_occluded;
-        worst_all = fmax(worst_all, fmax(worst[0], worst[1]));
         for (int k = 0; k < 3; k++)
             free(ao[k]);
     }
-    printf("%d methods, worst %.2e\n", methods, worst_all);
+    printf("%d methods, worst held %.2e (%s)\n", methods, worst_all,
+           hold == HOLD_BOTH ? "hw and hw-reverse" : "hw-reverse");
     assert_true(methods >= 8);
     assert_int_equal(over, 0);
     assert_true(most_occluded > W * H / 10); /* the scene has contacts */
@@ -129,7 +205,37 @@ static void test_conventions_give_the_same_ao(void **state)
     (void)state;
     scene s;
     mixed_scene(&s);
-    compare_conventions(&s, "perspective, mixed scene and a wedge:");
+    compare_conventions(&s, "perspective, mixed scene and a wedge:", "",
+                        HOLD_BOTH);
+    scene_free(&s);
+}
+
+/* A renderer with only a depth buffer (the depth-only sample): no normal
+   texture, so the library reconstructs normals from the depth it
+   linearised (docs/DESIGN.md 13.1), also at half resolution (13.2).
+   Reverse-Z must give the AO linear depth gives under the same options:
+   at full size to the bar above; at half size to that bar or to what one
+   float rounding of the linear depth itself does, whichever is more.
+   There a few pixels are ill-conditioned (measured, 192x108: along the
+   2 cm step of the wedge's lower face above the floor, and one spot
+   farther back): choices that turn on near-equal depths (the normals'
+   one-sided or central difference, the downsample's nearest depth) flip,
+   and a half-size pixel spreads each flip over several full-size ones.
+   Rounding alone moves 62-516 px beyond CONVENTION_TOL there (the
+   curvature methods 229-267, by up to 0.70 for curv-paper), mean up to
+   1.1e-3. The standard buffer is printed, not held: its coarser rounding
+   near window depth 1 (docs/DESIGN.md 11, precision) reaches the normals
+   through the depth differences (curv-paper 1327 px beyond the bar at
+   full size): a renderer without normals should write reverse-Z. */
+static void test_depth_only_conventions_give_the_same_ao(void **state)
+{
+    (void)state;
+    scene s;
+    mixed_scene(&s);
+    compare_conventions(&s, "perspective, mixed scene and a wedge:",
+                        "normals=depth", HOLD_REVERSE);
+    compare_conventions(&s, "perspective, mixed scene and a wedge:",
+                        "normals=depth,scale=0.5", HOLD_REVERSE_ROUNDING);
     scene_free(&s);
 }
 
@@ -138,7 +244,8 @@ static void test_orthographic_conventions_give_the_same_ao(void **state)
     (void)state;
     scene s;
     th_scene(k_ortho_scene, &s);
-    compare_conventions(&s, "orthographic, sphere on a floor and a wedge:");
+    compare_conventions(&s, "orthographic, sphere on a floor and a wedge:", "",
+                        HOLD_BOTH);
     scene_free(&s);
 }
 
@@ -378,6 +485,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_conventions_give_the_same_ao),
         cmocka_unit_test(test_orthographic_conventions_give_the_same_ao),
+        cmocka_unit_test(test_depth_only_conventions_give_the_same_ao),
         cmocka_unit_test(test_prefilter_only_for_hardware_depth),
         cmocka_unit_test(test_depth24_and_16_buffers),
         cmocka_unit_test(test_bad_depth_inputs_are_refused),
