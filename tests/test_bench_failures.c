@@ -209,6 +209,13 @@ static void test_no_failure_is_ok(void **state)
 
 int main(void)
 {
+    /* The bench runs gnuplot as a child, which inherits a sanitizer build's
+       ASan preload (tests/CMakeLists.txt) and would fail its own leak check
+       at exit (gnuplot's leaks, not ours): children run without it, as the
+       scripted tests do. This process's options were read at start-up. */
+    const char *asan = getenv("ASAN_OPTIONS");
+    if (getenv("LD_PRELOAD") && (!asan || !strstr(asan, "detect_leaks=0")))
+        setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_method_failure_is_exit_1_and_recorded),
         cmocka_unit_test(test_no_failure_is_ok),
