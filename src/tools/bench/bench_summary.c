@@ -51,7 +51,8 @@ static void print_motion_summary(const bench_run *run, FILE *f)
             continue;
         if (!header) {
             fprintf(f,
-                    "\nUnder motion (each scene's camera_path, %dx%d): "
+                    "\nUnder motion (each scene's camera_path; frames timed "
+                    "at %dx%d, flicker at the traced motion frames' size): "
                     "flicker excess over the reference's · 1 %% low fps "
                     "(G-buffer + AO + composite).\n\n| scene |",
                     r->width, r->height);
