@@ -32,6 +32,24 @@ static std::string temp_name(const char *path)
            ".tmp" + std::to_string(getpid()) + (dot ? dot : "");
 }
 
+// Closes out and renames tmp into place; on any failure removes tmp and
+// says why, naming path.
+static bool finish(ImageOutput *out, bool ok, const std::string &tmp,
+                   const char *path, char *err, size_t errlen)
+{
+    if (!ok || !out->close()) {
+        std::string e = out->geterror();
+        std::remove(tmp.c_str());
+        return fail(err, errlen, std::string(path) + ": " + e);
+    }
+    if (std::rename(tmp.c_str(), path) != 0) {
+        std::remove(tmp.c_str());
+        return fail(err, errlen,
+                    std::string(path) + ": cannot rename into place");
+    }
+    return true;
+}
+
 extern "C" bool img_write(const char *path, int width, int height, int channels,
                           const float *pixels, char *err, size_t errlen)
 {
@@ -58,18 +76,8 @@ extern "C" bool img_write(const char *path, int width, int height, int channels,
         }
         src = clamped.data();
     }
-    if (!out->open(tmp, spec) || !out->write_image(TypeDesc::FLOAT, src) ||
-        !out->close()) {
-        std::string e = out->geterror();
-        std::remove(tmp.c_str());
-        return fail(err, errlen, std::string(path) + ": " + e);
-    }
-    if (std::rename(tmp.c_str(), path) != 0) {
-        std::remove(tmp.c_str());
-        return fail(err, errlen,
-                    std::string(path) + ": cannot rename into place");
-    }
-    return true;
+    bool ok = out->open(tmp, spec) && out->write_image(TypeDesc::FLOAT, src);
+    return finish(out.get(), ok, tmp, path, err, errlen);
 }
 
 extern "C" bool img_write_animation(const char *path, int width, int height,
@@ -106,17 +114,7 @@ extern "C" bool img_write_animation(const char *path, int width, int height,
         ok = (f == 0 || out->open(tmp, spec, ImageOutput::AppendSubimage)) &&
              out->write_image(TypeDesc::FLOAT, clamped.data());
     }
-    if (!ok || !out->close()) {
-        std::string e = out->geterror();
-        std::remove(tmp.c_str());
-        return fail(err, errlen, std::string(path) + ": " + e);
-    }
-    if (std::rename(tmp.c_str(), path) != 0) {
-        std::remove(tmp.c_str());
-        return fail(err, errlen,
-                    std::string(path) + ": cannot rename into place");
-    }
-    return true;
+    return finish(out.get(), ok, tmp, path, err, errlen);
 }
 
 extern "C" bool img_read(const char *path, int *width, int *height,
