@@ -182,7 +182,8 @@ static void compare_conventions(const scene *sc, const char *label,
             count_tol = fmax(count_tol, (double)floor_beyond);
         }
         for (int k = hold == HOLD_BOTH ? 0 : 1; k < 2; k++) {
-            over += sum[k] / (W * H) > mean_tol || beyond[k] > count_tol;
+            over +=
+                sum[k] / (W * H) > mean_tol || (double)beyond[k] > count_tol;
             worst_all = fmax(worst_all, worst[k]);
         }
         if (info->family != CAO_FAMILY_FLOOR)
@@ -397,7 +398,7 @@ static void test_depth24_and_16_buffers(void **state)
                sum / (double)n, beyond, CONVENTION_TOL);
         if (k == 0) { /* the smooth bar, decision pixels as above */
             assert_true(sum / (double)n <= CONVENTION_MEAN_TOL);
-            assert_true(beyond <= CONVENTION_FLIP_SHARE * W * H);
+            assert_true((double)beyond <= CONVENTION_FLIP_SHARE * W * H);
         } else { /* 16 bits: only on average (a misread format is ~0.1) */
             assert_true(sum / (double)n <= 1e-3);
         }

@@ -120,8 +120,10 @@ static void check_ao(const scene *s, const scene_camera *cam, const char *tag)
     }
     printf("  %s: geometry %.2f, occluded %.3f of it\n", tag,
            (double)geo / (W * H), geo ? (double)dark / (double)geo : 0.0);
-    assert_true(geo > 0.2 * W * H);
-    assert_true(dark >= 0.002 * (double)geo);
+    bool enough_geometry = (double)geo > 0.2 * W * H;
+    bool enough_occlusion = (double)dark >= 0.002 * (double)geo;
+    assert_true(enough_geometry);
+    assert_true(enough_occlusion);
     free(d);
     free(ao);
     pipe_view_destroy(&v);
