@@ -67,7 +67,7 @@ curvao_wing(vcurv SOURCES vcurv/vcurv.c vcurv/vcurv_face.c vcurv/vcurv_gather.c
 
 # reference: Embree ray-traced AO, its sampler and its cache.
 curvao_wing(reference SOURCES reference/reference.c reference/ref_embree.c
-            reference/ref_sampler.c
+            reference/ref_sampler.c reference/ref_camera.c
             reference/ref_cache.c
             LINKS curvao_scene embree Threads::Threads)
 target_compile_definitions(curvao_reference PRIVATE CURVAO_CACHE_DIR="${CURVAO_CACHE_DIR}")

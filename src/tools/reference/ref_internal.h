@@ -67,4 +67,25 @@ bool ref_embree_build(ref_embree *e, const scene_mesh *m, int bvh_quality);
 /* Releases the scene and the device; e is zeroed. */
 void ref_embree_close(ref_embree *e);
 
+/* --- ref_camera.c ---------------------------------------------------- */
+
+typedef struct ref_camera {
+    float eye[3];
+    double right[3], up[3], fwd[3]; /* world space, rows of the view matrix */
+    double sx, sy, ox, oy; /* view-space x = (ndc_x + ox) * sx at depth 1 */
+    /* orthographic: parallel rays, view-space x = (ndc_x - tx) * sx on the
+       camera's plane (tx = P[3][0]), direction fwd + ox sx right + ... */
+    bool ortho;
+    double tx, ty;
+    float near_z, far_z;
+} ref_camera;
+
+/* From the same matrices the rasteriser uses, so both see the same rays. */
+void ref_camera_from_scene(const scene_camera *c, int w, int h,
+                           ref_camera *out);
+/* World-space origin and direction of the primary ray through pixel (x, y),
+ * the direction's forward component exactly 1 (t is linear depth). */
+void ref_camera_ray(const ref_camera *c, int x, int y, int w, int h,
+                    double org[3], double d[3]);
+
 #endif

@@ -96,68 +96,6 @@ static bool normalize3(double v[3])
 }
 
 /* ------------------------------------------------------------------ */
-/* camera                                                               */
-
-typedef struct ref_camera {
-    float eye[3];
-    double right[3], up[3], fwd[3]; /* world space, rows of the view matrix */
-    double sx, sy, ox, oy; /* view-space x = (ndc_x + ox) * sx at depth 1 */
-    /* orthographic: parallel rays, view-space x = (ndc_x - tx) * sx on the
-       camera's plane (tx = P[3][0]), direction fwd + ox sx right + ... */
-    bool ortho;
-    double tx, ty;
-    float near_z, far_z;
-} ref_camera;
-
-/* From the same matrices the rasteriser uses, so both see the same rays. */
-static void camera_from_scene(const scene_camera *c, int w, int h,
-                              ref_camera *out)
-{
-    float v[16], p[16];
-    scene_view_matrix(c, v);
-    scene_proj_matrix(c, w, h, p);
-    for (int i = 0; i < 3; i++) {
-        out->eye[i] = c->eye[i];
-        out->right[i] = v[i * 4 + 0];
-        out->up[i] = v[i * 4 + 1];
-        out->fwd[i] = -(double)v[i * 4 + 2];
-    }
-    out->sx = 1.0 / (double)p[0];
-    out->sy = 1.0 / (double)p[5];
-    out->ox = (double)p[8];
-    out->oy = (double)p[9];
-    out->ortho = c->projection == SCENE_ORTHOGRAPHIC;
-    out->tx = (double)p[12];
-    out->ty = (double)p[13];
-    out->near_z = c->near_z;
-    out->far_z = c->far_z;
-}
-
-/* World-space origin and direction of the primary ray through pixel (x, y),
- * the direction's forward component exactly 1 (so t is linear depth): from
- * the eye for a perspective camera; parallel rays from the camera's plane
- * for an orthographic one (view x = (ndc_x - P[3][0]) / P[0][0]), as the
- * rasteriser's matrix maps them. */
-static void camera_ray(const ref_camera *c, int x, int y, int w, int h,
-                       double org[3], double d[3])
-{
-    double ndc_x = (2.0 * x + 1.0) / (double)w - 1.0;
-    double ndc_y = 1.0 - (2.0 * y + 1.0) / (double)h;
-    double vx = (ndc_x + c->ox) * c->sx, vy = (ndc_y + c->oy) * c->sy;
-    double px = 0, py = 0;
-    if (c->ortho) {
-        px = (ndc_x - c->tx) * c->sx;
-        py = (ndc_y - c->ty) * c->sy;
-        vx = c->ox * c->sx;
-        vy = c->oy * c->sy;
-    }
-    for (int i = 0; i < 3; i++) {
-        org[i] = (double)c->eye[i] + px * c->right[i] + py * c->up[i];
-        d[i] = c->fwd[i] + vx * c->right[i] + vy * c->up[i];
-    }
-}
-
-/* ------------------------------------------------------------------ */
 /* the tracing job                                                      */
 
 typedef struct ref_job {
@@ -193,7 +131,7 @@ static bool trace_primary(const ref_job *job, struct RTCIntersectContext *ctx,
 {
     const ref_image *img = job->img;
     double d[3], org[3];
-    camera_ray(&job->cam, x, y, img->width, img->height, org, d);
+    ref_camera_ray(&job->cam, x, y, img->width, img->height, org, d);
 
     struct RTCRayHit rh;
     memset(&rh, 0, sizeof rh);
@@ -536,7 +474,7 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
         job.last_decile = 0;
         job.t0 = t1;
         pthread_mutex_init(&job.progress_lock, NULL);
-        camera_from_scene(&s->camera, d->width, d->height, &job.cam);
+        ref_camera_from_scene(&s->camera, d->width, d->height, &job.cam);
 
         /* The calling thread traces as worker 0: its FTZ/DAZ is set above
            and restored below. */
