@@ -228,7 +228,17 @@ static const char k_session[] =
     "sleep 0.5\n"
     "xdotool key --window \"$w\" F12\n"
     "sleep 1\n"
-    "xdotool key --window \"$w\" Escape\n"
+    /* Escape closes the window. On a loaded machine the first send can
+       miss (BadWindow while the window is remapped after the save): then
+       send it once more, to the window found anew; wait checks the
+       viewer's own exit status. */
+    "xdotool key --window \"$w\" Escape 2>/dev/null || true\n"
+    "for i in $(seq 1 50); do kill -0 $pid 2>/dev/null || break; sleep 0.1; "
+    "done\n"
+    "if kill -0 $pid 2>/dev/null; then\n"
+    "  w=$(xdotool search --name 'curvao view' | head -1)\n"
+    "  xdotool key --window \"$w\" Escape\n"
+    "fi\n"
     "wait $pid\n";
 
 static void test_view_xdotool_session(void **state)
@@ -599,7 +609,17 @@ static const char k_divider_session[] =
     "sleep 1\n"
     "xdotool key --window \"$w\" F12\n"
     "sleep 1\n"
-    "xdotool key --window \"$w\" Escape\n"
+    /* Escape closes the window. On a loaded machine the first send can
+       miss (BadWindow while the window is remapped after the save): then
+       send it once more, to the window found anew; wait checks the
+       viewer's own exit status. */
+    "xdotool key --window \"$w\" Escape 2>/dev/null || true\n"
+    "for i in $(seq 1 50); do kill -0 $pid 2>/dev/null || break; sleep 0.1; "
+    "done\n"
+    "if kill -0 $pid 2>/dev/null; then\n"
+    "  w=$(xdotool search --name 'curvao view' | head -1)\n"
+    "  xdotool key --window \"$w\" Escape\n"
+    "fi\n"
     "wait $pid\n";
 
 static void test_view_divider_drag(void **state)

@@ -147,17 +147,10 @@ bool viewer_save_state(const viewer *vw, const char *path, char *err, size_t n)
     return ok;
 }
 
-/* The kept picture (no panel), top row first, as `render` writes it. */
-bool viewer_save_picture(const viewer *vw, const char *path, char *err,
-                         size_t n)
+/* GL rows (bottom first) to an image file (top first); frees rgb. */
+static bool write_flipped(const char *path, int w, int h, float *rgb, char *err,
+                          size_t n)
 {
-    int w = vw->o.width, h = vw->o.height;
-    float *rgb = malloc((size_t)w * (size_t)h * 3 * sizeof *rgb);
-    if (!rgb) {
-        snprintf(err, n, "out of memory");
-        return false;
-    }
-    glh_read_texture(vw->pic_tex, GL_RGB, w, h, 3, rgb);
     size_t row = (size_t)w * 3;
     for (int y = 0; y < h / 2; y++)
         for (size_t i = 0; i < row; i++) {
@@ -171,6 +164,19 @@ bool viewer_save_picture(const viewer *vw, const char *path, char *err,
     free(rgb);
     return ok;
 }
+/* The kept picture (no panel), top row first, as `render` writes it. */
+bool viewer_save_picture(const viewer *vw, const char *path, char *err,
+                         size_t n)
+{
+    int w = vw->o.width, h = vw->o.height;
+    float *rgb = malloc((size_t)w * (size_t)h * 3 * sizeof *rgb);
+    if (!rgb) {
+        snprintf(err, n, "out of memory");
+        return false;
+    }
+    glh_read_texture(vw->pic_tex, GL_RGB, w, h, 3, rgb);
+    return write_flipped(path, w, h, rgb, err, n);
+}
 
 /* The back buffer (picture and panel), before the swap. */
 bool viewer_save_window(const char *path, int w, int h, char *err, size_t n)
@@ -182,18 +188,7 @@ bool viewer_save_window(const char *path, int w, int h, char *err, size_t n)
     }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, w, h, GL_RGB, GL_FLOAT, rgb);
-    size_t row = (size_t)w * 3;
-    for (int y = 0; y < h / 2; y++)
-        for (size_t i = 0; i < row; i++) {
-            float *a = rgb + row * (size_t)y + i,
-                  *b = rgb + row * (size_t)(h - 1 - y) + i;
-            float t = *a;
-            *a = *b;
-            *b = t;
-        }
-    bool ok = img_write(path, w, h, 3, rgb, err, n);
-    free(rgb);
-    return ok;
+    return write_flipped(path, w, h, rgb, err, n);
 }
 
 void viewer_save_numbered(viewer *vw)
