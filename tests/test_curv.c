@@ -453,26 +453,57 @@ static cao_resources resources_of(const char *spec)
     return r;
 }
 
+static bool has_pass(const cao_resources *r, const char *name)
+{
+    for (int i = 0; i < r->passes; i++)
+        if (strcmp(r->pass_names[i], name) == 0)
+            return true;
+    return false;
+}
+
+/* Make only what is used: curv's crease and contact pass and its tile mask
+   exist only while either term is on, the mask only with mask=on, the
+   quadric table only with shape=quadric. */
 static void test_resources(void **state)
 {
     (void)state;
-    static const char *const specs[] = {"curv", "curv:crease=off",
-                                        "curv:shape=quadric"};
-    cao_resources r[3];
-    for (int i = 0; i < 3; i++) {
+    static const char *const specs[] = {
+        "curv", "curv:crease=off", "curv:shape=quadric",
+        "curv:crease=off,contact=off", "curv:mask=off"};
+    enum { N = sizeof specs / sizeof *specs };
+    cao_resources r[N];
+    for (int i = 0; i < N; i++) {
         r[i] = resources_of(specs[i]);
-        assert_int_equal(r[i].programs, 1);
-        assert_int_equal(r[i].passes, 1);
         assert_int_equal(r[i].noise_textures, 0);
         assert_int_equal(r[i].blur_targets, 0);
     }
-    /* the ball model owns only the R16F output */
-    assert_int_equal(r[0].texture_bytes, (size_t)RW * RH * 2);
+    const size_t output = (size_t)RW * RH * 2; /* R16F */
+    const size_t tiles =
+        5 * (size_t)((RW + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX) *
+        (size_t)((RH + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX);
+    /* the default: curvature, classify, dilate, crease */
+    for (int i = 0; i < 3; i++) {
+        assert_int_equal(r[i].programs, 4);
+        assert_int_equal(r[i].passes, 4);
+        assert_true(has_pass(&r[i], "crease-classify"));
+        assert_true(has_pass(&r[i], "crease-dilate"));
+        assert_true(has_pass(&r[i], "crease"));
+    }
+    assert_int_equal(r[0].texture_bytes, output + tiles);
     assert_int_equal(r[1].texture_bytes, r[0].texture_bytes);
     /* the quadric table: one CAO_QUADRIC_TABLE_N^2 R16F texture on top */
     assert_int_equal(r[2].texture_bytes - r[0].texture_bytes,
                      (size_t)CAO_QUADRIC_TABLE_N * CAO_QUADRIC_TABLE_N * 2);
     assert_int_equal(CAO_QUADRIC_TABLE_N, 256);
+    /* both terms off: the curvature pass alone, nothing else */
+    assert_int_equal(r[3].programs, 1);
+    assert_int_equal(r[3].passes, 1);
+    assert_int_equal(r[3].texture_bytes, output);
+    /* mask=off: the crease pass everywhere, no tiles */
+    assert_int_equal(r[4].programs, 2);
+    assert_int_equal(r[4].passes, 2);
+    assert_false(has_pass(&r[4], "crease-classify"));
+    assert_int_equal(r[4].texture_bytes, output);
 }
 
 int main(void)

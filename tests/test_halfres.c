@@ -6,6 +6,7 @@
 #include "harness.h"
 
 #include "composite.h"
+#include "cao_constants.h"
 #include "glh.h"
 
 #include <math.h>
@@ -175,6 +176,11 @@ static cao_context *create_at(const char *spec, float scale, int w, int h)
    0.5: downsample first, upsample last, the method's passes between, and
    the half-size R32F depth, RGBA16F normals, R16F AO and 32-bit
    depth buffer (and the blur's scratch targets at half size). */
+static size_t tile_count(int px)
+{
+    return (size_t)((px + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX);
+}
+
 static void test_resources_only_at_half(void **state)
 {
     (void)state;
@@ -205,9 +211,16 @@ static void test_resources_only_at_half(void **state)
         /* the scratch targets (2 bytes a texel) shrink to half size */
         size_t blur = (size_t)full.blur_targets * 2;
         assert_int_equal(half.blur_targets, full.blur_targets);
-        assert_int_equal(half.texture_bytes, full.texture_bytes - blur * W * H +
-                                                 blur * half_px +
-                                                 half_px * (4 + 8 + 2 + 4));
+        /* curv's crease tiles (RG16F classes + R8 mask, one texel per
+           CAO_CREASE_TILE_PX square) follow the working size too */
+        size_t tiles =
+            strcmp(specs[m], "curv") == 0
+                ? 5 * (tile_count(W) * tile_count(H) -
+                       tile_count((W + 1) / 2) * tile_count((H + 1) / 2))
+                : 0;
+        assert_int_equal(half.texture_bytes,
+                         full.texture_bytes - blur * W * H + blur * half_px +
+                             half_px * (4 + 8 + 2 + 4) - tiles);
         cao_destroy(a);
         cao_destroy(b);
         cao_destroy(c);

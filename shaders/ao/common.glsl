@@ -99,6 +99,45 @@ float cao_pixels_per_unit(float d)
     return 0.5 * float(u_size.y) * u_proj.y / cao_clip_w(d);
 }
 
+// Pixels along each screen axis from pixel p to where its tangent plane
+// (view position pc, normal nc) is dist away, in [1, max_px]: the view ray
+// through the neighbouring pixel centre meets the plane at L per pixel
+// (foreshortening: a floor seen at a grazing angle covers far more than
+// dist per pixel vertically, and a screen-space step would overshoot it).
+ivec2 cao_plane_pixels(ivec2 p, vec3 pc, vec3 nc, float dist, int max_px)
+{
+    ivec2 px;
+    for (int a = 0; a < 2; ++a) {
+        // The view ray (origin o, direction ray) of the neighbour: from the
+        // eye, or parallel when orthographic.
+        vec2 q = vec2(p) + 0.5 + (a == 0 ? vec2(1.0, 0.0) : vec2(0.0, 1.0));
+        vec3 o = cao_view_ray_origin(q), ray = cao_view_ray_dir(q);
+        float t = dot(nc, pc - o) /
+                  dot(nc, ray); // the plane through pc along that ray
+        float len = t > 0.0 ? length(o + ray * t - pc) : 0.0;
+        float n = len > 0.0 ? dist / len : float(max_px);
+        px[a] = int(clamp(n, 1.0, float(max_px)) + 0.5);
+    }
+    return px;
+}
+
+// One tap of a curvature pass: its depth, view position and normal, read
+// once and shared by the terms that use it (curv.frag, crease.frag).
+struct cao_tap {
+    bool valid;  // geometry, inside the image
+    float depth; // linear depth
+    vec3 pos;    // view position
+    vec3 n;      // unit normal
+};
+
+cao_tap cao_read_tap(ivec2 q)
+{
+    float dq = cao_depth(q); // 0 outside the image
+    if (cao_is_background(dq))
+        return cao_tap(false, 0.0, vec3(0.0), vec3(0.0, 0.0, 1.0));
+    return cao_tap(true, dq, cao_view_pos_at(q, dq), cao_normal(q));
+}
+
 void cao_write_ao(float ao)
 {
     // Finite and in [0,1] whatever happened upstream.

@@ -28,6 +28,13 @@
 //     independent occluders, 1 - prod(1 - o_i), which is exact for
 //     orthogonal walls meeting at a corner (0.75 at c = 0).
 
+#ifndef CAO_CREASE
+#define CAO_CREASE 1
+#endif
+#ifndef CAO_CONTACT
+#define CAO_CONTACT 1
+#endif
+
 // S(u) of the wedge form: the area-like term of a disk segment, pi at -1.
 float cao_segment(float u)
 {
@@ -114,23 +121,6 @@ float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
     return 0.25 * sin_h * sin_h;
 }
 
-// One tap: what the terms need of it, read once and shared (the curvature
-// fit's four taps are the crease term's near taps).
-struct cao_tap {
-    bool valid;  // geometry, inside the image
-    float depth; // linear depth
-    vec3 pos;    // view position
-    vec3 n;      // unit normal
-};
-
-cao_tap cao_read_tap(ivec2 q)
-{
-    float dq = cao_depth(q); // 0 outside the image
-    if (cao_is_background(dq))
-        return cao_tap(false, 0.0, vec3(0.0), vec3(0.0, 0.0, 1.0));
-    return cao_tap(true, dq, cao_view_pos_at(q, dq), cao_normal(q));
-}
-
 // The taps in direction dir: the far one (far_px) is a crease (the same
 // surface turning, cao_wedge_from_tap), a contact or nothing; the near one
 // (the curvature fit's tap) can only be a contact: an occluder nearer than
@@ -169,50 +159,47 @@ bool cao_same_plane(vec4 a, vec4 b)
 }
 
 // Pixels along each screen axis from the pixel to where its tangent plane
-// is CAO_CREASE_FAR x R away: the view ray through the neighbouring pixel
-// centre meets the plane at distance L per pixel (foreshortening: a floor
-// seen at a grazing angle covers far more than R/px per pixel vertically).
+// is CAO_CREASE_FAR x R away (cao_plane_pixels, common.glsl).
 ivec2 cao_crease_tap_distance(ivec2 p, vec3 pc, vec3 nc)
 {
-    ivec2 px;
-    for (int a = 0; a < 2; ++a) {
-        // The view ray (origin o, direction ray) of the neighbour: from the
-        // eye, or parallel when orthographic (common.glsl).
-        vec2 q = vec2(p) + 0.5 + (a == 0 ? vec2(1.0, 0.0) : vec2(0.0, 1.0));
-        vec3 o = cao_view_ray_origin(q), ray = cao_view_ray_dir(q);
-        float t = dot(nc, pc - o) /
-                  dot(nc, ray); // the plane through pc along that ray
-        float len = t > 0.0 ? length(o + ray * t - pc) : 0.0;
-        float n = len > 0.0 ? CAO_CREASE_FAR * u_radius / len
-                            : float(CAO_CREASE_MAX_PX);
-        px[a] = int(clamp(n, 1.0, float(CAO_CREASE_MAX_PX)) + 0.5);
+    return cao_plane_pixels(p, pc, nc, CAO_CREASE_FAR * u_radius,
+                            CAO_CREASE_MAX_PX);
+}
+
+// Two taps' occlusions when they reveal the same plane become one crease
+// (the larger), kept in the earlier tap's slot: a plane found twice is
+// counted once.
+void cao_merge_same_plane(inout float occ_later, inout float occ_earlier,
+                          vec4 plane_later, vec4 plane_earlier)
+{
+    if (occ_later > 0.0 && occ_earlier > 0.0 &&
+        cao_same_plane(plane_later, plane_earlier)) {
+        occ_earlier = max(occ_later, occ_earlier);
+        occ_later = 0.0;
     }
-    return px;
 }
 
 // Crease and contact occlusion at pixel p from one tap along each of the
 // four screen axes, far_px pixels away (per axis).
 // A plane found twice is one crease (its larger occlusion); distinct planes
 // combine as independent occluders.
+// The six pairs are written out, not looped over arrays: llvmpipe keeps a
+// dynamically indexed array in memory and gathers it per lane, which made
+// this merge cost more than all of the pass's taps (spheres 960x540: the
+// pass 86 -> 57 ms with it removed).
 float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, cao_tap near[4],
                            ivec2 far_px)
 {
-    vec4 planes[4] = vec4[4](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-    float occs[4] = float[4](0.0, 0.0, 0.0, 0.0);
-    const ivec2 dirs[4] =
-        ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
-    for (int i = 0; i < 4; ++i)
-        occs[i] = cao_crease_tap(p, dirs[i], pc, nc, near[i],
-                                 i < 2 ? far_px.x : far_px.y, planes[i]);
-    for (int i = 1; i < 4; ++i) {
-        for (int j = 0; j < i; ++j) {
-            if (occs[i] > 0.0 && occs[j] > 0.0 &&
-                cao_same_plane(planes[i], planes[j])) {
-                occs[j] = max(occs[i], occs[j]);
-                occs[i] = 0.0;
-            }
-        }
-    }
-    return 1.0 - (1.0 - occs[0]) * (1.0 - occs[1]) * (1.0 - occs[2]) *
-                     (1.0 - occs[3]);
+    vec4 pl0, pl1, pl2, pl3;
+    float o0 = cao_crease_tap(p, ivec2(1, 0), pc, nc, near[0], far_px.x, pl0);
+    float o1 = cao_crease_tap(p, ivec2(-1, 0), pc, nc, near[1], far_px.x, pl1);
+    float o2 = cao_crease_tap(p, ivec2(0, 1), pc, nc, near[2], far_px.y, pl2);
+    float o3 = cao_crease_tap(p, ivec2(0, -1), pc, nc, near[3], far_px.y, pl3);
+    cao_merge_same_plane(o1, o0, pl1, pl0);
+    cao_merge_same_plane(o2, o0, pl2, pl0);
+    cao_merge_same_plane(o2, o1, pl2, pl1);
+    cao_merge_same_plane(o3, o0, pl3, pl0);
+    cao_merge_same_plane(o3, o1, pl3, pl1);
+    cao_merge_same_plane(o3, o2, pl3, pl2);
+    return 1.0 - (1.0 - o0) * (1.0 - o1) * (1.0 - o2) * (1.0 - o3);
 }

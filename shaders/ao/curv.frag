@@ -1,31 +1,24 @@
-// curv.frag - the combined curvature AO pass: the surface's own shape from
-// its curvature (Hattori, Kubo, Morishima: occlusion of the local shape in
-// closed form), plus the creases and contacts that curvature cannot see.
+// curv.frag - the combined curvature AO method's first pass: the surface's
+// own shape from its curvature (Hattori, Kubo, Morishima: occlusion of the
+// local shape in closed form). The creases and contacts that curvature
+// cannot see are the second pass (crease.frag), run only on the tiles where
+// the G-buffer shows a jump within reach (crease_classify.frag,
+// crease_dilate.frag; docs/DESIGN.md 10.1), and multiplied into this one.
 //
-// Terms (each switchable for the bench's ablation rows):
-//   - curvature: principal curvatures by the shape-operator fit with taps at
-//     a quarter of R (curvature.glsl), through the two-curvature quadric
-//     table (CAO_SHAPE 2, below) or the ball model (CAO_SHAPE 1: the exact
-//     occlusion of each normal slice's osculating sphere for rays of length
-//     R, averaged over slices, docs/DESIGN.md 2). Departure: taps across a
-//     crease (normal turning by more than CAO_CREASE_COS) are rejected like
-//     taps across a depth edge, so the crease is left to the next term and
-//     not counted twice.
-//   - crease and contact (CAO_CREASE, crease.glsl): the wedge closed form of
-//     docs/DESIGN.md 2 from taps that lie on another plane.
-// The two combine as independent occluders: 1 - (1 - o_curv)(1 - o_crease).
+// The curvature term: principal curvatures by the shape-operator fit with
+// taps at a quarter of R (curvature.glsl), through the two-curvature
+// quadric table (CAO_SHAPE 2, below) or the ball model (CAO_SHAPE 1: the
+// exact occlusion of each normal slice's osculating sphere for rays of
+// length R, averaged over slices, docs/DESIGN.md 2). Departure: with the
+// crease term on, taps across a crease (normal turning by more than
+// CAO_CREASE_COS) are rejected like taps across a depth edge, so the crease
+// is left to the next pass and not counted twice.
 // Deterministic: no noise texture, no blur, the same AO every frame.
-// Knobs: CAO_CREASE and CAO_CONTACT (#defines, 1 on / 2 off: the crease
-// and contact halves of crease.glsl), CAO_SHAPE (1 ball, 2 quadric),
-// u_tap_step (px or -1 = auto),
-// u_radius. C oracle: none yet for the whole pass; the wedge form is
-// cao_occlusion_wedge().
+// Knobs: CAO_CREASE (1 on / 2 off: the tap rejection), CAO_SHAPE (1 ball,
+// 2 quadric), u_tap_step (px or -1 = auto), u_radius.
 
 #ifndef CAO_CREASE
 #define CAO_CREASE 1
-#endif
-#ifndef CAO_CONTACT
-#define CAO_CONTACT 1
 #endif
 #ifndef CAO_SHAPE
 #define CAO_SHAPE 1
@@ -36,7 +29,6 @@
 
 #include "common.glsl"
 #include "curvature.glsl"
-#include "crease.glsl"
 
 #if CAO_SHAPE == 2
 // The two-curvature table (cao_quadric_table in src/lib/cao_closed_forms.c,
@@ -59,12 +51,18 @@ float cao_occlusion_quadric(float k1, float k2)
 #endif
 
 // A near tap is on the pixel's own surface, usable by the curvature fit:
-// curvature.glsl's same-surface test on the shared tap, and (crease on) a
-// normal within the crease angle: a tap across a crease is left to the
-// crease term, like a tap across a depth edge.
-bool cao_curv_tap_usable(float dc, vec3 nc, cao_tap t)
+// within the crease angle of the pixel's tangent plane as seen from the
+// pixel, and (crease on) a normal within the crease angle: a tap across a
+// crease is left to the crease term, like a tap across a depth edge.
+// Departure from curvature.glsl's same-surface test (a relative depth jump,
+// CAO_EDGE_REL_DEPTH): at taps a quarter of R apart that test rejects a
+// curved wall seen obliquely, and the fit reads it flat (CAO_CREASE_SIN).
+bool cao_curv_tap_usable(vec3 pc, vec3 nc, cao_tap t)
 {
-    if (!t.valid || abs(t.depth - dc) > CAO_EDGE_REL_DEPTH * dc)
+    if (!t.valid)
+        return false;
+    vec3 v = t.pos - pc;
+    if (abs(dot(nc, v)) > CAO_CREASE_SIN * length(v))
         return false;
 #ifdef CAO_CREASE_REJECT
     return dot(t.n, nc) >= CAO_CREASE_COS;
@@ -75,11 +73,11 @@ bool cao_curv_tap_usable(float dc, vec3 nc, cao_tap t)
 
 // One axis of the fit from its two taps: central difference if both are
 // usable, one-sided toward the one that is (cao_axis_difference's rule).
-bool cao_curv_axis(float dc, vec3 pc, vec3 nc, cao_tap hi, cao_tap lo,
-                   out vec3 dp, out vec3 dn)
+bool cao_curv_axis(vec3 pc, vec3 nc, cao_tap hi, cao_tap lo, out vec3 dp,
+                   out vec3 dn)
 {
-    bool ok_hi = cao_curv_tap_usable(dc, nc, hi);
-    bool ok_lo = cao_curv_tap_usable(dc, nc, lo);
+    bool ok_hi = cao_curv_tap_usable(pc, nc, hi);
+    bool ok_lo = cao_curv_tap_usable(pc, nc, lo);
     dp = (ok_hi ? hi.pos : pc) - (ok_lo ? lo.pos : pc);
     dn = (ok_hi ? hi.n : nc) - (ok_lo ? lo.n : nc);
     return ok_hi || ok_lo;
@@ -95,26 +93,19 @@ void main()
     }
     int step = cao_tap_step(d);
     vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
-    // The fit's four taps, read once: the crease and contact term's near
-    // taps are the same pixels.
     cao_tap near[4];
     near[0] = cao_read_tap(p + ivec2(step, 0));
     near[1] = cao_read_tap(p - ivec2(step, 0));
     near[2] = cao_read_tap(p + ivec2(0, step));
     near[3] = cao_read_tap(p - ivec2(0, step));
     vec3 dp0, dn0, dp1, dn1;
-    bool have0 = cao_curv_axis(d, pc, nc, near[0], near[1], dp0, dn0);
-    bool have1 = cao_curv_axis(d, pc, nc, near[2], near[3], dp1, dn1);
+    bool have0 = cao_curv_axis(pc, nc, near[0], near[1], dp0, dn0);
+    bool have1 = cao_curv_axis(pc, nc, near[2], near[3], dp1, dn1);
     cao_curv k = cao_curvature_fit_axes(nc, have0, dp0, dn0, have1, dp1, dn1);
 #if CAO_SHAPE == 2
     float occ = cao_occlusion_quadric(k.k1, k.k2);
 #else
     float occ = cao_occlusion_ball(k.k1, k.k2, u_radius);
-#endif
-#if CAO_CREASE == 1 || CAO_CONTACT == 1
-    float oc = cao_crease_occlusion(p, pc, nc, near,
-                                    cao_crease_tap_distance(p, pc, nc));
-    occ = 1.0 - (1.0 - occ) * (1.0 - oc);
 #endif
     cao_write_ao(1.0 - occ);
 }

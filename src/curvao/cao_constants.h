@@ -63,6 +63,14 @@
    the pixel's own (gently curved) surface, left to the curvature term;
    beyond it, on another plane. cos 20 degrees. */
 #define CAO_CREASE_COS 0.9397f
+/* sin 20 degrees: curv's fit takes a tap for another surface when it lies
+   off the pixel's tangent plane by more than the crease angle seen from the
+   pixel (shaders/ao/curv.frag). A relative depth jump (CAO_EDGE_REL_DEPTH)
+   rejected curved walls seen obliquely at R / 4: inside a sphere (R = 0.8
+   rho, 160 x 128) the interior read 0.87 where the exact answer is 0.84;
+   with this test 0.8401, and RMSE on the nine bench scenes moved by at most
+   0.0002. */
+#define CAO_CREASE_SIN 0.3420f
 /* A near tap whose normal has turned by more than acos(CAO_CREASE_BEND_COS)
    (5 degrees) but less than the crease angle marks a smooth bend: its far
    tap is no crease (the curvature term has it). Flat faces before a crease
@@ -88,6 +96,20 @@
    (11 degrees) and their offsets within 0.1 R. */
 #define CAO_CREASE_SAME_PLANE_COS 0.98f
 #define CAO_CREASE_SAME_PLANE_R 0.1f
+
+/* The crease and contact pass runs only on tiles where the G-buffer shows a
+   jump within reach (docs/DESIGN.md 10.1): tiles of CAO_CREASE_TILE_PX
+   pixels, classified from samples CAO_CREASE_MASK_STEP px apart; a jump is
+   a normal turning by more than acos(CAO_CREASE_MASK_COS) between two
+   samples, or a sample off the other's tangent plane by more than
+   asin(CAO_CREASE_MASK_SIN) seen from it (10 degrees both). A tile looks
+   CAO_CREASE_MASK_TILES tiles along its row and column at most:
+   CAO_CREASE_MAX_PX / CAO_CREASE_TILE_PX + 2. */
+#define CAO_CREASE_TILE_PX 16
+#define CAO_CREASE_MASK_STEP 4
+#define CAO_CREASE_MASK_COS 0.9848f
+#define CAO_CREASE_MASK_SIN 0.1736f
+#define CAO_CREASE_MASK_TILES 10
 
 /* ---- Screen-space baselines -------------------------------------------- */
 

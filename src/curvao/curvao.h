@@ -127,7 +127,8 @@
  *   cao_render binds its own program, framebuffer, VAO, textures (units 0-3)
  *   and viewport, disables blending, scissor and face culling, and restores
  *   the framebuffer binding, viewport, program, VAO, active texture unit,
- *   depth test enable, depth function and depth mask it found. Texture units
+ *   depth test enable, depth function, depth mask and blend function it
+ *   found. Texture units
  *   0-3 are left unbound; blending, scissor and culling are left disabled.
  *   It never writes the depth buffer you pass.
  */
@@ -259,6 +260,11 @@ typedef struct cao_desc {
     cao_switch crease;
     /* curv: the contact term (horizon of another object); 0: CAO_ON */
     cao_switch contact;
+    /* curv: the crease and contact terms only on the tiles where the
+       G-buffer shows a crease or another surface within their reach
+       (docs/DESIGN.md 10.1; CAO_OFF: on every pixel, the same AO for more
+       work); 0: CAO_ON */
+    cao_switch crease_mask;
     /* curv: the shape of the curvature term; 0: CAO_SHAPE_BALL (measured:
        the quadric table gives the same RMSE within 0.0005 on the built-in
        scenes once creases are left to the crease term, and costs a table) */
@@ -426,6 +432,7 @@ typedef enum cao_knob {
     CAO_KNOB_CONTACT, /* "contact": on | off */
     CAO_KNOB_NOISE,   /* "noise": frame | fixed */
     CAO_KNOB_DENOISE, /* "denoise": 0..3 passes */
+    CAO_KNOB_MASK,    /* "mask": on | off (curv's crease tiles) */
     CAO_KNOB_COUNT_
 } cao_knob;
 
@@ -478,6 +485,13 @@ typedef enum cao_pass_kind {
     CAO_PASS_UPSAMPLE, /* half-size AO to full size (resolution_scale 0.5) */
 } cao_pass_kind;
 cao_pass_kind cao_pass_kind_of(const cao_context *ctx, int index); /* 0: none */
+
+/* Diagnostics: the share (0..1) of the last frame's tiles holding geometry
+ * on which the method ran its per-tile pass - curv's crease and contact
+ * term runs only where the G-buffer shows a crease or another surface
+ * within reach (docs/DESIGN.md 10.1); *share = -1 for a method without one.
+ * Reads back from the GL (a stall): for benchmarks, not for every frame. */
+cao_result cao_tile_share(cao_context *ctx, double *share);
 
 #ifdef __cplusplus
 }

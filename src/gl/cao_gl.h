@@ -37,6 +37,8 @@
     X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
     X(PFNGLCOLORMASKPROC, ColorMask)                                           \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)                                         \
+    X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                       \
+    X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                           \
     X(PFNGLDRAWELEMENTSPROC, DrawElements)                                     \
     X(PFNGLDEBUGMESSAGECALLBACKPROC, DebugMessageCallback)                     \
     X(PFNGLDEBUGMESSAGECONTROLPROC, DebugMessageControl)                       \
@@ -133,6 +135,8 @@ bool cao__gl_load(void *(*get_proc)(const char *name), const char **missing);
 #define glDepthMask cao__gl.DepthMask
 #define glColorMask cao__gl.ColorMask
 #define glDrawArrays cao__gl.DrawArrays
+#define glDrawArraysInstanced cao__gl.DrawArraysInstanced
+#define glBlendFuncSeparate cao__gl.BlendFuncSeparate
 #define glDrawElements cao__gl.DrawElements
 #define glDebugMessageCallback cao__gl.DebugMessageCallback
 #define glDebugMessageControl cao__gl.DebugMessageControl

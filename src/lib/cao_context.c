@@ -35,13 +35,19 @@ cao_result cao__refuse(cao_context *ctx, const char *fmt, ...)
 GLuint cao__program(cao_context *ctx, const char *frag_file,
                     const char *defines)
 {
+    return cao__program_vs(ctx, "fullscreen.vert", frag_file, defines);
+}
+
+GLuint cao__program_vs(cao_context *ctx, const char *vert_file,
+                       const char *frag_file, const char *defines)
+{
     if (ctx->program_count == CAO__MAX_PROGRAMS) {
         cao__fail(ctx, CAO_ERROR_INVALID_ARGUMENT, "too many programs");
         return 0;
     }
     char err[2048];
-    GLuint p = glh_program(cao__shader_find, "fullscreen.vert", frag_file,
-                           defines, err, sizeof err);
+    GLuint p = glh_program(cao__shader_find, vert_file, frag_file, defines, err,
+                           sizeof err);
     if (!p) {
         cao__fail(ctx, CAO_ERROR_SHADER, "%s", err);
         return 0;
@@ -82,6 +88,8 @@ bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
                     glGetUniformLocation(program, "u_proj"),
                     glGetUniformLocation(program, "u_proj2"),
                     glGetUniformLocation(program, "u_frame_noise"),
+                    false,
+                    false,
                     false,
                     false};
     cao__set_pass_size(ctx, &ctx->passes[ctx->pass_count - 1]);
@@ -236,6 +244,7 @@ static void delete_targets(cao_context *ctx)
     glDeleteTextures(7, tex);
     ctx->output_tex = ctx->temp_tex[0] = ctx->temp_tex[1] = 0;
     cao__prefilter_delete(ctx);
+    cao__crease_delete(ctx);
     ctx->half_depth_tex = ctx->half_normal_tex = ctx->half_ao_tex = 0;
     /* normals_tex is remade below if it existed: keep the name as a flag */
     cao__delete_framebuffers(ctx);
@@ -267,6 +276,7 @@ cao_result cao_resize(cao_context *ctx, int width, int height)
     cao__prefilter_resize(ctx);
     cao__normals_resize(ctx);
     cao__halfres_resize(ctx);
+    cao__crease_resize(ctx);
     for (int i = 0; i < ctx->pass_count; i++)
         cao__set_pass_size(ctx, &ctx->passes[i]);
     return CAO_OK;

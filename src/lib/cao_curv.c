@@ -59,5 +59,11 @@ cao_result cao__setup_curvature(cao_context *ctx)
                   d->source == CAO_SOURCE_TEXTURE ? CAO__SRC_CURVATURE
                                                   : CAO__SRC_NONE,
                   quadric ? CAO__SRC_QUADRIC : CAO__SRC_NONE, CAO__DST_OUTPUT);
+    /* curv's crease and contact term: a second pass on the tiles that need
+       it (cao_crease_mask.c), made only when either half is on. */
+    bool creases = (ctx->def->info.knobs & (1u << CAO_KNOB_CREASE)) &&
+                   (d->crease == CAO_ON || d->contact == CAO_ON);
+    if (ctx->status == CAO_OK && creases)
+        return cao__crease_setup(ctx, defines);
     return ctx->status;
 }

@@ -27,13 +27,15 @@ const char *cao__shader_find(const char *name);
 
 typedef enum cao__source {
     CAO__SRC_NONE = 0,
-    CAO__SRC_CURVATURE,  /* frame->curvature_texture */
-    CAO__SRC_NOISE,      /* ctx->noise_tex */
-    CAO__SRC_TEMP0,      /* ctx->temp_tex[0] */
-    CAO__SRC_TEMP1,      /* ctx->temp_tex[1] */
-    CAO__SRC_QUADRIC,    /* ctx->quadric_tex: the two-curvature table */
-    CAO__SRC_HALF_AO,    /* ctx->half_ao_tex: the AO at half size */
-    CAO__SRC_HALF_DEPTH, /* ctx->half_depth_tex */
+    CAO__SRC_CURVATURE,    /* frame->curvature_texture */
+    CAO__SRC_NOISE,        /* ctx->noise_tex */
+    CAO__SRC_TEMP0,        /* ctx->temp_tex[0] */
+    CAO__SRC_TEMP1,        /* ctx->temp_tex[1] */
+    CAO__SRC_QUADRIC,      /* ctx->quadric_tex: the two-curvature table */
+    CAO__SRC_HALF_AO,      /* ctx->half_ao_tex: the AO at half size */
+    CAO__SRC_HALF_DEPTH,   /* ctx->half_depth_tex */
+    CAO__SRC_TILE_CLASSES, /* ctx->tile_classes_tex (cao_crease_mask.c) */
+    CAO__SRC_TILE_MASK,    /* ctx->tile_mask_tex */
 } cao__source;
 
 typedef enum cao__target {
@@ -43,6 +45,10 @@ typedef enum cao__target {
     CAO__DST_NORMALS, /* ctx->normals_tex (normals from depth) */
     CAO__DST_HALF,    /* ctx->half_depth_tex + ctx->half_normal_tex (MRT) */
     CAO__DST_HALF_AO, /* ctx->half_ao_tex */
+    /* Tile-resolution targets (tiles_w x tiles_h, no depth test): the
+       crease pass's mask (cao_crease_mask.c) */
+    CAO__DST_TILE_CLASSES,
+    CAO__DST_TILE_MASK,
 } cao__target;
 
 /* The occlusion model a curvature method applies (the oracle and the
@@ -102,6 +108,12 @@ typedef struct cao__pass {
     bool half_inputs;
     bool skip_with_normals; /* the normals pass: not run when the frame
                                gives normals (cao_normals.c) */
+    /* Drawn as one quad per tile (tiles.vert, instanced), on the tiles the
+       mask on unit 2 marks, not as one full-screen triangle. */
+    bool tiled;
+    /* Multiplies its output into the target's AO (blend ZERO, SRC_COLOR)
+       instead of clearing and writing it: a second occlusion term. */
+    bool multiply;
 } cao__pass;
 
 struct cao_context {
@@ -154,6 +166,12 @@ struct cao_context {
        CAO_DEPTH_HARDWARE, so a context fed linear depth has none. */
     GLuint linearize_program;
     GLuint linear_depth_tex; /* R32F, the size of the output */
+
+    /* curv's crease and contact pass (cao_crease_mask.c): per tile of
+       CAO_CREASE_TILE_PX pixels of the working size, its class (RG16F) and
+       whether the pass runs there (R8). */
+    GLuint tile_classes_tex, tile_mask_tex;
+    int tiles_w, tiles_h;
 };
 
 /* Records a creation error (first one wins: the context stays failed) and
@@ -169,6 +187,9 @@ cao_result cao__refuse(cao_context *ctx, const char *fmt, ...)
  * the context. Returns 0 after recording the error. */
 GLuint cao__program(cao_context *ctx, const char *frag_file,
                     const char *defines);
+/* The same with another vertex shader (tiles.vert). */
+GLuint cao__program_vs(cao_context *ctx, const char *vert_file,
+                       const char *frag_file, const char *defines);
 /* Adds a pass; returns false when the list is full. */
 bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
                    GLuint program, cao__source unit2, cao__source unit3,
@@ -199,6 +220,14 @@ cao_result cao__setup_floor(cao_context *ctx);
 double cao__noise_angle_range(const cao_context *ctx);
 void cao__frame_noise_upload(const cao_context *ctx, const cao__pass *pass,
                              uint32_t frame_index);
+
+/* curv's crease and contact pass on the tiles that need it
+ * (cao_crease_mask.c, docs/DESIGN.md 10.1): the tile targets, the classify
+ * and dilate passes and the tiled, multiplying crease pass, with the
+ * curvature family's defines; and the tile targets again after a resize. */
+cao_result cao__crease_setup(cao_context *ctx, const char *defines);
+void cao__crease_resize(cao_context *ctx);
+void cao__crease_delete(cao_context *ctx);
 
 /* Normals from depth (cao_normals.c): the pass, program and target are
  * made by the first frame without normals; cao__normals_resize remakes

@@ -10,6 +10,7 @@
 /* The GL state cao_render changes and puts back (see curvao.h). */
 typedef struct saved_state {
     GLint fbo, viewport[4], program, vao, active_texture, depth_func;
+    GLint blend[4]; /* src rgb, dst rgb, src alpha, dst alpha */
     GLboolean depth_test, depth_mask;
     GLfloat depth_range[2];
 } saved_state;
@@ -23,6 +24,10 @@ static saved_state save_state(void)
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vao);
     glGetIntegerv(GL_ACTIVE_TEXTURE, &s.active_texture);
     glGetIntegerv(GL_DEPTH_FUNC, &s.depth_func);
+    glGetIntegerv(GL_BLEND_SRC_RGB, &s.blend[0]);
+    glGetIntegerv(GL_BLEND_DST_RGB, &s.blend[1]);
+    glGetIntegerv(GL_BLEND_SRC_ALPHA, &s.blend[2]);
+    glGetIntegerv(GL_BLEND_DST_ALPHA, &s.blend[3]);
     glGetFloatv(GL_DEPTH_RANGE, s.depth_range);
     GLint mask = GL_TRUE;
     glGetIntegerv(GL_DEPTH_WRITEMASK, &mask);
@@ -46,6 +51,8 @@ static void restore_state(const saved_state *s)
     glBindVertexArray((GLuint)s->vao);
     glActiveTexture((GLenum)s->active_texture);
     glDepthFunc((GLenum)s->depth_func);
+    glBlendFuncSeparate((GLenum)s->blend[0], (GLenum)s->blend[1],
+                        (GLenum)s->blend[2], (GLenum)s->blend[3]);
     glDepthRangef(s->depth_range[0], s->depth_range[1]);
     glDepthMask(s->depth_mask);
     if (s->depth_test)
@@ -65,6 +72,8 @@ static GLuint source_texture(const cao_context *ctx, const cao_frame *f,
     case CAO__SRC_QUADRIC: return ctx->quadric_tex;
     case CAO__SRC_HALF_AO: return ctx->half_ao_tex;
     case CAO__SRC_HALF_DEPTH: return ctx->half_depth_tex;
+    case CAO__SRC_TILE_CLASSES: return ctx->tile_classes_tex;
+    case CAO__SRC_TILE_MASK: return ctx->tile_mask_tex;
     default: return 0;
     }
 }
@@ -82,6 +91,10 @@ static GLuint target_texture(const cao_context *ctx, const cao_frame *f,
         return ctx->half_depth_tex;
     if (dst == CAO__DST_HALF_AO)
         return ctx->half_ao_tex;
+    if (dst == CAO__DST_TILE_CLASSES)
+        return ctx->tile_classes_tex;
+    if (dst == CAO__DST_TILE_MASK)
+        return ctx->tile_mask_tex;
     return f->output_texture ? f->output_texture : ctx->output_tex;
 }
 
@@ -116,10 +129,17 @@ static void bind_geometry(const cao_context *ctx, const cao_frame *f,
    GL_LESS does the same. Half-size passes test against the library's
    half-size one, which the downsample writes (GL_ALWAYS, 0 on geometry, 1 on
    background, standard depth range). */
+static bool target_is_tiles(cao__target dst)
+{
+    return dst == CAO__DST_TILE_CLASSES || dst == CAO__DST_TILE_MASK;
+}
+
 static GLuint depth_test_for(const cao_context *ctx, const cao__pass *pass,
                              bool full, GLuint zbuffer, bool reverse)
 {
-    GLuint z = full ? zbuffer : ctx->half_zbuffer;
+    GLuint z = target_is_tiles(pass->target) ? 0
+               : full                        ? zbuffer
+                                             : ctx->half_zbuffer;
     bool writes = pass->target == CAO__DST_HALF;
     if (!z) {
         glDisable(GL_DEPTH_TEST);
@@ -434,6 +454,22 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
     return r != CAO_OK ? r : run_passes(ctx, frame, first, count);
 }
 
+/* One full-screen triangle, or one quad per tile (tiles.vert); a
+   multiplying pass scales the AO already in its target by its output. */
+static void draw_pass(const cao_context *ctx, const cao__pass *pass)
+{
+    if (pass->multiply) {
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_SRC_ALPHA);
+    }
+    if (pass->tiled)
+        glDrawArraysInstanced(GL_TRIANGLES, 0, 6, ctx->tiles_w * ctx->tiles_h);
+    else
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (pass->multiply)
+        glDisable(GL_BLEND);
+}
+
 static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
                              int first, int count)
 {
@@ -482,12 +518,14 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
             result = CAO_ERROR_INVALID_ARGUMENT;
             break;
         }
-        if (full)
+        if (target_is_tiles(pass->target))
+            glViewport(0, 0, ctx->tiles_w, ctx->tiles_h);
+        else if (full)
             glViewport(0, 0, ctx->desc.width, ctx->desc.height);
         else
             glViewport(0, 0, ctx->work_w, ctx->work_h);
         bind_geometry(ctx, frame, pass, depth);
-        if (z && pass->target != CAO__DST_HALF) {
+        if (z && pass->target != CAO__DST_HALF && !pass->multiply) {
             /* Rejected pixels keep this: background AO = 1. */
             static const float open[4] = {1, 1, 1, 1};
             glClearNamedFramebufferfv(fbo, GL_COLOR, 0, open);
@@ -501,7 +539,7 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         glBindTextureUnit(2, source_texture(ctx, frame, pass->unit2));
         glBindTextureUnit(3, source_texture(ctx, frame, pass->unit3));
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        draw_pass(ctx, pass);
     }
     for (GLuint unit = 0; unit < 4; unit++)
         glBindTextureUnit(unit, 0);

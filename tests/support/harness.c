@@ -88,7 +88,7 @@ float *th_read_normals(const pipe_view *v)
 }
 
 static float *run_desc(const cao_desc *d0, const cao_frame *f, int w, int h,
-                       const char *spec, bool flip)
+                       const char *spec, bool flip, double *tile_share)
 {
     cao_desc d = *d0;
     d.get_proc_address = ctx_loader(th_context());
@@ -111,6 +111,8 @@ static float *run_desc(const cao_desc *d0, const cao_frame *f, int w, int h,
     else
         glh_read_texture(tex, GL_RED, w, h, 1, out);
     glDeleteTextures(1, &tex);
+    if (tile_share && cao_tile_share(ao, tile_share) != CAO_OK)
+        fail_msg("%s: cao_tile_share: %s", spec, cao_last_error(ao));
     cao_destroy(ao);
     return out;
 }
@@ -126,12 +128,18 @@ static pipe_method parse(const char *spec)
 
 float *th_run(const scene *s, const pipe_view *v, const char *spec)
 {
+    return th_run_share(s, v, spec, NULL);
+}
+
+float *th_run_share(const scene *s, const pipe_view *v, const char *spec,
+                    double *tile_share)
+{
     pipe_method m = parse(spec);
     m.desc.width = v->width;
     m.desc.height = v->height;
     m.desc.radius = s->ao_radius;
     cao_frame f = pipe_frame_for(&m, v);
-    return run_desc(&m.desc, &f, v->width, v->height, spec, true);
+    return run_desc(&m.desc, &f, v->width, v->height, spec, true, tile_share);
 }
 
 float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
@@ -149,7 +157,7 @@ float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
     f.depth_texture = dt;
     f.normal_texture = nt;
     memcpy(f.proj, proj, sizeof f.proj);
-    float *out = run_desc(&m.desc, &f, w, h, spec, false);
+    float *out = run_desc(&m.desc, &f, w, h, spec, false, NULL);
     glDeleteTextures(1, &dt);
     glDeleteTextures(1, &nt);
     return out;

@@ -36,6 +36,10 @@ float *th_read_normals(const pipe_view *v);
  * output and returns AO, top row first, malloc'd. Fails the test if creation or
  * rendering fails. */
 float *th_run(const scene *s, const pipe_view *v, const char *spec);
+/* The same, and the share of geometry tiles the method's per-tile pass ran
+ * on (cao_tile_share; -1 without one). */
+float *th_run_share(const scene *s, const pipe_view *v, const char *spec,
+                    double *tile_share);
 
 /* Runs a method on synthetic G-buffer arrays (GL order: row 0 = bottom;
  * normals 4 floats per pixel) with projection proj and radius R; returns AO

@@ -51,6 +51,9 @@ typedef struct bench_row {
     bench_error all, edge;  /* geometry pixels; edge band (3 px) */
     double contact_capture; /* share of the reference's contact occlusion
                                reproduced; < 0 when the scene has none */
+    double tile_share;      /* share of geometry tiles that ran the method's
+                               per-tile pass (curv's creases and contacts,
+                               cao_tile_share); < 0 when it has none */
     size_t nan_count, inf_count, out_of_range; /* over all pixels */
     double scale_change; /* stiff: max |AO(scaled) - AO(unscaled)| over pixels
                             with geometry in both; < 0 n/a */

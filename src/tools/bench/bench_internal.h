@@ -87,6 +87,7 @@ int bench_sheet_panel(const pipe_method *m);
 typedef struct bench_timing {
     bench_stat ao, blur, total, frame, gbuffer;
     double gl_timer_ms;
+    double tile_share; /* cao_tile_share after the timed frames */
 } bench_timing;
 
 /* (Re)creates the two output targets of a slot (0: the main size, 1: the

@@ -43,6 +43,7 @@ bench_row *bench_add_row(bench_run *run)
     /* "Not measured" is < 0 for these; 0 would read as a real value. */
     r->gl_timer_ms = -1.0;
     r->contact_capture = -1.0;
+    r->tile_share = -1.0;
     r->scale_change = -1.0;
     r->scale_change_mean = -1.0;
     r->precompute_ms = -1.0;

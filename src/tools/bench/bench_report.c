@@ -99,6 +99,7 @@ static const column COLUMNS[] = {
     ROW_COL("edge_p95_abs", COL_ERR_EDGE, edge.p95),
     ROW_COL("edge_pixels", COL_SIZE, edge.pixels),
     ROW_COL("contact_capture", COL_DOUBLE_NA_NEG, contact_capture),
+    ROW_COL("tile_share", COL_DOUBLE_NA_NEG, tile_share),
     ROW_COL("nan_count", COL_SIZE, nan_count),
     ROW_COL("inf_count", COL_SIZE, inf_count),
     ROW_COL("out_of_range_count", COL_SIZE, out_of_range),
@@ -412,11 +413,12 @@ static double err_or_na(const bench_error *e, double v)
 static void md_main_row(FILE *f, const bench_row *r)
 {
     char a[32], q1[32], q3[32], blur[32], ratio[32], fps[32], rmse[32], mae[32],
-        bias[32], p95[32], ermse[32], contact[32];
+        bias[32], p95[32], ermse[32], contact[32], share[32];
     fputs("| `", f);
     md_text(f, row_name(r));
     fprintf(
-        f, "` | %s [%s–%s] | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+        f,
+        "` | %s [%s–%s] | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
         fmt_num(a, sizeof a, "%.3g", r->total.median),
         fmt_num(q1, sizeof q1, "%.3g", r->total.q1),
         fmt_num(q3, sizeof q3, "%.3g", r->total.q3),
@@ -429,7 +431,8 @@ static void md_main_row(FILE *f, const bench_row *r)
         fmt_num(bias, sizeof bias, "%+.4f", err_or_na(&r->all, r->all.bias)),
         fmt_num(p95, sizeof p95, "%.4f", err_or_na(&r->all, r->all.p95)),
         fmt_num(ermse, sizeof ermse, "%.4f", err_or_na(&r->edge, r->edge.rmse)),
-        fmt_na_neg(contact, sizeof contact, "%.2f", r->contact_capture));
+        fmt_na_neg(contact, sizeof contact, "%.2f", r->contact_capture),
+        fmt_na_neg(share, sizeof share, "%.2f", r->tile_share));
 }
 
 static void md_main_tables(const bench_run *run, FILE *f)
@@ -453,8 +456,8 @@ static void md_main_tables(const bench_run *run, FILE *f)
         fputs("| method / setting | AO ms median [IQR] | of it blur | pass x "
               "floor "
               "| frame fps | RMSE | MAE | bias | p95 abs | edge RMSE "
-              "| contact capture |\n"
-              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+              "| contact capture | tiles run |\n"
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
               f);
         for (size_t j = i; j < run->count; j++)
             if (run->rows[j].kind == BENCH_KIND_MAIN &&

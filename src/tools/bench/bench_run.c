@@ -63,6 +63,7 @@ void bench_fill_timing(bench_row *r, const bench_timing *t,
     r->ratio_to_floor = floor->median > 0 ? t->ao.median / floor->median : 0;
     r->fps_frame = t->frame.median > 0 ? 1e3 / t->frame.median : 0;
     r->gl_timer_ms = t->gl_timer_ms;
+    r->tile_share = t->tile_share;
 }
 
 bench_row *bench_new_row(bench_env *e, const char *stage, const bench_scene *sd,
@@ -142,10 +143,13 @@ static void run_method(bench_env *e, bench_scene *sd, const pipe_method *m,
     bench_fill_error(r, ao, sd);
     if (m->mesh_source)
         r->precompute_ms = 1e3 * sd->mesh_view.vcurv_s;
+    char share[48] = "";
+    if (r->tile_share >= 0)
+        snprintf(share, sizeof share, "  tiles run %.2f", r->tile_share);
     bench_log("bench: %-10s %-28s %8.2f ms (x%.1f floor)  RMSE %.4f  edge "
-              "RMSE %.4f",
+              "RMSE %.4f%s",
               sd->name, m->spec, r->total.median, r->ratio_to_floor,
-              r->all.rmse, r->edge.rmse);
+              r->all.rmse, r->edge.rmse, share);
     bench_write_method_images(e, sd, m->spec, ao);
     int k = bench_sheet_panel(m);
     if (k >= 0 && !si->ao[k]) {

@@ -123,5 +123,8 @@ bench_timing bench_time_method(const bench_env *e, cao_context *ao,
     t.gbuffer = bench_stat_of(gbuf_ms, n);
     f.output_texture = targets[0];
     t.gl_timer_ms = gl_timer_median(ao, &f, t.total.median, e->c);
+    /* After the timed frames: the read-back stalls. */
+    if (cao_tile_share(ao, &t.tile_share) != CAO_OK)
+        t.tile_share = -1.0;
     return t;
 }

@@ -1,0 +1,210 @@
+/* test_crease_mask.c - curv's crease and contact pass runs only on the tiles
+ * where the G-buffer shows a crease or another surface within reach
+ * (docs/DESIGN.md 10.1). Checked:
+ *   - the mask leaves the AO almost as it is: curv and curv:mask=off (the
+ *     pass on every pixel) differ on at most 0.1 % of the pixels and by an
+ *     RMS of at most 1e-3, on built-in scenes and on a scene written here,
+ *     where a sphere rests on a floor beside a box (not exactly: a tile's
+ *     reach is sampled, and in the room 35 of 57600 px at 320 x 180, by a
+ *     wall's corner, lose up to 0.036 of occlusion);
+ *   - it does leave work out: a lone smooth sphere and an open floor far
+ *     from anything run the pass on no tile, the sphere on a floor only on
+ *     part of them, and a crease (the 90-degree wedge) on the tiles along
+ *     its edge;
+ *   - half resolution runs the mask on the half-size G-buffer: the open
+ *     floor far from the objects stays at AO 1, where the unmasked pass
+ *     reads the downsample's depth steps on a grazing floor as contacts.
+ */
+#include "harness.h"
+
+#include "cao_constants.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { W = 320, H = 180 };
+
+/* A sphere resting on a floor beside a box, seen from above at an angle:
+   contacts, a crease (box on floor) and smooth regions far from both. */
+static const char k_contact_scene[] =
+    "{\"camera\": {\"eye\": [0, 3.5, 6], \"target\": [0, 0, 0],"
+    " \"fov_y_deg\": 45, \"near\": 0.05, \"far\": 100},"
+    " \"ao\": {\"radius\": 0.3},"
+    " \"objects\": ["
+    "  {\"type\": \"plane\", \"size\": [14, 14]},"
+    "  {\"type\": \"sphere\", \"radius\": 0.6, \"segments\": 96,"
+    "   \"transform\": {\"translate\": [-0.8, 0.6, 0]}},"
+    "  {\"type\": \"box\", \"size\": [0.8, 0.8, 0.8],"
+    "   \"transform\": {\"translate\": [1.0, 0.4, 0.2]}}]}";
+
+static const char k_lone_sphere[] =
+    "{\"camera\": {\"eye\": [0, 0, 4], \"target\": [0, 0, 0],"
+    " \"fov_y_deg\": 45, \"near\": 0.05, \"far\": 100},"
+    " \"ao\": {\"radius\": 0.3},"
+    " \"objects\": [{\"type\": \"sphere\", \"radius\": 1, \"segments\": 128}]}";
+
+static const char k_open_floor[] =
+    "{\"camera\": {\"eye\": [0, 2, 4], \"target\": [0, 0, 0],"
+    " \"fov_y_deg\": 45, \"near\": 0.05, \"far\": 100},"
+    " \"ao\": {\"radius\": 0.3},"
+    " \"objects\": [{\"type\": \"plane\", \"size\": [40, 40]}]}";
+
+typedef struct compare {
+    double max_diff, rms_diff, mask_share;
+    long differing, pixels;
+    double masked_min_far, unmasked_min_far; /* rows 0..H/3 (far floor) */
+} compare;
+
+/* curv (masked) against curv:mask=off on the same view. */
+static compare compare_masked(const scene *s, const pipe_view *v,
+                              const char *masked, const char *unmasked)
+{
+    compare c = {0, 0, -1, 0, (long)v->width * v->height, 1, 1};
+    float *a = th_run_share(s, v, masked, &c.mask_share);
+    float *b = th_run(s, v, unmasked);
+    double sum2 = 0;
+    for (int i = 0; i < v->width * v->height; i++) {
+        double d = fabs((double)a[i] - (double)b[i]);
+        c.max_diff = fmax(c.max_diff, d);
+        c.differing += d > 1e-6;
+        sum2 += d * d;
+        if (i < v->width * (v->height / 3)) {
+            c.masked_min_far = fmin(c.masked_min_far, a[i]);
+            c.unmasked_min_far = fmin(c.unmasked_min_far, b[i]);
+        }
+    }
+    c.rms_diff = sqrt(sum2 / (double)c.pixels);
+    free(a);
+    free(b);
+    return c;
+}
+
+static compare compare_json(const char *json, const char *masked,
+                            const char *unmasked)
+{
+    scene s;
+    th_scene(json, &s);
+    pipe_view v;
+    th_view(&s, W, H, &v);
+    compare c = compare_masked(&s, &v, masked, unmasked);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+    return c;
+}
+
+static compare compare_file(const char *name)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/bench/scenes/%s.json", CURVAO_SOURCE_DIR,
+             name);
+    scene s;
+    scene_error e;
+    if (!scene_load(path, &s, &e))
+        fail_msg("%s", e.msg);
+    pipe_view v;
+    th_view(&s, W, H, &v);
+    compare c = compare_masked(&s, &v, "curv", "curv:mask=off");
+    pipe_view_destroy(&v);
+    scene_free(&s);
+    return c;
+}
+
+/* The AO is (almost) the same with and without the mask: what it leaves
+   out had no crease and no contact to find. */
+#define SAME_SHARE 0.001
+#define SAME_RMS 1e-3
+
+static void assert_same(const char *name, const compare *c)
+{
+    printf("%-10s tiles run %.2f, |masked - unmasked| max %.3g, rms %.2g, "
+           "%ld of %ld px\n",
+           name, c->mask_share, c->max_diff, c->rms_diff, c->differing,
+           c->pixels);
+    assert_true((double)c->differing <= SAME_SHARE * (double)c->pixels);
+    assert_true(c->rms_diff <= SAME_RMS);
+}
+
+static void test_mask_keeps_the_ao(void **state)
+{
+    (void)state;
+    static const char *const files[] = {"spheres", "room", "suzanne",
+                                        "wedge_90"};
+    for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
+        compare c = compare_file(files[i]);
+        assert_same(files[i], &c);
+        assert_true(c.mask_share > 0.0 && c.mask_share <= 1.0);
+    }
+    compare c = compare_json(k_contact_scene, "curv", "curv:mask=off");
+    assert_same("contact", &c);
+    /* the floor far from the sphere and the box needs no pass */
+    assert_true(c.mask_share > 0.05 && c.mask_share < 0.9);
+}
+
+/* Nothing to find, nothing run. */
+static void test_mask_leaves_out_smooth_and_flat(void **state)
+{
+    (void)state;
+    compare sphere = compare_json(k_lone_sphere, "curv", "curv:mask=off");
+    compare floor = compare_json(k_open_floor, "curv", "curv:mask=off");
+    printf("lone sphere tiles run %.2f (max diff %.2g); open floor %.2f (max "
+           "diff %.2g)\n",
+           sphere.mask_share, sphere.max_diff, floor.mask_share,
+           floor.max_diff);
+    assert_true(sphere.mask_share == 0.0);
+    assert_true(floor.mask_share == 0.0);
+    assert_true(sphere.max_diff <= 1e-6);
+    assert_true(floor.max_diff <= 1e-6);
+}
+
+/* Half resolution: the mask at the working size, same agreement. */
+static void test_mask_at_half_resolution(void **state)
+{
+    (void)state;
+    compare c = compare_json(k_contact_scene, "curv:scale=0.5",
+                             "curv:scale=0.5,mask=off");
+    printf("contact at half size: tiles run %.2f, far floor min AO masked "
+           "%.4f, unmasked %.4f\n",
+           c.mask_share, c.masked_min_far, c.unmasked_min_far);
+    /* 0.995: the curvature term's own reading of the half-size floor */
+    assert_true(c.masked_min_far >= 0.995);
+    assert_true(c.masked_min_far > c.unmasked_min_far + 0.005);
+    assert_true(c.mask_share > 0.05 && c.mask_share < 0.9);
+}
+
+/* A method without the pass says so. */
+static void test_share_without_pass(void **state)
+{
+    (void)state;
+    scene s;
+    th_scene(k_lone_sphere, &s);
+    pipe_view v;
+    th_view(&s, 64, 48, &v);
+    static const char *const specs[] = {
+        "gtao", "curv-ball", "curv:crease=off,contact=off", "curv:mask=off"};
+    for (size_t i = 0; i < sizeof specs / sizeof *specs; i++) {
+        double share = 0;
+        free(th_run_share(&s, &v, specs[i], &share));
+        assert_true(share == -1.0);
+    }
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_mask_keeps_the_ao),
+        cmocka_unit_test(test_mask_leaves_out_smooth_and_flat),
+        cmocka_unit_test(test_mask_at_half_resolution),
+        cmocka_unit_test(test_share_without_pass),
+    };
+    int rc = cmocka_run_group_tests(tests, NULL, NULL);
+    th_context_release();
+    return rc;
+}
