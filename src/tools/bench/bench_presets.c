@@ -19,13 +19,16 @@ static const char *const k_default_scenes[] = {
     "bench/scenes/suzanne.json", "bench/scenes/dragon.json"};
 
 /* Presets: the first of each method is its default, shown in the sheets. */
-/* curv's ablation rows switch off one term each (docs/DESIGN.md 10); the
+/* curv's ablation rows switch off one term each, and the crease tiles'
+   mask (the same AO on every pixel: what the mask saves, docs/DESIGN.md
+   10.1); the
    normals=depth and scale=0.5 rows price depth-only input and half
    resolution for curv and gtao (docs/DESIGN.md 11). */
 static const char *const k_full_methods[] = {"curv",
                                              "curv:crease=off",
                                              "curv:contact=off",
                                              "curv:crease=off,contact=off",
+                                             "curv:mask=off",
                                              "curv:shape=quadric",
                                              "curv:normals=depth",
                                              "curv:scale=0.5",
