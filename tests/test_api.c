@@ -673,28 +673,40 @@ static void test_bad_frames_are_refused(void **state)
     gbuffer_free(&g);
 }
 
-/* The kind of each pass: hbao is its AO pass and two blur passes; without
- * the blur, and for the curvature methods, one AO pass. */
+/* The kind of each pass: hbao is the depth MIP chain's pass, its AO pass
+ * and two blur passes; without the blur, and gtao, the chain and one AO
+ * pass; the curvature methods one AO pass. The chain's kind is a value of
+ * its own. */
 static void test_pass_kinds(void **state)
 {
     (void)state;
     context();
+    assert_true(CAO_PASS_DEPTH_MIP != CAO_PASS_AO &&
+                CAO_PASS_DEPTH_MIP != CAO_PASS_BLUR &&
+                CAO_PASS_DEPTH_MIP != CAO_PASS_PREFILTER &&
+                CAO_PASS_DEPTH_MIP != CAO_PASS_UPSAMPLE);
     cao_context *ao = create_ao("hbao", 32, 32);
-    assert_int_equal(cao_pass_count(ao), 3);
-    assert_int_equal(cao_pass_kind_of(ao, 0), CAO_PASS_AO);
-    assert_int_equal(cao_pass_kind_of(ao, 1), CAO_PASS_BLUR);
+    assert_int_equal(cao_pass_count(ao), 4);
+    assert_int_equal(cao_pass_kind_of(ao, 0), CAO_PASS_DEPTH_MIP);
+    assert_int_equal(cao_pass_kind_of(ao, 1), CAO_PASS_AO);
     assert_int_equal(cao_pass_kind_of(ao, 2), CAO_PASS_BLUR);
-    assert_int_equal(cao_pass_kind_of(ao, 3), 0);
+    assert_int_equal(cao_pass_kind_of(ao, 3), CAO_PASS_BLUR);
+    assert_int_equal(cao_pass_kind_of(ao, 4), 0);
     assert_int_equal(cao_pass_kind_of(ao, -1), 0);
     assert_int_equal(cao_pass_kind_of(NULL, 0), 0);
     cao_destroy(ao);
-    const char *single[] = {"hbao:blur=0", "curv-ball", "gtao"};
-    for (size_t i = 0; i < sizeof single / sizeof *single; i++) {
-        ao = create_ao(single[i], 32, 32);
-        assert_int_equal(cao_pass_count(ao), 1);
-        assert_int_equal(cao_pass_kind_of(ao, 0), CAO_PASS_AO);
+    const char *chained[] = {"hbao:blur=0", "gtao"};
+    for (size_t i = 0; i < sizeof chained / sizeof *chained; i++) {
+        ao = create_ao(chained[i], 32, 32);
+        assert_int_equal(cao_pass_count(ao), 2);
+        assert_int_equal(cao_pass_kind_of(ao, 0), CAO_PASS_DEPTH_MIP);
+        assert_int_equal(cao_pass_kind_of(ao, 1), CAO_PASS_AO);
         cao_destroy(ao);
     }
+    ao = create_ao("curv-ball", 32, 32);
+    assert_int_equal(cao_pass_count(ao), 1);
+    assert_int_equal(cao_pass_kind_of(ao, 0), CAO_PASS_AO);
+    cao_destroy(ao);
 }
 
 /* A GL error reaches the test through the debug callback as a failure with
@@ -736,19 +748,20 @@ static void test_null_arguments(void **state)
     assert_non_null(strstr(cao_last_error(ao), "frame is NULL"));
     /* first + count overflows int: refused, not run as an empty range */
     const int ranges[][2] = {{INT_MAX, 1}, {1, INT_MAX}, {INT_MAX, INT_MAX},
-                             {3, 0},       {4, 0},       {INT_MIN, 1},
-                             {0, -1},      {2, 2}};
+                             {4, 0},       {5, 0},       {INT_MIN, 1},
+                             {0, -1},      {3, 2}};
     for (size_t i = 0; i < sizeof ranges / sizeof *ranges; i++) {
         cao_result r = cao_render_passes(ao, &f, ranges[i][0], ranges[i][1]);
         printf("passes (%d, %d): %d %s\n", ranges[i][0], ranges[i][1], r,
                cao_last_error(ao));
-        /* hbao has 3 passes: (3, 0) is the empty range at the end */
-        if (ranges[i][0] == 3 && ranges[i][1] == 0)
+        /* hbao has 4 passes (the depth MIP chain's first): (4, 0) is the
+           empty range at the end */
+        if (ranges[i][0] == 4 && ranges[i][1] == 0)
             assert_int_equal(r, CAO_OK);
         else
             assert_int_equal(r, CAO_ERROR_INVALID_ARGUMENT);
     }
-    assert_int_equal(cao_render_passes(ao, &f, 1, 2), CAO_OK);
+    assert_int_equal(cao_render_passes(ao, &f, 1, 3), CAO_OK);
     assert_int_equal(cao_render(ao, &f), CAO_OK);
     assert_string_equal(cao_last_error(NULL), "no context");
     assert_int_equal(cao_output_texture(NULL), 0);

@@ -205,9 +205,16 @@ static void test_resources_only_at_half(void **state)
         /* the scratch targets (2 bytes a texel) shrink to half size */
         size_t blur = (size_t)full.blur_targets * 2;
         assert_int_equal(half.blur_targets, full.blur_targets);
+        /* hbao's and gtao's depth MIP chain is the half size's */
+        size_t chain_full = 0, chain_half = 0;
+        if (strcmp(specs[m], "curv") != 0) {
+            chain_full = th_depth_mip_bytes(W, H);
+            chain_half = th_depth_mip_bytes(W / 2, H / 2);
+        }
         assert_int_equal(half.texture_bytes, full.texture_bytes - blur * W * H +
                                                  blur * half_px +
-                                                 half_px * (4 + 8 + 2 + 4));
+                                                 half_px * (4 + 8 + 2 + 4) -
+                                                 chain_full + chain_half);
         cao_destroy(a);
         cao_destroy(b);
         cao_destroy(c);

@@ -524,16 +524,18 @@ static void test_denoise_resources(void **state)
     (void)state;
     const size_t target = 2u * W * H; /* one R16F target */
     const size_t noise = 8u * 4 * 4;  /* 4x4 RGBA16F */
+    /* Each with the depth MIP chain's pass, program and target. */
+    const size_t chain = th_depth_mip_bytes(W, H);
     const struct {
         const char *spec;
         int passes, programs, targets;
-    } k[] = {{"gtao", 1, 1, 0},
-             {"gtao:noise=fixed", 1, 1, 0},
-             {"gtao:denoise=0", 1, 1, 0},
-             {"gtao:denoise=1", 2, 2, 1},
-             {"gtao:denoise=2", 3, 3, 2},
-             {"gtao:denoise=3,noise=fixed", 4, 3, 2},
-             {"hbao:noise=fixed", 3, 3, 2}};
+    } k[] = {{"gtao", 2, 2, 0},
+             {"gtao:noise=fixed", 2, 2, 0},
+             {"gtao:denoise=0", 2, 2, 0},
+             {"gtao:denoise=1", 3, 3, 1},
+             {"gtao:denoise=2", 4, 4, 2},
+             {"gtao:denoise=3,noise=fixed", 5, 4, 2},
+             {"hbao:noise=fixed", 4, 4, 2}};
     for (size_t i = 0; i < sizeof k / sizeof k[0]; i++) {
         cao_resources r = resources_of(k[i].spec);
         printf("  %-28s %d passes, %d programs, %d targets, %zu bytes\n",
@@ -544,8 +546,8 @@ static void test_denoise_resources(void **state)
         assert_int_equal(r.blur_targets, k[i].targets);
         assert_int_equal(r.noise_textures, 1);
         assert_int_equal(r.texture_bytes,
-                         (size_t)(1 + k[i].targets) * target + noise);
-        if (k[i].passes > 1 && strncmp(k[i].spec, "gtao", 4) == 0)
+                         (size_t)(1 + k[i].targets) * target + noise + chain);
+        if (k[i].passes > 2 && strncmp(k[i].spec, "gtao", 4) == 0)
             assert_string_equal(r.pass_names[r.passes - 1], "denoise");
     }
 }

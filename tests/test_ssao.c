@@ -528,27 +528,31 @@ static void test_resources(void **state)
     (void)state;
     const size_t target = 2u * W * H; /* one R16F target */
     const size_t noise = 8u * 4 * 4;  /* 4x4 RGBA16F */
+    /* hbao and gtao: the depth MIP chain's pass, program and target too
+       (tests/test_depth_mip.c); crytek reads no chain. */
+    const size_t chain = th_depth_mip_bytes(W, H);
     cao_resources r = resources_of(CAO_METHOD_HBAO, 0);
-    assert_int_equal(r.passes, 3);
-    assert_int_equal(r.programs, 3);
+    assert_int_equal(r.passes, 4);
+    assert_int_equal(r.programs, 4);
     assert_int_equal(r.noise_textures, 1);
     assert_int_equal(r.blur_targets, 2);
-    assert_int_equal(r.texture_bytes, 3 * target + noise);
+    assert_int_equal(r.texture_bytes, 3 * target + noise + chain);
     r = resources_of(CAO_METHOD_HBAO, -1);
-    assert_int_equal(r.passes, 1);
-    assert_int_equal(r.programs, 1);
+    assert_int_equal(r.passes, 2);
+    assert_int_equal(r.programs, 2);
     assert_int_equal(r.blur_targets, 0);
-    assert_int_equal(r.texture_bytes, target + noise);
+    assert_int_equal(r.texture_bytes, target + noise + chain);
     r = resources_of(CAO_METHOD_CRYTEK, 2);
     assert_int_equal(r.passes, 3);
     assert_int_equal(r.blur_targets, 2);
+    assert_int_equal(r.texture_bytes, 3 * target + noise);
     /* GTAO ignores the blur (see src/cao_ssao.c). */
     r = resources_of(CAO_METHOD_GTAO, 4);
-    assert_int_equal(r.passes, 1);
-    assert_int_equal(r.programs, 1);
+    assert_int_equal(r.passes, 2);
+    assert_int_equal(r.programs, 2);
     assert_int_equal(r.noise_textures, 1);
     assert_int_equal(r.blur_targets, 0);
-    assert_int_equal(r.texture_bytes, target + noise);
+    assert_int_equal(r.texture_bytes, target + noise + chain);
 }
 
 static void test_bad_knobs_are_refused(void **state)

@@ -40,9 +40,18 @@
 //     camera (the inside of a sphere) has occluders within R that project
 //     further out than R at d, and missing them biased AO high (0.862 at
 //     best instead of 0.840 inside a sphere with R = 0.8 rho);
-//   - steps spaced linearly from 1 px to the radius with per-pixel jitter;
-//     the screen radius is capped at CAO_GTAO_MAX_RADIUS_PX (as hbao.frag);
-//     radius < 1 px: AO = 1 (no neighbouring pixel lies within R).
+//   - steps spaced linearly from 1 px to the radius with per-pixel jitter
+//     (XeGTAO squares the spacing, crowding steps near the pixel: measured
+//     here, that moved the inside of a sphere from 0.866 to 0.877 against
+//     0.840 at 4 x 8 and an open plane from 0.998 to 0.989, so it was not
+//     taken); radius < 1 px: AO = 1 (no neighbouring pixel lies within R);
+//   - no cap on the screen radius (there was one at 100 px, as hbao.frag):
+//     far steps read a coarser level of the depth MIP chain instead
+//     (cao_far_sample, ssao_common.glsl; docs/DESIGN.md 15), so the cost
+//     stays flat as R grows in pixels, as in XeGTAO. The radius is bounded
+//     by the image's diagonal only: no step beyond it lands in the image,
+//     so no point within R that the image holds is left out, and the
+//     steps are spread over the part that can.
 // Knobs: CAO_SLICES, CAO_STEPS (#defines), u_radius (R, world units).
 #include "common.glsl"
 #include "ssao_common.glsl"
@@ -54,9 +63,6 @@
 #define CAO_STEPS 3 // cao_desc default for gtao
 #endif
 
-// Same bound as hbao.frag, for the same reason: cost and cache behaviour
-// when R projects over much of the screen.
-#define CAO_GTAO_MAX_RADIUS_PX 100.0
 #define CAO_HALF_PI 1.57079632679490
 
 // Cosine of the highest horizon within R along screen direction dir from p,
@@ -71,11 +77,10 @@ float horizon_cos(ivec2 p, vec3 P, vec3 V, vec2 dir, float radius_px,
         // From 1 px (never the pixel itself) out to the radius.
         float t =
             1.0 + (radius_px - 1.0) * (float(s) + jitter) / float(CAO_STEPS);
-        ivec2 q = ivec2(floor(centre + dir * t));
-        float dq = cao_depth(q);
-        if (cao_is_background(dq))
+        vec3 q = cao_far_sample(ivec2(floor(centre + dir * t)), t);
+        if (cao_is_background(q.x))
             continue;
-        vec3 D = cao_view_pos_at(q, dq) - P;
+        vec3 D = cao_view_pos(q.yz, q.x) - P;
         float r2 = dot(D, D);
         if (!(r2 < R2) || !(r2 > 0.0))
             continue;
@@ -132,7 +137,7 @@ void main()
     }
     float d_near = max(d - u_radius, 0.5 * d);
     float radius_px =
-        min(u_radius * cao_pixels_per_unit(d_near), CAO_GTAO_MAX_RADIUS_PX);
+        min(u_radius * cao_pixels_per_unit(d_near), length(vec2(u_size)));
     if (!(radius_px >= 1.0)) {
         cao_write_ao(1.0);
         return;

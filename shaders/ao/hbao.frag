@@ -23,7 +23,13 @@
 // Departures, labelled:
 //   - a radius under N_s + 1 px gets fewer steps, so that each is >= 1 px;
 //     under 2 px no step fits and AO = 1;
-//   - screen radius capped at CAO_HBAO_MAX_RADIUS_PX (cost bound, below);
+//   - no cap on the screen radius (the SDK sample's GL port caps it at
+//     100 px, its MaxRadiusPixels, for cost: samples that far apart thrash
+//     the texture cache): far steps read a coarser level of the depth MIP
+//     chain instead (cao_far_sample, ssao_common.glsl; docs/DESIGN.md 15;
+//     HBAO+ gets the same locality from deinterleaved depth). The radius
+//     is bounded by the image's diagonal only: no step beyond it lands in
+//     the image;
 //   - no contrast/strength multiplier (the SDK sample has one): AO is the
 //     formula as is, so it can be compared with the reference;
 //   - the angle bias is added to the angle (as the talk), not to tan(t).
@@ -39,12 +45,6 @@
 #ifndef CAO_STEPS
 #define CAO_STEPS 8 // NVIDIA SDK 10 sample
 #endif
-
-// Screen radius cap: a pixel close to the camera projects R over much of the
-// screen; the step count stays N_s, but samples that far apart thrash the
-// texture cache and under-sample. 100 px is the MaxRadiusPixels of the
-// widely used GL port of NVIDIA's sample (scanberg/hbao).
-#define CAO_HBAO_MAX_RADIUS_PX 100.0
 
 uniform float u_bias_rad;
 
@@ -79,11 +79,11 @@ float occlusion_along(ivec2 p, vec3 P, vec3 N, vec2 dir, float step_px,
         if (s > n_steps)
             break;
         // Offsets (jitter + s) * step: >= 1 px, so never the pixel itself.
-        ivec2 q = ivec2(floor(centre + dir * (step_px * (jitter + float(s)))));
-        float dq = cao_depth(q);
-        if (cao_is_background(dq))
+        float t = step_px * (jitter + float(s));
+        vec3 q = cao_far_sample(ivec2(floor(centre + dir * t)), t);
+        if (cao_is_background(q.x))
             continue;
-        vec3 D = cao_view_pos_at(q, dq) - P;
+        vec3 D = cao_view_pos(q.yz, q.x) - P;
         float r2 = dot(D, D);
         if (!(r2 < R2) || !(r2 > 0.0))
             continue;
@@ -105,7 +105,7 @@ void main()
         return;
     }
     float radius_px =
-        min(u_radius * cao_pixels_per_unit(d), CAO_HBAO_MAX_RADIUS_PX);
+        min(u_radius * cao_pixels_per_unit(d), length(vec2(u_size)));
     // Step = radius / (n + 1) as in the SDK sample; n <= radius - 1 keeps
     // every step >= 1 px.
     int n_steps = min(CAO_STEPS, int(radius_px) - 1);

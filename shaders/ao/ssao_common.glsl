@@ -62,3 +62,32 @@ vec2 cao_project(vec3 v)
     vec2 ndc = (v.xy * u_proj.xy - d * u_proj.zw + u_proj2.xy) / cao_clip_w(d);
     return (ndc * 0.5 + 0.5) * vec2(u_size);
 }
+
+// hbao, gtao: the depth MIP chain (depth_mip.frag, src/lib/cao_depth_mip.c;
+// docs/DESIGN.md 15) on unit 3: its level k - 1 is level k of u_depth, the
+// texel at c holding the depth of pixel min(c 2^k + 2^(k-1), u_size - 1),
+// the one nearest the centre of the 2^k x 2^k block it covers.
+layout(binding = 3) uniform sampler2D u_depth_mip;
+
+// A sample at pixel q, dist_px from the pixel being shaded: (depth, the
+// position of the pixel centre it was read at). Near samples read u_depth
+// at q; one dist_px away reads level floor(log2 dist_px) - LOG2_OFFSET,
+// texels 1/16 to 1/8 of the distance wide (SAO's choice of level, McGuire
+// et al. 2012 section 3), so that the texels the far samples of nearby
+// pixels touch are few and close in memory whatever R is in pixels; the
+// sample moves to the centre pixel of q's texel, by at most a texel.
+// Depth 0 outside the image.
+vec3 cao_far_sample(ivec2 q, float dist_px)
+{
+    if (!cao_in_image(q))
+        return vec3(0.0);
+    int lod =
+        clamp(int(floor(log2(max(dist_px, 1.0)))) - CAO_DEPTH_MIP_LOG2_OFFSET,
+              0, textureQueryLevels(u_depth_mip));
+    if (lod == 0)
+        return vec3(texelFetch(u_depth, q, 0).r, vec2(q) + 0.5);
+    ivec2 c = q >> lod;
+    float d = texelFetch(u_depth_mip, c, lod - 1).r;
+    ivec2 s = min((c << lod) + (1 << (lod - 1)), u_size - 1);
+    return vec3(d, vec2(s) + 0.5);
+}

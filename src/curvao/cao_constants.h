@@ -113,4 +113,14 @@
 #define CAO_DENOISE_LEAK_THRESHOLD 2.5f
 #define CAO_DENOISE_LEAK_STRENGTH 0.5f
 
+/* The depth MIP chain hbao and gtao read far samples from (shaders/ao/
+   depth_mip.frag, src/lib/cao_depth_mip.c; docs/DESIGN.md 15): levels 1 to
+   CAO_DEPTH_MIP_LEVELS of the working depth (level k: 2^k px texels), and a
+   sample d px from the pixel reads level floor(log2 d) - LOG2_OFFSET
+   (clamped to 0..LEVELS), i.e. texels 1/8 to 1/16 of its distance wide:
+   McGuire et al.'s SAO (HPG 2012), whose log_max_offset is 3. Five levels
+   reach 500 px radii at level 5 (texels 32 px wide). */
+#define CAO_DEPTH_MIP_LEVELS 5
+#define CAO_DEPTH_MIP_LOG2_OFFSET 3
+
 #endif

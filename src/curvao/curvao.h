@@ -356,7 +356,7 @@ typedef struct cao_resources {
     int programs; /* programs compiled */
     const char *program_names[8];
     int passes; /* full-screen passes per cao_render */
-    const char *pass_names[8];
+    const char *pass_names[12];
     size_t texture_bytes; /* GPU memory of textures the library owns */
     int noise_textures;
     int blur_targets; /* scratch R16F targets (hbao/crytek blur, gtao denoise)
@@ -387,6 +387,17 @@ uint32_t cao_output_texture(const cao_context *ctx); /* GL_R16F AO */
  * for a NULL context. Yours to read (a forward renderer may light with
  * them), not to write. */
 uint32_t cao_reconstructed_normals(const cao_context *ctx);
+/* The depth MIP chain that hbao and gtao read their far samples from
+ * (GL_R32F, docs/DESIGN.md 15): mip level k-1 of this texture is level k of
+ * the linear depth the method's passes read (the half-size depth at
+ * resolution_scale 0.5, the linearised one for CAO_DEPTH_HARDWARE), its
+ * texel (x, y) the depth at pixel (min(x 2^k + 2^(k-1), w - 1), likewise
+ * y), the one nearest the centre of the block it covers; 0 for background
+ * and past the image (level 0 is ceil(w / 32) 16 wide, so that each level
+ * halves the one before exactly). As the last cao_render wrote it; *levels
+ * (if not NULL) gets its level count. 0 (and *levels 0) for a NULL context
+ * or a method that reads none. Yours to read, not to write. */
+uint32_t cao_depth_mip(const cao_context *ctx, int *levels);
 /* The message of the most recent failure ("" if none): a failed create
  * (the context then refuses everything) or a refused call (bad frame,
  * texture of the wrong size; the context stays usable). */
@@ -476,6 +487,10 @@ typedef enum cao_pass_kind {
        downsample (docs/DESIGN.md 11) */
     CAO_PASS_PREFILTER,
     CAO_PASS_UPSAMPLE, /* half-size AO to full size (resolution_scale 0.5) */
+    /* builds the depth MIP chain hbao and gtao read far samples from
+       (docs/DESIGN.md 15); a kind of its own, after the others, so that no
+       existing value moves */
+    CAO_PASS_DEPTH_MIP,
 } cao_pass_kind;
 cao_pass_kind cao_pass_kind_of(const cao_context *ctx, int index); /* 0: none */
 

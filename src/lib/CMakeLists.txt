@@ -44,7 +44,7 @@ target_include_directories(curvao_gl_api INTERFACE ${PROJECT_SOURCE_DIR}/src/gl)
 add_library(curvao_lib
   cao_context.c cao_methods.c cao_render.c cao_curv.c cao_ssao.c
   cao_frame_noise.c cao_prefilter.c cao_normals.c cao_halfres.c
-  curvao_math.c cao_closed_forms.c $<TARGET_OBJECTS:curvao_gl> ${embedded})
+  cao_depth_mip.c curvao_math.c cao_closed_forms.c $<TARGET_OBJECTS:curvao_gl> ${embedded})
 add_library(curvao::curvao ALIAS curvao_lib)
 # Nothing is embedded before every pass has been validated.
 add_dependencies(curvao_lib curvao_ao_shader_check)

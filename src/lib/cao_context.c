@@ -236,6 +236,7 @@ static void delete_targets(cao_context *ctx)
     glDeleteTextures(7, tex);
     ctx->output_tex = ctx->temp_tex[0] = ctx->temp_tex[1] = 0;
     cao__prefilter_delete(ctx);
+    cao__depth_mip_delete(ctx);
     ctx->half_depth_tex = ctx->half_normal_tex = ctx->half_ao_tex = 0;
     /* normals_tex is remade below if it existed: keep the name as a flag */
     cao__delete_framebuffers(ctx);
@@ -265,6 +266,7 @@ cao_result cao_resize(cao_context *ctx, int width, int height)
         if (temp[i])
             cao__temp_target(ctx, i);
     cao__prefilter_resize(ctx);
+    cao__depth_mip_resize(ctx);
     cao__normals_resize(ctx);
     cao__halfres_resize(ctx);
     for (int i = 0; i < ctx->pass_count; i++)

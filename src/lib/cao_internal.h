@@ -19,8 +19,10 @@
 /* The library's embedded shaders (shaders/ao, generated). */
 const char *cao__shader_find(const char *name);
 
-/* normals + downsample + AO + two blurs + upsample = 6 at most */
-#define CAO__MAX_PASSES 8
+/* normals + downsample + depth MIP + AO + three denoise passes + upsample
+   = 8 at most (linearize is run outside the list); room to spare, within
+   cao_resources.pass_names */
+#define CAO__MAX_PASSES 10
 #define CAO__MAX_PROGRAMS 8
 #define CAO__MAX_FBOS 8
 #define CAO__MAX_CHECKED 8
@@ -34,6 +36,7 @@ typedef enum cao__source {
     CAO__SRC_QUADRIC,    /* ctx->quadric_tex: the two-curvature table */
     CAO__SRC_HALF_AO,    /* ctx->half_ao_tex: the AO at half size */
     CAO__SRC_HALF_DEPTH, /* ctx->half_depth_tex */
+    CAO__SRC_DEPTH_MIP,  /* ctx->depth_mip_tex: the depth MIP chain */
 } cao__source;
 
 typedef enum cao__target {
@@ -43,6 +46,9 @@ typedef enum cao__target {
     CAO__DST_NORMALS, /* ctx->normals_tex (normals from depth) */
     CAO__DST_HALF,    /* ctx->half_depth_tex + ctx->half_normal_tex (MRT) */
     CAO__DST_HALF_AO, /* ctx->half_ao_tex */
+    /* every level of ctx->depth_mip_tex: the pass is run level by level by
+       cao__depth_mip_run, not as one draw */
+    CAO__DST_DEPTH_MIP,
 } cao__target;
 
 /* The occlusion model a curvature method applies (the oracle and the
@@ -72,6 +78,9 @@ typedef struct cao__method_def {
     cao__model model;
     cao__noise noise;
     bool blurs; /* a separable bilateral blur follows (blur_radius > 0) */
+    /* its AO pass reads far samples from the depth MIP chain (unit 3;
+       cao_depth_mip.c), which is then made */
+    bool depth_mip;
     /* Knob defaults of this method that differ from the knob's own (up to
        two; knob CAO_KNOB_COUNT_ ends the list). */
     struct {
@@ -154,6 +163,13 @@ struct cao_context {
        CAO_DEPTH_HARDWARE, so a context fed linear depth has none. */
     GLuint linearize_program;
     GLuint linear_depth_tex; /* R32F, the size of the output */
+
+    /* The depth MIP chain (cao_depth_mip.c): made at cao_create for a
+       method whose row says depth_mip, at the working size. */
+    GLuint depth_mip_program;
+    GLuint depth_mip_tex; /* R32F, CAO_DEPTH_MIP_LEVELS levels */
+    GLuint depth_mip_fbo[CAO_DEPTH_MIP_LEVELS]; /* one per level */
+    int depth_mip_w, depth_mip_h; /* its level 0 (depth level 1) */
 };
 
 /* Records a creation error (first one wins: the context stays failed) and
@@ -222,6 +238,16 @@ GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint color2,
 void cao__delete_framebuffers(cao_context *ctx);
 /* Forgets which caller textures were checked (cao_render.c). */
 void cao__forget_checked(cao_context *ctx);
+
+/* The depth MIP chain (cao_depth_mip.c): its program, target and pass
+ * (added to the list now, in front of the AO pass that follows; the
+ * half-resolution set-up later makes it read the half-size depth like the
+ * method's other passes); running it from the depth the method reads; its
+ * target again at a new working size, and deleting it. */
+cao_result cao__depth_mip_setup(cao_context *ctx);
+void cao__depth_mip_run(cao_context *ctx, const cao__pass *pass, GLuint depth);
+void cao__depth_mip_resize(cao_context *ctx);
+void cao__depth_mip_delete(cao_context *ctx);
 
 /* ---- Hardware depth and the projection (cao_prefilter.c) --------------- */
 /* The projection's uniforms: u_proj (P[0][0], P[1][1], P[2][0], P[2][1])

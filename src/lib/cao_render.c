@@ -65,6 +65,7 @@ static GLuint source_texture(const cao_context *ctx, const cao_frame *f,
     case CAO__SRC_QUADRIC: return ctx->quadric_tex;
     case CAO__SRC_HALF_AO: return ctx->half_ao_tex;
     case CAO__SRC_HALF_DEPTH: return ctx->half_depth_tex;
+    case CAO__SRC_DEPTH_MIP: return ctx->depth_mip_tex;
     default: return 0;
     }
 }
@@ -473,6 +474,13 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         const cao__pass *pass = &ctx->passes[i];
         if (pass->skip_with_normals && frame->normal_texture)
             continue;
+        if (pass->target == CAO__DST_DEPTH_MIP) {
+            /* From the depth the method's passes read: the half-size one
+               at resolution_scale 0.5, else the (linearised) full one. */
+            cao__depth_mip_run(ctx, pass,
+                               pass->half_inputs ? ctx->half_depth_tex : depth);
+            continue;
+        }
         bool full = target_is_full_size(ctx, pass->target);
         GLuint z = depth_test_for(ctx, pass, full, zbuffer, reverse);
         GLuint fbo = cao__framebuffer_for(

@@ -6,7 +6,8 @@
  * with the knobs that bound loops as #defines, sets their constant uniforms
  * once (R, angle bias, blur direction), makes the 4x4 noise tile from
  * desc.seed, the two blur scratch targets only when the method blurs, and
- * adds the passes:
+ * adds the passes (hbao and gtao: the depth MIP chain's pass first,
+ * cao_depth_mip.c, read by the AO pass on unit 3):
  *     hbao/crytek, blur on:  ao -> temp0, blur-h temp0 -> temp1,
  *                            blur-v temp1 -> output
  *     blur off, gtao:        ao -> output
@@ -221,6 +222,13 @@ static int denoise_passes(const cao_context *ctx)
                : 0;
 }
 
+/* Unit 3 of the AO pass: the depth MIP chain, for a method that reads its
+ * far samples from it (hbao, gtao), else nothing. */
+static cao__source far_samples(const cao_context *ctx)
+{
+    return ctx->def->depth_mip ? CAO__SRC_DEPTH_MIP : CAO__SRC_NONE;
+}
+
 /* ao -> temp0, then n denoise passes alternating temp0 -> temp1 -> temp0,
  * the last into the output. XeGTAO blurs harder in the passes before the
  * last (a fifth of the centre weight): two programs, the final one made
@@ -236,7 +244,7 @@ static cao_result add_denoise_passes(cao_context *ctx, GLuint ao, int n)
         (n > 1 && !cao__temp_target(ctx, 1)))
         return ctx->status;
     cao__add_pass(ctx, ctx->def->info.name, CAO_PASS_AO, ao, CAO__SRC_NOISE,
-                  CAO__SRC_NONE, CAO__DST_TEMP0);
+                  far_samples(ctx), CAO__DST_TEMP0);
     static const cao__source k_src[2] = {CAO__SRC_TEMP0, CAO__SRC_TEMP1};
     static const cao__target k_dst[2] = {CAO__DST_TEMP1, CAO__DST_TEMP0};
     for (int i = 0; i < n; i++) {
@@ -253,19 +261,22 @@ cao_result cao__setup_ssao(cao_context *ctx)
     GLuint ao = make_ao_program(ctx);
     if (!ao || make_noise(ctx) != CAO_OK)
         return ctx->status;
+    /* The chain's pass goes in front of the AO pass that reads it. */
+    if (ctx->def->depth_mip && cao__depth_mip_setup(ctx) != CAO_OK)
+        return ctx->status;
     const char *name = ctx->def->info.name;
     if (denoise_passes(ctx) > 0)
         return add_denoise_passes(ctx, ao, denoise_passes(ctx));
     if (!method_blurs(ctx)) {
-        cao__add_pass(ctx, name, CAO_PASS_AO, ao, CAO__SRC_NOISE, CAO__SRC_NONE,
-                      CAO__DST_OUTPUT);
+        cao__add_pass(ctx, name, CAO_PASS_AO, ao, CAO__SRC_NOISE,
+                      far_samples(ctx), CAO__DST_OUTPUT);
         return ctx->status;
     }
     GLuint blur_h = make_blur_program(ctx, 1.0f, 0.0f);
     GLuint blur_v = blur_h ? make_blur_program(ctx, 0.0f, 1.0f) : 0;
     if (!blur_v || !cao__temp_target(ctx, 0) || !cao__temp_target(ctx, 1))
         return ctx->status;
-    cao__add_pass(ctx, name, CAO_PASS_AO, ao, CAO__SRC_NOISE, CAO__SRC_NONE,
+    cao__add_pass(ctx, name, CAO_PASS_AO, ao, CAO__SRC_NOISE, far_samples(ctx),
                   CAO__DST_TEMP0);
     cao__add_pass(ctx, "blur-h", CAO_PASS_BLUR, blur_h, CAO__SRC_TEMP0,
                   CAO__SRC_NONE, CAO__DST_TEMP1);

@@ -1,6 +1,7 @@
 /* harness.c - see harness.h. */
 #include "harness.h"
 
+#include "cao_constants.h"
 #include "composite.h"
 #include "glh.h"
 
@@ -165,6 +166,17 @@ double th_mean(const float *img, const unsigned char *mask, size_t n)
             count++;
         }
     return count ? sum / (double)count : 0.0;
+}
+
+size_t th_depth_mip_bytes(int w, int h)
+{
+    int levels = CAO_DEPTH_MIP_LEVELS;
+    int bw = ((w + (1 << levels) - 1) >> levels) << (levels - 1);
+    int bh = ((h + (1 << levels) - 1) >> levels) << (levels - 1);
+    size_t bytes = 0;
+    for (int j = 0; j < levels; j++)
+        bytes += 4u * (size_t)(bw >> j) * (size_t)(bh >> j);
+    return bytes;
 }
 
 cao_context *th_create(const char *spec, const scene *s, const pipe_view *v)

@@ -43,6 +43,11 @@ float *th_run(const scene *s, const pipe_view *v, const char *spec);
 float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
                      const float proj[16], float radius, const char *spec);
 
+/* Texture bytes of the depth MIP chain hbao and gtao make at a working
+ * size of w x h (src/lib/cao_depth_mip.c: CAO_DEPTH_MIP_LEVELS R32F levels
+ * halving a level 0 of ceil(n / 2^L) 2^(L-1) per axis). */
+size_t th_depth_mip_bytes(int w, int h);
+
 /* A method spec created on a view (its size, the scene's R); fails the
  * test if the spec or the creation fails. */
 cao_context *th_create(const char *spec, const scene *s, const pipe_view *v);

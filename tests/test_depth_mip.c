@@ -1,0 +1,633 @@
+/* test_depth_mip.c - any AO radius (docs/DESIGN.md 15): hbao and gtao have
+ * no screen-radius cap and read far samples from the depth MIP chain.
+ *
+ *   - the chain's levels are the CPU's pick of the same depth (each texel
+ *     the depth of the pixel nearest its block's centre), bit for bit, at
+ *     an odd size; at resolution_scale 0.5 the chain has the half size's
+ *     levels and holds the downsampled depth (each value within the depth
+ *     range of its full-size 2x2 block); with a reverse-Z depth buffer it
+ *     holds the linearised depth (the linear-depth chain to float
+ *     rounding);
+ *   - the chain, its program and its pass (kind CAO_PASS_DEPTH_MIP, no
+ *     other kind's value) exist for hbao and gtao only;
+ *   - inside a sphere of radius 2 with R = 1.6 seen at 320x240, where
+ *     gtao's search radius is about 176 px: gtao 4 slices x 8 steps within
+ *     0.03 of the ball closed form 1 - (R / 2 rho)^2 = 0.84 on the pixels
+ *     whose disc of R lies in the image;
+ *   - the cap is gone: floor pixels whose wall lies more than 110 px away
+ *     on screen (but within R) are occluded as the wall closed form says
+ *     (with a 100 px cap they read open, 1).
+ * CURVAO_TEST_ONLY=pattern runs the matching tests only.
+ */
+#include "harness.h"
+
+#include "cao_constants.h"
+#include "glh.h"
+
+#include <cglm/cglm.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* --- Reading the chain ------------------------------------------------- */
+
+typedef struct chain {
+    int levels;
+    int w[CAO_DEPTH_MIP_LEVELS], h[CAO_DEPTH_MIP_LEVELS];
+    float *level[CAO_DEPTH_MIP_LEVELS]; /* GL order: row 0 at the bottom */
+} chain;
+
+static void chain_free(chain *c)
+{
+    for (int j = 0; j < CAO_DEPTH_MIP_LEVELS; j++)
+        free(c->level[j]);
+    memset(c, 0, sizeof *c);
+}
+
+/* Renders spec on v and reads the context's chain back. */
+static void render_chain(const scene *s, const pipe_view *v, const char *spec,
+                         chain *out)
+{
+    memset(out, 0, sizeof *out);
+    pipe_method m;
+    char err[512];
+    if (!pipe_parse_method(spec, &m, err, sizeof err))
+        fail_msg("%s: %s", spec, err);
+    cao_context *ao = th_create(spec, s, v);
+    cao_frame f = pipe_frame_for(&m, v);
+    if (cao_render(ao, &f) != CAO_OK)
+        fail_msg("%s: cao_render: %s", spec, cao_last_error(ao));
+    GLuint tex = cao_depth_mip(ao, &out->levels);
+    assert_true(tex != 0);
+    assert_int_equal(out->levels, CAO_DEPTH_MIP_LEVELS);
+    for (int j = 0; j < out->levels; j++) {
+        GLint w = 0, h = 0;
+        glGetTextureLevelParameteriv(tex, j, GL_TEXTURE_WIDTH, &w);
+        glGetTextureLevelParameteriv(tex, j, GL_TEXTURE_HEIGHT, &h);
+        out->w[j] = w;
+        out->h[j] = h;
+        size_t n = (size_t)w * (size_t)h;
+        out->level[j] = malloc(n * sizeof(float));
+        assert_non_null(out->level[j]);
+        glGetTextureImage(tex, j, GL_RED, GL_FLOAT,
+                          (GLsizei)(n * sizeof(float)), out->level[j]);
+    }
+    char why[256];
+    if (!ctx_check(spec, why, sizeof why))
+        fail_msg("%s", why);
+    cao_destroy(ao);
+}
+
+/* Level 0's size for a working size n: ceil(n / 2^L) 2^(L-1), so that every
+   level halves the one before exactly (cao_depth_mip.c). */
+static int padded_base(int n)
+{
+    int top = (n + (1 << CAO_DEPTH_MIP_LEVELS) - 1) >> CAO_DEPTH_MIP_LEVELS;
+    return top << (CAO_DEPTH_MIP_LEVELS - 1);
+}
+
+/* The linear depth in GL order (th_read_depth gives the top row first). */
+static float *depth_gl_order(const pipe_view *v)
+{
+    float *top = th_read_depth(v),
+          *gl = malloc(sizeof(float) * (size_t)v->width * v->height);
+    assert_non_null(gl);
+    for (int y = 0; y < v->height; y++)
+        memcpy(gl + (size_t)y * v->width,
+               top + (size_t)(v->height - 1 - y) * v->width,
+               sizeof(float) * (size_t)v->width);
+    free(top);
+    return gl;
+}
+
+/* The CPU's chain texel: depth level k (>= 1) at c of a w x h depth, the
+   depth of the pixel nearest the centre of the block, 0 past the image. */
+static float cpu_pick(const float *depth, int w, int h, int k, int cx, int cy)
+{
+    int x = cx << k, y = cy << k;
+    if (x >= w || y >= h)
+        return 0.0f;
+    x = x + (1 << (k - 1)) < w ? x + (1 << (k - 1)) : w - 1;
+    y = y + (1 << (k - 1)) < h ? y + (1 << (k - 1)) : h - 1;
+    float d = depth[(size_t)y * w + x];
+    return d > 0 && isfinite(d) ? d : 0.0f;
+}
+
+enum { CW = 193, CH = 109 }; /* odd: the padding and the last rows count */
+
+static void test_chain_matches_cpu(void **state)
+{
+    (void)state;
+    scene s;
+    th_scene(th_mixed_scene_json(96, ""), &s);
+    pipe_view v;
+    th_view(&s, CW, CH, &v);
+    float *depth = depth_gl_order(&v);
+    const char *specs[] = {"gtao", "hbao", "gtao:slices=4,steps=8,denoise=1"};
+    for (size_t m = 0; m < sizeof specs / sizeof *specs; m++) {
+        chain c;
+        render_chain(&s, &v, specs[m], &c);
+        long texels = 0, geometry = 0, wrong = 0;
+        for (int j = 0; j < c.levels; j++) {
+            assert_int_equal(c.w[j], padded_base(CW) >> j);
+            assert_int_equal(c.h[j], padded_base(CH) >> j);
+            for (int y = 0; y < c.h[j]; y++)
+                for (int x = 0; x < c.w[j]; x++) {
+                    float want = cpu_pick(depth, CW, CH, j + 1, x, y);
+                    float got = c.level[j][(size_t)y * c.w[j] + x];
+                    texels++;
+                    geometry += want > 0;
+                    wrong += memcmp(&want, &got, sizeof got) != 0;
+                }
+        }
+        printf("%-32s chain %dx%d .. %dx%d: %ld texels (%ld geometry), %ld "
+               "differ from the CPU's pick\n",
+               specs[m], c.w[0], c.h[0], c.w[c.levels - 1], c.h[c.levels - 1],
+               texels, geometry, wrong);
+        assert_true(geometry > texels / 4);
+        assert_int_equal(wrong, 0);
+        chain_free(&c);
+    }
+    free(depth);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
+/* At half resolution the chain is built from the downsampled depth: the
+   half size's levels, and each texel's value the depth of a half-size
+   pixel, which the downsample takes from its full-size 2x2 block (the
+   nearest one's, moved along its tangent plane and clamped to the block's
+   depth range: docs/DESIGN.md 13.2). A chain from the full-size depth
+   would have the full size's levels. */
+static void test_chain_at_half_resolution(void **state)
+{
+    (void)state;
+    scene s;
+    th_scene(th_mixed_scene_json(96, ""), &s);
+    pipe_view v;
+    th_view(&s, CW, CH, &v);
+    float *depth = depth_gl_order(&v);
+    const int hw = (CW + 1) / 2, hh = (CH + 1) / 2;
+    chain c;
+    render_chain(&s, &v, "gtao:scale=0.5", &c);
+    long checked = 0, outside = 0, background_wrong = 0;
+    for (int j = 0; j < c.levels; j++) {
+        assert_int_equal(c.w[j], padded_base(hw) >> j);
+        assert_int_equal(c.h[j], padded_base(hh) >> j);
+        int k = j + 1;
+        for (int y = 0; y < c.h[j]; y++)
+            for (int x = 0; x < c.w[j]; x++) {
+                float got = c.level[j][(size_t)y * c.w[j] + x];
+                int sx = x << k, sy = y << k;
+                if (sx >= hw || sy >= hh) {
+                    background_wrong += got != 0.0f;
+                    continue;
+                }
+                sx = sx + (1 << (k - 1)) < hw ? sx + (1 << (k - 1)) : hw - 1;
+                sy = sy + (1 << (k - 1)) < hh ? sy + (1 << (k - 1)) : hh - 1;
+                /* the full-size block of half-size pixel (sx, sy) */
+                double lo = INFINITY, hi = 0;
+                int n = 0;
+                for (int dy = 0; dy < 2; dy++)
+                    for (int dx = 0; dx < 2; dx++) {
+                        int fx = 2 * sx + dx, fy = 2 * sy + dy;
+                        if (fx >= CW || fy >= CH)
+                            continue;
+                        double d = depth[(size_t)fy * CW + fx];
+                        if (d > 0) {
+                            lo = fmin(lo, d);
+                            hi = fmax(hi, d);
+                            n++;
+                        }
+                    }
+                if (n == 0) {
+                    background_wrong += got != 0.0f;
+                    continue;
+                }
+                checked++;
+                outside += !(got >= lo * (1 - 1e-6) && got <= hi * (1 + 1e-6));
+            }
+    }
+    printf("gtao:scale=0.5 chain %dx%d (half size %dx%d): %ld texels on "
+           "geometry, %ld outside their block's depth range, %ld background "
+           "texels not 0\n",
+           c.w[0], c.h[0], hw, hh, checked, outside, background_wrong);
+    assert_true(checked > 1000);
+    assert_int_equal(outside, 0);
+    assert_int_equal(background_wrong, 0);
+    chain_free(&c);
+    free(depth);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
+/* With a reverse-Z depth buffer the chain holds the linearised depth: the
+   linear-depth chain to float rounding (the linearisation's, docs/DESIGN.md
+   11: ~1e-6 relative), background where it is background. */
+static void test_chain_from_hardware_depth(void **state)
+{
+    (void)state;
+    scene s;
+    th_scene(th_mixed_scene_json(96, ""), &s);
+    pipe_view lin, hw;
+    char err[1024];
+    th_context();
+    if (!pipe_view_create_depth(&s, CW, CH, false, -1, PIPE_DEPTH_LINEAR, &lin,
+                                err, sizeof err) ||
+        !pipe_view_create_depth(&s, CW, CH, false, -1, PIPE_DEPTH_HW_REVERSE,
+                                &hw, err, sizeof err))
+        fail_msg("G-buffer: %s", err);
+    const char *specs[] = {"gtao", "hbao:scale=0.5"};
+    for (size_t m = 0; m < 2; m++) {
+        chain a, b;
+        render_chain(&s, &lin, specs[m], &a);
+        render_chain(&s, &hw, specs[m], &b);
+        double worst = 0;
+        long mismatch = 0, geometry = 0;
+        for (int j = 0; j < a.levels; j++) {
+            assert_int_equal(a.w[j], b.w[j]);
+            assert_int_equal(a.h[j], b.h[j]);
+            for (size_t i = 0; i < (size_t)a.w[j] * a.h[j]; i++) {
+                float x = a.level[j][i], y = b.level[j][i];
+                if ((x > 0) != (y > 0)) {
+                    mismatch++;
+                    continue;
+                }
+                if (x > 0) {
+                    geometry++;
+                    worst = fmax(worst, fabs((double)y - x) / x);
+                }
+            }
+        }
+        printf("%-16s chain from hw-reverse depth against linear: %ld "
+               "geometry texels, worst relative difference %.2e, %ld "
+               "background mismatches\n",
+               specs[m], geometry, worst, mismatch);
+        assert_true(geometry > 1000);
+        /* The downsample at half size chooses among near-equal depths, so a
+           rounding can pick another pixel: allow a few texels there. */
+        assert_true(mismatch <= (m == 0 ? 0 : 8));
+        assert_true(worst < (m == 0 ? 1e-5 : 0.05));
+        chain_free(&a);
+        chain_free(&b);
+    }
+    pipe_view_destroy(&lin);
+    pipe_view_destroy(&hw);
+    scene_free(&s);
+}
+
+/* --- Made only where it is read ---------------------------------------- */
+
+static bool has_name(const char *const *names, int n, const char *name)
+{
+    for (int i = 0; i < n; i++)
+        if (strcmp(names[i], name) == 0)
+            return true;
+    return false;
+}
+
+static void test_only_hbao_and_gtao_have_it(void **state)
+{
+    (void)state;
+    /* A kind of its own: no other pass kind has its value. */
+    const cao_pass_kind others[] = {CAO_PASS_AO, CAO_PASS_BLUR,
+                                    CAO_PASS_PREFILTER, CAO_PASS_UPSAMPLE};
+    for (size_t k = 0; k < sizeof others / sizeof *others; k++)
+        assert_int_not_equal(CAO_PASS_DEPTH_MIP, others[k]);
+    scene s;
+    th_scene(th_mixed_scene_json(32, ""), &s);
+    pipe_view v;
+    th_view(&s, 64, 48, &v);
+    for (int m = 1; m < CAO_METHOD_COUNT_; m++) {
+        const cao_method_info *info = cao_method_info_of((cao_method)m);
+        if (!info)
+            continue;
+        bool reads = m == CAO_METHOD_HBAO || m == CAO_METHOD_GTAO;
+        for (int half = 0; half < 2; half++) {
+            char spec[64];
+            snprintf(spec, sizeof spec, "%s%s", info->name,
+                     half ? ":scale=0.5,normals=depth" : "");
+            cao_context *ao = th_create(spec, &s, &v);
+            pipe_method pm;
+            char err[256];
+            assert_true(pipe_parse_method(spec, &pm, err, sizeof err));
+            cao_frame f = pipe_frame_for(&pm, &v);
+            assert_int_equal(cao_render(ao, &f), CAO_OK);
+            cao_resources r;
+            assert_int_equal(cao_get_resources(ao, &r), CAO_OK);
+            int levels = -1;
+            bool tex = cao_depth_mip(ao, &levels) != 0;
+            int mip_passes = 0, mip_at = -1, ao_at = -1;
+            for (int p = 0; p < cao_pass_count(ao); p++) {
+                if (cao_pass_kind_of(ao, p) == CAO_PASS_DEPTH_MIP) {
+                    mip_passes++;
+                    mip_at = p;
+                    assert_string_equal(cao_pass_name(ao, p), "depth-mip");
+                }
+                if (cao_pass_kind_of(ao, p) == CAO_PASS_AO && ao_at < 0)
+                    ao_at = p;
+            }
+            printf("%-32s depth-mip pass %s, program %s, chain %s (%d "
+                   "levels)\n",
+                   spec, mip_passes ? "yes" : "no",
+                   has_name(r.program_names, r.programs, "depth_mip.frag")
+                       ? "yes"
+                       : "no",
+                   tex ? "yes" : "no", levels);
+            assert_int_equal(mip_passes, reads ? 1 : 0);
+            assert_int_equal(tex, reads);
+            assert_int_equal(levels, reads ? CAO_DEPTH_MIP_LEVELS : 0);
+            assert_int_equal(
+                has_name(r.program_names, r.programs, "depth_mip.frag"), reads);
+            assert_int_equal(has_name(r.pass_names, r.passes, "depth-mip"),
+                             reads);
+            if (reads) /* built before the AO pass that reads it */
+                assert_true(mip_at < ao_at);
+            cao_destroy(ao);
+        }
+    }
+    /* The chain follows a resize: the new size's levels. */
+    cao_context *ao = th_create("gtao", &s, &v);
+    assert_int_equal(cao_resize(ao, 101, 77), CAO_OK);
+    GLuint tex = cao_depth_mip(ao, NULL);
+    GLint w = 0, h = 0;
+    glGetTextureLevelParameteriv(tex, 0, GL_TEXTURE_WIDTH, &w);
+    glGetTextureLevelParameteriv(tex, 0, GL_TEXTURE_HEIGHT, &h);
+    assert_int_equal(w, padded_base(101));
+    assert_int_equal(h, padded_base(77));
+    cao_destroy(ao);
+    assert_int_equal(cao_depth_mip(NULL, NULL), 0);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
+/* --- Geometry helpers -------------------------------------------------- */
+
+enum { W = 320, H = 240 };
+
+/* World position of pixel (x, y) (top row first) at its depth. */
+static void world_at(const pipe_view *v, const float *depth, int x, int y,
+                     double out[3])
+{
+    double ray[3];
+    th_pixel_ray_world(v, x, y, ray);
+    float o[4] = {0, 0, 0, 1}, eye[4];
+    th_view_to_world(v, o, eye);
+    double d = depth[(size_t)y * v->width + x];
+    for (int k = 0; k < 3; k++)
+        out[k] = eye[k] + d * ray[k];
+}
+
+/* Pixel coordinates (x right, y down from the top, continuous) of world
+   point p; false behind the camera. */
+static bool project(const pipe_view *v, const double p[3], double *px,
+                    double *py)
+{
+    const float *V = v->view, *P = v->proj;
+    double e[4], c[4];
+    for (int r = 0; r < 4; r++)
+        e[r] = V[r] * p[0] + V[4 + r] * p[1] + V[8 + r] * p[2] + V[12 + r];
+    for (int r = 0; r < 4; r++)
+        c[r] =
+            P[r] * e[0] + P[4 + r] * e[1] + P[8 + r] * e[2] + P[12 + r] * e[3];
+    if (!(c[3] > 0))
+        return false;
+    *px = (c[0] / c[3] * 0.5 + 0.5) * v->width;
+    *py = (0.5 - c[1] / c[3] * 0.5) * v->height;
+    return true;
+}
+
+static bool in_image(const pipe_view *v, double px, double py)
+{
+    return px >= 0 && py >= 0 && px < v->width && py < v->height;
+}
+
+/* --- Inside a sphere at R = 176 px -------------------------------------- */
+
+/* rho = 2, R = 1.6 = 0.8 rho, the camera near the wall looking across the
+   centre: at the far side (depth 3.95) R projects to 104 px, and gtao
+   searches out to R projected at the nearest depth a point within R can
+   have (gtao.frag: depth 2.35), 176 px; before the cap was removed it
+   stopped at 100. Measured on the 620 px whose disc of R lies in the
+   image: 4 x 8 +0.025, 8 x 16 +0.014 (with the cap put back +0.046 and
+   +0.040), the same as at 28 px (tests/test_ssao.c): the far samples from
+   the chain cost nothing in accuracy. */
+static const char *k_inside =
+    "{\"camera\": {\"eye\": [0, 0, 1.95], \"target\": [0, 0, -2], "
+    "\"fov_y_deg\": 50, \"near\": 0.05, \"far\": 100},"
+    " \"ao\": {\"radius\": 1.6},"
+    " \"objects\": [{\"type\": \"sphere\", \"radius\": 2, \"inside\": true,"
+    " \"segments\": 512}]}";
+
+/* 1 where every point of the sphere within R of the pixel's point projects
+   into the image (a screen-space method can see all its occluders): the
+   rim of that cap, |X - P| = R, sampled at 64 points. */
+static unsigned char *cap_in_image_mask(const pipe_view *v, const float *depth,
+                                        double rho, double R, int *count)
+{
+    unsigned char *mask = calloc((size_t)W * H, 1);
+    assert_non_null(mask);
+    *count = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            if (!(depth[(size_t)y * W + x] > 0))
+                continue;
+            double p[3];
+            world_at(v, depth, x, y, p);
+            double len = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+            double u[3] = {p[0] / len, p[1] / len, p[2] / len};
+            /* the rim: centre u (rho - R^2 / 2 rho), radius R sqrt(1 -
+               (R / 2 rho)^2), in the plane normal to u */
+            double cd = rho - R * R / (2 * rho);
+            double rr = R * sqrt(1 - (R / (2 * rho)) * (R / (2 * rho)));
+            double a[3] = {fabs(u[0]) < 0.9 ? 1 : 0, fabs(u[0]) < 0.9 ? 0 : 1,
+                           0};
+            double e1[3] = {u[1] * a[2] - u[2] * a[1],
+                            u[2] * a[0] - u[0] * a[2],
+                            u[0] * a[1] - u[1] * a[0]};
+            double l1 = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+            for (int k = 0; k < 3; k++)
+                e1[k] /= l1;
+            double e2[3] = {u[1] * e1[2] - u[2] * e1[1],
+                            u[2] * e1[0] - u[0] * e1[2],
+                            u[0] * e1[1] - u[1] * e1[0]};
+            bool inside = true;
+            for (int k = 0; inside && k < 64; k++) {
+                double t = 2 * M_PI * k / 64, q[3], qx, qy;
+                for (int i = 0; i < 3; i++)
+                    q[i] = u[i] * cd + rr * (cos(t) * e1[i] + sin(t) * e2[i]);
+                inside = project(v, q, &qx, &qy) && in_image(v, qx, qy);
+            }
+            mask[(size_t)y * W + x] = inside;
+            *count += inside;
+        }
+    return mask;
+}
+
+static void test_inside_sphere_large_radius(void **state)
+{
+    (void)state;
+    scene s;
+    th_scene(k_inside, &s);
+    pipe_view v;
+    th_view(&s, W, H, &v);
+    float *depth = th_read_depth(&v);
+    const double rho = 2.0, R = s.ao_radius;
+    const double truth = 1.0 - (R / (2 * rho)) * (R / (2 * rho));
+    /* R at the image centre's depth, and gtao's search radius there */
+    double d0 = depth[(size_t)(H / 2) * W + W / 2];
+    double ppu = 0.5 * H * v.proj[5];
+    printf("inside a sphere at %dx%d: R = %.0f px at the centre's depth "
+           "%.2f, gtao's search radius %.0f px; truth AO %.4f\n",
+           W, H, ppu * R / d0, d0, ppu * R / fmax(d0 - R, 0.5 * d0), truth);
+    assert_true(ppu * R / fmax(d0 - R, 0.5 * d0) > 170);
+    int n = 0;
+    unsigned char *mask = cap_in_image_mask(&v, depth, rho, R, &n);
+    printf("  %d px whose disc of R lies in the image\n", n);
+    assert_true(n > 400);
+    const char *specs[] = {"gtao:slices=4,steps=8", "gtao:slices=8,steps=16",
+                           "gtao", "hbao"};
+    double mean[4];
+    for (int k = 0; k < 4; k++) {
+        float *ao = th_run(&s, &v, specs[k]);
+        mean[k] = th_mean(ao, mask, (size_t)W * H);
+        printf("  %-24s mean AO %.4f (error %+.4f)\n", specs[k], mean[k],
+               mean[k] - truth);
+        free(ao);
+    }
+    assert_true(fabs(mean[0] - truth) < 0.03);
+    assert_true(fabs(mean[1] - truth) < 0.03);
+    free(mask);
+    free(depth);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
+/* --- The cap is gone ---------------------------------------------------- */
+
+/* A floor and a wall 20 wide and 4 high (front face z = 0), R = 2.5, the
+   camera high above the floor in front of the wall and looking down at it:
+   the wall's foot lies 110 px or more above the floor pixels in the lower
+   part of the image, which are within R of the wall. The same camera over
+   the floor alone sees an open plane. */
+#define WALL_CAMERA                                                            \
+    "{\"camera\": {\"eye\": [0, 2.25, 1], \"target\": [0, 1.323, 0.625], "     \
+    "\"fov_y_deg\": 60, \"near\": 0.05, \"far\": 100},"                        \
+    " \"ao\": {\"radius\": 2.5},"                                              \
+    " \"objects\": [{\"type\": \"plane\", \"size\": [40, 40]}"
+static const char *k_wall =
+    WALL_CAMERA ", {\"type\": \"box\", \"size\": [20, 4, 0.4], \"transform\": "
+                "{\"translate\": [0, 2, -0.2]}}]}";
+static const char *k_floor_only = WALL_CAMERA "]}";
+
+static double wall_occlusion(double s, double R)
+{
+    double c = fmin(1.0, s / R);
+    return (acos(c) - c * sqrt(1.0 - c * c)) / M_PI;
+}
+
+/* With the 100 px cap no sample of these pixels reached the wall, so they
+   read what the floor alone gives (about 1); now the wall darkens them. It
+   cannot darken them more than the wall closed form (docs/DESIGN.md 2.4)
+   says: the image shows the wall only up to 0.6 R above its foot, less
+   than the 0.87 R within reach at s = R / 2, so the screen-space answer
+   lies between the open floor and the truth. Measured: gtao 4x8 0.911,
+   gtao 0.933, hbao 0.980, hbao 8x6 0.981, the floor alone 1.000, the
+   truth 0.803; with the cap put back, gtao 4x8 read 0.9996, the floor
+   alone's value. */
+static void test_radius_cap_is_gone(void **state)
+{
+    (void)state;
+    scene s, open;
+    th_scene(k_wall, &s);
+    th_scene(k_floor_only, &open);
+    pipe_view v, vo;
+    th_view(&s, W, H, &v);
+    th_view(&open, W, H, &vo);
+    float *depth = th_read_depth(&v);
+    const double R = s.ao_radius;
+    unsigned char *far = calloc((size_t)W * H, 1);
+    assert_non_null(far);
+    int n = 0;
+    double min_px = INFINITY, sum_truth = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            size_t i = (size_t)y * W + x;
+            if (!(depth[i] > 0))
+                continue;
+            double p[3];
+            world_at(&v, depth, x, y, p);
+            double sz = p[2];
+            if (fabs(p[1]) > 1e-3 || sz < 0.2 * R || sz > 0.7 * R)
+                continue; /* not floor within reach of the wall */
+            /* screen distance to the wall's foot: the line through the
+               projections of two foot points beside the pixel's */
+            double a[3] = {p[0] - 0.5, 0, 0}, b[3] = {p[0] + 0.5, 0, 0};
+            double ax, ay, bx, by;
+            if (!project(&v, a, &ax, &ay) || !project(&v, b, &bx, &by))
+                continue;
+            double px = x + 0.5, py = y + 0.5;
+            double dist = fabs((bx - ax) * (ay - py) - (ax - px) * (by - ay)) /
+                          hypot(bx - ax, by - ay);
+            if (dist < 110)
+                continue;
+            far[i] = 1;
+            sum_truth += 1.0 - wall_occlusion(sz, R);
+            min_px = fmin(min_px, dist);
+            n++;
+        }
+    double truth = n ? sum_truth / n : 0.0;
+    printf("floor with its wall 110+ px away on screen (nearest %.0f px): "
+           "%d px; truth mean AO %.4f\n",
+           min_px, n, truth);
+    assert_true(n > 1000);
+    const char *specs[] = {"gtao:slices=4,steps=8", "gtao", "hbao",
+                           "hbao:dirs=8,steps=6"};
+    for (int k = 0; k < 4; k++) {
+        float *ao = th_run(&s, &v, specs[k]),
+              *ao_open = th_run(&open, &vo, specs[k]);
+        double mean = th_mean(ao, far, (size_t)W * H);
+        double mean_open = th_mean(ao_open, far, (size_t)W * H);
+        printf("  %-24s mean AO %.4f, floor alone %.4f\n", specs[k], mean,
+               mean_open);
+        assert_true(mean_open > 0.97);
+        /* hbao weighs a sample at r by 1 - r^2/R^2 and starts its horizon
+           30 degrees above the tangent: far walls count little, but with
+           the cap they counted nothing (the same samples as the floor
+           alone, to the bit). */
+        bool gtao = strncmp(specs[k], "gtao", 4) == 0;
+        assert_true(mean_open - mean > (gtao ? 0.05 : 0.01));
+        if (gtao)
+            assert_true(mean > truth - 0.02);
+        free(ao);
+        free(ao_open);
+    }
+    free(far);
+    free(depth);
+    pipe_view_destroy(&v);
+    pipe_view_destroy(&vo);
+    scene_free(&s);
+    scene_free(&open);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_chain_matches_cpu),
+        cmocka_unit_test(test_chain_at_half_resolution),
+        cmocka_unit_test(test_chain_from_hardware_depth),
+        cmocka_unit_test(test_only_hbao_and_gtao_have_it),
+        cmocka_unit_test(test_inside_sphere_large_radius),
+        cmocka_unit_test(test_radius_cap_is_gone),
+    };
+    const char *only = getenv("CURVAO_TEST_ONLY");
+    if (only)
+        cmocka_set_test_filter(only);
+    return cmocka_run_group_tests(tests, NULL, th_group_teardown);
+}
