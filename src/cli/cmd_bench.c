@@ -32,6 +32,9 @@ static const char k_usage[] =
     "  --size WxH          main resolution (default 1280x720; quick 480x270)\n"
     "  --sizes LIST        resolution sweep, e.g. 640x360,1920x1080\n"
     "  --no-sweeps         skip the resolution and radius sweeps\n"
+    "  --radius-size WxH   the radius sweep's size (default 480x270; quick\n"
+    "                      240x135): time and error against a reference\n"
+    "                      traced at each radius, about 10 to 500 px\n"
     "  --no-precompute     skip timing the per-vertex curvature precompute\n"
     "                      (each scene, and the full dragon unless --quick)\n"
     "  --stiff DIR         stiff scenes (default bench/scenes/stiff of the\n"
@@ -90,6 +93,7 @@ static int parse_args(int argc, char **argv, bench_opts *o)
         {"size", required_argument, NULL, 'z'},
         {"sizes", required_argument, NULL, 'Z'},
         {"no-sweeps", no_argument, NULL, 'W'},
+        {"radius-size", required_argument, NULL, 'R'},
         {"no-precompute", no_argument, NULL, 'P'},
         {"stiff", required_argument, NULL, 'S'},
         {"no-stiff", no_argument, NULL, 'N'},
@@ -143,6 +147,9 @@ static int parse_args(int argc, char **argv, bench_opts *o)
         case 'z': bad = !util_parse_size(optarg, &o->width, &o->height); break;
         case 'Z': bad = !bench_parse_sizes(optarg, o); break;
         case 'W': o->sweeps = false; break;
+        case 'R':
+            bad = !util_parse_size(optarg, &o->radius_width, &o->radius_height);
+            break;
         case 'P': o->precompute = false; break;
         case 'S': o->stiff_dir = optarg; break;
         case 'N': o->stiff_dir = NULL; break;

@@ -16,7 +16,8 @@ typedef enum bench_kind {
     BENCH_KIND_MAIN =
         0, /* every method x preset at the main resolution, with error */
     BENCH_KIND_RESOLUTION, /* time of a method at another resolution */
-    BENCH_KIND_RADIUS,     /* time of a method at a scaled AO radius */
+    BENCH_KIND_RADIUS,     /* time and error of a method at another AO radius
+                              (its own size and reference) */
     BENCH_KIND_STIFF,      /* stability on a stiff/extreme scene */
     BENCH_KIND_PATH,       /* a method flown along the scene's camera_path:
                               frame-time distribution and temporal stability */
@@ -95,7 +96,7 @@ typedef struct bench_precompute {
  * the session's status BENCH_STATUS_RUN_FAILED (bench_exec.h). */
 typedef struct bench_failure {
     char scene[64];    /* scene name (file stem) */
-    char stage[32];    /* "main", "resolution 640x360", "radius x2", ... */
+    char stage[32];    /* "main", "resolution 640x360", "radius 50 px", ... */
     char setting[160]; /* the method spec; empty when the scene failed */
     char error[512];   /* the one-line message that was logged */
 } bench_failure;

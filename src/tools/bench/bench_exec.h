@@ -37,6 +37,9 @@ typedef struct bench_opts {
     int width, height;                /* the main resolution */
     int sizes[BENCH_MAX_SIZES][2];
     int size_count;
+    /* The radius sweep's size (time and error against a reference traced
+       at each radius: bench_sweep.c); 0: the default (full or quick). */
+    int radius_width, radius_height;
     bool quick, report_resources, sweeps, precompute;
     int frames;
     double seconds; /* per measurement */

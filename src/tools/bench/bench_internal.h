@@ -61,9 +61,9 @@ bool bench_scene_seen_before(const bench_run *run, size_t i, bench_kind kind);
 extern const bench_list bench_summary_methods;
 /* Its motion table's settings (path rows). */
 extern const bench_list bench_summary_path_methods;
-/* AO radius factors of the radius sweep. */
-extern const double bench_radius_factors[];
-extern const int bench_radius_factor_count;
+/* The radius sweep's radii, in pixels at the median depth of its size. */
+extern const double bench_radius_px[];
+extern const int bench_radius_px_count;
 
 /* What a stiff scene is to the scale comparison. */
 typedef enum bench_stiff_role {
@@ -116,6 +116,7 @@ typedef struct bench_scene {
     unsigned char *geometry, *edge;
     double radius_px;
     bench_stat floor;
+    bool borrowed; /* s shares another bench_scene's mesh (bench_scene_at) */
 } bench_scene;
 
 /* Loads the scene, its reference (traced or cached), its G-buffer and
@@ -124,6 +125,14 @@ typedef struct bench_scene {
 bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
                       float target_stderr, bench_scene *sd, char *err,
                       size_t errlen);
+/* base's scene at w x h with AO radius R (sharing its mesh: free the copy
+ * before base), its own reference (traced at R, or cached under the key R
+ * gives: scene_with_radius), G-buffer and masks; false with why in err.
+ * Free with bench_scene_free either way. */
+bool bench_scene_at(const bench_env *e, const bench_scene *base, int w, int h,
+                    float radius, bench_scene *sd, char *err, size_t errlen);
+/* Pixels per world unit at the median depth of sd's G-buffer. */
+double bench_pixels_per_unit(const bench_scene *sd);
 /* The view with per-vertex curvature smoothed by smooth (a fraction of R),
  * made on first use and again when a method asks for another smoothing;
  * false with why in err. */
@@ -143,7 +152,7 @@ bool bench_parse(bench_env *e, const bench_scene *sd, const char *stage,
 /* Creates the method on a view with the scene's radius times radius_scale,
  * times it on the slot's targets, and (if ao_out) reads the AO of the last
  * frame, top row first. False after recording why as a failure of the
- * stage ("main", "radius x2", ...; bench_fail). */
+ * stage ("main", "radius 50 px", ...; bench_fail). */
 bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
                    const pipe_view *v, const pipe_method *m, float radius_scale,
                    int slot, bench_timing *t, float **ao_out);

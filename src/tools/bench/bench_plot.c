@@ -1,6 +1,7 @@
 /* bench_plot.c - the benchmark's plots: RMSE against AO pass time per scene
  * with its Pareto front (docs/DESIGN.md section 5: a headline output), AO pass
- * fps against pixel count, and AO pass time against the projected radius.
+ * fps against pixel count, and AO pass time and RMSE against the projected
+ * radius.
  * It writes the data as small .dat files and one gnuplot script into
  * <run dir>/plots/ (so a plot can be restyled by hand) and runs gnuplot
  * once (terminal pngcairo). It does not compute metrics (bench_metrics.c)
@@ -369,13 +370,18 @@ static double y_ms(const bench_row *r)
 {
     return r->total.median;
 }
+static double y_rmse(const bench_row *r)
+{
+    return r->all.pixels ? r->all.rmse : NAN; /* NaN: no error measured */
+}
 
 static const series_spec *g_spec; /* for the keep() callback of first_of_key */
 
 static bool in_series(const bench_row *r, const char *scene)
 {
     const series_spec *s = g_spec;
-    if (!same(r->scene, scene) || !timed(r) || !isfinite(s->x(r)))
+    if (!same(r->scene, scene) || !timed(r) || !isfinite(s->x(r)) ||
+        !isfinite(s->y(r)))
         return false;
     if (r->kind == s->kind)
         return true;
@@ -479,28 +485,52 @@ static bool plot_fps_vs_pixels(const bench_run *run, const char *plots,
     return write_series(run, &spec, dat, gp);
 }
 
-static bool plot_time_vs_radius(const bench_run *run, const char *plots,
-                                const char *out_dir, FILE *gp)
+/* The radius rows: AO time (time_vs_radius) or RMSE against the reference
+   traced at each radius (error_vs_radius), over a log-scale radius (the
+   sweep's radii are spread by factors, 10 to 500 px). */
+typedef struct radius_plot {
+    const char *stem, *what, *ylabel;
+    double (*y)(const bench_row *r);
+    bool log_x;
+} radius_plot;
+
+static const radius_plot k_time_vs_radius = {
+    "time_vs_radius", "AO pass time against radius",
+    "AO time incl. blur, ms (median over frames)", y_ms, true};
+static const radius_plot k_error_vs_radius = {
+    "error_vs_radius", "RMSE against radius",
+    "RMSE against the reference traced at that radius", y_rmse, true};
+
+static bool plot_radius(const bench_run *run, const radius_plot *rp,
+                        const char *plots, const char *out_dir, FILE *gp)
 {
     const bench_row *first = first_of_kind(run, BENCH_KIND_RADIUS);
-    if (!first)
+    if (!first || !isfinite(rp->y(first)))
         return true;
-    char dat[PLOT_PATH_MAX], png[PLOT_PATH_MAX], what[200];
-    if (!path_in(dat, sizeof dat, plots, "time_vs_radius.dat") ||
-        !path_in(png, sizeof png, out_dir, "time_vs_radius.png"))
+    char dat[PLOT_PATH_MAX], png[PLOT_PATH_MAX], what[200], name[64];
+    snprintf(name, sizeof name, "%s.dat", rp->stem);
+    bool ok = path_in(dat, sizeof dat, plots, name);
+    snprintf(name, sizeof name, "%s.png", rp->stem);
+    if (!ok || !path_in(png, sizeof png, out_dir, name))
         return false;
-    snprintf(what, sizeof what, "AO pass time against radius - %s (%d x %d)",
-             first->scene, first->width, first->height);
+    snprintf(what, sizeof what, "%s - %s (%d x %d)", rp->what, first->scene,
+             first->width, first->height);
     fputs("reset\nset output ", gp);
     bench_gp_string(gp, png);
     fputc('\n', gp);
     gp_title(gp, run, what);
     fputs("set grid\nset key outside right top\nset yrange [0:*]\n"
-          "set xlabel 'AO radius projected at the median depth, px'\n"
-          "set ylabel 'AO time incl. blur, ms (median over frames)'\n",
+          "set offsets graph 0.03, graph 0.03, 0, 0\n",
           gp);
+    fputs(rp->log_x ? "set logscale x\nset xtics add (10, 20, 50, 100, 200, "
+                      "500)\nset xlabel 'AO radius projected at the median "
+                      "depth, px (log scale)'\n"
+                    : "set xlabel 'AO radius projected at the median depth, "
+                      "px'\n",
+          gp);
+    fprintf(gp, "set ylabel '%s'\n", rp->ylabel);
     series_spec spec = {BENCH_KIND_RADIUS, first->scene, first->width,
-                        first->height,     x_radius,     y_ms};
+                        first->height,     x_radius,     rp->y};
     return write_series(run, &spec, dat, gp);
 }
 
@@ -543,7 +573,8 @@ static bool write_script(const bench_run *run, const char *plots,
             ok = plot_error_vs_time(run, r->scene, plots, out_dir, gp);
     }
     ok = ok && plot_fps_vs_pixels(run, plots, out_dir, gp);
-    ok = ok && plot_time_vs_radius(run, plots, out_dir, gp);
+    ok = ok && plot_radius(run, &k_time_vs_radius, plots, out_dir, gp);
+    ok = ok && plot_radius(run, &k_error_vs_radius, plots, out_dir, gp);
     fputs("set output\n", gp);
     return ok && !ferror(gp);
 }

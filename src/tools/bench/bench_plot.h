@@ -12,9 +12,11 @@
 /* Writes .dat files and plots.gp into run->dir/plots/ and runs gnuplot to
  * produce, in out_dir: error_vs_time_<scene>.png per scene with MAIN rows
  * (with the Pareto front), fps_vs_pixels.png (RESOLUTION rows and the
- * matching MAIN rows of the first scene that has RESOLUTION rows) and
- * time_vs_radius.png (likewise for RADIUS rows). Plots without rows are
- * skipped. False with a message when gnuplot is missing or fails. */
+ * matching MAIN rows of the first scene that has RESOLUTION rows),
+ * time_vs_radius.png and error_vs_radius.png (likewise for RADIUS rows:
+ * AO time, and RMSE against the reference traced at each radius). Plots
+ * without rows are skipped. False with a message when gnuplot is missing or
+ * fails. */
 bool bench_plot_all(const bench_run *run, const char *out_dir, char *err,
                     size_t n);
 

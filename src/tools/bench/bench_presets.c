@@ -128,8 +128,10 @@ const bench_list bench_summary_methods = {k_summary_methods,
 const bench_list bench_summary_path_methods = {k_summary_path_methods,
                                                COUNT(k_summary_path_methods)};
 
-const double bench_radius_factors[] = {0.25, 0.5, 1.0, 2.0, 4.0};
-const int bench_radius_factor_count = COUNT(bench_radius_factors);
+/* From a few pixels, where the baselines' steps crowd together, to more
+   than the sweep's image height (issue 14: radii users set). */
+const double bench_radius_px[] = {10, 25, 50, 100, 200, 500};
+const int bench_radius_px_count = COUNT(bench_radius_px);
 
 /* scale_1 is the base that the scaled copies must match. */
 const bench_stiff_scene bench_stiff_scenes[] = {
@@ -206,6 +208,11 @@ void bench_opts_defaults(bench_opts *o)
     if (o->width == 0) {
         o->width = o->quick ? 480 : 1280;
         o->height = o->quick ? 270 : 720;
+    }
+    /* Modest: the reference is traced at every radius of the sweep. */
+    if (o->radius_width == 0) {
+        o->radius_width = o->quick ? 240 : 480;
+        o->radius_height = o->quick ? 135 : 270;
     }
     if (o->size_count == 0)
         bench_parse_sizes(o->quick ? "240x135,480x270,960x540"

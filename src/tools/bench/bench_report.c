@@ -471,16 +471,26 @@ static bool has_kind(const bench_run *run, bench_kind kind)
     return false;
 }
 
-/* Time-only rows (resolution, radius): one line each. */
+/* Rows of the sweeps: one line each; the radius sweep's with their error
+   against the reference traced at each radius. */
 static void md_timing_table(const bench_run *run, FILE *f, bench_kind kind,
                             const char *title)
 {
     if (!has_kind(run, kind))
         return;
+    bool errors = kind == BENCH_KIND_RADIUS;
     fprintf(f, "\n## %s\n\n", title);
+    if (errors)
+        fputs("Each radius at the sweep's size against a reference traced "
+              "at that radius; error over geometry pixels, edge = within 3 px "
+              "of a depth discontinuity.\n\n",
+              f);
     fputs("| scene | method / setting | size | R px | AO ms median [IQR] "
-          "| x floor | AO pass fps |\n"
-          "|---|---|---:|---:|---:|---:|---:|\n",
+          "| x floor | AO pass fps |",
+          f);
+    fputs(errors ? " RMSE | edge RMSE |\n"
+                   "|---|---|---:|---:|---:|---:|---:|---:|---:|\n"
+                 : "\n|---|---|---:|---:|---:|---:|---:|\n",
           f);
     for (size_t i = 0; i < run->count; i++) {
         const bench_row *r = &run->rows[i];
@@ -490,7 +500,7 @@ static void md_timing_table(const bench_run *run, FILE *f, bench_kind kind,
         fprintf(f, "| %s | `", r->scene);
         md_text(f, row_name(r));
         fprintf(
-            f, "` | %dx%d | %s | %s [%s–%s] | %s | %s |\n", r->width, r->height,
+            f, "` | %dx%d | %s | %s [%s–%s] | %s | %s |", r->width, r->height,
             fmt_num(rad, sizeof rad, "%.1f", r->radius_px),
             fmt_num(a, sizeof a, "%.3g", r->total.median),
             fmt_num(q1, sizeof q1, "%.3g", r->total.q1),
@@ -498,6 +508,15 @@ static void md_timing_table(const bench_run *run, FILE *f, bench_kind kind,
             fmt_num(ratio, sizeof ratio, "%.2f", r->ratio_to_floor),
             fmt_num(fps, sizeof fps, "%.1f",
                     r->total.median > 0.0 ? 1000.0 / r->total.median : NAN));
+        if (errors) {
+            char rmse[32], ermse[32];
+            fprintf(f, " %s | %s |",
+                    fmt_num(rmse, sizeof rmse, "%.4f",
+                            err_or_na(&r->all, r->all.rmse)),
+                    fmt_num(ermse, sizeof ermse, "%.4f",
+                            err_or_na(&r->edge, r->edge.rmse)));
+        }
+        fputc('\n', f);
     }
 }
 
@@ -567,7 +586,8 @@ void bench_print_markdown(const bench_run *run, FILE *f)
     fputc('\n', f);
     md_main_tables(run, f);
     md_timing_table(run, f, BENCH_KIND_RESOLUTION, "Time against resolution");
-    md_timing_table(run, f, BENCH_KIND_RADIUS, "Time against AO radius");
+    md_timing_table(run, f, BENCH_KIND_RADIUS,
+                    "Time and error against AO radius");
     md_stiff_table(run, f);
     md_precompute_table(run, f);
     bench_print_path_markdown(run, f);

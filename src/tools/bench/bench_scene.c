@@ -1,6 +1,7 @@
 /* bench_scene.c - a scene as the benchmark measures it: loaded at one size
  * with its ray-traced reference, the raster G-buffer, and the masks and
- * radius in pixels every row's error and label use. */
+ * radius in pixels every row's error and label use; and the same scene at
+ * another size and AO radius (the radius sweep). */
 #include "bench_internal.h"
 #include "composite.h"
 
@@ -36,22 +37,12 @@ static double median_depth(const float *depth, size_t n)
     return s.median;
 }
 
-bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
-                      float target_stderr, bench_scene *sd, char *err,
-                      size_t errlen)
+/* The reference (traced or cached), the G-buffer, masks and radius in
+   pixels of sd's scene at sd's size. */
+static bool prepare(const bench_env *e, float target_stderr, bench_scene *sd,
+                    char *err, size_t errlen)
 {
-    scene_error se;
-    memset(sd, 0, sizeof *sd);
-    sd->path = path;
-    sd->w = w;
-    sd->h = h;
-    bench_scene_stem(path, sd->name, sizeof sd->name);
-    if (!scene_load(path, &sd->s, &se)) {
-        snprintf(err, errlen, "%s", se.msg);
-        return false;
-    }
-    bench_log("bench: %s: %u triangles (mesh load %.2f s)", sd->name,
-              sd->s.mesh.index_count / 3, sd->s.mesh_load_s);
+    int w = sd->w, h = sd->h;
     ref_desc rd = {0};
     rd.width = w;
     rd.height = h;
@@ -82,12 +73,49 @@ bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
         snprintf(err, errlen, "out of memory for the scene's masks");
         return false;
     }
-    /* R in pixels at the median depth: over clip w (the depth itself when
-       perspective, 1 when orthographic). */
-    const float *P = sd->view.proj;
-    sd->radius_px = sd->s.ao_radius * 0.5 * h * P[5] /
-                    (P[15] - P[11] * median_depth(sd->depth, n));
+    sd->radius_px = sd->s.ao_radius * bench_pixels_per_unit(sd);
     return true;
+}
+
+double bench_pixels_per_unit(const bench_scene *sd)
+{
+    /* At the median depth: over clip w (the depth itself when perspective,
+       1 when orthographic). */
+    const float *P = sd->view.proj;
+    size_t n = (size_t)sd->w * (size_t)sd->h;
+    return 0.5 * sd->h * P[5] / (P[15] - P[11] * median_depth(sd->depth, n));
+}
+
+bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
+                      float target_stderr, bench_scene *sd, char *err,
+                      size_t errlen)
+{
+    scene_error se;
+    memset(sd, 0, sizeof *sd);
+    sd->path = path;
+    sd->w = w;
+    sd->h = h;
+    bench_scene_stem(path, sd->name, sizeof sd->name);
+    if (!scene_load(path, &sd->s, &se)) {
+        snprintf(err, errlen, "%s", se.msg);
+        return false;
+    }
+    bench_log("bench: %s: %u triangles (mesh load %.2f s)", sd->name,
+              sd->s.mesh.index_count / 3, sd->s.mesh_load_s);
+    return prepare(e, target_stderr, sd, err, errlen);
+}
+
+bool bench_scene_at(const bench_env *e, const bench_scene *base, int w, int h,
+                    float radius, bench_scene *sd, char *err, size_t errlen)
+{
+    memset(sd, 0, sizeof *sd);
+    sd->path = base->path;
+    sd->w = w;
+    sd->h = h;
+    sd->borrowed = true;
+    snprintf(sd->name, sizeof sd->name, "%s", base->name);
+    scene_with_radius(&base->s, radius, &sd->s);
+    return prepare(e, e->o->target_stderr, sd, err, errlen);
 }
 
 bool bench_scene_mesh_view(bench_scene *sd, float smooth, char *err,
@@ -119,5 +147,6 @@ void bench_scene_free(bench_scene *sd)
     free(sd->depth);
     free(sd->geometry);
     free(sd->edge);
-    scene_free(&sd->s);
+    if (!sd->borrowed)
+        scene_free(&sd->s);
 }

@@ -594,3 +594,11 @@ void scene_with_camera(const scene *s, const scene_camera *cam, scene *out)
     out->camera = *cam;
     out->content_hash = content_hash(out);
 }
+
+void scene_with_radius(const scene *s, float radius, scene *out)
+{
+    if (out != s)
+        *out = *s;
+    out->ao_radius = radius;
+    out->content_hash = content_hash(out);
+}

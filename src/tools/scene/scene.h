@@ -133,6 +133,10 @@ void scene_free(scene *s);
  * from cam, with the content hash that camera gives: one frame of a path,
  * for the reference and its cache. */
 void scene_with_camera(const scene *s, const scene_camera *cam, scene *out);
+/* The same with AO radius R (sharing the mesh and objects) and the content
+ * hash that R gives, so that a reference traced at R is cached under its
+ * own key (the bench's radius sweep). */
+void scene_with_radius(const scene *s, float radius, scene *out);
 
 /* Whether the scene has a "camera_path". */
 bool scene_has_path(const scene *s);
