@@ -1,8 +1,8 @@
 /* test_reference_io.c - the ray-traced reference beyond its AO values:
  * determinism across seeds and thread counts, linear depth and view normals
  * of a plane against the camera's own geometry, background pixels, invalid
- * arguments, and the on-disk cache. Expected values never come from the code
- * under test.
+ * arguments, and the on-disk cache (its key follows R: scene_with_radius).
+ * Expected values never come from the code under test.
  *
  * What it does not: AO against closed forms (test_reference_ao.c); timing.
  */
@@ -236,6 +236,53 @@ static void test_cache(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* The radius sweep's references (bench_sweep.c): scene_with_radius gives
+   another key for another R, the same one back for the same R, and a trace
+   at a larger R next to the wall is darker (not the cached smaller-R
+   image). */
+static void test_cache_key_follows_radius(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/test_reference_radius.XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    scene s, wide, back;
+    th_wall_scene(1.0, &s);
+    scene_with_radius(&s, 2.0f * s.ao_radius, &wide);
+    scene_with_radius(&wide, s.ao_radius, &back);
+    ref_desc d;
+    memset(&d, 0, sizeof d);
+    d.width = 24;
+    d.height = 16;
+    d.spp = 32;
+    d.quiet = true;
+    d.cache_dir = dir;
+    char k1[17], k2[17], k3[17], err[512];
+    ref_cache_key(&s, &d, k1);
+    ref_cache_key(&wide, &d, k2);
+    ref_cache_key(&back, &d, k3);
+    assert_string_not_equal(k1, k2);
+    assert_string_equal(k1, k3);
+    ref_image a, b;
+    ref_stats sa, sb;
+    assert_true(ref_render(&s, &d, &a, &sa, err, sizeof err));
+    assert_true(ref_render(&wide, &d, &b, &sb, err, sizeof err));
+    assert_false(sb.from_cache);
+    double ma = 0, mb = 0;
+    for (int i = 0; i < d.width * d.height; i++) {
+        ma += a.ao[i];
+        mb += b.ao[i];
+    }
+    printf("wall scene: mean AO %.4f at R, %.4f at 2R\n",
+           ma / (d.width * d.height), mb / (d.width * d.height));
+    assert_true(mb < ma);
+    ref_image_free(&a);
+    ref_image_free(&b);
+    scene_free(&s);
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -245,6 +292,7 @@ int main(void)
         cmocka_unit_test(test_background),
         cmocka_unit_test(test_invalid_arguments),
         cmocka_unit_test(test_cache),
+        cmocka_unit_test(test_cache_key_follows_radius),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
