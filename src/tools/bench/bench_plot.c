@@ -519,8 +519,9 @@ static bool plot_radius(const bench_run *run, const radius_plot *rp,
     bench_gp_string(gp, png);
     fputc('\n', gp);
     gp_title(gp, run, what);
+    /* The sweep's radii are 10 to 500 px: a margin on either side. */
     fputs("set grid\nset key outside right top\nset yrange [0:*]\n"
-          "set offsets graph 0.03, graph 0.03, 0, 0\n",
+          "set xrange [6:800]\n",
           gp);
     fputs(rp->log_x ? "set logscale x\nset xtics add (10, 20, 50, 100, 200, "
                       "500)\nset xlabel 'AO radius projected at the median "
