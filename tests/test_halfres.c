@@ -212,15 +212,20 @@ static void test_resources_only_at_half(void **state)
         size_t blur = (size_t)full.blur_targets * 2;
         assert_int_equal(half.blur_targets, full.blur_targets);
         /* curv's crease tiles (RG16F classes + R8 mask, one texel per
-           CAO_CREASE_TILE_PX square) follow the working size too */
-        size_t tiles =
-            strcmp(specs[m], "curv") == 0
-                ? 5 * (tile_count(W) * tile_count(H) -
-                       tile_count((W + 1) / 2) * tile_count((H + 1) / 2))
-                : 0;
+           CAO_CREASE_TILE_PX square) and hbao's and gtao's depth MIP chain
+           follow the working size too */
+        size_t tiles = 0, chain_full = 0, chain_half = 0;
+        if (strcmp(specs[m], "curv") == 0) {
+            tiles = 5 * (tile_count(W) * tile_count(H) -
+                         tile_count((W + 1) / 2) * tile_count((H + 1) / 2));
+        } else {
+            chain_full = th_depth_mip_bytes(W, H);
+            chain_half = th_depth_mip_bytes(W / 2, H / 2);
+        }
         assert_int_equal(half.texture_bytes,
                          full.texture_bytes - blur * W * H + blur * half_px +
-                             half_px * (4 + 8 + 2 + 4) - tiles);
+                             half_px * (4 + 8 + 2 + 4) - tiles - chain_full +
+                             chain_half);
         cao_destroy(a);
         cao_destroy(b);
         cao_destroy(c);

@@ -19,8 +19,10 @@
 /* The library's embedded shaders (shaders/ao, generated). */
 const char *cao__shader_find(const char *name);
 
-/* normals + downsample + AO + two blurs + upsample = 6 at most */
-#define CAO__MAX_PASSES 8
+/* normals + downsample + depth MIP + AO + three denoise passes + upsample
+   = 8 at most (linearize is run outside the list); room to spare, within
+   cao_resources.pass_names */
+#define CAO__MAX_PASSES 10
 #define CAO__MAX_PROGRAMS 8
 #define CAO__MAX_FBOS 8
 #define CAO__MAX_CHECKED 8
@@ -36,6 +38,7 @@ typedef enum cao__source {
     CAO__SRC_HALF_DEPTH,   /* ctx->half_depth_tex */
     CAO__SRC_TILE_CLASSES, /* ctx->tile_classes_tex (cao_crease_mask.c) */
     CAO__SRC_TILE_MASK,    /* ctx->tile_mask_tex */
+    CAO__SRC_DEPTH_MIP,    /* ctx->depth_mip_tex: the depth MIP chain */
 } cao__source;
 
 typedef enum cao__target {
@@ -49,6 +52,9 @@ typedef enum cao__target {
        crease pass's mask (cao_crease_mask.c) */
     CAO__DST_TILE_CLASSES,
     CAO__DST_TILE_MASK,
+    /* every level of ctx->depth_mip_tex: the pass is run level by level by
+       cao__depth_mip_run, not as one draw */
+    CAO__DST_DEPTH_MIP,
 } cao__target;
 
 /* The occlusion model a curvature method applies (the oracle and the
@@ -78,6 +84,9 @@ typedef struct cao__method_def {
     cao__model model;
     cao__noise noise;
     bool blurs; /* a separable bilateral blur follows (blur_radius > 0) */
+    /* its AO pass reads far samples from the depth MIP chain (unit 3;
+       cao_depth_mip.c), which is then made */
+    bool depth_mip;
     /* Knob defaults of this method that differ from the knob's own (up to
        two; knob CAO_KNOB_COUNT_ ends the list). */
     struct {
@@ -172,6 +181,12 @@ struct cao_context {
        whether the pass runs there (R8). */
     GLuint tile_classes_tex, tile_mask_tex;
     int tiles_w, tiles_h;
+    /* The depth MIP chain (cao_depth_mip.c): made at cao_create for a
+       method whose row says depth_mip, at the working size. */
+    GLuint depth_mip_program;
+    GLuint depth_mip_tex; /* R32F, CAO_DEPTH_MIP_LEVELS levels */
+    GLuint depth_mip_fbo[CAO_DEPTH_MIP_LEVELS]; /* one per level */
+    int depth_mip_w, depth_mip_h; /* its level 0 (depth level 1) */
 };
 
 /* Records a creation error (first one wins: the context stays failed) and
@@ -251,6 +266,16 @@ GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint color2,
 void cao__delete_framebuffers(cao_context *ctx);
 /* Forgets which caller textures were checked (cao_render.c). */
 void cao__forget_checked(cao_context *ctx);
+
+/* The depth MIP chain (cao_depth_mip.c): its program, target and pass
+ * (added to the list now, in front of the AO pass that follows; the
+ * half-resolution set-up later makes it read the half-size depth like the
+ * method's other passes); running it from the depth the method reads; its
+ * target again at a new working size, and deleting it. */
+cao_result cao__depth_mip_setup(cao_context *ctx);
+void cao__depth_mip_run(cao_context *ctx, const cao__pass *pass, GLuint depth);
+void cao__depth_mip_resize(cao_context *ctx);
+void cao__depth_mip_delete(cao_context *ctx);
 
 /* ---- Hardware depth and the projection (cao_prefilter.c) --------------- */
 /* The projection's uniforms: u_proj (P[0][0], P[1][1], P[2][0], P[2][1])
