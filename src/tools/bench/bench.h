@@ -115,6 +115,9 @@ typedef struct bench_run {
 } bench_run;
 
 bench_row *bench_add_row(bench_run *run);
+/* A row as bench_add_row makes it: zeroed, the n/a fields at -1 (NaN for
+ * flicker_excess). */
+void bench_row_init(bench_row *r);
 /* A trace with room for `frames` frames (zeroed); NULL when memory runs
  * out. bench_run_free frees them. */
 bench_path_trace *bench_add_trace(bench_run *run, int frames);

@@ -85,9 +85,14 @@ static bool write_reports(bench_env *e)
         bench_log("bench: plots: %s", err);
         ok = false;
     }
-    if (e->o->paths && !bench_write_path_outputs(e, err, sizeof err)) {
-        bench_log("bench: path outputs: %s", err);
-        ok = false;
+    if (e->o->paths) {
+        double t0 = util_now_s();
+        if (!bench_write_path_outputs(e, err, sizeof err)) {
+            bench_log("bench: path outputs: %s", err);
+            ok = false;
+        }
+        bench_log("bench: path: plots and path_frames.csv took %.1f s",
+                  util_now_s() - t0);
     }
     bench_print_markdown(&e->run, stdout);
     return ok;

@@ -12,6 +12,20 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+/* Where the path suite's time goes (logged per scene and for the suite:
+ * bench_path.c). Exclusive: EXR writes are their own stage, not part of the
+ * stage that writes them. */
+typedef enum bench_path_stage {
+    BENCH_STAGE_SETUP,     /* G-buffers, per-vertex curvature, AO contexts */
+    BENCH_STAGE_PATH,      /* the timed frames along the path, warm-up too */
+    BENCH_STAGE_REFERENCE, /* the motion reference: traced or cached */
+    BENCH_STAGE_MOTION,    /* the methods' motion frames and flicker */
+    BENCH_STAGE_STILL,     /* the still-camera frames and their noise */
+    BENCH_STAGE_EXR,       /* every EXR the path suite writes */
+    BENCH_STAGE_GIF,       /* the side-by-side animation */
+    BENCH_STAGE_COUNT
+} bench_path_stage;
+
 /* One session: its options, GL context, the rows so far and the output
  * targets the timed frames alternate between. */
 typedef struct bench_env {
@@ -24,6 +38,7 @@ typedef struct bench_env {
     int failures;         /* runs that failed (bench_fail), even where recording
                              one in run.failures ran out of memory */
     GLuint targets[2][2]; /* [size slot][alternate] */
+    double path_stage_s[BENCH_STAGE_COUNT]; /* seconds so far, all scenes */
 } bench_env;
 
 void bench_log(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
@@ -195,6 +210,14 @@ void bench_run_precompute_all(bench_env *e);
 
 /* The path suite over every scene with a camera_path. */
 void bench_run_paths(bench_env *e);
+/* A stage's clock: started now, stopped into e->path_stage_s[stage], less
+ * the EXR writes made meanwhile (they count as BENCH_STAGE_EXR). */
+typedef struct bench_stage_clock {
+    double t0, exr0;
+} bench_stage_clock;
+bench_stage_clock bench_stage_start(const bench_env *e);
+void bench_stage_stop(bench_env *e, bench_path_stage stage,
+                      bench_stage_clock c);
 /* OUT/path_frames.csv and, in the images directory, frametime_<scene>.png
  * and flicker_vs_time_<scene>.png; false with a message. */
 bool bench_write_path_outputs(const bench_env *e, char *err, size_t errlen);

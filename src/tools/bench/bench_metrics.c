@@ -39,6 +39,12 @@ bench_row *bench_add_row(bench_run *run)
         run->cap = cap;
     }
     bench_row *r = &run->rows[run->count++];
+    bench_row_init(r);
+    return r;
+}
+
+void bench_row_init(bench_row *r)
+{
     memset(r, 0, sizeof *r);
     /* "Not measured" is < 0 for these; 0 would read as a real value. */
     r->gl_timer_ms = -1.0;
@@ -51,7 +57,6 @@ bench_row *bench_add_row(bench_run *run)
     r->flicker = r->flicker_ref = -1.0;
     r->flicker_excess = NAN; /* may be negative: NaN is n/a */
     r->ref_noise_rms = r->still_noise_mean = r->still_noise_p95 = -1.0;
-    return r;
 }
 
 bench_path_trace *bench_add_trace(bench_run *run, int frames)

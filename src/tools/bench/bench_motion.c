@@ -10,7 +10,16 @@
  * dragon); the reprojected previous sample's is the bilinear weights' sum
  * of w^2 var. Their mean is subtracted from the mean square before the root
  * (bench_flicker_rms); the subtracted amount is reported beside it
- * (ref_noise_rms) so that a reader sees how large the correction was. */
+ * (ref_noise_rms) so that a reader sees how large the correction was.
+ *
+ * The presets of one G-buffer (bench_path.c) are captured frame by frame
+ * together: a motion frame's G-buffer is drawn and its depth read once, then
+ * every preset renders and reads its AO; the still camera's G-buffer is
+ * drawn once for all 16 frames of all of them. A redraw gives the same
+ * G-buffer to the bit, so the frames are those of one preset at a time
+ * (checked: every flicker and still-noise figure of a nine-scene run equal
+ * to the digit, docs/DESIGN.md 12), and the G-buffer is not paid 28 times
+ * per preset. */
 #include "bench_motion.h"
 
 #include "composite.h"
@@ -29,15 +38,25 @@ static void cam_of(const scene_camera *c, int w, int h, bench_cam *out)
     scene_proj_matrix(c, w, h, out->proj);
 }
 
-static bool write_frame(const char *dir, const char *what, int k, int w, int h,
-                        const float *img)
+/* One EXR, its time counted as BENCH_STAGE_EXR. */
+static bool write_exr(bench_env *e, const char *dir, const char *name, int w,
+                      int h, const float *img)
 {
-    char name[64], err[1024];
+    char err[1024];
+    double t0 = util_now_s();
+    bool ok = img_write_in(dir, name, w, h, 1, img, err, sizeof err);
+    e->path_stage_s[BENCH_STAGE_EXR] += util_now_s() - t0;
+    if (!ok)
+        bench_log("bench: %s", err);
+    return ok;
+}
+
+static bool write_frame(bench_env *e, const char *dir, const char *what, int k,
+                        int w, int h, const float *img)
+{
+    char name[64];
     snprintf(name, sizeof name, "%s_%02d.exr", what, k);
-    if (img_write_in(dir, name, w, h, 1, img, err, sizeof err))
-        return true;
-    bench_log("bench: %s", err);
-    return false;
+    return write_exr(e, dir, name, w, h, img);
 }
 
 static cJSON *float_array(const float *v, int n)
@@ -106,8 +125,8 @@ static bool trace_half(const bench_env *e, const scene *fs,
     return false;
 }
 
-static bool trace_reference(const bench_env *e, const scene *s,
-                            bench_motion *mo, int k)
+static bool trace_reference(bench_env *e, const scene *s, bench_motion *mo,
+                            int k)
 {
     char err[1024];
     scene fs;
@@ -131,11 +150,33 @@ static bool trace_reference(const bench_env *e, const scene *s,
     char dir[1100];
     snprintf(dir, sizeof dir, "%s/reference", mo->dir);
     return ok && util_make_dirs(dir, err, sizeof err) &&
-           write_frame(dir, "ao", k, mo->width, mo->height, mo->ref[k].ao) &&
-           write_frame(dir, "stderr", k, mo->width, mo->height,
+           write_frame(e, dir, "ao", k, mo->width, mo->height, mo->ref[k].ao) &&
+           write_frame(e, dir, "stderr", k, mo->width, mo->height,
                        mo->ref[k].stderr_) &&
-           write_frame(dir, "depth", k, mo->width, mo->height,
+           write_frame(e, dir, "depth", k, mo->width, mo->height,
                        mo->ref[k].depth);
+}
+
+/* The reference's motion frames and its flicker, raw and less its noise. */
+static bool trace_reference_frames(bench_env *e, const scene *s,
+                                   bench_motion *mo)
+{
+    bench_flicker_acc acc = {0};
+    for (int k = 0; k < mo->frames; k++) {
+        if (!trace_reference(e, s, mo, k))
+            return false;
+        if (k > 0 &&
+            !bench_flicker_add(&acc, mo->ref[k - 1].ao, mo->ref_var[k - 1],
+                               mo->ref[k - 1].depth, &mo->cams[k - 1],
+                               mo->ref[k].ao, mo->ref_var[k], mo->ref[k].depth,
+                               &mo->cams[k], mo->width, mo->height))
+            return false;
+    }
+    mo->ref_flicker_raw = bench_flicker_rms(&acc, false);
+    mo->ref_flicker = bench_flicker_rms(&acc, true);
+    mo->ref_noise_rms =
+        acc.pixels ? sqrt(acc.noise / (double)acc.pixels) : -1.0;
+    return true;
 }
 
 bool bench_motion_begin(bench_env *e, const scene *s, const char *name,
@@ -164,38 +205,33 @@ bool bench_motion_begin(bench_env *e, const scene *s, const char *name,
     }
     bench_log("bench: path: %s reference, %d frames at %dx%d, %d spp", name,
               mo->frames, mo->width, mo->height, mo->ref_spp);
-    bench_flicker_acc acc = {0};
-    for (int k = 0; k < mo->frames; k++) {
-        if (!trace_reference(e, s, mo, k))
-            return false;
-        if (k > 0 &&
-            !bench_flicker_add(&acc, mo->ref[k - 1].ao, mo->ref_var[k - 1],
-                               mo->ref[k - 1].depth, &mo->cams[k - 1],
-                               mo->ref[k].ao, mo->ref_var[k], mo->ref[k].depth,
-                               &mo->cams[k], mo->width, mo->height))
-            return false;
-    }
-    mo->ref_flicker_raw = bench_flicker_rms(&acc, false);
-    mo->ref_flicker = bench_flicker_rms(&acc, true);
-    mo->ref_noise_rms =
-        acc.pixels ? sqrt(acc.noise / (double)acc.pixels) : -1.0;
-    return write_cameras(mo);
+    bench_stage_clock clk = bench_stage_start(e);
+    bool ok = trace_reference_frames(e, s, mo);
+    bench_stage_stop(e, BENCH_STAGE_REFERENCE, clk);
+    return ok && write_cameras(mo);
 }
 
-/* AO (R32F: the arithmetic, not R16F steps) and depth of one frame. */
-static bool capture(cao_context *ao, const pipe_view *v, GLuint target,
-                    uint32_t frame_index, float *ao_out, float *depth_out)
+/* The view's G-buffer at camera cam (one draw for every preset of the
+ * frame) and its linear depth, read back. */
+static void draw_gbuffer(pipe_view *v, const bench_cam *cam, float *depth)
 {
-    cao_frame f = pipe_frame(v);
+    memcpy(v->view, cam->view, sizeof v->view);
+    memcpy(v->proj, cam->proj, sizeof v->proj);
+    gbuf_draw(&v->gbuffer, v->view, v->proj);
+    comp_read(v->gbuffer.depth_tex, GL_RED, v->width, v->height, 1, depth);
+}
+
+/* The method's AO on the view's current G-buffer (R32F: the arithmetic,
+ * not R16F steps), read back. */
+static bool capture(cao_context *ao, const pipe_method *m, const pipe_view *v,
+                    GLuint target, uint32_t frame_index, float *out)
+{
+    cao_frame f = pipe_frame_for(m, v);
     f.frame_index = frame_index;
     f.output_texture = target;
-    gbuf_draw(&v->gbuffer, v->view, v->proj);
     if (cao_render(ao, &f) != CAO_OK)
         return false;
-    comp_read(target, GL_RED, v->width, v->height, 1, ao_out);
-    if (depth_out)
-        comp_read(v->gbuffer.depth_tex, GL_RED, v->width, v->height, 1,
-                  depth_out);
+    comp_read(target, GL_RED, v->width, v->height, 1, out);
     return true;
 }
 
@@ -208,119 +244,187 @@ static int panel_of(const pipe_method *m)
     return -1;
 }
 
-/* K consecutive frames: flicker against the reprojected previous one. */
-static bool measure_motion(bench_motion *mo, cao_context *ao, pipe_view *v,
-                           GLuint target, const pipe_method *m, const char *dir,
-                           bench_row *r)
+/* One preset's state through the motion and still frames. */
+typedef struct motion_run {
+    bench_path_preset *p;
+    cao_context *ao;
+    char dir[1300]; /* OUT/path/<scene>/<method> */
+    float *frame[2];
+    bench_flicker_acc acc;
+} motion_run;
+
+/* Motion frame k of every preset on one G-buffer: each one's flicker
+ * against its own reprojected previous frame. */
+static bool motion_frame(bench_env *e, bench_motion *mo, pipe_view *v,
+                         GLuint target, float *const depth[2], int k,
+                         motion_run *runs, int count)
 {
     size_t n = (size_t)mo->width * (size_t)mo->height;
-    float *frame[2] = {malloc(n * sizeof(float)), malloc(n * sizeof(float))};
-    float *depth[2] = {malloc(n * sizeof(float)), malloc(n * sizeof(float))};
-    bool ok = frame[0] && frame[1] && depth[0] && depth[1];
-    bench_flicker_acc acc = {0};
-    int panel = panel_of(m);
-    for (int k = 0; ok && k < mo->frames; k++) {
-        int c = k & 1, p = c ^ 1;
-        memcpy(v->view, mo->cams[k].view, sizeof v->view);
-        memcpy(v->proj, mo->cams[k].proj, sizeof v->proj);
-        ok = capture(ao, v, target, (uint32_t)k, frame[c], depth[c]) &&
-             write_frame(dir, "ao", k, mo->width, mo->height, frame[c]);
-        if (ok && !mo->depth_written)
-            ok = write_frame(mo->dir, "depth", k, mo->width, mo->height,
-                             depth[c]);
+    int c = k & 1, p = c ^ 1;
+    draw_gbuffer(v, &mo->cams[k], depth[c]);
+    bool ok = mo->depth_written || write_frame(e, mo->dir, "depth", k,
+                                               mo->width, mo->height, depth[c]);
+    for (int j = 0; ok && j < count; j++) {
+        motion_run *mr = &runs[j];
+        ok = capture(mr->ao, &mr->p->m, v, target, (uint32_t)k, mr->frame[c]) &&
+             write_frame(e, mr->dir, "ao", k, mo->width, mo->height,
+                         mr->frame[c]);
         if (ok && k > 0)
-            ok = bench_flicker_add(&acc, frame[p], NULL, depth[p],
-                                   &mo->cams[k - 1], frame[c], NULL, depth[c],
-                                   &mo->cams[k], mo->width, mo->height);
+            ok = bench_flicker_add(&mr->acc, mr->frame[p], NULL, depth[p],
+                                   &mo->cams[k - 1], mr->frame[c], NULL,
+                                   depth[c], &mo->cams[k], mo->width,
+                                   mo->height);
+        int panel = panel_of(&mr->p->m);
         if (ok && panel >= 0 && !mo->panels[panel][k]) {
             mo->panels[panel][k] = malloc(n * sizeof(float));
             if (mo->panels[panel][k])
-                memcpy(mo->panels[panel][k], frame[c], n * sizeof(float));
+                memcpy(mo->panels[panel][k], mr->frame[c], n * sizeof(float));
         }
-    }
-    if (ok)
-        mo->depth_written = true;
-    r->flicker = bench_flicker_rms(&acc, false);
-    r->flicker_ref = mo->ref_flicker;
-    if (r->flicker >= 0 && mo->ref_flicker >= 0)
-        r->flicker_excess = r->flicker - mo->ref_flicker;
-    for (int i = 0; i < 2; i++) {
-        free(frame[i]);
-        free(depth[i]);
     }
     return ok;
 }
 
-/* BENCH_STILL_FRAMES frames of the still camera, frame index 0, 1, ...:
- * the per-pixel standard deviation over geometry pixels. */
-static bool measure_still(bench_motion *mo, const scene *s, cao_context *ao,
-                          pipe_view *v, GLuint target, const char *dir,
-                          bench_row *r)
+/* K consecutive frames, frame by frame for all presets at once. */
+static bool measure_motion(bench_env *e, bench_motion *mo, pipe_view *v,
+                           GLuint target, motion_run *runs, int count)
+{
+    size_t n = (size_t)mo->width * (size_t)mo->height;
+    float *depth[2] = {malloc(n * sizeof(float)), malloc(n * sizeof(float))};
+    bool ok = depth[0] && depth[1];
+    for (int k = 0; ok && k < mo->frames; k++)
+        ok = motion_frame(e, mo, v, target, depth, k, runs, count);
+    if (ok)
+        mo->depth_written = true;
+    for (int j = 0; ok && j < count; j++) {
+        bench_row *r = &runs[j].p->row;
+        r->flicker = bench_flicker_rms(&runs[j].acc, false);
+        r->flicker_ref = mo->ref_flicker;
+        if (r->flicker >= 0 && mo->ref_flicker >= 0)
+            r->flicker_excess = r->flicker - mo->ref_flicker;
+    }
+    free(depth[0]);
+    free(depth[1]);
+    return ok;
+}
+
+/* BENCH_STILL_FRAMES frames of the still camera, frame index 0, 1, ...,
+ * of one preset on the still G-buffer: the per-pixel standard deviation
+ * over geometry pixels. */
+static bool still_of(bench_env *e, const pipe_view *v, GLuint target,
+                     const unsigned char *mask, motion_run *mr)
 {
     size_t n = (size_t)v->width * (size_t)v->height;
     float *frames[BENCH_STILL_FRAMES] = {0};
-    unsigned char *mask = malloc(n);
-    float *depth = malloc(n * sizeof *depth);
-    bool ok = mask && depth;
-    scene_view_matrix(&s->camera, v->view);
-    scene_proj_matrix(&s->camera, v->width, v->height, v->proj);
+    bool ok = true;
     for (int k = 0; ok && k < BENCH_STILL_FRAMES; k++) {
         frames[k] = malloc(n * sizeof(float));
-        ok = frames[k] &&
-             capture(ao, v, target, (uint32_t)k, frames[k],
-                     k == 0 ? depth : NULL) &&
-             write_frame(dir, "still", k, v->width, v->height, frames[k]);
+        ok =
+            frames[k] &&
+            capture(mr->ao, &mr->p->m, v, target, (uint32_t)k, frames[k]) &&
+            write_frame(e, mr->dir, "still", k, v->width, v->height, frames[k]);
     }
-    if (ok && !mo->still_depth_written) {
-        char err[1024];
-        ok = img_write_in(mo->dir, "still_depth.exr", v->width, v->height, 1,
-                          depth, err, sizeof err);
-        if (!ok)
-            bench_log("bench: %s", err);
-        mo->still_depth_written = ok;
-    }
-    for (size_t i = 0; ok && i < n; i++)
-        mask[i] = depth[i] > 0.0f;
+    bench_row *r = &mr->p->row;
     ok = ok &&
          bench_still_noise((const float *const *)frames, BENCH_STILL_FRAMES, n,
                            mask, &r->still_noise_mean, &r->still_noise_p95);
     for (int k = 0; k < BENCH_STILL_FRAMES; k++)
         free(frames[k]);
+    return ok;
+}
+
+/* The still camera's G-buffer is drawn once: every frame of every preset
+ * sees the same one, as a redraw would give. */
+static bool measure_still(bench_env *e, bench_motion *mo, const scene *s,
+                          pipe_view *v, GLuint target, motion_run *runs,
+                          int count)
+{
+    size_t n = (size_t)v->width * (size_t)v->height;
+    unsigned char *mask = malloc(n);
+    float *depth = malloc(n * sizeof *depth);
+    bool ok = mask && depth;
+    if (ok) {
+        bench_cam cam;
+        cam_of(&s->camera, v->width, v->height, &cam);
+        draw_gbuffer(v, &cam, depth);
+    }
+    if (ok && !mo->still_depth_written) {
+        ok = write_exr(e, mo->dir, "still_depth.exr", v->width, v->height,
+                       depth);
+        mo->still_depth_written = ok;
+    }
+    for (size_t i = 0; ok && i < n; i++)
+        mask[i] = depth[i] > 0.0f;
+    for (int j = 0; ok && j < count; j++)
+        ok = still_of(e, v, target, mask, &runs[j]);
     free(mask);
     free(depth);
     return ok;
 }
 
-bool bench_motion_measure(bench_env *e, bench_motion *mo, const scene *s,
-                          pipe_view *v, const pipe_method *m, bench_row *r)
+/* Each preset's context on the view and its frames' folder. */
+static bool begin_run(bench_env *e, const bench_motion *mo, const scene *s,
+                      const pipe_view *v, bench_path_preset *p, motion_run *mr)
 {
-    cao_context *ao = NULL;
-    if (pipe_create_ao(m, s, v, e->c, &ao) != CAO_OK) {
-        bench_log("bench: path %s: %s", m->spec, cao_last_error(ao));
-        cao_destroy(ao);
+    memset(mr, 0, sizeof *mr);
+    mr->p = p;
+    char stem[160], err[1024];
+    if (pipe_create_ao(&p->m, s, v, e->c, &mr->ao) != CAO_OK) {
+        bench_log("bench: path %s: %s", p->m.spec, cao_last_error(mr->ao));
         return false;
     }
-    char dir[1300], stem[160], err[1024];
-    bench_file_stem(m->spec, stem, sizeof stem);
-    snprintf(dir, sizeof dir, "%s/%s", mo->dir, stem);
-    if (!util_make_dirs(dir, err, sizeof err)) {
+    bench_file_stem(p->m.spec, stem, sizeof stem);
+    snprintf(mr->dir, sizeof mr->dir, "%s/%s", mo->dir, stem);
+    if (!util_make_dirs(mr->dir, err, sizeof err)) {
         bench_log("bench: %s", err);
-        cao_destroy(ao);
         return false;
     }
+    size_t n = (size_t)v->width * (size_t)v->height;
+    mr->frame[0] = malloc(n * sizeof(float));
+    mr->frame[1] = malloc(n * sizeof(float));
+    if (!mr->frame[0] || !mr->frame[1]) {
+        bench_log("bench: path %s: out of memory", p->m.spec);
+        return false;
+    }
+    return true;
+}
+
+bool bench_motion_measure(bench_env *e, bench_motion *mo, const scene *s,
+                          pipe_view *v, bench_path_preset *const *ps, int count)
+{
+    motion_run *runs = calloc((size_t)(count > 0 ? count : 1), sizeof *runs);
+    if (!runs)
+        return false;
+    bench_stage_clock clk = bench_stage_start(e);
+    bool ok = true;
+    for (int j = 0; ok && j < count; j++)
+        ok = begin_run(e, mo, s, v, ps[j], &runs[j]);
     GLuint target = glh_texture(GL_R32F, v->width, v->height);
-    bool ok = measure_motion(mo, ao, v, target, m, dir, r) &&
-              measure_still(mo, s, ao, v, target, dir, r);
+    bench_stage_stop(e, BENCH_STAGE_SETUP, clk);
+    clk = bench_stage_start(e);
+    ok = ok && measure_motion(e, mo, v, target, runs, count);
+    bench_stage_stop(e, BENCH_STAGE_MOTION, clk);
+    clk = bench_stage_start(e);
+    ok = ok && measure_still(e, mo, s, v, target, runs, count);
+    bench_stage_stop(e, BENCH_STAGE_STILL, clk);
     glDeleteTextures(1, &target);
-    cao_destroy(ao);
-    if (!ctx_check(m->spec, err, sizeof err)) {
-        bench_log("bench: path %s: %s", m->spec, err);
+    char err[1024];
+    for (int j = 0; j < count; j++) {
+        cao_destroy(runs[j].ao);
+        free(runs[j].frame[0]);
+        free(runs[j].frame[1]);
+    }
+    free(runs);
+    if (!ctx_check("path motion", err, sizeof err)) {
+        bench_log("bench: path: %s", err);
         ok = false;
     }
-    bench_log("bench: path %-26s frame %6.1f ms (p99 %6.1f, 1%% low %5.1f "
-              "fps)  flicker %.4f (excess %+.4f)  still noise %.4f",
-              m->spec, r->frame.median, r->frame_p99, r->fps_low1, r->flicker,
-              r->flicker_excess, r->still_noise_mean);
+    for (int j = 0; ok && j < count; j++) {
+        const bench_row *r = &ps[j]->row;
+        bench_log("bench: path %-26s frame %6.1f ms (p99 %6.1f, 1%% low "
+                  "%5.1f fps)  flicker %.4f (excess %+.4f)  still noise %.4f",
+                  ps[j]->m.spec, r->frame.median, r->frame_p99, r->fps_low1,
+                  r->flicker, r->flicker_excess, r->still_noise_mean);
+    }
     return ok;
 }
 
@@ -338,7 +442,7 @@ void bench_motion_reference_row(const bench_motion *mo, bench_row *r)
 
 /* Panels side by side with a white gap: curv | gtao | reference. */
 #define GIF_GAP 2
-bool bench_motion_finish(bench_env *e, bench_motion *mo)
+static bool write_animation(const bench_env *e, const bench_motion *mo)
 {
     if (mo->frames < 1 || mo->frames > BENCH_MOTION_MAX_FRAMES)
         return false;
@@ -374,6 +478,14 @@ bool bench_motion_finish(bench_env *e, bench_motion *mo)
     for (int k = 0; frames && k < mo->frames; k++)
         free(frames[k]);
     free(frames);
+    return ok;
+}
+
+bool bench_motion_finish(bench_env *e, bench_motion *mo)
+{
+    bench_stage_clock clk = bench_stage_start(e);
+    bool ok = write_animation(e, mo);
+    bench_stage_stop(e, BENCH_STAGE_GIF, clk);
     return ok;
 }
 

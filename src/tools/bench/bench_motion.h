@@ -39,16 +39,28 @@ typedef struct bench_motion {
     float *panels[BENCH_MOTION_PANELS][BENCH_MOTION_MAX_FRAMES];
 } bench_motion;
 
+/* One path preset of the scene being measured. Its row and its frames'
+ * times stay here until the whole scene has been measured (bench_path.c
+ * then adds them to the run: no half-measured rows). */
+typedef struct bench_path_preset {
+    pipe_method m;
+    bench_row row;
+    /* The timed path frames, ms (and scene time, s), frame i of n. */
+    double *t_s, *frame_ms, *ao_ms, *gbuf_ms;
+} bench_path_preset;
+
 /* The motion cameras, the reference's frames (traced with progress, or
  * from the cache) and its flicker; writes the reference frames and
  * cameras.json. False after logging why. Free with bench_motion_free. */
 bool bench_motion_begin(bench_env *e, const scene *s, const char *name,
                         bench_motion *mo);
-/* The method's motion frames on v (the motion size): its flicker, the excess
- * over the reference's, its still-camera noise, into r; writes its frames.
- * False after logging why. */
+/* The motion frames of the presets that share the view v (the motion size;
+ * one G-buffer per frame for all of them): each one's flicker, excess over
+ * the reference's and still-camera noise, into its row; writes their
+ * frames. False after logging why. */
 bool bench_motion_measure(bench_env *e, bench_motion *mo, const scene *s,
-                          pipe_view *v, const pipe_method *m, bench_row *r);
+                          pipe_view *v, bench_path_preset *const *ps,
+                          int count);
 /* The reference's own row: its raw and noise-corrected flicker. */
 void bench_motion_reference_row(const bench_motion *mo, bench_row *r);
 /* The animation; false after logging why. */

@@ -4,13 +4,22 @@
  * redrawn every frame (what a user's fly-through measures), then the
  * motion and still-camera captures of bench_motion.c. One BENCH_KIND_PATH
  * row per scene x method, one per scene for the reference, and the
- * frame-time trace of each run for the plots (bench_path_plot.c).
+ * frame-time trace of each run for the plots (bench_path_report.c).
  *
  * Frame i of n is the camera at t = i * duration / (n - 1), so every scene's
  * path is flown end to end whatever its length; frame_index i drives the
  * SSAO methods' per-frame noise. A frame is G-buffer + AO (every pass the
  * method runs, blur or denoiser included) + composite (Lambert x AO), each
- * between glFinish calls as the still-frame timing does (bench_timing.c). */
+ * between glFinish calls as the still-frame timing does (bench_timing.c).
+ *
+ * Presets that draw the same G-buffer (all but per-vertex curvature, which
+ * adds an attribute; one group per smoothing of it) share it: each path
+ * frame's G-buffer is drawn and timed once, then every preset of the group
+ * runs its AO and composite on it, starting with a different preset each
+ * frame so that none is always first after the G-buffer; a preset's frame
+ * time is that G-buffer time plus its own AO and composite. The G-buffer
+ * is the same whoever draws it; drawing it once per preset was a quarter
+ * of the suite's time (docs/DESIGN.md 12). */
 #include "bench_motion.h"
 
 #include "composite.h"
@@ -24,6 +33,38 @@
  * allocation are not part of a fly-through. */
 #define PATH_WARMUP_FRAMES 3
 
+bench_stage_clock bench_stage_start(const bench_env *e)
+{
+    return (bench_stage_clock){util_now_s(), e->path_stage_s[BENCH_STAGE_EXR]};
+}
+
+void bench_stage_stop(bench_env *e, bench_path_stage stage, bench_stage_clock c)
+{
+    double exr = e->path_stage_s[BENCH_STAGE_EXR] - c.exr0;
+    e->path_stage_s[stage] += util_now_s() - c.t0 - exr;
+}
+
+static const char *const k_stage_names[BENCH_STAGE_COUNT] = {
+    "setup", "path frames", "reference", "motion", "still", "EXR", "GIF"};
+
+/* "X took T s (setup 1.2, path frames 30.1, ...)": the stage seconds since
+ * before[]. */
+static void log_stages(const char *what, const double *before,
+                       const double *now)
+{
+    char line[512];
+    size_t len = 0;
+    double total = 0;
+    for (int i = 0; i < BENCH_STAGE_COUNT; i++) {
+        double d = now[i] - before[i];
+        total += d;
+        if (len < sizeof line)
+            len += (size_t)snprintf(line + len, sizeof line - len, "%s%s %.1f",
+                                    i ? ", " : "", k_stage_names[i], d);
+    }
+    bench_log("bench: path: %s took %.1f s (%s)", what, total, line);
+}
+
 /* The slowest 1 % of frames (at least one): "1 % low" fps is 1000 over
  * their mean frame time (README). */
 static double low_1pct_fps(const double *sorted_ms, int n)
@@ -35,26 +76,27 @@ static double low_1pct_fps(const double *sorted_ms, int n)
     return sum > 0 ? 1e3 * (double)k / sum : 0;
 }
 
-static void fill_path_stats(bench_row *r, double *frame_ms, double *ao_ms,
-                            double *gbuf_ms, int n)
+static bool fill_path_stats(bench_path_preset *p, int n)
 {
+    bench_row *r = &p->row;
     double *tmp = malloc((size_t)n * sizeof *tmp);
     if (!tmp)
-        return;
-    memcpy(tmp, frame_ms, (size_t)n * sizeof *tmp);
+        return false;
+    memcpy(tmp, p->frame_ms, (size_t)n * sizeof *tmp);
     r->frame = bench_stat_of(tmp, n);
     r->frame_p95 = bench_quantile(tmp, (size_t)n, 0.95);
     r->frame_p99 = bench_quantile(tmp, (size_t)n, 0.99);
     r->fps_low1 = low_1pct_fps(tmp, n);
     r->fps_frame = r->frame.median > 0 ? 1e3 / r->frame.median : 0;
-    memcpy(tmp, ao_ms, (size_t)n * sizeof *tmp);
+    memcpy(tmp, p->ao_ms, (size_t)n * sizeof *tmp);
     r->ao = bench_stat_of(tmp, n);
     r->total = r->ao;
     r->ao_p99 = bench_quantile(tmp, (size_t)n, 0.99);
-    memcpy(tmp, gbuf_ms, (size_t)n * sizeof *tmp);
+    memcpy(tmp, p->gbuf_ms, (size_t)n * sizeof *tmp);
     r->gbuffer = bench_stat_of(tmp, n);
     r->path_frames = n;
     free(tmp);
+    return true;
 }
 
 /* The camera of path frame i of n at the view's size, into v. */
@@ -68,131 +110,135 @@ static void path_camera(const scene *s, int i, int n, pipe_view *v)
     scene_proj_matrix(&cam, v->width, v->height, v->proj);
 }
 
-/* One frame: G-buffer, AO, composite; times in ms. */
-static void draw_frame(cao_context *ao, const pipe_view *v,
-                       const comp_shader *cs, uint32_t frame_index,
-                       double ms[3])
+/* One preset's AO and composite on the frame's G-buffer, ms of each. */
+static void draw_preset(cao_context *ao, const pipe_method *m,
+                        const pipe_view *v, const comp_shader *cs,
+                        uint32_t frame_index, double *ao_ms, double *comp_ms)
 {
-    cao_frame f = pipe_frame(v);
+    cao_frame f = pipe_frame_for(m, v);
     f.frame_index = frame_index;
-    glFinish();
     double t0 = util_now_s();
-    gbuf_draw(&v->gbuffer, v->view, v->proj);
-    glFinish();
-    double t1 = util_now_s();
     cao_render(ao, &f);
     glFinish();
-    double t2 = util_now_s();
+    double t1 = util_now_s();
     comp_shader_draw(cs, &v->gbuffer, cao_output_texture(ao));
     float px[4]; /* one texel read: llvmpipe must really draw the frame */
     glGetTextureSubImage(cs->tex, 0, v->width / 2, v->height / 2, 0, 1, 1, 1,
                          GL_RGBA, GL_FLOAT, sizeof px, px);
     glFinish();
-    double t3 = util_now_s();
-    ms[0] = 1e3 * (t3 - t0);
-    ms[1] = 1e3 * (t2 - t1);
-    ms[2] = 1e3 * (t1 - t0);
+    double t2 = util_now_s();
+    *ao_ms = 1e3 * (t1 - t0);
+    *comp_ms = 1e3 * (t2 - t1);
 }
 
-/* Flies the path with the method; the times go into r and a new trace. */
-static bool time_path(bench_env *e, const scene *s, pipe_view *v,
-                      const pipe_method *m, bench_row *r)
+/* Path frame i (< 0: warm-up) of every preset of the group. */
+static void draw_path_frame(const scene *s, pipe_view *v, const comp_shader *cs,
+                            cao_context *const *ao,
+                            bench_path_preset *const *ps, int count, int i,
+                            int n)
 {
-    int n = e->o->path_frames;
-    cao_context *ao = NULL;
-    char err[512];
-    comp_shader cs;
-    if (pipe_create_ao(m, s, v, e->c, &ao) != CAO_OK) {
-        bench_log("bench: path %s: %s", m->spec, cao_last_error(ao));
-        cao_destroy(ao);
-        return false;
-    }
-    if (!comp_shader_create(v->width, v->height, &cs, err, sizeof err)) {
-        bench_log("bench: path composite: %s", err);
-        cao_destroy(ao);
-        return false;
-    }
-    bench_path_trace *tr = bench_add_trace(&e->run, n);
-    double *gbuf_ms = malloc((size_t)n * sizeof *gbuf_ms);
-    bool ok = tr && gbuf_ms;
-    for (int i = -PATH_WARMUP_FRAMES; ok && i < n; i++) {
-        double ms[3];
-        path_camera(s, i < 0 ? 0 : i, n, v);
-        draw_frame(ao, v, &cs, (uint32_t)(i < 0 ? 0 : i), ms);
+    int k = i < 0 ? 0 : i;
+    path_camera(s, k, n, v);
+    glFinish();
+    double t0 = util_now_s();
+    gbuf_draw(&v->gbuffer, v->view, v->proj);
+    glFinish();
+    double gbuf_ms = 1e3 * (util_now_s() - t0);
+    for (int jj = 0; jj < count; jj++) {
+        int j = (jj + k) % count; /* the first after the G-buffer rotates */
+        double ao_ms, comp_ms;
+        draw_preset(ao[j], &ps[j]->m, v, cs, (uint32_t)k, &ao_ms, &comp_ms);
         if (i < 0)
             continue;
-        tr->t_s[i] = n > 1 ? scene_path_duration(s) * i / (n - 1) : 0;
-        tr->frame_ms[i] = ms[0];
-        tr->ao_ms[i] = ms[1];
-        gbuf_ms[i] = ms[2];
+        ps[j]->t_s[i] = n > 1 ? scene_path_duration(s) * i / (n - 1) : 0;
+        ps[j]->frame_ms[i] = gbuf_ms + ao_ms + comp_ms;
+        ps[j]->ao_ms[i] = ao_ms;
+        ps[j]->gbuf_ms[i] = gbuf_ms;
     }
-    if (ok) {
-        snprintf(tr->scene, sizeof tr->scene, "%s", r->scene);
-        snprintf(tr->setting, sizeof tr->setting, "%s", m->spec);
-        snprintf(tr->label, sizeof tr->label, "%s", r->label);
-        fill_path_stats(r, tr->frame_ms, tr->ao_ms, gbuf_ms, n);
-    }
-    free(gbuf_ms);
-    comp_shader_destroy(&cs);
-    cao_destroy(ao);
-    ok = ok && ctx_check(m->spec, err, sizeof err);
+}
+
+/* Flies the path once for the presets that share view v (the path size):
+ * their frame times, into each one's arrays and row. */
+static bool time_path(bench_env *e, const scene *s, pipe_view *v,
+                      bench_path_preset *const *ps, int count)
+{
+    int n = e->o->path_frames;
+    cao_context *ao[BENCH_MAX_METHODS] = {0};
+    char err[512] = "";
+    comp_shader cs = {0};
+    bench_stage_clock clk = bench_stage_start(e);
+    bool ok = comp_shader_create(v->width, v->height, &cs, err, sizeof err);
     if (!ok)
-        bench_log("bench: path %s: %s", m->spec,
-                  err[0] ? err : "out of memory");
+        bench_log("bench: path composite: %s", err);
+    for (int j = 0; ok && j < count; j++)
+        if (pipe_create_ao(&ps[j]->m, s, v, e->c, &ao[j]) != CAO_OK) {
+            bench_log("bench: path %s: %s", ps[j]->m.spec,
+                      cao_last_error(ao[j]));
+            ok = false;
+        }
+    bench_stage_stop(e, BENCH_STAGE_SETUP, clk);
+    clk = bench_stage_start(e);
+    for (int i = -PATH_WARMUP_FRAMES; ok && i < n; i++)
+        draw_path_frame(s, v, &cs, ao, ps, count, i, n);
+    for (int j = 0; ok && j < count; j++)
+        ok = fill_path_stats(ps[j], n);
+    bench_stage_stop(e, BENCH_STAGE_PATH, clk);
+    for (int j = 0; j < count; j++)
+        cao_destroy(ao[j]);
+    comp_shader_destroy(&cs);
+    if (!ctx_check("path frames", err, sizeof err)) {
+        bench_log("bench: path: %s", err);
+        ok = false;
+    }
     return ok;
 }
 
-/* The path views of one scene: plain, and with per-vertex curvature made
- * on first use (its smoothing must match the preset's). */
-typedef struct path_views {
-    pipe_view plain, mesh;
-    bool has_plain, has_mesh;
-    float mesh_smooth;
-} path_views;
+/* The presets of one G-buffer: plain, or with per-vertex curvature at one
+ * smoothing; their views at the path's and the motion's size. */
+typedef struct path_group {
+    bool mesh;
+    float smooth;
+    bench_path_preset *members[BENCH_MAX_METHODS];
+    int count;
+} path_group;
 
-static pipe_view *view_for(const scene *s, int w, int h, bool albedo,
-                           const pipe_method *m, path_views *pv)
+static bool same_gbuffer(const path_group *g, const pipe_method *m)
 {
-    char err[512];
-    if (m->mesh_source) {
-        if (pv->has_mesh && pv->mesh_smooth != m->smooth) {
-            pipe_view_destroy(&pv->mesh);
-            pv->has_mesh = false;
-        }
-        if (!pv->has_mesh) {
-            if (!pipe_view_create(s, w, h, albedo, m->smooth, &pv->mesh, err,
-                                  sizeof err)) {
-                bench_log("bench: path %s: %s", m->spec, err);
-                return NULL;
-            }
-            pv->has_mesh = true;
-            pv->mesh_smooth = m->smooth;
-        }
-        return &pv->mesh;
-    }
-    if (!pv->has_plain) {
-        if (!pipe_view_create(s, w, h, albedo, -1.0f, &pv->plain, err,
-                              sizeof err)) {
-            bench_log("bench: path: %s", err);
-            return NULL;
-        }
-        pv->has_plain = true;
-    }
-    return &pv->plain;
+    return g->mesh == m->mesh_source && (!g->mesh || g->smooth == m->smooth);
 }
 
-static void free_views(path_views *pv)
+/* Times, then captures, one group's presets; its views made here (the
+ * per-vertex curvature once, shared by both sizes). */
+static bool run_group(bench_env *e, const scene *s, bench_motion *mo,
+                      path_group *g)
 {
-    if (pv->has_plain)
-        pipe_view_destroy(&pv->plain);
-    if (pv->has_mesh)
-        pipe_view_destroy(&pv->mesh);
-    memset(pv, 0, sizeof *pv);
+    const bench_opts *o = e->o;
+    char err[512];
+    pipe_view tv, mv;
+    bench_stage_clock clk = bench_stage_start(e);
+    if (!pipe_view_create(s, o->path_width, o->path_height, true,
+                          g->mesh ? g->smooth : -1.0f, &tv, err, sizeof err)) {
+        bench_log("bench: path %s: %s", g->members[0]->m.spec, err);
+        return false;
+    }
+    if (!pipe_view_create_like(s, &tv, mo->width, mo->height, false, &mv, err,
+                               sizeof err)) {
+        bench_log("bench: path %s: %s", g->members[0]->m.spec, err);
+        pipe_view_destroy(&tv);
+        return false;
+    }
+    bench_stage_stop(e, BENCH_STAGE_SETUP, clk);
+    bool ok = time_path(e, s, &tv, g->members, g->count) &&
+              bench_motion_measure(e, mo, s, &mv, g->members, g->count);
+    pipe_view_destroy(&tv);
+    pipe_view_destroy(&mv);
+    return ok;
 }
 
 static void init_path_row(bench_row *r, const char *scene_name,
                           const pipe_method *m, const scene *s, int w, int h)
 {
+    bench_row_init(r);
     r->kind = BENCH_KIND_PATH;
     snprintf(r->scene, sizeof r->scene, "%s", scene_name);
     snprintf(r->setting, sizeof r->setting, "%s", m->spec);
@@ -206,7 +252,95 @@ static void init_path_row(bench_row *r, const char *scene_name,
     r->radius_world = s->ao_radius;
 }
 
-/* Every path preset on one scene: timing, then motion and still noise. */
+/* The scene's presets, parsed and grouped by G-buffer; false after
+ * logging why. */
+static bool make_presets(const bench_env *e, const scene *s, const char *name,
+                         bench_path_preset *ps, path_group *groups,
+                         int *group_count)
+{
+    const bench_opts *o = e->o;
+    size_t n = (size_t)o->path_frames;
+    *group_count = 0;
+    for (int i = 0; i < o->path_method_count; i++) {
+        bench_path_preset *p = &ps[i];
+        char err[512];
+        if (!pipe_parse_method(o->path_methods[i], &p->m, err, sizeof err) ||
+            p->m.kind != PIPE_KIND_AO) {
+            bench_log("bench: path %s: %s", o->path_methods[i],
+                      p->m.kind != PIPE_KIND_AO ? "not an AO method" : err);
+            return false;
+        }
+        init_path_row(&p->row, name, &p->m, s, o->path_width, o->path_height);
+        p->t_s = malloc(n * sizeof(double));
+        p->frame_ms = malloc(n * sizeof(double));
+        p->ao_ms = malloc(n * sizeof(double));
+        p->gbuf_ms = malloc(n * sizeof(double));
+        if (!p->t_s || !p->frame_ms || !p->ao_ms || !p->gbuf_ms) {
+            bench_log("bench: path: out of memory");
+            return false;
+        }
+        int g = 0;
+        while (g < *group_count && !same_gbuffer(&groups[g], &p->m))
+            g++;
+        if (g == *group_count) {
+            groups[g] =
+                (path_group){.mesh = p->m.mesh_source, .smooth = p->m.smooth};
+            (*group_count)++;
+        }
+        groups[g].members[groups[g].count++] = p;
+    }
+    return true;
+}
+
+/* The scene's rows and traces, in the presets' order, then the
+ * reference's row. */
+static bool add_rows(bench_env *e, const bench_motion *mo, const scene *s,
+                     const char *name, const bench_path_preset *ps, int count)
+{
+    for (int i = 0; i < count; i++) {
+        const bench_path_preset *p = &ps[i];
+        int n = e->o->path_frames;
+        bench_row *r = bench_add_row(&e->run);
+        bench_path_trace *tr = r ? bench_add_trace(&e->run, n) : NULL;
+        if (!tr) {
+            if (r)
+                e->run.count--;
+            bench_log("bench: path: out of memory for the rows");
+            return false;
+        }
+        *r = p->row;
+        snprintf(tr->scene, sizeof tr->scene, "%s", r->scene);
+        snprintf(tr->setting, sizeof tr->setting, "%s", p->m.spec);
+        snprintf(tr->label, sizeof tr->label, "%s", r->label);
+        memcpy(tr->t_s, p->t_s, (size_t)n * sizeof *tr->t_s);
+        memcpy(tr->frame_ms, p->frame_ms, (size_t)n * sizeof *tr->frame_ms);
+        memcpy(tr->ao_ms, p->ao_ms, (size_t)n * sizeof *tr->ao_ms);
+    }
+    bench_row *r = bench_add_row(&e->run);
+    if (!r) {
+        bench_log("bench: path: out of memory for the rows");
+        return false;
+    }
+    pipe_method ref = {.kind = PIPE_KIND_RAYTRACE};
+    snprintf(ref.spec, sizeof ref.spec, "raytrace:spp=%d", mo->ref_spp);
+    init_path_row(r, name, &ref, s, mo->width, mo->height);
+    bench_motion_reference_row(mo, r);
+    return true;
+}
+
+static void free_presets(bench_path_preset *ps, int count)
+{
+    for (int i = 0; ps && i < count; i++) {
+        free(ps[i].t_s);
+        free(ps[i].frame_ms);
+        free(ps[i].ao_ms);
+        free(ps[i].gbuf_ms);
+    }
+    free(ps);
+}
+
+/* Every path preset on one scene: the reference, then group by group the
+ * timing, motion and still frames, then the animation. */
 static bool run_scene_paths(bench_env *e, const char *path)
 {
     const bench_opts *o = e->o;
@@ -226,55 +360,34 @@ static bool run_scene_paths(bench_env *e, const char *path)
     bench_log("bench: path: %s, %.1f s, %d frames at %dx%d", name,
               scene_path_duration(&s), o->path_frames, o->path_width,
               o->path_height);
+    double t0[BENCH_STAGE_COUNT];
+    memcpy(t0, e->path_stage_s, sizeof t0);
+    int count = o->path_method_count, group_count = 0;
+    bench_path_preset *ps = calloc((size_t)(count > 0 ? count : 1), sizeof *ps);
+    path_group *groups =
+        calloc((size_t)(count > 0 ? count : 1), sizeof *groups);
     bench_motion mo;
-    bool ok = bench_motion_begin(e, &s, name, &mo);
-    path_views timing = {0}, motion = {0};
-    for (int i = 0; ok && i < o->path_method_count; i++) {
-        pipe_method m;
-        char err[512];
-        if (!pipe_parse_method(o->path_methods[i], &m, err, sizeof err) ||
-            m.kind != PIPE_KIND_AO) {
-            bench_log("bench: path %s: %s", o->path_methods[i],
-                      m.kind != PIPE_KIND_AO ? "not an AO method" : err);
-            ok = false;
-            break;
-        }
-        pipe_view *tv =
-            view_for(&s, o->path_width, o->path_height, true, &m, &timing);
-        pipe_view *mv = view_for(&s, mo.width, mo.height, false, &m, &motion);
-        bench_row *r = bench_add_row(&e->run);
-        if (!tv || !mv || !r) {
-            ok = false;
-            break;
-        }
-        init_path_row(r, name, &m, &s, o->path_width, o->path_height);
-        if (!time_path(e, &s, tv, &m, r) ||
-            !bench_motion_measure(e, &mo, &s, mv, &m, r)) {
-            e->run.count--; /* no half-measured row */
-            ok = false;
-        }
-    }
-    free_views(&timing);
-    free_views(&motion);
-    if (ok) {
-        bench_row *r = bench_add_row(&e->run);
-        pipe_method ref = {.kind = PIPE_KIND_RAYTRACE};
-        snprintf(ref.spec, sizeof ref.spec, "raytrace:spp=%d", mo.ref_spp);
-        if (r) {
-            init_path_row(r, name, &ref, &s, mo.width, mo.height);
-            bench_motion_reference_row(&mo, r);
-        }
-        ok = bench_motion_finish(e, &mo);
-    }
+    memset(&mo, 0, sizeof mo);
+    bool ok = ps && groups && bench_motion_begin(e, &s, name, &mo) &&
+              make_presets(e, &s, name, ps, groups, &group_count);
+    for (int g = 0; ok && g < group_count; g++)
+        ok = run_group(e, &s, &mo, &groups[g]);
+    ok = ok && add_rows(e, &mo, &s, name, ps, count) &&
+         bench_motion_finish(e, &mo);
     bench_motion_free(&mo);
+    free_presets(ps, count);
+    free(groups);
     scene_free(&s);
+    log_stages(name, t0, e->path_stage_s);
     return ok;
 }
 
 void bench_run_paths(bench_env *e)
 {
+    const double zero[BENCH_STAGE_COUNT] = {0};
     for (int i = 0; i < e->o->scene_count; i++)
         if (!run_scene_paths(e, e->o->scenes[i]))
             bench_fail(e, e->o->scenes[i], "path", "",
                        "the path suite failed (the lines above say why)");
+    log_stages("the suite", zero, e->path_stage_s);
 }

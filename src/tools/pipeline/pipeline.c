@@ -361,11 +361,11 @@ bool pipe_view_create(const scene *s, int width, int height, bool albedo,
                                   PIPE_DEPTH_LINEAR, out, err, errlen);
 }
 
-bool pipe_view_create_depth(const scene *s, int width, int height, bool albedo,
-                            float mesh_smooth, pipe_depth depth, pipe_view *out,
-                            char *err, size_t errlen)
+/* The view's matrices; its vertex_curvature is already set (or NULL). */
+static bool finish_view(const scene *s, int width, int height, bool albedo,
+                        pipe_depth depth, pipe_view *out, char *err,
+                        size_t errlen)
 {
-    memset(out, 0, sizeof *out);
     out->width = width;
     out->height = height;
     out->depth = depth;
@@ -373,9 +373,6 @@ bool pipe_view_create_depth(const scene *s, int width, int height, bool albedo,
     scene_proj_matrix(&s->camera, width, height, out->proj);
     if (depth == PIPE_DEPTH_HW_REVERSE)
         reverse_z_proj(&s->camera, out->proj);
-    if (mesh_smooth >= 0 &&
-        !compute_vertex_curvature(s, mesh_smooth, out, err, errlen))
-        return false;
     gbuf_desc gd = {width, height, albedo, out->vertex_curvature,
                     depth == PIPE_DEPTH_HW_REVERSE ? GBUF_DEPTH_REVERSE
                                                    : GBUF_DEPTH_STANDARD};
@@ -386,6 +383,34 @@ bool pipe_view_create_depth(const scene *s, int width, int height, bool albedo,
     }
     gbuf_draw(&out->gbuffer, out->view, out->proj);
     return true;
+}
+
+bool pipe_view_create_depth(const scene *s, int width, int height, bool albedo,
+                            float mesh_smooth, pipe_depth depth, pipe_view *out,
+                            char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    if (mesh_smooth >= 0 &&
+        !compute_vertex_curvature(s, mesh_smooth, out, err, errlen))
+        return false;
+    return finish_view(s, width, height, albedo, depth, out, err, errlen);
+}
+
+bool pipe_view_create_like(const scene *s, const pipe_view *like, int width,
+                           int height, bool albedo, pipe_view *out, char *err,
+                           size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    if (like->vertex_curvature) {
+        size_t bytes = 2 * sizeof(float) * s->mesh.vertex_count;
+        out->vertex_curvature = malloc(bytes);
+        if (!out->vertex_curvature) {
+            snprintf(err, errlen, "out of memory for per-vertex curvature");
+            return false;
+        }
+        memcpy(out->vertex_curvature, like->vertex_curvature, bytes);
+    }
+    return finish_view(s, width, height, albedo, like->depth, out, err, errlen);
 }
 
 void pipe_view_destroy(pipe_view *v)

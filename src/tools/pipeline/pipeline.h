@@ -84,6 +84,12 @@ bool pipe_view_create(const scene *s, int width, int height, bool albedo,
 bool pipe_view_create_depth(const scene *s, int width, int height, bool albedo,
                             float mesh_smooth, pipe_depth depth, pipe_view *out,
                             char *err, size_t errlen);
+/* A view of the same scene as `like` at another size, with its depth kind
+ * and a copy of its per-vertex curvature (not computed again: the path
+ * suite's timing and motion views share one). */
+bool pipe_view_create_like(const scene *s, const pipe_view *like, int width,
+                           int height, bool albedo, pipe_view *out, char *err,
+                           size_t errlen);
 void pipe_view_destroy(pipe_view *v);
 
 /* The method is of the curvature family (the library's method table). */
