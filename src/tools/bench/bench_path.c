@@ -181,7 +181,8 @@ static bool time_path(bench_env *e, const scene *s, pipe_view *v,
     for (int i = -PATH_WARMUP_FRAMES; ok && i < n; i++)
         draw_path_frame(s, v, &cs, ao, ps, count, i, n);
     for (int j = 0; ok && j < count; j++)
-        ok = fill_path_stats(ps[j], n);
+        if (!(ok = fill_path_stats(ps[j], n)))
+            bench_log("bench: path: out of memory for the statistics");
     bench_stage_stop(e, BENCH_STAGE_PATH, clk);
     for (int j = 0; j < count; j++)
         cao_destroy(ao[j]);

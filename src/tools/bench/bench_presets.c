@@ -68,12 +68,14 @@ static const char *const k_sheet_methods[] = {
     "crytek", "gtao"};
 /* The path suite: the default curvature method, the screen-space and the
    per-vertex curvature (issue: the screen-space estimate must be no less
-   stable than the per-vertex one), GTAO with its per-frame noise, with
-   today's fixed pattern and with its denoiser (what users ship), HBAO. */
+   stable than the per-vertex one), GTAO with its per-frame noise and with
+   its denoiser (what users ship), HBAO: README's motion table and one cheap
+   point more for the flicker plot (curv-ball). gtao:noise=fixed, in the set
+   before, cost as much as gtao and is left to --path-method (the suite's
+   3-minute budget, docs/DESIGN.md 12). */
 static const char *const k_path_methods[] = {
-    "curv", "curv-ball",        "curv-ball:source=mesh",
-    "gtao", "gtao:noise=fixed", "gtao:denoise=1",
-    "hbao"};
+    "curv", "curv-ball",      "curv-ball:source=mesh",
+    "gtao", "gtao:denoise=1", "hbao"};
 static const char *const k_quick_path_methods[] = {"curv", "gtao",
                                                    "gtao:denoise=1"};
 static const char *const k_summary_path_methods[] = {
@@ -224,9 +226,14 @@ void bench_opts_defaults(bench_opts *o)
         for (int i = 0; i < n; i++)
             o->path_methods[o->path_method_count++] = m[i];
     }
-    /* 120 frames = 30 fps over a 4 s path (the issue's example). */
+    /* 30 frames over the path (7.5 per second of a 4 s one). 120 (30 fps,
+       the issue's example) took 4x the time for the same figures within
+       this machine's run-to-run noise: every fourth frame of a 120-frame
+       run moved a row's median frame time by 0.7 % and p99 by 5 % (medians
+       over the rows), two runs of the same 120 frames moved them by 41 %
+       (docs/DESIGN.md 12). */
     if (o->path_frames == 0)
-        o->path_frames = o->quick ? 24 : 120;
+        o->path_frames = o->quick ? 24 : 30;
     if (o->path_width == 0) {
         o->path_width = o->quick ? 320 : 640;
         o->path_height = o->quick ? 180 : 360;
