@@ -81,8 +81,8 @@ curvao_wing(pipeline SOURCES pipeline/pipeline.c
 curvao_wing(bench SOURCES bench/bench_exec.c bench/bench_presets.c
             bench/bench_timing.c bench/bench_scene.c bench/bench_run.c
             bench/bench_images.c bench/bench_sweep.c bench/bench_suite.c
-            bench/bench_metrics.c bench/bench_report.c bench/bench_summary.c
-            bench/bench_plot.c bench/bench_sheet.c bench/bench_failures.c
+            bench/bench_metrics.c bench/bench_report.c bench/bench_report_md.c
+            bench/bench_summary.c bench/bench_plot.c bench/bench_sheet.c bench/bench_failures.c
             bench/bench_temporal.c bench/bench_path.c bench/bench_motion.c
             bench/bench_path_report.c
             LINKS curvao_pipeline curvao_reference)
