@@ -9,8 +9,10 @@
  *   (cao_desc.resolution_scale):
  *     - CAO_METHOD_CURV (the default): curvature at the scale of R plus the
  *       creases and contacts that curvature cannot see, each in closed form
- *       (docs/DESIGN.md sections 2 and 10). One full-screen pass, no noise,
- *       no blur.
+ *       (docs/DESIGN.md sections 2 and 10): a full-screen curvature pass,
+ *       then the crease and contact pass on the tiles where the G-buffer
+ *       shows a crease or another surface within reach (10.1). No noise, no
+ *       blur.
  *     - CAO_METHOD_CURV_BALL / _CAP / _PAPER: per pixel, principal curvatures
  *       from the G-buffer by a least-squares fit of the shape operator, then
  *       the occlusion of the local shape in closed form (Hattori, Kubo,
@@ -168,7 +170,7 @@ typedef enum cao_method {
     CAO_METHOD_FLOOR,      /* not AO: reads the G-buffer once, writes 1; the
                               cost floor every pass is compared with */
     /* curvature at the scale of R plus the creases and contacts it cannot
-       see (wedge closed form); deterministic, one pass */
+       see (wedge closed form); deterministic, no noise, no blur */
     CAO_METHOD_CURV,
     CAO_METHOD_COUNT_
 } cao_method;
