@@ -378,6 +378,11 @@ typedef struct cao_context cao_context;
 cao_result cao_create(const cao_desc *desc, cao_context **out);
 /* NULL ctx: INVALID_ARGUMENT. A bad size is refused, the context kept. */
 cao_result cao_resize(cao_context *ctx, int width, int height);
+/* A new AO radius R for the next frames, without rebuilding anything (a
+ * dragged slider): every pass reads R as a uniform. T_h follows it when the
+ * desc left t_h at 0. A radius cao_create would refuse is refused, the
+ * context kept as it was. NULL ctx: INVALID_ARGUMENT. */
+cao_result cao_set_radius(cao_context *ctx, float radius);
 /* NULL ctx or frame: INVALID_ARGUMENT. Textures are checked as in THE
  * FRAME'S TEXTURES above. */
 cao_result cao_render(cao_context *ctx, const cao_frame *frame);

@@ -197,6 +197,7 @@ cao_result cao_create(const cao_desc *desc, cao_context **out)
     if (!desc)
         return cao__fail(ctx, CAO_ERROR_INVALID_ARGUMENT, "desc is NULL");
     ctx->desc = cao_desc_defaults(desc);
+    ctx->t_h_follows_radius = desc->t_h == 0;
     char why[256];
     if (!cao__check_desc(&ctx->desc, why, sizeof why))
         return cao__fail(ctx, CAO_ERROR_INVALID_ARGUMENT, "%s", why);
@@ -281,6 +282,27 @@ cao_result cao_resize(cao_context *ctx, int width, int height)
     cao__crease_resize(ctx);
     for (int i = 0; i < ctx->pass_count; i++)
         cao__set_pass_size(ctx, &ctx->passes[i]);
+    return CAO_OK;
+}
+
+cao_result cao_set_radius(cao_context *ctx, float radius)
+{
+    if (!ctx)
+        return CAO_ERROR_INVALID_ARGUMENT;
+    if (ctx->status != CAO_OK)
+        return ctx->status;
+    cao_desc d = ctx->desc;
+    d.radius = radius;
+    if (ctx->t_h_follows_radius)
+        d.t_h = radius;
+    char why[256];
+    if (!cao__check_desc(&d, why, sizeof why))
+        return cao__refuse(ctx, "cao_set_radius: %s", why);
+    ctx->desc = d;
+    for (int i = 0; i < ctx->program_count; i++) {
+        cao__uniform1f(ctx->programs[i], "u_radius", d.radius);
+        cao__uniform1f(ctx->programs[i], "u_t_h", d.t_h);
+    }
     return CAO_OK;
 }
 

@@ -128,6 +128,7 @@ typedef struct cao__pass {
 struct cao_context {
     const cao__method_def *def; /* the method's row of the table */
     cao_desc desc;              /* defaults filled in */
+    bool t_h_follows_radius;    /* the caller's desc left t_h at 0 */
     cao_result status;          /* CAO_OK unless creation failed */
     char error[1024];
 

@@ -17,11 +17,21 @@ static void *gl_loader(const char *name)
     return (void *)glfwGetProcAddress(name);
 }
 
+/* Two descs that differ at most in R: one context serves both, R moved by
+ * cao_set_radius (a uniform; nothing rebuilt). */
+static bool same_but_radius(const cao_desc *a, const cao_desc *b)
+{
+    cao_desc x = *a, y = *b;
+    x.radius = y.radius = 0;
+    return memcmp(&x, &y, sizeof x) == 0;
+}
+
 /* The AO context for desc and R: cao_create (programs built, and llvmpipe
  * compiles them again at their first draw), or one of the last
- * VIEW_AO_CACHE contexts when the desc is one seen before (an integer slider
- * dragged back and forth, a method flipped and back). `keep` (the other
- * side of the split) is never the one evicted. */
+ * VIEW_AO_CACHE contexts when the desc is one seen before but for R (the R
+ * slider dragged: cao_set_radius; an integer slider dragged back and forth,
+ * a method flipped and back). `keep` (the other side of the split) is never
+ * the one evicted. */
 static bool ao_for(viewer *vw, const cao_desc *want, cao_context *keep,
                    cao_context **out)
 {
@@ -37,7 +47,10 @@ static bool ao_for(viewer *vw, const cao_desc *want, cao_context *keep,
     ao_slot *lru = NULL;
     for (int i = 0; i < VIEW_AO_CACHE; i++) {
         ao_slot *sl = &vw->cache[i];
-        if (sl->ao && memcmp(&sl->desc, &d, sizeof d) == 0) {
+        if (sl->ao && same_but_radius(&sl->desc, &d) &&
+            (sl->desc.radius == d.radius ||
+             cao_set_radius(sl->ao, d.radius) == CAO_OK)) {
+            sl->desc.radius = d.radius;
             sl->used = vw->tick;
             *out = sl->ao;
             vw->ao_cache_hits++;
