@@ -34,8 +34,8 @@ curvao_wing(common SOURCES common/util.c common/img.cpp common/pool.c
             LINKS PkgConfig::OIIO m Threads::Threads)
 
 # scene: scene files, analytic shapes, meshes through assimp, camera.
-curvao_wing(scene SOURCES scene/scene.c scene/scene_camera.c scene/scene_json.c
-            scene/scene_path.c scene/shapes.c scene/mesh_load.c
+curvao_wing(scene SOURCES scene/scene.c scene/scene_assets.c
+            scene/scene_camera.c scene/scene_json.c scene/scene_path.c scene/shapes.c scene/mesh_load.c
             LINKS curvao_common PkgConfig::CGLM assimp::assimp cjson ZLIB::ZLIB)
 target_compile_definitions(curvao_scene PRIVATE CURVAO_ASSET_DIR="${CURVAO_ASSET_DIR}")
 
@@ -82,7 +82,8 @@ curvao_wing(bench SOURCES bench/bench_exec.c bench/bench_presets.c
             bench/bench_timing.c bench/bench_scene.c bench/bench_run.c
             bench/bench_images.c bench/bench_sweep.c bench/bench_suite.c
             bench/bench_metrics.c bench/bench_report.c bench/bench_report_md.c
-            bench/bench_summary.c bench/bench_plot.c bench/bench_sheet.c bench/bench_failures.c
+            bench/bench_summary.c bench/bench_plot.c bench/bench_gnuplot.c
+            bench/bench_sheet.c bench/bench_failures.c
             bench/bench_temporal.c bench/bench_path.c bench/bench_motion.c
             bench/bench_path_report.c
             LINKS curvao_pipeline curvao_reference)

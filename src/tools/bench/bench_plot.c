@@ -18,96 +18,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 
 /* About the size of a report figure; text stays readable at this size. */
 #define PLOT_TERMINAL                                                          \
     "set terminal pngcairo size 900,600 font 'DejaVu Sans,10' noenhanced\n"
 #define PLOT_PATH_MAX 1400
-
-/* --- gnuplot helpers (shared with bench_sheet.c) ---------------------- */
-
-bool bench_gnuplot_available(char *err, size_t n)
-{
-    if (system("command -v gnuplot >/dev/null 2>&1") == 0)
-        return true;
-    util_set_error(err, n,
-                   "gnuplot not found: install gnuplot-nox "
-                   "(apt-get install gnuplot-nox) to get plots and sheets");
-    return false;
-}
-
-/* Single-quoted for the shell; a quote inside becomes '\''. */
-static void shell_quote(const char *s, char *out, size_t n)
-{
-    size_t k = 0;
-    if (n == 0)
-        return;
-    out[k++] = '\'';
-    for (; *s && k + 5 < n; s++) {
-        if (*s == '\'') {
-            memcpy(out + k, "'\\''", 4);
-            k += 4;
-        } else {
-            out[k++] = *s;
-        }
-    }
-    if (k + 1 < n)
-        out[k++] = '\'';
-    out[k] = '\0';
-}
-
-static void first_line_of(const char *path, char *line, size_t n)
-{
-    line[0] = '\0';
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return;
-    if (fgets(line, (int)n, f))
-        line[strcspn(line, "\n")] = '\0';
-    fclose(f);
-}
-
-bool bench_gnuplot_run(const char *script, const char *log_path, char *err,
-                       size_t n)
-{
-    char qs[PLOT_PATH_MAX], ql[PLOT_PATH_MAX], cmd[2 * PLOT_PATH_MAX + 32];
-    shell_quote(script, qs, sizeof qs);
-    shell_quote(log_path, ql, sizeof ql);
-    snprintf(cmd, sizeof cmd, "gnuplot %s >%s 2>&1", qs, ql);
-    int status = system(cmd);
-    if (status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0)
-        return true;
-    char line[512];
-    first_line_of(log_path, line, sizeof line);
-    util_set_error(err, n, "gnuplot %s failed (see %s): %s", script, log_path,
-                   line[0] ? line : "no message");
-    return false;
-}
-
-void bench_gp_string(FILE *f, const char *s)
-{
-    fputc('\'', f);
-    for (; *s; s++) {
-        if (*s == '\'')
-            fputc('\'', f);
-        fputc(*s, f);
-    }
-    fputc('\'', f);
-}
-
-void bench_file_stem(const char *name, char *out, size_t n)
-{
-    size_t k = 0;
-    for (; *name && k + 1 < n; name++) {
-        char c = *name;
-        bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                    (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
-        out[k++] = keep ? c : '_';
-    }
-    if (n)
-        out[k] = '\0';
-}
 
 /* --- row selection --------------------------------------------------- */
 
