@@ -138,6 +138,16 @@ cao_tap cao_read_tap(ivec2 q)
     return cao_tap(true, dq, cao_view_pos_at(q, dq), cao_normal(q));
 }
 
+// The four taps step pixels from p along the screen axes: +x, -x, +y, -y
+// (the curvature fit's, which the crease pass reads again as its near taps).
+void cao_read_cross(ivec2 p, int step, out cao_tap near[4])
+{
+    near[0] = cao_read_tap(p + ivec2(step, 0));
+    near[1] = cao_read_tap(p - ivec2(step, 0));
+    near[2] = cao_read_tap(p + ivec2(0, step));
+    near[3] = cao_read_tap(p - ivec2(0, step));
+}
+
 void cao_write_ao(float ao)
 {
     // Finite and in [0,1] whatever happened upstream.

@@ -24,10 +24,7 @@ void main()
     vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
     // The near taps are the curvature fit's (curv.frag): the same pixels.
     cao_tap near[4];
-    near[0] = cao_read_tap(p + ivec2(step, 0));
-    near[1] = cao_read_tap(p - ivec2(step, 0));
-    near[2] = cao_read_tap(p + ivec2(0, step));
-    near[3] = cao_read_tap(p - ivec2(0, step));
+    cao_read_cross(p, step, near);
     float oc = cao_crease_occlusion(p, pc, nc, near,
                                     cao_crease_tap_distance(p, pc, nc));
     cao_write_ao(1.0 - oc);

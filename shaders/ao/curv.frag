@@ -94,10 +94,7 @@ void main()
     int step = cao_tap_step(d);
     vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
     cao_tap near[4];
-    near[0] = cao_read_tap(p + ivec2(step, 0));
-    near[1] = cao_read_tap(p - ivec2(step, 0));
-    near[2] = cao_read_tap(p + ivec2(0, step));
-    near[3] = cao_read_tap(p - ivec2(0, step));
+    cao_read_cross(p, step, near);
     vec3 dp0, dn0, dp1, dn1;
     bool have0 = cao_curv_axis(pc, nc, near[0], near[1], dp0, dn0);
     bool have1 = cao_curv_axis(pc, nc, near[2], near[3], dp1, dn1);

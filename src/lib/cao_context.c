@@ -301,7 +301,8 @@ cao_result cao_set_radius(cao_context *ctx, float radius)
     ctx->desc = d;
     for (int i = 0; i < ctx->program_count; i++) {
         cao__uniform1f(ctx->programs[i], "u_radius", d.radius);
-        cao__uniform1f(ctx->programs[i], "u_t_h", d.t_h);
+        if (ctx->t_h_follows_radius)
+            cao__uniform1f(ctx->programs[i], "u_t_h", d.t_h);
     }
     return CAO_OK;
 }

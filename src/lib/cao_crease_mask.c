@@ -31,27 +31,33 @@ static bool add_mask_pass(cao_context *ctx, const char *name, GLuint program,
                                     CAO__SRC_NONE, target);
 }
 
-/* mask=off: the crease pass on every pixel, one full-screen triangle - the
-   ablation row that shows what the mask saves (the AO is the same). */
-static cao_result add_unmasked_pass(cao_context *ctx, const char *defines)
+/* The crease pass itself, multiplied into the curvature pass's AO: drawn
+   per tile from the mask on unit 2 (tiled), or with mask=off on every pixel
+   as one full-screen triangle - the ablation row that shows what the mask
+   saves (the AO is the same). */
+static cao_result add_crease_pass(cao_context *ctx, const char *defines,
+                                  bool tiled)
 {
-    GLuint crease =
-        cao__program_vs(ctx, "fullscreen.vert", "crease.frag", defines);
+    GLuint crease = cao__program_vs(
+        ctx, tiled ? "tiles.vert" : "fullscreen.vert", "crease.frag", defines);
     if (!crease)
         return ctx->status;
     cao__uniform1f(crease, "u_radius", ctx->desc.radius);
     cao__uniform1i(crease, "u_tap_step", ctx->desc.tap_step);
-    if (cao__add_pass(ctx, "crease", CAO_PASS_AO, crease, CAO__SRC_NONE,
-                      CAO__SRC_NONE, CAO__DST_OUTPUT))
-        ctx->passes[ctx->pass_count - 1].multiply = true;
-    return ctx->status;
+    if (!cao__add_pass(ctx, "crease", CAO_PASS_AO, crease,
+                       tiled ? CAO__SRC_TILE_MASK : CAO__SRC_NONE,
+                       CAO__SRC_NONE, CAO__DST_OUTPUT))
+        return ctx->status;
+    ctx->passes[ctx->pass_count - 1].tiled = tiled;
+    ctx->passes[ctx->pass_count - 1].multiply = true;
+    return CAO_OK;
 }
 
 cao_result cao__crease_setup(cao_context *ctx, const char *defines)
 {
     const cao_desc *d = &ctx->desc;
     if (d->crease_mask == CAO_OFF)
-        return add_unmasked_pass(ctx, defines);
+        return add_crease_pass(ctx, defines, false);
     make_tile_targets(ctx);
     if (!ctx->tile_classes_tex || !ctx->tile_mask_tex)
         return cao__fail(ctx, CAO_ERROR_GL,
@@ -67,17 +73,7 @@ cao_result cao__crease_setup(cao_context *ctx, const char *defines)
                        cao__program(ctx, "crease_dilate.frag", defines),
                        CAO__SRC_TILE_CLASSES, CAO__DST_TILE_MASK))
         return ctx->status;
-    GLuint crease = cao__program_vs(ctx, "tiles.vert", "crease.frag", defines);
-    if (!crease)
-        return ctx->status;
-    cao__uniform1f(crease, "u_radius", d->radius);
-    cao__uniform1i(crease, "u_tap_step", d->tap_step);
-    if (!cao__add_pass(ctx, "crease", CAO_PASS_AO, crease, CAO__SRC_TILE_MASK,
-                       CAO__SRC_NONE, CAO__DST_OUTPUT))
-        return ctx->status;
-    ctx->passes[ctx->pass_count - 1].tiled = true;
-    ctx->passes[ctx->pass_count - 1].multiply = true;
-    return CAO_OK;
+    return add_crease_pass(ctx, defines, true);
 }
 
 void cao__crease_resize(cao_context *ctx)
