@@ -8,7 +8,6 @@
 #include "harness.h"
 
 #include "composite.h"
-#include "ctx.h"
 #include "glh.h"
 #include "pipeline.h"
 
@@ -54,14 +53,7 @@ static cao_context *make(const char *spec, float radius, pipe_method *m)
     char err[256];
     if (!pipe_parse_method(spec, m, err, sizeof err))
         fail_msg("%s: %s", spec, err);
-    m->desc.width = W;
-    m->desc.height = H;
-    m->desc.radius = radius;
-    m->desc.get_proc_address = ctx_loader(th_context());
-    cao_context *ao = NULL;
-    if (cao_create(&m->desc, &ao) != CAO_OK)
-        fail_msg("%s: %s", spec, cao_last_error(ao));
-    return ao;
+    return th_create_at(m, spec, W, H, radius);
 }
 
 static long differing(const float *a, const float *b)

@@ -305,9 +305,15 @@ void th_pixel_ray_world(const pipe_view *v, int x, int y, double out[3])
 
 cao_context *th_create_parsed(pipe_method *m, const char *spec, int w, int h)
 {
+    return th_create_at(m, spec, w, h, 0.5f);
+}
+
+cao_context *th_create_at(pipe_method *m, const char *spec, int w, int h,
+                          float radius)
+{
     m->desc.width = w;
     m->desc.height = h;
-    m->desc.radius = 0.5f;
+    m->desc.radius = radius;
     m->desc.get_proc_address = ctx_loader(th_context());
     cao_context *ao = NULL;
     if (cao_create(&m->desc, &ao) != CAO_OK)

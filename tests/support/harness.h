@@ -100,6 +100,9 @@ void th_view_to_world(const pipe_view *v, const float in[4], float out[4]);
 /* Creates a parsed method m at w x h, radius 0.5, on the process's
  * context; fails the test (naming spec) if creation fails. */
 cao_context *th_create_parsed(pipe_method *m, const char *spec, int w, int h);
+/* The same at AO radius R. */
+cao_context *th_create_at(pipe_method *m, const char *spec, int w, int h,
+                          float radius);
 
 /* Smallest tap step (1 to 8) turning the normal by turn_min over two steps at
  * curvature k, for the pixel footprint (vertical field of view fov_y_deg,
