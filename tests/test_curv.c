@@ -478,16 +478,19 @@ static void test_resources(void **state)
         assert_int_equal(r[i].blur_targets, 0);
     }
     const size_t output = (size_t)RW * RH * 2; /* R16F */
-    const size_t tiles =
-        5 * (size_t)((RW + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX) *
+    const size_t tiles = /* RG16F classes + R8 mask + R16F runs */
+        7 * (size_t)((RW + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX) *
         (size_t)((RH + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX);
-    /* the default: curvature, classify, dilate, crease */
+    /* the default: classify, dilate, runs, then the curvature term alone on
+       the unmarked tiles and with the crease term on the marked ones */
     for (int i = 0; i < 3; i++) {
-        assert_int_equal(r[i].programs, 4);
-        assert_int_equal(r[i].passes, 4);
-        assert_true(has_pass(&r[i], "crease-classify"));
-        assert_true(has_pass(&r[i], "crease-dilate"));
-        assert_true(has_pass(&r[i], "crease"));
+        assert_int_equal(r[i].programs, 5);
+        assert_int_equal(r[i].passes, 5);
+        assert_string_equal(r[i].pass_names[0], "crease-classify");
+        assert_string_equal(r[i].pass_names[1], "crease-dilate");
+        assert_string_equal(r[i].pass_names[2], "crease-runs");
+        assert_string_equal(r[i].pass_names[3], "curv");
+        assert_string_equal(r[i].pass_names[4], "crease");
     }
     assert_int_equal(r[0].texture_bytes, output + tiles);
     assert_int_equal(r[1].texture_bytes, r[0].texture_bytes);
@@ -499,9 +502,11 @@ static void test_resources(void **state)
     assert_int_equal(r[3].programs, 1);
     assert_int_equal(r[3].passes, 1);
     assert_int_equal(r[3].texture_bytes, output);
-    /* mask=off: the crease pass everywhere, no tiles */
-    assert_int_equal(r[4].programs, 2);
-    assert_int_equal(r[4].passes, 2);
+    /* mask=off: the curvature and crease terms in one pass everywhere, no
+       tiles */
+    assert_int_equal(r[4].programs, 1);
+    assert_int_equal(r[4].passes, 1);
+    assert_true(has_pass(&r[4], "crease"));
     assert_false(has_pass(&r[4], "crease-classify"));
     assert_int_equal(r[4].texture_bytes, output);
 }

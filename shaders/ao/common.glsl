@@ -122,7 +122,7 @@ ivec2 cao_plane_pixels(ivec2 p, vec3 pc, vec3 nc, float dist, int max_px)
 }
 
 // One tap of a curvature pass: its depth, view position and normal, read
-// once and shared by the terms that use it (curv.frag, crease.frag).
+// once and shared by the terms that use it (curv.frag, crease.glsl).
 struct cao_tap {
     bool valid;  // geometry, inside the image
     float depth; // linear depth

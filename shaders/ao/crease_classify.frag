@@ -40,40 +40,54 @@ bool cao_mask_jump(vec3 pa, vec3 na, vec3 pb, vec3 nb)
     return max(abs(dot(na, v)), abs(dot(nb, v))) > CAO_CREASE_MASK_SIN * l;
 }
 
+// One sample of the grid: on geometry or not, its view position and normal.
+struct cao_mask_sample {
+    bool geom;
+    vec3 pos, n;
+};
+
+cao_mask_sample cao_mask_read(ivec2 q)
+{
+    float d = cao_depth(q);
+    bool geom = !cao_is_background(d);
+    return cao_mask_sample(geom, geom ? cao_view_pos_at(q, d) : vec3(0.0),
+                           geom ? cao_normal(q) : vec3(0.0, 0.0, 1.0));
+}
+
+bool cao_mask_pair_jumps(cao_mask_sample a, cao_mask_sample b)
+{
+    return a.geom && b.geom && cao_mask_jump(a.pos, a.n, b.pos, b.n);
+}
+
+// The grid is read row by row, each sample compared with its left and upper
+// neighbours as it arrives; only the previous row is kept. The loops have
+// constant bounds and no early exit, so the compiler unrolls them and the
+// row lives in registers (llvmpipe keeps a dynamically indexed array in
+// memory: the earlier form, all 25 samples in arrays, took 3.3 ms for the
+// dragon at 960x540).
 void main()
 {
     ivec2 origin = ivec2(gl_FragCoord.xy) * CAO_CREASE_TILE_PX;
-    bool geom[CAO_MASK_N * CAO_MASK_N];
-    vec3 pos[CAO_MASK_N * CAO_MASK_N], nrm[CAO_MASK_N * CAO_MASK_N];
-    bool any = false;
+    cao_mask_sample up[CAO_MASK_N];
+    bool any = false, jump = false;
     float reach = 0.0;
     for (int j = 0; j < CAO_MASK_N; ++j) {
+        cao_mask_sample left;
         for (int i = 0; i < CAO_MASK_N; ++i) {
-            int k = j * CAO_MASK_N + i;
-            ivec2 q = origin + ivec2(i, j) * CAO_CREASE_MASK_STEP;
-            float d = cao_depth(q);
-            geom[k] = !cao_is_background(d);
-            pos[k] = vec3(0.0);
-            nrm[k] = vec3(0.0, 0.0, 1.0);
-            if (!geom[k])
-                continue;
-            any = true;
-            pos[k] = cao_view_pos_at(q, d);
-            nrm[k] = cao_normal(q);
-            ivec2 r = cao_crease_tap_distance(q, pos[k], nrm[k]);
-            reach = max(reach, float(max(r.x, r.y)));
-        }
-    }
-    bool jump = false;
-    for (int j = 0; j < CAO_MASK_N; ++j) {
-        for (int i = 0; i < CAO_MASK_N; ++i) {
-            int k = j * CAO_MASK_N + i;
-            if (i + 1 < CAO_MASK_N && geom[k] && geom[k + 1])
-                jump = jump ||
-                       cao_mask_jump(pos[k], nrm[k], pos[k + 1], nrm[k + 1]);
-            int u = k + CAO_MASK_N;
-            if (j + 1 < CAO_MASK_N && geom[k] && geom[u])
-                jump = jump || cao_mask_jump(pos[k], nrm[k], pos[u], nrm[u]);
+            cao_mask_sample s =
+                cao_mask_read(origin + ivec2(i, j) * CAO_CREASE_MASK_STEP);
+            if (s.geom) {
+                any = true;
+                ivec2 r = cao_crease_tap_distance(
+                    origin + ivec2(i, j) * CAO_CREASE_MASK_STEP, s.pos, s.n);
+                reach = max(reach, float(max(r.x, r.y)));
+            }
+            if (i > 0)
+                jump = jump || cao_mask_pair_jumps(left, s);
+            if (j > 0)
+                jump = jump || cao_mask_pair_jumps(up[i], s);
+            up[i] = s;
+            left = s;
         }
     }
     o_color = vec4(any ? (jump ? 2.0 : 1.0) : 0.0, reach, 0.0, 0.0);

@@ -1,9 +1,12 @@
-// curv.frag - the combined curvature AO method's first pass: the surface's
-// own shape from its curvature (Hattori, Kubo, Morishima: occlusion of the
-// local shape in closed form). The creases and contacts that curvature
-// cannot see are the second pass (crease.frag), run only on the tiles where
-// the G-buffer shows a jump within reach (crease_classify.frag,
-// crease_dilate.frag; docs/DESIGN.md 10.1), and multiplied into this one.
+// curv.frag - the combined curvature AO method: the surface's own shape
+// from its curvature (Hattori, Kubo, Morishima: occlusion of the local shape
+// in closed form), and, with CAO_CREASE_TERM, the creases and contacts that
+// curvature cannot see (crease.glsl), from the same near taps plus four far
+// ones; the two combine as independent occluders,
+// 1 - (1 - o_curv)(1 - o_crease). The library runs it on the tiles where
+// the G-buffer shows a jump within reach with the term, on the others
+// without (crease_classify.frag, crease_dilate.frag, tiles.vert;
+// docs/DESIGN.md 10.1).
 //
 // The curvature term: principal curvatures by the shape-operator fit with
 // taps at a quarter of R (curvature.glsl), through the two-curvature
@@ -12,10 +15,13 @@
 // length R, averaged over slices, docs/DESIGN.md 2). Departure: with the
 // crease term on, taps across a crease (normal turning by more than
 // CAO_CREASE_COS) are rejected like taps across a depth edge, so the crease
-// is left to the next pass and not counted twice.
+// is left to the crease term and not counted twice - also on the tiles
+// where that term does not run, so that both kinds of tile agree.
 // Deterministic: no noise texture, no blur, the same AO every frame.
-// Knobs: CAO_CREASE (1 on / 2 off: the tap rejection), CAO_SHAPE (1 ball,
-// 2 quadric), u_tap_step (px or -1 = auto), u_radius.
+// Knobs: CAO_CREASE (1 on / 2 off: the tap rejection and the crease half),
+// CAO_CONTACT (1 on / 2 off), CAO_SHAPE (1 ball, 2 quadric), CAO_CREASE_TERM
+// (defined: the crease and contact term runs here), u_tap_step (px or -1 =
+// auto), u_radius.
 
 #ifndef CAO_CREASE
 #define CAO_CREASE 1
@@ -29,6 +35,9 @@
 
 #include "common.glsl"
 #include "curvature.glsl"
+#ifdef CAO_CREASE_TERM
+#include "crease.glsl"
+#endif
 
 #if CAO_SHAPE == 2
 // The two-curvature table (cao_quadric_table in src/lib/cao_closed_forms.c,
@@ -104,5 +113,10 @@ void main()
 #else
     float occ = cao_occlusion_ball(k.k1, k.k2, u_radius);
 #endif
-    cao_write_ao(1.0 - occ);
+    float ao = 1.0 - occ;
+#ifdef CAO_CREASE_TERM
+    ao *= 1.0 - cao_crease_occlusion(p, pc, nc, near,
+                                     cao_crease_tap_distance(p, pc, nc));
+#endif
+    cao_write_ao(ao);
 }

@@ -97,7 +97,7 @@
 #define CAO_CREASE_SAME_PLANE_COS 0.98f
 #define CAO_CREASE_SAME_PLANE_R 0.1f
 
-/* The crease and contact pass runs only on tiles where the G-buffer shows a
+/* The crease and contact term runs only on tiles where the G-buffer shows a
    jump within reach (docs/DESIGN.md 10.1): tiles of CAO_CREASE_TILE_PX
    pixels, classified from samples CAO_CREASE_MASK_STEP px apart; a jump is
    a normal turning by more than acos(CAO_CREASE_MASK_COS) between two

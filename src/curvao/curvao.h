@@ -9,10 +9,10 @@
  *   (cao_desc.resolution_scale):
  *     - CAO_METHOD_CURV (the default): curvature at the scale of R plus the
  *       creases and contacts that curvature cannot see, each in closed form
- *       (docs/DESIGN.md sections 2 and 10): a full-screen curvature pass,
- *       then the crease and contact pass on the tiles where the G-buffer
- *       shows a crease or another surface within reach (10.1). No noise, no
- *       blur.
+ *       (docs/DESIGN.md sections 2 and 10): the curvature term on every
+ *       pixel, the crease and contact term in the same pass on the tiles
+ *       where the G-buffer shows a crease or another surface within reach
+ *       (10.1). No noise, no blur.
  *     - CAO_METHOD_CURV_BALL / _CAP / _PAPER: per pixel, principal curvatures
  *       from the G-buffer by a least-squares fit of the shape operator, then
  *       the occlusion of the local shape in closed form (Hattori, Kubo,
@@ -126,12 +126,12 @@
  *   the new one is checked.
  *
  * GL STATE
- *   cao_render binds its own program, framebuffer, VAO, textures (units 0-3)
+ *   cao_render binds its own program, framebuffer, VAO, textures (units 0-4)
  *   and viewport, disables blending, scissor and face culling, and restores
  *   the framebuffer binding, viewport, program, VAO, active texture unit,
  *   depth test enable, depth function, depth mask and blend function it
- *   found. Texture units
- *   0-3 are left unbound; blending, scissor and culling are left disabled.
+ *   found. Texture units 0-4 are left unbound; blending, scissor and
+ *   culling are left disabled.
  *   It never writes the depth buffer you pass.
  */
 #ifndef CURVAO_H
@@ -359,12 +359,16 @@ typedef struct cao_frame {
     uint32_t depth_zero_to_one;
 } cao_frame;
 
+/* The most programs and passes a context has (cao_resources). */
+#define CAO_MAX_PROGRAMS 12
+#define CAO_MAX_PASSES 12
+
 /* What a context allocated and compiled (for --report-resources). */
 typedef struct cao_resources {
     int programs; /* programs compiled */
-    const char *program_names[8];
-    int passes; /* full-screen passes per cao_render */
-    const char *pass_names[12];
+    const char *program_names[CAO_MAX_PROGRAMS];
+    int passes; /* passes per cao_render, in order */
+    const char *pass_names[CAO_MAX_PASSES];
     size_t texture_bytes; /* GPU memory of textures the library owns */
     int noise_textures;
     int blur_targets; /* scratch R16F targets (hbao/crytek blur, gtao denoise)

@@ -90,7 +90,7 @@ bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
                     glGetUniformLocation(program, "u_frame_noise"),
                     false,
                     false,
-                    false,
+                    CAO__TILES_NONE,
                     false};
     cao__set_pass_size(ctx, &ctx->passes[ctx->pass_count - 1]);
     return true;

@@ -1,15 +1,19 @@
-/* cao_crease_mask.c - curv's crease and contact term as a second pass that
- * runs only on the tiles where the G-buffer shows a jump within reach
- * (docs/DESIGN.md 10.1). Three passes after curv.frag's curvature pass:
+/* cao_crease_mask.c - curv's crease and contact term runs only on the tiles
+ * where the G-buffer shows a jump within reach (docs/DESIGN.md 10.1). Three
+ * passes at tile resolution, then curv.frag twice, on complementary tiles:
  *   classify (crease_classify.frag, one fragment per tile): a jump in the
  *     tile (a crease or another surface) and the reach of its pixels' taps;
  *   dilate (crease_dilate.frag, per tile): the tiles within that reach of a
  *     jump, along their row and column;
- *   crease (tiles.vert + crease.frag, one instanced quad per tile): the
- *     wedge and contact occlusion on the marked tiles, multiplied into the
- *     AO by blending; unmarked tiles collapse and cost no shading.
- * The tile targets are at the working size's tile resolution, so half
- * resolution (cao_halfres.c) runs the mask on the half-size G-buffer. */
+ *   runs (crease_runs.frag, per tile): the mask as runs along each row, so
+ *     that the two passes below draw one quad per run (tiles.vert);
+ *   curv (tiles.vert, the unmarked tiles): the curvature term alone;
+ *   crease (tiles.vert, the marked tiles): curv.frag with the crease and
+ *     contact term too (CAO_CREASE_TERM), on the taps the fit has read.
+ * Each tile is shaded once, by one of the two; a collapsed tile costs no
+ * shading. The tile targets are at the working size's tile resolution, so
+ * half resolution (cao_halfres.c) runs the mask on the half-size
+ * G-buffer. */
 #include "cao_internal.h"
 
 #include <stdlib.h>
@@ -22,44 +26,34 @@ static void make_tile_targets(cao_context *ctx)
         cao__owned_texture(ctx, GL_RG16F, ctx->tiles_w, ctx->tiles_h);
     ctx->tile_mask_tex =
         cao__owned_texture(ctx, GL_R8, ctx->tiles_w, ctx->tiles_h);
+    ctx->tile_runs_tex =
+        cao__owned_texture(ctx, GL_R16F, ctx->tiles_w, ctx->tiles_h);
 }
 
 static bool add_mask_pass(cao_context *ctx, const char *name, GLuint program,
-                          cao__source unit2, cao__target target)
+                          cao__source unit2, cao__source unit3,
+                          cao__target target)
 {
-    return program && cao__add_pass(ctx, name, CAO_PASS_AO, program, unit2,
-                                    CAO__SRC_NONE, target);
+    return program &&
+           cao__add_pass(ctx, name, CAO_PASS_AO, program, unit2, unit3, target);
 }
 
-/* The crease pass itself, multiplied into the curvature pass's AO: drawn
-   per tile from the mask on unit 2 (tiled), or with mask=off on every pixel
-   as one full-screen triangle - the ablation row that shows what the mask
-   saves (the AO is the same). */
-static cao_result add_crease_pass(cao_context *ctx, const char *defines,
-                                  bool tiled)
+/* A program drawn per tile (tiles.vert): on the tiles the mask marks, or
+   on the others. */
+GLuint cao__tiled_program(cao_context *ctx, const char *frag_file,
+                          const char *defines, cao__tiles tiles)
 {
-    GLuint crease = cao__program_vs(
-        ctx, tiled ? "tiles.vert" : "fullscreen.vert", "crease.frag", defines);
-    if (!crease)
-        return ctx->status;
-    cao__uniform1f(crease, "u_radius", ctx->desc.radius);
-    cao__uniform1i(crease, "u_tap_step", ctx->desc.tap_step);
-    if (!cao__add_pass(ctx, "crease", CAO_PASS_AO, crease,
-                       tiled ? CAO__SRC_TILE_MASK : CAO__SRC_NONE,
-                       CAO__SRC_NONE, CAO__DST_OUTPUT))
-        return ctx->status;
-    ctx->passes[ctx->pass_count - 1].tiled = tiled;
-    ctx->passes[ctx->pass_count - 1].multiply = true;
-    return CAO_OK;
+    GLuint p = cao__program_vs(ctx, "tiles.vert", frag_file, defines);
+    if (p)
+        cao__uniform1i(p, "u_tiles_wanted", tiles == CAO__TILES_MARKED);
+    return p;
 }
 
-cao_result cao__crease_setup(cao_context *ctx, const char *defines)
+cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines)
 {
     const cao_desc *d = &ctx->desc;
-    if (d->crease_mask == CAO_OFF)
-        return add_crease_pass(ctx, defines, false);
     make_tile_targets(ctx);
-    if (!ctx->tile_classes_tex || !ctx->tile_mask_tex)
+    if (!ctx->tile_classes_tex || !ctx->tile_mask_tex || !ctx->tile_runs_tex)
         return cao__fail(ctx, CAO_ERROR_GL,
                          "crease mask: could not allocate the %dx%d tile "
                          "targets",
@@ -67,13 +61,15 @@ cao_result cao__crease_setup(cao_context *ctx, const char *defines)
     GLuint classify = cao__program(ctx, "crease_classify.frag", defines);
     if (classify)
         cao__uniform1f(classify, "u_radius", d->radius);
-    if (!add_mask_pass(ctx, "crease-classify", classify, CAO__SRC_NONE,
-                       CAO__DST_TILE_CLASSES) ||
-        !add_mask_pass(ctx, "crease-dilate",
-                       cao__program(ctx, "crease_dilate.frag", defines),
-                       CAO__SRC_TILE_CLASSES, CAO__DST_TILE_MASK))
-        return ctx->status;
-    return add_crease_pass(ctx, defines, true);
+    if (add_mask_pass(ctx, "crease-classify", classify, CAO__SRC_NONE,
+                      CAO__SRC_NONE, CAO__DST_TILE_CLASSES) &&
+        add_mask_pass(ctx, "crease-dilate",
+                      cao__program(ctx, "crease_dilate.frag", defines),
+                      CAO__SRC_TILE_CLASSES, CAO__SRC_NONE, CAO__DST_TILE_MASK))
+        add_mask_pass(
+            ctx, "crease-runs", cao__program(ctx, "crease_runs.frag", defines),
+            CAO__SRC_TILE_CLASSES, CAO__SRC_TILE_MASK, CAO__DST_TILE_RUNS);
+    return ctx->status;
 }
 
 void cao__crease_resize(cao_context *ctx)
@@ -84,9 +80,10 @@ void cao__crease_resize(cao_context *ctx)
 
 void cao__crease_delete(cao_context *ctx)
 {
-    GLuint tex[2] = {ctx->tile_classes_tex, ctx->tile_mask_tex};
-    glDeleteTextures(2, tex);
-    ctx->tile_classes_tex = ctx->tile_mask_tex = 0;
+    GLuint tex[3] = {ctx->tile_classes_tex, ctx->tile_mask_tex,
+                     ctx->tile_runs_tex};
+    glDeleteTextures(3, tex);
+    ctx->tile_classes_tex = ctx->tile_mask_tex = ctx->tile_runs_tex = 0;
 }
 
 cao_result cao_tile_share(cao_context *ctx, double *share)

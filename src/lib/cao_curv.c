@@ -1,7 +1,9 @@
 /* cao_curv.c - set-up of the curvature family (curv-ball, curv-cap,
  * curv-paper, curv): one full-screen pass each, the method table's shader with
  * the estimator and curvature source chosen at compile time; no noise, no
- * blur, no scratch targets. */
+ * blur, no scratch targets. curv with its crease and contact term on runs
+ * its shader twice, on complementary tiles, the second time with that term
+ * (cao_crease_mask.c); with mask=off once, with the term, full screen. */
 #include "cao_internal.h"
 
 #include "curvao_math.h"
@@ -35,6 +37,34 @@ static cao_result make_quadric_table(cao_context *ctx)
     return CAO_OK;
 }
 
+/* The method's shader as one pass: full screen, or on the marked or the
+   unmarked tiles of curv's crease mask. */
+static bool add_curv_pass(cao_context *ctx, const char *name,
+                          const char *defines, cao__tiles tiles, bool quadric)
+{
+    const cao_desc *d = &ctx->desc;
+    const char *frag = ctx->def->shader;
+    GLuint p = tiles == CAO__TILES_NONE
+                   ? cao__program(ctx, frag, defines)
+                   : cao__tiled_program(ctx, frag, defines, tiles);
+    if (!p)
+        return false;
+    cao__uniform1f(p, "u_radius", d->radius);
+    cao__uniform1f(p, "u_t_h", d->t_h);
+    cao__uniform1i(p, "u_tap_step", d->tap_step);
+    if (!cao__add_pass(ctx, name, CAO_PASS_AO, p,
+                       d->source == CAO_SOURCE_TEXTURE ? CAO__SRC_CURVATURE
+                                                       : CAO__SRC_NONE,
+                       quadric ? CAO__SRC_QUADRIC : CAO__SRC_NONE,
+                       CAO__DST_OUTPUT))
+        return false;
+    cao__pass *pass = &ctx->passes[ctx->pass_count - 1];
+    pass->tiles = tiles;
+    /* the marked tiles come second, onto what the first pass wrote */
+    pass->keeps_target = tiles == CAO__TILES_MARKED;
+    return true;
+}
+
 cao_result cao__setup_curvature(cao_context *ctx)
 {
     const cao_desc *d = &ctx->desc;
@@ -49,21 +79,25 @@ cao_result cao__setup_curvature(cao_context *ctx)
              (int)d->estimator, (int)d->crease, (int)d->contact, (int)d->shape,
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "");
-    GLuint p = cao__program(ctx, ctx->def->shader, defines);
-    if (!p)
-        return ctx->status;
-    cao__uniform1f(p, "u_radius", d->radius);
-    cao__uniform1f(p, "u_t_h", d->t_h);
-    cao__uniform1i(p, "u_tap_step", d->tap_step);
-    cao__add_pass(ctx, ctx->def->info.name, CAO_PASS_AO, p,
-                  d->source == CAO_SOURCE_TEXTURE ? CAO__SRC_CURVATURE
-                                                  : CAO__SRC_NONE,
-                  quadric ? CAO__SRC_QUADRIC : CAO__SRC_NONE, CAO__DST_OUTPUT);
-    /* curv's crease and contact term: a second pass on the tiles that need
-       it (cao_crease_mask.c), made only when either half is on. */
+    const char *name = ctx->def->info.name;
+    /* curv's crease and contact term (either half on): in the same shader
+       as the curvature term, on the taps the fit has read; with the mask,
+       only on the tiles that need it (cao_crease_mask.c). */
     bool creases = (ctx->def->info.knobs & (1u << CAO_KNOB_CREASE)) &&
                    (d->crease == CAO_ON || d->contact == CAO_ON);
-    if (ctx->status == CAO_OK && creases)
-        return cao__crease_setup(ctx, defines);
+    if (!creases) {
+        add_curv_pass(ctx, name, defines, CAO__TILES_NONE, quadric);
+        return ctx->status;
+    }
+    char with_crease[256];
+    snprintf(with_crease, sizeof with_crease, "%s#define CAO_CREASE_TERM 1\n",
+             defines);
+    if (d->crease_mask == CAO_OFF) {
+        add_curv_pass(ctx, "crease", with_crease, CAO__TILES_NONE, quadric);
+        return ctx->status;
+    }
+    if (cao__crease_mask_setup(ctx, defines) == CAO_OK &&
+        add_curv_pass(ctx, name, defines, CAO__TILES_UNMARKED, quadric))
+        add_curv_pass(ctx, "crease", with_crease, CAO__TILES_MARKED, quadric);
     return ctx->status;
 }

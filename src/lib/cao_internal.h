@@ -19,12 +19,13 @@
 /* The library's embedded shaders (shaders/ao, generated). */
 const char *cao__shader_find(const char *name);
 
-/* normals + downsample + depth MIP + AO + three denoise passes + upsample
-   = 8 at most (linearize is run outside the list); room to spare, within
-   cao_resources.pass_names */
-#define CAO__MAX_PASSES 10
-#define CAO__MAX_PROGRAMS 8
-#define CAO__MAX_FBOS 8
+/* 8 passes at most: normals + downsample + depth MIP + AO + three denoise
+   passes + upsample (gtao), normals + downsample + the three mask passes +
+   two AO passes + upsample (curv). The hardware-depth prefilter is run
+   outside the list, and cao_resources lists it first. */
+#define CAO__MAX_PASSES (CAO_MAX_PASSES - 1)
+#define CAO__MAX_PROGRAMS CAO_MAX_PROGRAMS
+#define CAO__MAX_FBOS 12
 #define CAO__MAX_CHECKED 8
 
 typedef enum cao__source {
@@ -52,6 +53,7 @@ typedef enum cao__target {
        crease pass's mask (cao_crease_mask.c) */
     CAO__DST_TILE_CLASSES,
     CAO__DST_TILE_MASK,
+    CAO__DST_TILE_RUNS,
     /* every level of ctx->depth_mip_tex: the pass is run level by level by
        cao__depth_mip_run, not as one draw */
     CAO__DST_DEPTH_MIP,
@@ -100,6 +102,15 @@ const cao__method_def *cao__method_def_of(cao_method m);
 /* Checks a desc with its defaults filled in; false with a message. */
 bool cao__check_desc(const cao_desc *d, char *why, size_t n);
 
+/* Where a pass draws (cao_crease_mask.c, tiles.vert); the tile mask's runs
+   are bound on their own unit, so that units 2 and 3 stay the pass's. */
+#define CAO__TILE_MASK_UNIT 4u
+typedef enum cao__tiles {
+    CAO__TILES_NONE = 0, /* one full-screen triangle */
+    CAO__TILES_MARKED,   /* the tiles the mask marks */
+    CAO__TILES_UNMARKED, /* the others */
+} cao__tiles;
+
 typedef struct cao__pass {
     const char *name; /* for resource reports */
     cao_pass_kind kind;
@@ -117,12 +128,13 @@ typedef struct cao__pass {
     bool half_inputs;
     bool skip_with_normals; /* the normals pass: not run when the frame
                                gives normals (cao_normals.c) */
-    /* Drawn as one quad per tile (tiles.vert, instanced), on the tiles the
-       mask on unit 2 marks, not as one full-screen triangle. */
-    bool tiled;
-    /* Multiplies its output into the target's AO (blend ZERO, SRC_COLOR)
-       instead of clearing and writing it: a second occlusion term. */
-    bool multiply;
+    /* Drawn as one quad per tile (tiles.vert, instanced, the mask on unit
+       4), on the marked or the unmarked tiles, not as one full-screen
+       triangle. */
+    cao__tiles tiles;
+    /* Writes into what an earlier pass of the same target wrote (the other
+       tiles) instead of clearing it first. */
+    bool keeps_target;
 } cao__pass;
 
 struct cao_context {
@@ -180,7 +192,7 @@ struct cao_context {
     /* curv's crease and contact pass (cao_crease_mask.c): per tile of
        CAO_CREASE_TILE_PX pixels of the working size, its class (RG16F) and
        whether the pass runs there (R8). */
-    GLuint tile_classes_tex, tile_mask_tex;
+    GLuint tile_classes_tex, tile_mask_tex, tile_runs_tex;
     int tiles_w, tiles_h;
     /* The depth MIP chain (cao_depth_mip.c): made at cao_create for a
        method whose row says depth_mip, at the working size. */
@@ -241,7 +253,9 @@ void cao__frame_noise_upload(const cao_context *ctx, const cao__pass *pass,
  * (cao_crease_mask.c, docs/DESIGN.md 10.1): the tile targets, the classify
  * and dilate passes and the tiled, multiplying crease pass, with the
  * curvature family's defines; and the tile targets again after a resize. */
-cao_result cao__crease_setup(cao_context *ctx, const char *defines);
+cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines);
+GLuint cao__tiled_program(cao_context *ctx, const char *frag_file,
+                          const char *defines, cao__tiles tiles);
 void cao__crease_resize(cao_context *ctx);
 void cao__crease_delete(cao_context *ctx);
 

@@ -96,6 +96,8 @@ static GLuint target_texture(const cao_context *ctx, const cao_frame *f,
         return ctx->tile_classes_tex;
     if (dst == CAO__DST_TILE_MASK)
         return ctx->tile_mask_tex;
+    if (dst == CAO__DST_TILE_RUNS)
+        return ctx->tile_runs_tex;
     return f->output_texture ? f->output_texture : ctx->output_tex;
 }
 
@@ -122,6 +124,14 @@ static void bind_geometry(const cao_context *ctx, const cao_frame *f,
                       f->normal_texture ? f->normal_texture : ctx->normals_tex);
 }
 
+/* The tile-resolution targets of curv's crease mask (cao_crease_mask.c):
+   drawn with no depth test. */
+static bool target_is_tiles(cao__target dst)
+{
+    return dst == CAO__DST_TILE_CLASSES || dst == CAO__DST_TILE_MASK ||
+           dst == CAO__DST_TILE_RUNS;
+}
+
 /* The depth buffer a pass is drawn with, and the depth state for it. The
    fullscreen triangle lies on the far plane (fullscreen.vert): GL_GREATER
    passes exactly the pixels whose stored depth is nearer, i.e. geometry.
@@ -130,11 +140,6 @@ static void bind_geometry(const cao_context *ctx, const cao_frame *f,
    GL_LESS does the same. Half-size passes test against the library's
    half-size one, which the downsample writes (GL_ALWAYS, 0 on geometry, 1 on
    background, standard depth range). */
-static bool target_is_tiles(cao__target dst)
-{
-    return dst == CAO__DST_TILE_CLASSES || dst == CAO__DST_TILE_MASK;
-}
-
 static GLuint depth_test_for(const cao_context *ctx, const cao__pass *pass,
                              bool full, GLuint zbuffer, bool reverse)
 {
@@ -455,20 +460,14 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
     return r != CAO_OK ? r : run_passes(ctx, frame, first, count);
 }
 
-/* One full-screen triangle, or one quad per tile (tiles.vert); a
-   multiplying pass scales the AO already in its target by its output. */
+/* One full-screen triangle, or one quad per tile (tiles.vert, which
+   collapses the tiles the pass does not run on). */
 static void draw_pass(const cao_context *ctx, const cao__pass *pass)
 {
-    if (pass->multiply) {
-        glEnable(GL_BLEND);
-        glBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_SRC_ALPHA);
-    }
-    if (pass->tiled)
-        glDrawArraysInstanced(GL_TRIANGLES, 0, 6, ctx->tiles_w * ctx->tiles_h);
+    if (pass->tiles != CAO__TILES_NONE)
+        glDrawArrays(GL_TRIANGLES, 0, 6 * ctx->tiles_w * ctx->tiles_h);
     else
         glDrawArrays(GL_TRIANGLES, 0, 3);
-    if (pass->multiply)
-        glDisable(GL_BLEND);
 }
 
 static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
@@ -533,7 +532,7 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         else
             glViewport(0, 0, ctx->work_w, ctx->work_h);
         bind_geometry(ctx, frame, pass, depth);
-        if (z && pass->target != CAO__DST_HALF && !pass->multiply) {
+        if (z && pass->target != CAO__DST_HALF && !pass->keeps_target) {
             /* Rejected pixels keep this: background AO = 1. */
             static const float open[4] = {1, 1, 1, 1};
             glClearNamedFramebufferfv(fbo, GL_COLOR, 0, open);
@@ -546,10 +545,12 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         cao__frame_noise_upload(ctx, pass, frame->frame_index);
         glBindTextureUnit(2, source_texture(ctx, frame, pass->unit2));
         glBindTextureUnit(3, source_texture(ctx, frame, pass->unit3));
+        if (pass->tiles != CAO__TILES_NONE)
+            glBindTextureUnit(CAO__TILE_MASK_UNIT, ctx->tile_runs_tex);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
         draw_pass(ctx, pass);
     }
-    for (GLuint unit = 0; unit < 4; unit++)
+    for (GLuint unit = 0; unit <= CAO__TILE_MASK_UNIT; unit++)
         glBindTextureUnit(unit, 0);
     restore_state(&saved);
     return result;

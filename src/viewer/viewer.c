@@ -1,7 +1,7 @@
 /* viewer.c - see viewer.h: the options and the main loop. One GLFW window
  * (GL 4.5 core); the scene's G-buffer through the gpu wing, AO through curvao.h
  * alone (cao_create, cao_render, cao_output_texture, the method and knob
- * tables), the gpu wing's composite (shade.frag) into a kept RGBA16F picture
+ * tables), the gpu wing's composite (shade.frag) into a kept RGBA8 picture
  * that is blitted to the window under the control panel.
  *
  * Redraw only what changed: camera motion redraws the G-buffer, then AO and

@@ -219,7 +219,7 @@ bool viewer_gl_setup(viewer *vw, char *err, size_t n)
     if (!vw->aoview_prog)
         return false;
     vw->vao = glh_empty_vao();
-    vw->pic_tex = glh_texture(GL_RGBA16F, vw->o.width, vw->o.height);
+    vw->pic_tex = glh_texture(GL_RGBA8, vw->o.width, vw->o.height);
     vw->pic_fbo = glh_framebuffer(&vw->pic_tex, 1, 0, err, n);
     return vw->pic_fbo != 0;
 }

@@ -103,6 +103,8 @@ typedef struct bench_timing {
     bench_stat ao, blur, total, frame, gbuffer;
     double gl_timer_ms;
     double tile_share; /* cao_tile_share after the timed frames */
+    int passes;        /* median ms of each pass, for --report-resources */
+    double pass_ms[CAO_MAX_PASSES];
 } bench_timing;
 
 /* (Re)creates the two output targets of a slot (0: the main size, 1: the

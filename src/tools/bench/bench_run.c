@@ -75,6 +75,19 @@ bench_row *bench_new_row(bench_env *e, const char *stage, const bench_scene *sd,
     return r;
 }
 
+/* Where the AO time goes: each pass's median, timed alone (glFinish on
+   both sides, as the AO time is). */
+static void print_pass_times(const cao_context *ao, const bench_timing *t)
+{
+    cao_resources r;
+    if (cao_get_resources(ao, &r) != CAO_OK)
+        return;
+    printf("  pass ms (median):");
+    for (int p = 0; p < t->passes && p < r.passes; p++)
+        printf(" %s %.2f", r.pass_names[p], t->pass_ms[p]);
+    printf("\n");
+}
+
 bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
                    const pipe_view *v, const pipe_method *m, float radius_scale,
                    int slot, bench_timing *t, float **ao_out)
@@ -91,6 +104,8 @@ bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
     if (e->o->report_resources)
         pipe_print_resources(m->spec, ao, v);
     *t = bench_time_method(e, ao, m, v, e->targets[slot]);
+    if (e->o->report_resources)
+        print_pass_times(ao, t);
     if (ao_out) {
         *ao_out = bench_alloc_image(v->width, v->height, 1);
         /* Every timed frame renders the same image (and there are more

@@ -72,6 +72,7 @@ bench_timing bench_time_method(const bench_env *e, cao_context *ao,
     double ao_ms[BENCH_MAX_FRAMES], blur_ms[BENCH_MAX_FRAMES];
     double frame_ms[BENCH_MAX_FRAMES], gbuf_ms[BENCH_MAX_FRAMES];
     double total_ms[BENCH_MAX_FRAMES];
+    static double pass_ms[CAO_MAX_PASSES][BENCH_MAX_FRAMES];
     bool has_blur = false;
     cao_frame f = pipe_frame_for(m, v);
     /* One untimed frame first: a depth-only frame adds the library's
@@ -95,6 +96,8 @@ bench_timing bench_time_method(const bench_env *e, cao_context *ao,
             cao_render_passes(ao, &f, p, 1);
             glFinish();
             double dt = util_now_s() - tp;
+            if (i >= BENCH_WARMUP_FRAMES && p < CAO_MAX_PASSES)
+                pass_ms[p][n] = 1e3 * dt;
             if (cao_pass_kind_of(ao, p) == CAO_PASS_BLUR) {
                 b += dt;
                 has_blur = true;
@@ -121,6 +124,9 @@ bench_timing bench_time_method(const bench_env *e, cao_context *ao,
     t.total = bench_stat_of(total_ms, n);
     t.frame = bench_stat_of(frame_ms, n);
     t.gbuffer = bench_stat_of(gbuf_ms, n);
+    t.passes = passes < CAO_MAX_PASSES ? passes : CAO_MAX_PASSES;
+    for (int p = 0; p < t.passes; p++)
+        t.pass_ms[p] = bench_stat_of(pass_ms[p], n).median;
     f.output_texture = targets[0];
     t.gl_timer_ms = gl_timer_median(ao, &f, t.total.median, e->c);
     /* After the timed frames: the read-back stalls. */
