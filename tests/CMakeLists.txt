@@ -47,9 +47,13 @@ endif()
 # The harness sees what the tools see: the public header, the GL layer and
 # the wings (it links them all through the bench wing). support/synth.c: the
 # closed forms and ray-cast G-buffers of the oracle's tests (no GL);
-# support/ref_fixtures.c: what the reference tracer's tests share.
+# support/ref_fixtures.c: what the reference tracer's tests share;
+# support/vcurv_meshes.c: the per-vertex curvature tests' meshes;
+# support/viewer_fixture.c: the viewer tests' scene, X check and picture
+# comparison.
 add_library(curvao_test_harness STATIC support/harness.c support/synth.c
-            support/ref_fixtures.c)
+            support/ref_fixtures.c support/vcurv_meshes.c
+            support/viewer_fixture.c)
 target_link_libraries(curvao_test_harness PUBLIC curvao_bench curvao_reference
                       curvao_gl_api ${CMOCKA_LIBRARIES})
 target_include_directories(curvao_test_harness PUBLIC ${CMOCKA_INCLUDE_DIR}
@@ -66,7 +70,8 @@ function(curvao_test name)
     ENVIRONMENT "${CURVAO_TEST_ENV}")
 endfunction()
 
-foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv test_reference_ao
+foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv
+          test_vcurv_smooth test_vcurv_weld test_reference_ao
           test_reference_io test_gbuffer test_scene_errors test_hostile_scene
           test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
@@ -82,16 +87,24 @@ target_link_options(test_bench_failures PRIVATE -Wl,--wrap=pipe_create_ao)
 
 # The library's contract as an application sees it: like the sample, the
 # public header and the library alone (its own EGL context and G-buffer),
-# no include path into src/tools, src/gl or tests/support.
+# no include path into src/tools, src/gl or the harness. What the API tests
+# share (support/api) is built the same way and exports only its folder.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-add_executable(test_api test_api.c)
-target_link_libraries(test_api PRIVATE curvao::curvao OpenGL::OpenGL
+add_library(curvao_api_fixture STATIC support/api/api_fixture.c)
+target_link_libraries(curvao_api_fixture PUBLIC curvao::curvao OpenGL::OpenGL
                       OpenGL::EGL ${CMOCKA_LIBRARIES} m)
-target_include_directories(test_api PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_compile_options(test_api PRIVATE ${CURVAO_C_WARNINGS})
-add_test(NAME test_api COMMAND test_api)
-set_tests_properties(test_api PROPERTIES TIMEOUT 600
-  ENVIRONMENT "${CURVAO_TEST_ENV}")
+target_include_directories(curvao_api_fixture PUBLIC ${CMOCKA_INCLUDE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/support/api)
+target_compile_definitions(curvao_api_fixture PUBLIC GL_GLEXT_PROTOTYPES)
+target_compile_options(curvao_api_fixture PRIVATE ${CURVAO_C_WARNINGS})
+foreach(t test_api test_api_render)
+  add_executable(${t} ${t}.c)
+  target_link_libraries(${t} PRIVATE curvao_api_fixture)
+  target_compile_options(${t} PRIVATE ${CURVAO_C_WARNINGS})
+  add_test(NAME ${t} COMMAND ${t})
+  set_tests_properties(${t} PROPERTIES TIMEOUT 600
+    ENVIRONMENT "${CURVAO_TEST_ENV}")
+endforeach()
 
 # The floor plan, enforced: each rule_* test builds a file that breaks one
 # rule and must fail (tests/rules/CMakeLists.txt).
@@ -147,8 +160,10 @@ endif()
 
 # The viewer under Xvfb (skipped with a message where no X server starts).
 if(TARGET curvao_viewer AND TARGET curvao_cli)
-  curvao_test(test_viewer)
-  target_compile_definitions(test_viewer PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
-  add_dependencies(test_viewer curvao_cli)
-  set_tests_properties(test_viewer PROPERTIES SKIP_RETURN_CODE 77)
+  foreach(t test_viewer test_viewer_display)
+    curvao_test(${t})
+    target_compile_definitions(${t} PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
+    add_dependencies(${t} curvao_cli)
+    set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
 endif()

@@ -3,7 +3,7 @@
 // curv_debug.frag, or the signed error AO - reference) through a diverging
 // map, blue for -u_range, grey for 0, red for +u_range, clamped beyond.
 // Implements no paper section or equation (a display, not AO); ui.cpp's
-// legend and tests/test_viewer.c use the same three colours.
+// legend and tests/test_viewer_display.c use the same three colours.
 #include "common.glsl"
 
 layout(binding = 4) uniform sampler2D u_value;
