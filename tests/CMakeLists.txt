@@ -8,6 +8,11 @@ find_package(cmocka REQUIRED)
 set(CURVAO_TEST_ENV "CURVAO_ASSET_DIR=${CURVAO_ASSET_DIR}"
     "CURVAO_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "CURVAO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+# The unit tests run with Mesa's shader cache off: the compiler's warnings
+# (which the tools' GL debug callback records as errors) come only from a
+# real compile, so a warm cache would hide what a fresh machine reports (an
+# uninitialised variable in crease_classify.frag did).
+set(CURVAO_FRESH_SHADERS "MESA_SHADER_CACHE_DISABLE=true")
 set(CURVAO_SCRIPT_ENV ${CURVAO_TEST_ENV})
 if(CURVAO_SANITIZE)
   # Mesa leaks a few allocations per context (OSMesa, and llvmpipe inside
@@ -67,7 +72,7 @@ function(curvao_test name)
   target_compile_definitions(${name} PRIVATE CURVAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600
-    ENVIRONMENT "${CURVAO_TEST_ENV}")
+    ENVIRONMENT "${CURVAO_TEST_ENV};${CURVAO_FRESH_SHADERS}")
 endfunction()
 
 foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv
@@ -103,7 +108,7 @@ foreach(t test_api test_api_render)
   target_compile_options(${t} PRIVATE ${CURVAO_C_WARNINGS})
   add_test(NAME ${t} COMMAND ${t})
   set_tests_properties(${t} PROPERTIES TIMEOUT 600
-    ENVIRONMENT "${CURVAO_TEST_ENV}")
+    ENVIRONMENT "${CURVAO_TEST_ENV};${CURVAO_FRESH_SHADERS}")
 endforeach()
 
 # The floor plan, enforced: each rule_* test builds a file that breaks one
@@ -164,6 +169,10 @@ if(TARGET curvao_viewer AND TARGET curvao_cli)
     curvao_test(${t})
     target_compile_definitions(${t} PRIVATE CURVAO_CLI_PATH="$<TARGET_FILE:curvao_cli>")
     add_dependencies(${t} curvao_cli)
-    set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
+    # The xdotool sessions time their input by sleeps, and the viewer's
+    # first frame compiles every program: from a cold shader cache it
+    # missed the divider drag. The programs' compiles are the unit tests'.
+    set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77
+      ENVIRONMENT "${CURVAO_TEST_ENV}")
   endforeach()
 endif()

@@ -68,11 +68,14 @@ bool cao_mask_pair_jumps(cao_mask_sample a, cao_mask_sample b)
 void main()
 {
     ivec2 origin = ivec2(gl_FragCoord.xy) * CAO_CREASE_TILE_PX;
+    const cao_mask_sample none = cao_mask_sample(false, vec3(0.0), vec3(0.0));
     cao_mask_sample up[CAO_MASK_N];
+    for (int i = 0; i < CAO_MASK_N; ++i)
+        up[i] = none;
     bool any = false, jump = false;
     float reach = 0.0;
     for (int j = 0; j < CAO_MASK_N; ++j) {
-        cao_mask_sample left;
+        cao_mask_sample left = none;
         for (int i = 0; i < CAO_MASK_N; ++i) {
             cao_mask_sample s =
                 cao_mask_read(origin + ivec2(i, j) * CAO_CREASE_MASK_STEP);
