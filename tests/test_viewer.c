@@ -255,12 +255,6 @@ static void test_view_made_when_used(void **state)
 
 int main(void)
 {
-    const char *why = th_viewer_no_x_reason();
-    if (why) {
-        /* ctest's SKIP_RETURN_CODE: reported as skipped, not failed */
-        printf("SKIP: %s\n", why);
-        return 77;
-    }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_view_shaded_round_trip),
         cmocka_unit_test(test_view_ao_round_trip),
@@ -272,5 +266,5 @@ int main(void)
         cmocka_unit_test(test_view_camera_path),
         cmocka_unit_test(test_view_made_when_used),
     };
-    return cmocka_run_group_tests(tests, th_viewer_setup, th_viewer_teardown);
+    return TH_VIEWER_RUN_TESTS(tests);
 }

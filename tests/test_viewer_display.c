@@ -306,12 +306,6 @@ static void test_view_divider_drag(void **state)
 
 int main(void)
 {
-    const char *why = th_viewer_no_x_reason();
-    if (why) {
-        /* ctest's SKIP_RETURN_CODE: reported as skipped, not failed */
-        printf("SKIP: %s\n", why);
-        return 77;
-    }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_view_split),
         cmocka_unit_test(test_view_t_h_slider),
@@ -319,5 +313,5 @@ int main(void)
         cmocka_unit_test(test_view_live_error),
         cmocka_unit_test(test_view_divider_drag),
     };
-    return cmocka_run_group_tests(tests, th_viewer_setup, th_viewer_teardown);
+    return TH_VIEWER_RUN_TESTS(tests);
 }

@@ -78,6 +78,14 @@ const char *th_viewer_no_x_reason(void)
     return NULL;
 }
 
+bool th_viewer_skip_without_x(void)
+{
+    const char *why = th_viewer_no_x_reason();
+    if (why)
+        printf("SKIP: %s\n", why);
+    return why != NULL;
+}
+
 void th_viewer_write(const char *name, const char *text, char *path, size_t n)
 {
     snprintf(path, n, "%s/%s", g_dir, name);

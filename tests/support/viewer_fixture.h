@@ -7,6 +7,7 @@
 #ifndef CURVAO_TEST_VIEWER_FIXTURE_H
 #define CURVAO_TEST_VIEWER_FIXTURE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 /* Prefix of a command run under a fresh Xvfb server. */
@@ -52,6 +53,16 @@ int th_viewer_teardown(void **state);
 
 /* Why the tests cannot run here (no xvfb-run, no X server), or NULL. */
 const char *th_viewer_no_x_reason(void);
+/* true, with "SKIP: <why>" printed, where the tests cannot run here. */
+bool th_viewer_skip_without_x(void);
+
+/* A viewer test program's main: ctest's SKIP_RETURN_CODE 77 (reported as
+ * skipped, not failed) where no X server starts, else the group run with
+ * the scratch folder. */
+#define TH_VIEWER_RUN_TESTS(tests)                                             \
+    (th_viewer_skip_without_x()                                                \
+         ? 77                                                                  \
+         : cmocka_run_group_tests(tests, th_viewer_setup, th_viewer_teardown))
 
 /* system(cmd)'s exit status; -1 if it did not exit. */
 int th_viewer_run(const char *cmd);
