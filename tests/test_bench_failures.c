@@ -2,7 +2,8 @@
  * (issue 15): the session's status is BENCH_STATUS_RUN_FAILED (exit 1 from
  * `curvao bench`, src/cli/cmd_bench.c), the other methods' rows are still
  * measured and written, and the failure is listed in results.json
- * ("failures") and results.md ("Failed runs").
+ * ("failures") and results.md ("Failed runs"); in the path suite, the
+ * scene's other presets still get their rows.
  *
  * The failure is real library behaviour reached through a link-time seam:
  * this executable links with -Wl,--wrap=pipe_create_ao, and for one spec
@@ -207,6 +208,74 @@ static void test_no_failure_is_ok(void **state)
     assert_true(outdir_remove_tree(root_dir));
 }
 
+/* The path suite: one preset whose context fails is recorded (stage
+ * "path") and left out, and the scene's other preset and the reference
+ * still get their path rows - one failing preset used to drop the scene's
+ * whole path suite. */
+static void test_path_preset_failure_keeps_the_others(void **state)
+{
+    (void)state;
+    char root_dir[] = "/tmp/curvao-bench-fail-XXXXXX", out[512];
+    assert_non_null(mkdtemp(root_dir));
+    snprintf(out, sizeof out, "%s/out", root_dir);
+    bench_opts o;
+    bench_opts_init(&o);
+    o.scenes[o.scene_count++] = CURVAO_SOURCE_DIR "/bench/scenes/spheres.json";
+    o.paths = true;
+    o.still = false;
+    o.path_methods[o.path_method_count++] = GOOD_SPEC;
+    o.path_methods[o.path_method_count++] = BAD_SPEC;
+    o.path_frames = 3;
+    o.path_width = 64;
+    o.path_height = 36;
+    o.motion_frames = 2;
+    o.motion_width = 32;
+    o.motion_height = 18;
+    o.motion_ref_spp = 8;
+    o.quick = true;
+    o.sweeps = false;
+    o.precompute = false;
+    o.stiff_dir = NULL;
+    o.out_dir = out;
+    o.run_id = "failures-path-test";
+    bench_opts_defaults(&o);
+    char err[1024] = "";
+    g_fail_spec = BAD_SPEC;
+    bench_status st = bench_execute(&o, err, sizeof err);
+    g_fail_spec = NULL;
+    if (err[0])
+        printf("  bench_execute: %s\n", err);
+    assert_int_equal(st, BENCH_STATUS_RUN_FAILED);
+
+    cJSON *root, *failures;
+    bool good_row, bad_row;
+    read_results(out, &root, &failures, &good_row, &bad_row);
+    assert_true(good_row);
+    assert_false(bad_row);
+    bool reference_row = false;
+    const cJSON *row;
+    cJSON_ArrayForEach(row, cJSON_GetObjectItemCaseSensitive(root, "rows"))
+    {
+        const char *m = cJSON_GetStringValue(
+            cJSON_GetObjectItemCaseSensitive(row, "method"));
+        reference_row |= m && strcmp(m, "raytrace") == 0;
+    }
+    assert_true(reference_row);
+    assert_int_equal(cJSON_GetArraySize(failures), 1);
+    const cJSON *f = cJSON_GetArrayItem(failures, 0);
+    const char *stage =
+        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "stage"));
+    const char *setting =
+        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "setting"));
+    assert_non_null(stage);
+    assert_non_null(setting);
+    printf("  recorded: %s / %s\n", stage, setting);
+    assert_string_equal(stage, "path");
+    assert_string_equal(setting, BAD_SPEC);
+    cJSON_Delete(root);
+    assert_true(outdir_remove_tree(root_dir));
+}
+
 int main(void)
 {
     /* The bench runs gnuplot as a child, which inherits a sanitizer build's
@@ -219,6 +288,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_method_failure_is_exit_1_and_recorded),
         cmocka_unit_test(test_no_failure_is_ok),
+        cmocka_unit_test(test_path_preset_failure_keeps_the_others),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -47,6 +47,9 @@ typedef struct bench_path_preset {
     bench_row row;
     /* The timed path frames, ms (and scene time, s), frame i of n. */
     double *t_s, *frame_ms, *ao_ms, *gbuf_ms;
+    /* Its context could not be made: recorded (bench_fail), no rows; the
+       scene's other presets are still measured. */
+    bool failed;
 } bench_path_preset;
 
 /* The motion cameras, the reference's frames (traced with progress, or

@@ -146,6 +146,8 @@ static void draw_path_frame(const scene *s, pipe_view *v, const comp_shader *cs,
     double gbuf_ms = 1e3 * (util_now_s() - t0);
     for (int jj = 0; jj < count; jj++) {
         int j = (jj + k) % count; /* the first after the G-buffer rotates */
+        if (ps[j]->failed)
+            continue;
         double ao_ms, comp_ms;
         draw_preset(ao[j], &ps[j]->m, v, cs, (uint32_t)k, &ao_ms, &comp_ms);
         if (i < 0)
@@ -170,18 +172,22 @@ static bool time_path(bench_env *e, const scene *s, pipe_view *v,
     bool ok = comp_shader_create(v->width, v->height, &cs, err, sizeof err);
     if (!ok)
         bench_log("bench: path composite: %s", err);
+    /* A preset whose context cannot be made is recorded and left out;
+       the others fly the path. */
     for (int j = 0; ok && j < count; j++)
         if (pipe_create_ao(&ps[j]->m, s, v, e->c, &ao[j]) != CAO_OK) {
-            bench_log("bench: path %s: %s", ps[j]->m.spec,
-                      cao_last_error(ao[j]));
-            ok = false;
+            bench_fail(e, ps[j]->row.scene, "path", ps[j]->m.spec, "%s",
+                       cao_last_error(ao[j]));
+            cao_destroy(ao[j]);
+            ao[j] = NULL;
+            ps[j]->failed = true;
         }
     bench_stage_stop(e, BENCH_STAGE_SETUP, clk);
     clk = bench_stage_start(e);
     for (int i = -PATH_WARMUP_FRAMES; ok && i < n; i++)
         draw_path_frame(s, v, &cs, ao, ps, count, i, n);
     for (int j = 0; ok && j < count; j++)
-        if (!(ok = fill_path_stats(ps[j], n)))
+        if (!ps[j]->failed && !(ok = fill_path_stats(ps[j], n)))
             bench_log("bench: path: out of memory for the statistics");
     bench_stage_stop(e, BENCH_STAGE_PATH, clk);
     for (int j = 0; j < count; j++)
@@ -229,8 +235,13 @@ static bool run_group(bench_env *e, const scene *s, bench_motion *mo,
         return false;
     }
     bench_stage_stop(e, BENCH_STAGE_SETUP, clk);
-    bool ok = time_path(e, s, &tv, g->members, g->count) &&
-              bench_motion_measure(e, mo, s, &mv, g->members, g->count);
+    bool ok = time_path(e, s, &tv, g->members, g->count);
+    bench_path_preset *alive[BENCH_MAX_METHODS];
+    int n = 0;
+    for (int j = 0; j < g->count; j++)
+        if (!g->members[j]->failed)
+            alive[n++] = g->members[j];
+    ok = ok && (n == 0 || bench_motion_measure(e, mo, s, &mv, alive, n));
     pipe_view_destroy(&tv);
     pipe_view_destroy(&mv);
     return ok;
@@ -300,6 +311,8 @@ static bool add_rows(bench_env *e, const bench_motion *mo, const scene *s,
 {
     for (int i = 0; i < count; i++) {
         const bench_path_preset *p = &ps[i];
+        if (p->failed)
+            continue;
         int n = e->o->path_frames;
         bench_row *r = bench_add_row(&e->run);
         bench_path_trace *tr = r ? bench_add_trace(&e->run, n) : NULL;
