@@ -13,12 +13,14 @@
  *     its edge;
  *   - half resolution runs the mask on the half-size G-buffer: the open
  *     floor far from the objects stays at AO 1, where the unmasked pass
- *     reads the downsample's depth steps on a grazing floor as contacts.
+ *     reads the downsample's depth steps on a grazing floor as contacts;
+ *   - every tile is drawn, also one whose samples saw no geometry.
  */
 #include "harness.h"
 
 #include "cao_constants.h"
 
+#include <cglm/cglm.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -196,6 +198,48 @@ static void test_share_without_pass(void **state)
     scene_free(&s);
 }
 
+/* Without the caller's depth buffer nothing but the curvature passes
+ * writes the output, so every tile must be drawn by one of them, also where
+ * the mask's samples (CAO_CREASE_MASK_STEP px apart) saw no geometry: a
+ * flat wire one pixel wide, facing the camera, at x = 2 between the
+ * samples of the first tile column, on background. Both must come out
+ * open (AO 1), written. */
+static void test_every_tile_written(void **state)
+{
+    (void)state;
+    enum { WW = 64, WH = 48, WIRE_X = 2 };
+    assert_int_not_equal(WIRE_X % CAO_CREASE_MASK_STEP, 0);
+    float *depth = calloc((size_t)WW * WH, sizeof *depth);
+    float *normal = calloc((size_t)WW * WH * 4, sizeof *normal);
+    assert_non_null(depth);
+    assert_non_null(normal);
+    for (int y = 0; y < WH; y++) {
+        depth[y * WW + WIRE_X] = 2.0f;
+        for (int x = 0; x < WW; x++)
+            normal[4 * (y * WW + x) + 2] = 1.0f;
+    }
+    mat4 proj;
+    glm_perspective(glm_rad(60.0f), (float)WW / WH, 0.05f, 100.0f, proj);
+    float *ao =
+        th_run_arrays(depth, normal, WW, WH, (float *)proj, 0.3f, "curv");
+    int unwritten = 0;
+    float wire_min = 1.0f;
+    for (int i = 0; i < WW * WH; i++) {
+        if (depth[i] > 0)
+            wire_min = fminf(wire_min, ao[i]);
+        else
+            unwritten += ao[i] != 1.0f;
+    }
+    printf("wire between the mask's samples: background pixels != 1: %d, "
+           "wire AO min %.4f\n",
+           unwritten, (double)wire_min);
+    assert_int_equal(unwritten, 0);
+    assert_true(wire_min >= 0.99f);
+    free(ao);
+    free(depth);
+    free(normal);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -203,6 +247,7 @@ int main(void)
         cmocka_unit_test(test_mask_leaves_out_smooth_and_flat),
         cmocka_unit_test(test_mask_at_half_resolution),
         cmocka_unit_test(test_share_without_pass),
+        cmocka_unit_test(test_every_tile_written),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     th_context_release();

@@ -1,43 +1,42 @@
 // crease_runs.frag - the tile mask of curv's crease and contact term, third
 // step (docs/DESIGN.md 10.1): the mask as runs along each tile row, so that
-// the tiled passes draw one quad per run and not one per tile. llvmpipe
-// sets up every triangle on the calling thread: at 960x540 one quad per
-// 16 px tile cost about 4 ms per pass for the dragon, about as much as the
-// mask saved.
+// the tiled passes draw one quad per run and not one per tile: fewer
+// triangles for llvmpipe to set up, which it does on the calling thread
+// (measured together with drawing the tiles as one non-instanced draw: one
+// instanced quad per 16 px tile had cost about as much as the mask saved,
+// dragon 960x540).
 //
-// A tile that starts a run (its left neighbour is in another state) gets
+// A tile that starts a run (its left neighbour is in the other state) gets
 // the run's length in tiles, positive for a run of marked tiles (curv.frag
-// with the crease term), negative for one of unmarked tiles with geometry
-// (the curvature term alone); every other tile, and a run of tiles with no
-// geometry, gets 0 and is not drawn (tiles.vert).
+// with the crease term), negative for one of unmarked tiles (the curvature
+// term alone); every other tile gets 0 and is not drawn (tiles.vert). Tiles
+// whose samples saw no geometry are unmarked tiles like any other: a wire
+// thinner than the sample spacing may still cross them, and without the
+// caller's depth buffer nothing else would write their pixels.
 //
 // Output (R16F, exact for runs up to 2048 tiles): the signed run length.
 
 #include "common.glsl"
 
-layout(binding = 2) uniform sampler2D u_classes; // crease_classify.frag
-layout(binding = 3) uniform sampler2D u_mask;    // crease_dilate.frag
+layout(binding = 2) uniform sampler2D u_mask; // crease_dilate.frag
 
-// 0: no geometry, 1: geometry, the term not needed, 2: the term needed.
-int cao_tile_state(ivec2 t)
+bool cao_tile_marked(ivec2 t)
 {
-    if (texelFetch(u_classes, t, 0).r < 0.5)
-        return 0;
-    return texelFetch(u_mask, t, 0).r >= 0.5 ? 2 : 1;
+    return texelFetch(u_mask, t, 0).r >= 0.5;
 }
 
 void main()
 {
     ivec2 t = ivec2(gl_FragCoord.xy);
     int n = textureSize(u_mask, 0).x;
-    int state = cao_tile_state(t);
-    bool starts = t.x == 0 || cao_tile_state(t - ivec2(1, 0)) != state;
+    bool marked = cao_tile_marked(t);
+    bool starts = t.x == 0 || cao_tile_marked(t - ivec2(1, 0)) != marked;
     int len = 1;
-    for (int x = t.x + 1; x < n && starts && state != 0; ++x) {
-        if (cao_tile_state(ivec2(x, t.y)) != state)
+    for (int x = t.x + 1; x < n && starts; ++x) {
+        if (cao_tile_marked(ivec2(x, t.y)) != marked)
             break;
         ++len;
     }
     float run = starts ? float(len) : 0.0;
-    o_color = vec4(state == 2 ? run : (state == 1 ? -run : 0.0));
+    o_color = vec4(marked ? run : -run);
 }

@@ -66,9 +66,9 @@ cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines)
         add_mask_pass(ctx, "crease-dilate",
                       cao__program(ctx, "crease_dilate.frag", defines),
                       CAO__SRC_TILE_CLASSES, CAO__SRC_NONE, CAO__DST_TILE_MASK))
-        add_mask_pass(
-            ctx, "crease-runs", cao__program(ctx, "crease_runs.frag", defines),
-            CAO__SRC_TILE_CLASSES, CAO__SRC_TILE_MASK, CAO__DST_TILE_RUNS);
+        add_mask_pass(ctx, "crease-runs",
+                      cao__program(ctx, "crease_runs.frag", defines),
+                      CAO__SRC_TILE_MASK, CAO__SRC_NONE, CAO__DST_TILE_RUNS);
     return ctx->status;
 }
 
