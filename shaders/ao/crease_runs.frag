@@ -6,37 +6,44 @@
 // instanced quad per 16 px tile had cost about as much as the mask saved,
 // dragon 960x540).
 //
-// A tile that starts a run (its left neighbour is in the other state) gets
+// A tile that starts a run (its left neighbour is in another state) gets
 // the run's length in tiles, positive for a run of marked tiles (curv.frag
 // with the crease term), negative for one of unmarked tiles (the curvature
-// term alone); every other tile gets 0 and is not drawn (tiles.vert). Tiles
-// whose samples saw no geometry are unmarked tiles like any other: a wire
-// thinner than the sample spacing may still cross them, and without the
-// caller's depth buffer nothing else would write their pixels.
+// term alone); every other tile gets 0 and is not drawn (tiles.vert). A
+// tile whose samples saw no geometry is left out only where the curvature
+// passes are depth-tested (u_skip_empty, set per frame): their clear has
+// written 1 there, and a wire thinner than the sample spacing keeps it.
+// Without a depth buffer nothing else writes those pixels, so such a tile
+// is an unmarked tile like any other.
 //
 // Output (R16F, exact for runs up to 2048 tiles): the signed run length.
 
 #include "common.glsl"
 
-layout(binding = 2) uniform sampler2D u_mask; // crease_dilate.frag
+layout(binding = 2) uniform sampler2D u_classes; // crease_classify.frag
+layout(binding = 3) uniform sampler2D u_mask;    // crease_dilate.frag
+uniform int u_skip_empty; // 1: leave out the tiles with no geometry
 
-bool cao_tile_marked(ivec2 t)
+// 0: left out (no geometry, u_skip_empty), 1: unmarked, 2: marked.
+int cao_tile_state(ivec2 t)
 {
-    return texelFetch(u_mask, t, 0).r >= 0.5;
+    if (u_skip_empty == 1 && texelFetch(u_classes, t, 0).r < 0.5)
+        return 0;
+    return texelFetch(u_mask, t, 0).r >= 0.5 ? 2 : 1;
 }
 
 void main()
 {
     ivec2 t = ivec2(gl_FragCoord.xy);
     int n = textureSize(u_mask, 0).x;
-    bool marked = cao_tile_marked(t);
-    bool starts = t.x == 0 || cao_tile_marked(t - ivec2(1, 0)) != marked;
+    int state = cao_tile_state(t);
+    bool starts = t.x == 0 || cao_tile_state(t - ivec2(1, 0)) != state;
     int len = 1;
-    for (int x = t.x + 1; x < n && starts; ++x) {
-        if (cao_tile_marked(ivec2(x, t.y)) != marked)
+    for (int x = t.x + 1; x < n && starts && state != 0; ++x) {
+        if (cao_tile_state(ivec2(x, t.y)) != state)
             break;
         ++len;
     }
     float run = starts ? float(len) : 0.0;
-    o_color = vec4(marked ? run : -run);
+    o_color = vec4(state == 2 ? run : (state == 1 ? -run : 0.0));
 }

@@ -49,6 +49,16 @@ GLuint cao__tiled_program(cao_context *ctx, const char *frag_file,
     return p;
 }
 
+static bool add_runs_pass(cao_context *ctx, const char *defines)
+{
+    GLuint runs = cao__program(ctx, "crease_runs.frag", defines);
+    ctx->tile_runs_program = runs;
+    ctx->tile_runs_skip_location =
+        runs ? glGetUniformLocation(runs, "u_skip_empty") : -1;
+    return add_mask_pass(ctx, "crease-runs", runs, CAO__SRC_TILE_CLASSES,
+                         CAO__SRC_TILE_MASK, CAO__DST_TILE_RUNS);
+}
+
 cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines)
 {
     const cao_desc *d = &ctx->desc;
@@ -66,10 +76,20 @@ cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines)
         add_mask_pass(ctx, "crease-dilate",
                       cao__program(ctx, "crease_dilate.frag", defines),
                       CAO__SRC_TILE_CLASSES, CAO__SRC_NONE, CAO__DST_TILE_MASK))
-        add_mask_pass(ctx, "crease-runs",
-                      cao__program(ctx, "crease_runs.frag", defines),
-                      CAO__SRC_TILE_MASK, CAO__SRC_NONE, CAO__DST_TILE_RUNS);
+        add_runs_pass(ctx, defines);
     return ctx->status;
+}
+
+/* Per frame: whether the curvature passes are depth-tested against a depth
+   buffer (the caller's, or at half size the library's). Then the tiles
+   whose samples saw no geometry are left out: the passes' clear has
+   written 1 there, and a feature thinner than the sample spacing keeps it.
+   Without one nothing else writes those pixels, so they are drawn. */
+void cao__crease_runs_frame(const cao_context *ctx, bool depth_tested)
+{
+    if (ctx->tile_runs_skip_location >= 0)
+        glProgramUniform1i(ctx->tile_runs_program, ctx->tile_runs_skip_location,
+                           depth_tested ? 1 : 0);
 }
 
 void cao__crease_resize(cao_context *ctx)

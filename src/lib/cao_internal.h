@@ -193,6 +193,9 @@ struct cao_context {
        CAO_CREASE_TILE_PX pixels of the working size, its class (RG16F) and
        whether the pass runs there (R8). */
     GLuint tile_classes_tex, tile_mask_tex, tile_runs_tex;
+    /* crease_runs.frag's u_skip_empty, set per frame (cao_crease_mask.c) */
+    GLuint tile_runs_program;
+    GLint tile_runs_skip_location;
     int tiles_w, tiles_h;
     /* The depth MIP chain (cao_depth_mip.c): made at cao_create for a
        method whose row says depth_mip, at the working size. */
@@ -254,6 +257,7 @@ void cao__frame_noise_upload(const cao_context *ctx, const cao__pass *pass,
  * and dilate passes and the tiled, multiplying crease pass, with the
  * curvature family's defines; and the tile targets again after a resize. */
 cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines);
+void cao__crease_runs_frame(const cao_context *ctx, bool depth_tested);
 GLuint cao__tiled_program(cao_context *ctx, const char *frag_file,
                           const char *defines, cao__tiles tiles);
 void cao__crease_resize(cao_context *ctx);

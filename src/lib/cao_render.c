@@ -543,6 +543,9 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         if (pass->proj2_location >= 0)
             glProgramUniform4fv(pass->program, pass->proj2_location, 1, proj2);
         cao__frame_noise_upload(ctx, pass, frame->frame_index);
+        if (pass->target == CAO__DST_TILE_RUNS)
+            cao__crease_runs_frame(ctx,
+                                   (full ? zbuffer : ctx->half_zbuffer) != 0);
         glBindTextureUnit(2, source_texture(ctx, frame, pass->unit2));
         glBindTextureUnit(3, source_texture(ctx, frame, pass->unit3));
         if (pass->tiles != CAO__TILES_NONE)
