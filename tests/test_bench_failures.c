@@ -73,6 +73,12 @@ static char *read_all(const char *path)
     return text;
 }
 
+/* A string member of a JSON object, or NULL. */
+static const char *string_field(const cJSON *object, const char *key)
+{
+    return cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(object, key));
+}
+
 #define GOOD_SPEC "gtao:slices=1,steps=2"
 #define BAD_SPEC "crytek:samples=8"
 
@@ -121,8 +127,7 @@ static void read_results(const char *out, cJSON **root, cJSON **failures,
     const cJSON *row;
     cJSON_ArrayForEach(row, rows)
     {
-        const char *s = cJSON_GetStringValue(
-            cJSON_GetObjectItemCaseSensitive(row, "setting"));
+        const char *s = string_field(row, "setting");
         *good_row |= s && strcmp(s, GOOD_SPEC) == 0;
         *bad_row |= s && strcmp(s, BAD_SPEC) == 0;
     }
@@ -146,14 +151,10 @@ static void test_method_failure_is_exit_1_and_recorded(void **state)
     assert_false(bad_row);
     assert_int_equal(cJSON_GetArraySize(failures), 1);
     const cJSON *f = cJSON_GetArrayItem(failures, 0);
-    const char *scene =
-        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "scene"));
-    const char *setting =
-        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "setting"));
-    const char *stage =
-        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "stage"));
-    const char *error =
-        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "error"));
+    const char *scene = string_field(f, "scene");
+    const char *setting = string_field(f, "setting");
+    const char *stage = string_field(f, "stage");
+    const char *error = string_field(f, "error");
     assert_non_null(scene);
     assert_non_null(setting);
     assert_non_null(stage);
@@ -256,17 +257,14 @@ static void test_path_preset_failure_keeps_the_others(void **state)
     const cJSON *row;
     cJSON_ArrayForEach(row, cJSON_GetObjectItemCaseSensitive(root, "rows"))
     {
-        const char *m = cJSON_GetStringValue(
-            cJSON_GetObjectItemCaseSensitive(row, "method"));
+        const char *m = string_field(row, "method");
         reference_row |= m && strcmp(m, "raytrace") == 0;
     }
     assert_true(reference_row);
     assert_int_equal(cJSON_GetArraySize(failures), 1);
     const cJSON *f = cJSON_GetArrayItem(failures, 0);
-    const char *stage =
-        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "stage"));
-    const char *setting =
-        cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(f, "setting"));
+    const char *stage = string_field(f, "stage");
+    const char *setting = string_field(f, "setting");
     assert_non_null(stage);
     assert_non_null(setting);
     printf("  recorded: %s / %s\n", stage, setting);
