@@ -82,24 +82,39 @@ static const char *string_field(const cJSON *object, const char *key)
 #define GOOD_SPEC "gtao:slices=1,steps=2"
 #define BAD_SPEC "crytek:samples=8"
 
-/* One quick session on the spheres at 96x54 with both specs into out. */
-static bench_status run_session(const char *out)
+/* One quick session on the spheres with both specs into out: the still
+   methods at 96x54, or with paths the path suite alone (its small sizes). */
+static bench_status run_session(const char *out, bool paths)
 {
     bench_opts o;
     bench_opts_init(&o);
     o.scenes[o.scene_count++] = CURVAO_SOURCE_DIR "/bench/scenes/spheres.json";
-    o.methods[o.method_count++] = GOOD_SPEC;
-    o.methods[o.method_count++] = BAD_SPEC;
-    o.width = 96;
-    o.height = 54;
+    const char **specs = paths ? o.path_methods : o.methods;
+    int *spec_count = paths ? &o.path_method_count : &o.method_count;
+    specs[(*spec_count)++] = GOOD_SPEC;
+    specs[(*spec_count)++] = BAD_SPEC;
+    if (paths) {
+        o.paths = true;
+        o.still = false;
+        o.path_frames = 3;
+        o.path_width = 64;
+        o.path_height = 36;
+        o.motion_frames = 2;
+        o.motion_width = 32;
+        o.motion_height = 18;
+        o.motion_ref_spp = 8;
+    } else {
+        o.width = 96;
+        o.height = 54;
+        o.frames = 2;
+        o.seconds = 0.02;
+    }
     o.quick = true;
     o.sweeps = false;
     o.precompute = false;
     o.stiff_dir = NULL;
-    o.frames = 2;
-    o.seconds = 0.02;
     o.out_dir = out;
-    o.run_id = "failures-test";
+    o.run_id = paths ? "failures-path-test" : "failures-test";
     bench_opts_defaults(&o);
     char err[1024] = "";
     bench_status st = bench_execute(&o, err, sizeof err);
@@ -141,7 +156,7 @@ static void test_method_failure_is_exit_1_and_recorded(void **state)
     snprintf(out, sizeof out, "%s/out", root_dir);
 
     g_fail_spec = BAD_SPEC;
-    assert_int_equal(run_session(out), BENCH_STATUS_RUN_FAILED);
+    assert_int_equal(run_session(out, false), BENCH_STATUS_RUN_FAILED);
     g_fail_spec = NULL;
 
     cJSON *root, *failures;
@@ -193,7 +208,7 @@ static void test_no_failure_is_ok(void **state)
     assert_non_null(mkdtemp(root_dir));
     snprintf(out, sizeof out, "%s/out", root_dir);
     g_fail_spec = NULL;
-    assert_int_equal(run_session(out), BENCH_STATUS_OK);
+    assert_int_equal(run_session(out, false), BENCH_STATUS_OK);
     cJSON *root, *failures;
     bool good_row, bad_row;
     read_results(out, &root, &failures, &good_row, &bad_row);
@@ -219,34 +234,9 @@ static void test_path_preset_failure_keeps_the_others(void **state)
     char root_dir[] = "/tmp/curvao-bench-fail-XXXXXX", out[512];
     assert_non_null(mkdtemp(root_dir));
     snprintf(out, sizeof out, "%s/out", root_dir);
-    bench_opts o;
-    bench_opts_init(&o);
-    o.scenes[o.scene_count++] = CURVAO_SOURCE_DIR "/bench/scenes/spheres.json";
-    o.paths = true;
-    o.still = false;
-    o.path_methods[o.path_method_count++] = GOOD_SPEC;
-    o.path_methods[o.path_method_count++] = BAD_SPEC;
-    o.path_frames = 3;
-    o.path_width = 64;
-    o.path_height = 36;
-    o.motion_frames = 2;
-    o.motion_width = 32;
-    o.motion_height = 18;
-    o.motion_ref_spp = 8;
-    o.quick = true;
-    o.sweeps = false;
-    o.precompute = false;
-    o.stiff_dir = NULL;
-    o.out_dir = out;
-    o.run_id = "failures-path-test";
-    bench_opts_defaults(&o);
-    char err[1024] = "";
     g_fail_spec = BAD_SPEC;
-    bench_status st = bench_execute(&o, err, sizeof err);
+    assert_int_equal(run_session(out, true), BENCH_STATUS_RUN_FAILED);
     g_fail_spec = NULL;
-    if (err[0])
-        printf("  bench_execute: %s\n", err);
-    assert_int_equal(st, BENCH_STATUS_RUN_FAILED);
 
     cJSON *root, *failures;
     bool good_row, bad_row;

@@ -561,7 +561,6 @@ int main(void)
         cmocka_unit_test(test_denoise_keeps_edges),
         cmocka_unit_test(test_denoise_resources),
     };
-    if (getenv("CURVAO_TEST_ONLY"))
-        cmocka_set_test_filter(getenv("CURVAO_TEST_ONLY"));
+    th_test_filter_from_env();
     return cmocka_run_group_tests(tests, NULL, th_group_teardown);
 }

@@ -586,7 +586,6 @@ int main(void)
         cmocka_unit_test(test_resources),
         cmocka_unit_test(test_bad_knobs_are_refused),
     };
-    if (getenv("CURVAO_TEST_ONLY")) /* e.g. "test_wall*" */
-        cmocka_set_test_filter(getenv("CURVAO_TEST_ONLY"));
+    th_test_filter_from_env(); /* e.g. CURVAO_TEST_ONLY="test_wall*" */
     return cmocka_run_group_tests(tests, NULL, th_group_teardown);
 }

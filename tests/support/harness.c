@@ -52,6 +52,13 @@ int th_group_teardown(void **state)
     return 0;
 }
 
+void th_test_filter_from_env(void)
+{
+    const char *only = getenv("CURVAO_TEST_ONLY");
+    if (only)
+        cmocka_set_test_filter(only);
+}
+
 void th_scene(const char *json, scene *out)
 {
     scene_error e;

@@ -21,6 +21,9 @@ void th_context_release(void);
 /* A cmocka group teardown that releases the context:
  * cmocka_run_group_tests(tests, NULL, th_group_teardown). */
 int th_group_teardown(void **state);
+/* Where CURVAO_TEST_ONLY=pattern is set, only the matching tests run
+ * (cmocka_set_test_filter); call before cmocka_run_group_tests. */
+void th_test_filter_from_env(void);
 
 /* Loads a scene from JSON, failing the test on error. */
 void th_scene(const char *json, scene *out);
