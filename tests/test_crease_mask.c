@@ -168,8 +168,10 @@ static void test_mask_leaves_out_smooth_and_flat(void **state)
 static void test_mask_at_half_resolution(void **state)
 {
     (void)state;
-    compare c = compare_json(k_contact_scene, "curv:scale=0.5",
-                             "curv:scale=0.5,mask=off");
+    /* filter=off: the mask's effect alone (the footprint's own reading of
+       this floor: tests/test_footprint.c) */
+    compare c = compare_json(k_contact_scene, "curv:scale=0.5,filter=off",
+                             "curv:scale=0.5,mask=off,filter=off");
     printf("contact at half size: tiles run %.2f, far floor min AO masked "
            "%.4f, unmasked %.4f\n",
            c.mask_share, c.masked_min_far, c.unmasked_min_far);

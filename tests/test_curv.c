@@ -134,8 +134,35 @@ static double band_mean_abs(const band *b)
 
 typedef struct wedge_result {
     band near_, far_, flat; /* c in (LO, HI), (HI, FAR), > 1.5 */
+    /* c in (LO, HI) but within WEDGE_FOOTPRINT_PX of the other face */
+    band footprint;
     double min_flat_ao;
 } wedge_result;
+
+/* The crease term reads the pixel's normal over its 3 px footprint
+   (filter=on, docs/DESIGN.md 10.2); a floor pixel that near the edge blends
+   the wall's normal into its own plane. Those are reported apart, not
+   asserted. */
+#define WEDGE_FOOTPRINT_PX 2
+
+/* Whether a pixel within WEDGE_FOOTPRINT_PX of (x, y) holds geometry off the
+   floor face (normal . nf below 0.9999). */
+static bool near_other_face(const float *depth, const float *normal, int x,
+                            int y, const double nf[3])
+{
+    for (int dy = -WEDGE_FOOTPRINT_PX; dy <= WEDGE_FOOTPRINT_PX; dy++)
+        for (int dx = -WEDGE_FOOTPRINT_PX; dx <= WEDGE_FOOTPRINT_PX; dx++) {
+            int qx = x + dx, qy = y + dy;
+            if (qx < 0 || qy < 0 || qx >= WW || qy >= WH)
+                continue;
+            size_t q = (size_t)qy * WW + (size_t)qx;
+            const float *n = normal + 3 * q;
+            if (depth[q] > 0 &&
+                n[0] * nf[0] + n[1] * nf[1] + n[2] * nf[2] < 0.9999)
+                return true;
+        }
+    return false;
+}
 
 /* Floor-face pixels of wedge_<angle> (y = 0, x < 0; the edge is the z axis)
  * at distance s = -x from the edge, against 1 - wedge(s/R, beta); pixels
@@ -183,7 +210,9 @@ static wedge_result measure_wedge(int angle, const char *spec)
                 1.0 - (double)cao_occlusion_wedge((float)c, (float)beta);
             double err = (double)ao[i] - truth;
             if (c > WEDGE_C_LO && c < WEDGE_C_HI)
-                band_add(&r.near_, err, c);
+                band_add(near_other_face(depth, normal, x, y, nf) ? &r.footprint
+                                                                  : &r.near_,
+                         err, c);
             else if (c >= WEDGE_C_HI && c < WEDGE_C_FAR)
                 band_add(&r.far_, err, c);
             else if (c > 1.5) {
@@ -215,6 +244,8 @@ static void test_wedge_against_closed_form(void **state)
     for (size_t a = 0; a < sizeof angles / sizeof *angles; a++) {
         wedge_result r = measure_wedge(angles[a], "curv");
         print_band(angles[a], &r.near_, WEDGE_C_LO, WEDGE_C_HI, "");
+        print_band(angles[a], &r.footprint, WEDGE_C_LO, WEDGE_C_HI,
+                   " [within 2 px of the wall: reported only]");
         print_band(angles[a], &r.far_, WEDGE_C_HI, WEDGE_C_FAR,
                    " [reported only]");
         /* the band is populated: the check is not vacuous */
@@ -463,13 +494,17 @@ static bool has_pass(const cao_resources *r, const char *name)
 
 /* Make only what is used: curv's crease and contact pass and its tile mask
    exist only while either term is on, the mask only with mask=on, the
-   quadric table only with shape=quadric. */
+   footprint normals only for that term with filter=on, the quadric table
+   only with shape=quadric. */
 static void test_resources(void **state)
 {
     (void)state;
-    static const char *const specs[] = {
-        "curv", "curv:crease=off", "curv:shape=quadric",
-        "curv:crease=off,contact=off", "curv:mask=off"};
+    static const char *const specs[] = {"curv",
+                                        "curv:crease=off",
+                                        "curv:shape=quadric",
+                                        "curv:crease=off,contact=off",
+                                        "curv:mask=off",
+                                        "curv:filter=off"};
     enum { N = sizeof specs / sizeof *specs };
     cao_resources r[N];
     for (int i = 0; i < N; i++) {
@@ -481,18 +516,22 @@ static void test_resources(void **state)
     const size_t tiles = /* RG16F classes + R8 mask + R16F runs */
         7 * (size_t)((RW + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX) *
         (size_t)((RH + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX);
-    /* the default: classify, dilate, runs, then the curvature term alone on
-       the unmarked tiles and with the crease term on the marked ones */
+    /* the footprint normals: RGBA16F, one texel per 2 x 2 block */
+    const size_t footprint = th_footprint_bytes(RW, RH);
+    /* the default: the footprint normals, classify, dilate, runs, then the
+       curvature term alone on the unmarked tiles and with the crease term
+       on the marked ones */
     for (int i = 0; i < 3; i++) {
-        assert_int_equal(r[i].programs, 5);
-        assert_int_equal(r[i].passes, 5);
-        assert_string_equal(r[i].pass_names[0], "crease-classify");
-        assert_string_equal(r[i].pass_names[1], "crease-dilate");
-        assert_string_equal(r[i].pass_names[2], "crease-runs");
-        assert_string_equal(r[i].pass_names[3], "curv");
-        assert_string_equal(r[i].pass_names[4], "crease");
+        assert_int_equal(r[i].programs, 6);
+        assert_int_equal(r[i].passes, 6);
+        assert_string_equal(r[i].pass_names[0], "footprint");
+        assert_string_equal(r[i].pass_names[1], "crease-classify");
+        assert_string_equal(r[i].pass_names[2], "crease-dilate");
+        assert_string_equal(r[i].pass_names[3], "crease-runs");
+        assert_string_equal(r[i].pass_names[4], "curv");
+        assert_string_equal(r[i].pass_names[5], "crease");
     }
-    assert_int_equal(r[0].texture_bytes, output + tiles);
+    assert_int_equal(r[0].texture_bytes, output + tiles + footprint);
     assert_int_equal(r[1].texture_bytes, r[0].texture_bytes);
     /* the quadric table: one CAO_QUADRIC_TABLE_N^2 R16F texture on top */
     assert_int_equal(r[2].texture_bytes - r[0].texture_bytes,
@@ -502,13 +541,18 @@ static void test_resources(void **state)
     assert_int_equal(r[3].programs, 1);
     assert_int_equal(r[3].passes, 1);
     assert_int_equal(r[3].texture_bytes, output);
-    /* mask=off: the curvature and crease terms in one pass everywhere, no
-       tiles */
-    assert_int_equal(r[4].programs, 1);
-    assert_int_equal(r[4].passes, 1);
+    /* mask=off: the footprint normals, then the curvature and crease terms
+       in one pass everywhere, no tiles */
+    assert_int_equal(r[4].programs, 2);
+    assert_int_equal(r[4].passes, 2);
+    assert_string_equal(r[4].pass_names[0], "footprint");
     assert_true(has_pass(&r[4], "crease"));
     assert_false(has_pass(&r[4], "crease-classify"));
-    assert_int_equal(r[4].texture_bytes, output);
+    assert_int_equal(r[4].texture_bytes, output + footprint);
+    /* filter=off: no footprint normals, the point sample */
+    assert_int_equal(r[5].passes, 5);
+    assert_false(has_pass(&r[5], "footprint"));
+    assert_int_equal(r[5].texture_bytes, output + tiles);
 }
 
 int main(void)

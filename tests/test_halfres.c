@@ -212,12 +212,15 @@ static void test_resources_only_at_half(void **state)
         size_t blur = (size_t)full.blur_targets * 2;
         assert_int_equal(half.blur_targets, full.blur_targets);
         /* curv's crease tiles (RG16F classes + R8 mask + R16F runs, one
-           texel per CAO_CREASE_TILE_PX square) and hbao's and gtao's depth
-           MIP chain follow the working size too */
+           texel per CAO_CREASE_TILE_PX square) and footprint normals, and
+           hbao's and gtao's depth MIP chain follow the working size too */
         size_t tiles = 0, chain_full = 0, chain_half = 0;
         if (strcmp(specs[m], "curv") == 0) {
+            /* and its footprint normals (half the working size) */
             tiles = 7 * (tile_count(W) * tile_count(H) -
                          tile_count((W + 1) / 2) * tile_count((H + 1) / 2));
+            chain_full = th_footprint_bytes(W, H);
+            chain_half = th_footprint_bytes((W + 1) / 2, (H + 1) / 2);
         } else {
             chain_full = th_depth_mip_bytes(W, H);
             chain_half = th_depth_mip_bytes(W / 2, H / 2);

@@ -126,15 +126,16 @@ float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
 // (the curvature fit's tap) can only be a contact: an occluder nearer than
 // the far tap's reach, which rays of length R meet first. Returns the
 // occlusion; plane receives the crease's plane (w = -1e30 for contacts,
-// which never merge).
-float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, cao_tap near,
-                     int far_px, out vec4 plane)
+// which never merge). nc is the pixel's normal for creases, nh for the
+// contacts' horizon (the same but with filter=on: docs/DESIGN.md 10.2).
+float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, vec3 nh,
+                     cao_tap near, int far_px, out vec4 plane)
 {
     plane = vec4(0.0, 0.0, 0.0, -1e30);
     float contact = 0.0;
     bool bending = false;
     if (near.valid) {
-        contact = cao_contact_from_tap(pc, nc, near.pos);
+        contact = cao_contact_from_tap(pc, nh, near.pos);
         // The surface already turns at the near tap, gently (normal within
         // the curvature term's range): a smooth bend, which the curvature
         // term sees; the far tap's turn is the same bend, not a crease.
@@ -149,7 +150,7 @@ float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, cao_tap near,
         plane = vec4(far.n, dot(far.n, far.pos));
         return max(occ, contact);
     }
-    return max(contact, cao_contact_from_tap(pc, nc, far.pos));
+    return max(contact, cao_contact_from_tap(pc, nh, far.pos));
 }
 
 bool cao_same_plane(vec4 a, vec4 b)
@@ -180,21 +181,26 @@ void cao_merge_same_plane(inout float occ_later, inout float occ_earlier,
 }
 
 // Crease and contact occlusion at pixel p from one tap along each of the
-// four screen axes, far_px pixels away (per axis).
+// four screen axes, far_px pixels away (per axis); nc and nh as for
+// cao_crease_tap.
 // A plane found twice is one crease (its larger occlusion); distinct planes
 // combine as independent occluders.
 // The six pairs are written out, not looped over arrays: llvmpipe keeps a
 // dynamically indexed array in memory and gathers it per lane, which made
 // this merge cost more than all of the pass's taps (spheres 960x540: the
 // pass 86 -> 57 ms with it removed).
-float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, cao_tap near[4],
+float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, vec3 nh, cao_tap near[4],
                            ivec2 far_px)
 {
     vec4 pl0, pl1, pl2, pl3;
-    float o0 = cao_crease_tap(p, ivec2(1, 0), pc, nc, near[0], far_px.x, pl0);
-    float o1 = cao_crease_tap(p, ivec2(-1, 0), pc, nc, near[1], far_px.x, pl1);
-    float o2 = cao_crease_tap(p, ivec2(0, 1), pc, nc, near[2], far_px.y, pl2);
-    float o3 = cao_crease_tap(p, ivec2(0, -1), pc, nc, near[3], far_px.y, pl3);
+    float o0 =
+        cao_crease_tap(p, ivec2(1, 0), pc, nc, nh, near[0], far_px.x, pl0);
+    float o1 =
+        cao_crease_tap(p, ivec2(-1, 0), pc, nc, nh, near[1], far_px.x, pl1);
+    float o2 =
+        cao_crease_tap(p, ivec2(0, 1), pc, nc, nh, near[2], far_px.y, pl2);
+    float o3 =
+        cao_crease_tap(p, ivec2(0, -1), pc, nc, nh, near[3], far_px.y, pl3);
     cao_merge_same_plane(o1, o0, pl1, pl0);
     cao_merge_same_plane(o2, o0, pl2, pl0);
     cao_merge_same_plane(o2, o1, pl2, pl1);

@@ -35,6 +35,9 @@
 
 #include "common.glsl"
 #include "curvature.glsl"
+#if defined(CAO_FOOTPRINT) && defined(CAO_CREASE_TERM)
+#include "footprint.glsl"
+#endif
 #ifdef CAO_CREASE_TERM
 #include "crease.glsl"
 #endif
@@ -115,7 +118,17 @@ void main()
 #endif
     float ao = 1.0 - occ;
 #ifdef CAO_CREASE_TERM
-    ao *= 1.0 - cao_crease_occlusion(p, pc, nc, near,
+    // The crease half's own plane: the pixel's position and, with
+    // filter=on, its normal over its 3 px footprint, which a sub-pixel move
+    // changes continuously (footprint.glsl). The contacts' horizon keeps the
+    // pixel's own normal: a footprint reaching across a silhouette tilts the
+    // plane toward the object in front and lifts the floor behind it into a
+    // false contact (docs/DESIGN.md 10.2).
+    vec3 nh = nc;
+#ifdef CAO_FOOTPRINT
+    nc = cao_footprint_normal(p);
+#endif
+    ao *= 1.0 - cao_crease_occlusion(p, pc, nc, nh, near,
                                      cao_crease_tap_distance(p, pc, nc));
 #endif
     cao_write_ao(ao);

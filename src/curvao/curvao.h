@@ -267,6 +267,12 @@ typedef struct cao_desc {
        (docs/DESIGN.md 10.1; CAO_OFF: on every pixel, the same AO for more
        work); 0: CAO_ON */
     cao_switch crease_mask;
+    /* curv: the crease term reads the pixel's normal as the mean over its
+       3 px footprint (docs/DESIGN.md 10.2), which a sub-pixel camera move
+       changes continuously (CAO_OFF: the point sample; measured: flicker
+       lower on six of nine scenes, contacts narrower than 2 px lighter);
+       0: CAO_ON */
+    cao_switch tap_filter;
     /* curv: the shape of the curvature term; 0: CAO_SHAPE_BALL (measured:
        the quadric table gives the same RMSE within 0.0005 on the built-in
        scenes once creases are left to the crease term, and costs a table) */
@@ -415,6 +421,13 @@ uint32_t cao_reconstructed_normals(const cao_context *ctx);
  * (if not NULL) gets its level count. 0 (and *levels 0) for a NULL context
  * or a method that reads none. Yours to read, not to write. */
 uint32_t cao_depth_mip(const cao_context *ctx, int *levels);
+/* The block means curv's crease term reads its pixels' normals from
+ * (GL_RGBA16F, half the working size, docs/DESIGN.md 10.2): texel (x, y)
+ * holds (the sum of the unit normals of the geometry pixels of the 2 x 2
+ * block from (2x, 2y), their count) / 4. As the last cao_render wrote it; 0
+ * for a NULL context or a method that reads none (curv with filter=off or
+ * without its crease term). Yours to read, not to write. */
+uint32_t cao_footprint_normals(const cao_context *ctx);
 /* The message of the most recent failure ("" if none): a failed create
  * (the context then refuses everything) or a refused call (bad frame,
  * texture of the wrong size; the context stays usable). */
@@ -455,6 +468,7 @@ typedef enum cao_knob {
     CAO_KNOB_NOISE,   /* "noise": frame | fixed */
     CAO_KNOB_DENOISE, /* "denoise": 0..3 passes */
     CAO_KNOB_MASK,    /* "mask": on | off (curv's crease tiles) */
+    CAO_KNOB_FILTER,  /* "filter": on | off (curv's footprint normal) */
     CAO_KNOB_COUNT_
 } cao_knob;
 

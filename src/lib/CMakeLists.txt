@@ -25,6 +25,7 @@ curvao_check_shaders(TARGET curvao_ao_shader_check DIRS ${ao_dir} ${api_dir}
            "${ao_dir}/curv.frag|CAO_CREASE_TERM=1,CAO_CONTACT=2"
            "${ao_dir}/curv.frag|CAO_CREASE_TERM=1,CAO_SHAPE=2"
            "${ao_dir}/curv.frag|CAO_CREASE_TERM=1,CAO_SOURCE_TEXTURE=1"
+           "${ao_dir}/curv.frag|CAO_CREASE_TERM=1,CAO_FOOTPRINT=1"
            "${ao_dir}/hbao.frag|CAO_DIRECTIONS=4,CAO_STEPS=3"
            "${ao_dir}/crytek.frag|CAO_SAMPLES=64"
            "${ao_dir}/gtao.frag|CAO_SLICES=8,CAO_STEPS=16"
@@ -49,7 +50,7 @@ target_include_directories(curvao_gl_api INTERFACE ${PROJECT_SOURCE_DIR}/src/gl)
 add_library(curvao_lib
   cao_context.c cao_methods.c cao_render.c cao_curv.c cao_ssao.c
   cao_frame_noise.c cao_prefilter.c cao_normals.c cao_halfres.c
-  cao_crease_mask.c cao_depth_mip.c
+  cao_crease_mask.c cao_depth_mip.c cao_footprint.c
   curvao_math.c cao_closed_forms.c $<TARGET_OBJECTS:curvao_gl> ${embedded})
 add_library(curvao::curvao ALIAS curvao_lib)
 # Nothing is embedded before every pass has been validated.

@@ -247,6 +247,7 @@ static void delete_targets(cao_context *ctx)
     cao__prefilter_delete(ctx);
     cao__crease_delete(ctx);
     cao__depth_mip_delete(ctx);
+    cao__footprint_delete(ctx);
     ctx->half_depth_tex = ctx->half_normal_tex = ctx->half_ao_tex = 0;
     /* normals_tex is remade below if it existed: keep the name as a flag */
     cao__delete_framebuffers(ctx);
@@ -277,6 +278,7 @@ cao_result cao_resize(cao_context *ctx, int width, int height)
             cao__temp_target(ctx, i);
     cao__prefilter_resize(ctx);
     cao__depth_mip_resize(ctx);
+    cao__footprint_resize(ctx);
     cao__normals_resize(ctx);
     cao__halfres_resize(ctx);
     cao__crease_resize(ctx);

@@ -72,19 +72,24 @@ cao_result cao__setup_curvature(cao_context *ctx)
                    (ctx->def->info.knobs & (1u << CAO_KNOB_SHAPE));
     if (quadric && make_quadric_table(ctx) != CAO_OK)
         return ctx->status;
-    char defines[192];
-    snprintf(defines, sizeof defines,
-             "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n"
-             "#define CAO_CONTACT %d\n#define CAO_SHAPE %d\n%s",
-             (int)d->estimator, (int)d->crease, (int)d->contact, (int)d->shape,
-             d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
-                                             : "");
-    const char *name = ctx->def->info.name;
     /* curv's crease and contact term (either half on): in the same shader
        as the curvature term, on the taps the fit has read; with the mask,
        only on the tiles that need it (cao_crease_mask.c). */
     bool creases = (ctx->def->info.knobs & (1u << CAO_KNOB_CREASE)) &&
                    (d->crease == CAO_ON || d->contact == CAO_ON);
+    /* that term's pixel normal over its footprint (cao_footprint.c) */
+    bool footprint = creases && d->tap_filter == CAO_ON;
+    if (footprint && cao__footprint_setup(ctx) != CAO_OK)
+        return ctx->status;
+    char defines[224];
+    snprintf(defines, sizeof defines,
+             "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n"
+             "#define CAO_CONTACT %d\n#define CAO_SHAPE %d\n%s%s",
+             (int)d->estimator, (int)d->crease, (int)d->contact, (int)d->shape,
+             d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
+                                             : "",
+             footprint ? "#define CAO_FOOTPRINT 1\n" : "");
+    const char *name = ctx->def->info.name;
     if (!creases) {
         add_curv_pass(ctx, name, defines, CAO__TILES_NONE, quadric);
         return ctx->status;

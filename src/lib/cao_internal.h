@@ -57,6 +57,8 @@ typedef enum cao__target {
     /* every level of ctx->depth_mip_tex: the pass is run level by level by
        cao__depth_mip_run, not as one draw */
     CAO__DST_DEPTH_MIP,
+    /* ctx->footprint_tex, half the working size (cao__footprint_run) */
+    CAO__DST_FOOTPRINT,
 } cao__target;
 
 /* The occlusion model a curvature method applies (the oracle and the
@@ -105,6 +107,9 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n);
 /* Where a pass draws (cao_crease_mask.c, tiles.vert); the tile mask's runs
    are bound on their own unit, so that units 2 and 3 stay the pass's. */
 #define CAO__TILE_MASK_UNIT 4u
+/* The footprint normals (cao_footprint.c): bound for every pass of a
+   context that has them, on a unit no other pass uses. */
+#define CAO__FOOTPRINT_UNIT 5u
 typedef enum cao__tiles {
     CAO__TILES_NONE = 0, /* one full-screen triangle */
     CAO__TILES_MARKED,   /* the tiles the mask marks */
@@ -203,6 +208,11 @@ struct cao_context {
     GLuint depth_mip_tex; /* R32F, CAO_DEPTH_MIP_LEVELS levels */
     GLuint depth_mip_fbo[CAO_DEPTH_MIP_LEVELS]; /* one per level */
     int depth_mip_w, depth_mip_h; /* its level 0 (depth level 1) */
+    /* curv's footprint normals (cao_footprint.c): made at cao_create with
+       the crease term and filter=on, from the working size. */
+    GLuint footprint_program;
+    GLuint footprint_tex; /* RGBA16F (sum of normals, count) / 4 per block */
+    GLuint footprint_fbo;
 };
 
 /* Records a creation error (first one wins: the context stays failed) and
@@ -295,6 +305,12 @@ cao_result cao__depth_mip_setup(cao_context *ctx);
 void cao__depth_mip_run(cao_context *ctx, const cao__pass *pass, GLuint depth);
 void cao__depth_mip_resize(cao_context *ctx);
 void cao__depth_mip_delete(cao_context *ctx);
+/* curv's footprint normals (cao_footprint.c): program, target and pass;
+   run by the runner in place of a draw. */
+cao_result cao__footprint_setup(cao_context *ctx);
+void cao__footprint_run(cao_context *ctx, const cao__pass *pass);
+void cao__footprint_resize(cao_context *ctx);
+void cao__footprint_delete(cao_context *ctx);
 
 /* ---- Hardware depth and the projection (cao_prefilter.c) --------------- */
 /* The projection's uniforms: u_proj (P[0][0], P[1][1], P[2][0], P[2][1])

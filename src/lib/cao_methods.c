@@ -114,7 +114,7 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                           "creases and contacts (wedge closed form)",
                           KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE) |
                               KNOB(CAO_KNOB_CONTACT) | KNOB(CAO_KNOB_SHAPE) |
-                              KNOB(CAO_KNOB_MASK)},
+                              KNOB(CAO_KNOB_MASK) | KNOB(CAO_KNOB_FILTER)},
                          "curv.frag",
                          cao__setup_curvature,
                          CAO__MODEL_BALL,
@@ -220,6 +220,12 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                        offsetof(cao_desc, crease_mask),
                        false,
                        CAO_ON},
+    [CAO_KNOB_FILTER] = {{"filter", "on or off", 1, 2, 1, k_switch_names, NULL,
+                          0, 0},
+                         "tap_filter",
+                         offsetof(cao_desc, tap_filter),
+                         false,
+                         CAO_ON},
     [CAO_KNOB_NOISE] = {{"noise", "frame or fixed", 1, 2, 1, k_noise_names,
                          NULL, 0, 0},
                         "noise",

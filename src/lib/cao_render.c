@@ -516,6 +516,11 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
                                pass->half_inputs ? ctx->half_depth_tex : depth);
             continue;
         }
+        if (pass->target == CAO__DST_FOOTPRINT) {
+            bind_geometry(ctx, frame, pass, depth);
+            cao__footprint_run(ctx, pass);
+            continue;
+        }
         bool full = target_is_full_size(ctx, pass->target);
         GLuint z = depth_test_for(ctx, pass, full, zbuffer, reverse);
         GLuint fbo = cao__framebuffer_for(
@@ -550,10 +555,12 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         glBindTextureUnit(3, source_texture(ctx, frame, pass->unit3));
         if (pass->tiles != CAO__TILES_NONE)
             glBindTextureUnit(CAO__TILE_MASK_UNIT, ctx->tile_runs_tex);
+        if (ctx->footprint_tex)
+            glBindTextureUnit(CAO__FOOTPRINT_UNIT, ctx->footprint_tex);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
         draw_pass(ctx, pass);
     }
-    for (GLuint unit = 0; unit <= CAO__TILE_MASK_UNIT; unit++)
+    for (GLuint unit = 0; unit <= CAO__FOOTPRINT_UNIT; unit++)
         glBindTextureUnit(unit, 0);
     restore_state(&saved);
     return result;

@@ -183,6 +183,13 @@ double th_mean(const float *img, const unsigned char *mask, size_t n)
     return count ? sum / (double)count : 0.0;
 }
 
+size_t th_footprint_bytes(int w, int h)
+{
+    size_t bw = w / 2 > 0 ? (size_t)(w / 2) : 1,
+           bh = h / 2 > 0 ? (size_t)(h / 2) : 1;
+    return 8u * bw * bh;
+}
+
 size_t th_depth_mip_bytes(int w, int h)
 {
     int levels = CAO_DEPTH_MIP_LEVELS;

@@ -54,6 +54,9 @@ float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
  * size of w x h (src/lib/cao_depth_mip.c: CAO_DEPTH_MIP_LEVELS R32F levels
  * halving a level 0 of ceil(n / 2^L) 2^(L-1) per axis). */
 size_t th_depth_mip_bytes(int w, int h);
+/* Texture bytes of curv's footprint normals at a working size of w x h
+ * (src/lib/cao_footprint.c: RGBA16F, max(1, n / 2) texels per axis). */
+size_t th_footprint_bytes(int w, int h);
 
 /* A method spec created on a view (its size, the scene's R); fails the
  * test if the spec or the creation fails. */
