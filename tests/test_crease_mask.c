@@ -32,18 +32,9 @@
 
 enum { W = 320, H = 180 };
 
-/* A sphere resting on a floor beside a box, seen from above at an angle:
-   contacts, a crease (box on floor) and smooth regions far from both. */
-static const char k_contact_scene[] =
-    "{\"camera\": {\"eye\": [0, 3.5, 6], \"target\": [0, 0, 0],"
-    " \"fov_y_deg\": 45, \"near\": 0.05, \"far\": 100},"
-    " \"ao\": {\"radius\": 0.3},"
-    " \"objects\": ["
-    "  {\"type\": \"plane\", \"size\": [14, 14]},"
-    "  {\"type\": \"sphere\", \"radius\": 0.6, \"segments\": 96,"
-    "   \"transform\": {\"translate\": [-0.8, 0.6, 0]}},"
-    "  {\"type\": \"box\", \"size\": [0.8, 0.8, 0.8],"
-    "   \"transform\": {\"translate\": [1.0, 0.4, 0.2]}}]}";
+/* th_contact_scene_json(): a sphere resting on a floor beside a box, seen
+   from above at an angle - contacts, a crease (box on floor) and smooth
+   regions far from both. */
 
 static const char k_lone_sphere[] =
     "{\"camera\": {\"eye\": [0, 0, 4], \"target\": [0, 0, 0],"
@@ -142,7 +133,7 @@ static void test_mask_keeps_the_ao(void **state)
         assert_same(files[i], &c);
         assert_true(c.mask_share > 0.0 && c.mask_share <= 1.0);
     }
-    compare c = compare_json(k_contact_scene, "curv", "curv:mask=off");
+    compare c = compare_json(th_contact_scene_json(), "curv", "curv:mask=off");
     assert_same("contact", &c);
     /* the floor far from the sphere and the box needs no pass */
     assert_true(c.mask_share > 0.05 && c.mask_share < 0.9);
@@ -170,8 +161,9 @@ static void test_mask_at_half_resolution(void **state)
     (void)state;
     /* filter=off: the mask's effect alone (the footprint's own reading of
        this floor: tests/test_footprint.c) */
-    compare c = compare_json(k_contact_scene, "curv:scale=0.5,filter=off",
-                             "curv:scale=0.5,mask=off,filter=off");
+    compare c =
+        compare_json(th_contact_scene_json(), "curv:scale=0.5,filter=off",
+                     "curv:scale=0.5,mask=off,filter=off");
     printf("contact at half size: tiles run %.2f, far floor min AO masked "
            "%.4f, unmasked %.4f\n",
            c.mask_share, c.masked_min_far, c.unmasked_min_far);

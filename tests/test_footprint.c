@@ -54,6 +54,15 @@ static void gbuffer_gl_order(const pipe_view *v, float **depth, float **normal)
     free(n);
 }
 
+/* The mixed scene's G-buffer at w x h, in GL order. */
+static void mixed_gbuffer(int w, int h, scene *s, pipe_view *v, float **depth,
+                          float **normal)
+{
+    th_scene(th_mixed_scene_json(96, ""), s);
+    th_view(s, w, h, v);
+    gbuffer_gl_order(v, depth, normal);
+}
+
 /* The CPU's texel: (sum of unit normals, count) / 4 over the geometry
    pixels of the 2 x 2 block at (2 cx, 2 cy). */
 static void cpu_block(const float *depth, const float *normal, int w, int cx,
@@ -84,11 +93,9 @@ static void test_block_means(void **state)
 {
     (void)state;
     scene s;
-    th_scene(th_mixed_scene_json(96, ""), &s);
     pipe_view v;
-    th_view(&s, CW, CH, &v);
     float *depth, *normal;
-    gbuffer_gl_order(&v, &depth, &normal);
+    mixed_gbuffer(CW, CH, &s, &v, &depth, &normal);
     cao_context *ao = th_create("curv", &s, &v);
     pipe_method m;
     char err[256];
@@ -220,11 +227,9 @@ static void test_steadier_under_subpixel_detail(void **state)
 {
     (void)state;
     scene s;
-    th_scene(th_mixed_scene_json(96, ""), &s);
     pipe_view v;
-    th_view(&s, NW, NH, &v);
     float *depth, *normal;
-    gbuffer_gl_order(&v, &depth, &normal);
+    mixed_gbuffer(NW, NH, &s, &v, &depth, &normal);
     float *draw[2] = {perturbed(normal, depth, 1), perturbed(normal, depth, 2)};
     static const char *const specs[] = {"curv", "curv:filter=off"};
     double change[2];
@@ -253,28 +258,17 @@ static void test_steadier_under_subpixel_detail(void **state)
 
 /* --- Near a silhouette at half size ------------------------------------ */
 
-/* The contact scene of tests/test_crease_mask.c: a sphere and a box on a
-   floor; the top third of the image is open floor behind them (the
-   reference reads 1.0 there). With the footprint normal in the contact
-   term too, the floor next to the objects' silhouettes read down to 0.976
-   at full size and 0.981 at half size. */
-static const char k_contact_scene[] =
-    "{\"camera\": {\"eye\": [0, 3.5, 6], \"target\": [0, 0, 0],"
-    " \"fov_y_deg\": 45, \"near\": 0.05, \"far\": 100},"
-    " \"ao\": {\"radius\": 0.3},"
-    " \"objects\": ["
-    "  {\"type\": \"plane\", \"size\": [14, 14]},"
-    "  {\"type\": \"sphere\", \"radius\": 0.6, \"segments\": 96,"
-    "   \"transform\": {\"translate\": [-0.8, 0.6, 0]}},"
-    "  {\"type\": \"box\", \"size\": [0.8, 0.8, 0.8],"
-    "   \"transform\": {\"translate\": [1.0, 0.4, 0.2]}}]}";
+/* th_contact_scene_json(): a sphere and a box on a floor; the top third of the
+   image is open floor behind them (the reference reads 1.0 there). With the
+   footprint normal in the contact term too, the floor next to the objects'
+   silhouettes read down to 0.976 at full size and 0.981 at half size. */
 
 static void test_open_floor_behind_objects(void **state)
 {
     (void)state;
     enum { W = 320, H = 180 };
     scene s;
-    th_scene(k_contact_scene, &s);
+    th_scene(th_contact_scene_json(), &s);
     pipe_view v;
     th_view(&s, W, H, &v);
     static const char *const specs[] = {"curv", "curv:scale=0.5",

@@ -259,6 +259,19 @@ void th_open_plane_scene(scene *out)
              out);
 }
 
+const char *th_contact_scene_json(void)
+{
+    return "{\"camera\": {\"eye\": [0, 3.5, 6], \"target\": [0, 0, 0],"
+           " \"fov_y_deg\": 45, \"near\": 0.05, \"far\": 100},"
+           " \"ao\": {\"radius\": 0.3},"
+           " \"objects\": ["
+           "  {\"type\": \"plane\", \"size\": [14, 14]},"
+           "  {\"type\": \"sphere\", \"radius\": 0.6, \"segments\": 96,"
+           "   \"transform\": {\"translate\": [-0.8, 0.6, 0]}},"
+           "  {\"type\": \"box\", \"size\": [0.8, 0.8, 0.8],"
+           "   \"transform\": {\"translate\": [1.0, 0.4, 0.2]}}]}";
+}
+
 const char *th_mixed_scene_json(int segments, const char *extra_objects)
 {
     static char buf[2048];

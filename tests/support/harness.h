@@ -93,6 +93,11 @@ void th_open_plane_scene(scene *out);
  * list. Returns JSON in a static buffer (valid until the next call). */
 const char *th_mixed_scene_json(int segments, const char *extra_objects);
 
+/* A sphere resting on a floor beside a box, seen from above at an angle
+ * (R = 0.3): contacts, a crease (box on floor), and in the top third of a
+ * 16:9 image open floor behind them, far from both. */
+const char *th_contact_scene_json(void);
+
 /* th_view of s, then th_read_depth of it. */
 float *th_view_depth(const scene *s, int w, int h, pipe_view *out);
 
