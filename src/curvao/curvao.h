@@ -126,11 +126,11 @@
  *   the new one is checked.
  *
  * GL STATE
- *   cao_render binds its own program, framebuffer, VAO, textures (units 0-4)
+ *   cao_render binds its own program, framebuffer, VAO, textures (units 0-5)
  *   and viewport, disables blending, scissor and face culling, and restores
  *   the framebuffer binding, viewport, program, VAO, active texture unit,
  *   depth test enable, depth function, depth mask and blend function it
- *   found. Texture units 0-4 are left unbound; blending, scissor and
+ *   found. Texture units 0-5 are left unbound; blending, scissor and
  *   culling are left disabled.
  *   It never writes the depth buffer you pass.
  */
