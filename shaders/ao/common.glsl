@@ -36,15 +36,20 @@ float cao_depth(ivec2 p)
     return cao_in_image(p) ? texelFetch(u_depth, p, 0).r : 0.0;
 }
 
-// Unit view-space normal; a zero-length or NaN normal becomes +Z (facing the
-// camera) so that no pass divides by its length.
-vec3 cao_normal(ivec2 p)
+// n scaled to unit length; a zero-length, infinite or NaN n becomes +Z
+// (facing the camera) so that no pass divides by its length.
+vec3 cao_unit_or_z(vec3 n)
 {
-    vec3 n = texelFetch(u_normal, p, 0).xyz;
     float l2 = dot(n, n);
     if (!(l2 > 1e-12) || isinf(l2))
         return vec3(0.0, 0.0, 1.0);
     return n * inversesqrt(l2);
+}
+
+// Unit view-space normal of a pixel (cao_unit_or_z of the G-buffer's).
+vec3 cao_normal(ivec2 p)
+{
+    return cao_unit_or_z(texelFetch(u_normal, p, 0).xyz);
 }
 
 // Clip w of a view-space point at linear depth d: P[2][3] z + P[3][3] with

@@ -9,9 +9,8 @@
 #include "common.glsl"
 
 // One gather per channel (the 2 x 2 block's four texels), the same texel
-// order in each; a zero-length or NaN normal counts as +Z, as cao_normal has
-// it. Measured: four depth and four normal texel fetches cost twice this on
-// llvmpipe.
+// order in each; each normal made unit as cao_normal makes it. Measured: four
+// depth and four normal texel fetches cost twice this on llvmpipe.
 void main()
 {
     vec2 corner = (2.0 * floor(gl_FragCoord.xy) + 1.0) / vec2(u_size);
@@ -23,11 +22,7 @@ void main()
     for (int i = 0; i < 4; ++i) {
         if (cao_is_background(d[i]))
             continue;
-        vec3 n = vec3(nx[i], ny[i], nz[i]);
-        float l2 = dot(n, n);
-        n = l2 > 1e-12 && !isinf(l2) ? n * inversesqrt(l2)
-                                     : vec3(0.0, 0.0, 1.0);
-        sum += vec4(n, 1.0);
+        sum += vec4(cao_unit_or_z(vec3(nx[i], ny[i], nz[i])), 1.0);
     }
     o_color = 0.25 * sum;
 }

@@ -13,11 +13,10 @@
 
 layout(binding = 5) uniform sampler2D u_footprint; // (sum n, count) / 4
 
-// +Z where the normals cancel, as cao_normal does for a zero normal (the
-// pixel's own block always weighs in, so only opposite normals can).
+// +Z where the normals cancel, as for a zero normal (the pixel's own block
+// always weighs in, so only opposite normals can).
 vec3 cao_footprint_normal(ivec2 p)
 {
-    vec3 n = texture(u_footprint, (vec2(p) + 0.5) / vec2(u_size)).xyz;
-    float l2 = dot(n, n);
-    return l2 > 1e-12 && !isinf(l2) ? n * inversesqrt(l2) : vec3(0.0, 0.0, 1.0);
+    return cao_unit_or_z(
+        texture(u_footprint, (vec2(p) + 0.5) / vec2(u_size)).xyz);
 }
