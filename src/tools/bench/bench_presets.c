@@ -19,11 +19,11 @@ static const char *const k_default_scenes[] = {
     "bench/scenes/suzanne.json", "bench/scenes/dragon.json"};
 
 /* Presets: the first of each method is its default, shown in the sheets. */
-/* curv's ablation rows switch off one term each, the crease tiles'
-   mask (the same AO on every pixel: what the mask saves, docs/DESIGN.md
-   10.1) and the footprint normal (10.2); the
-   normals=depth and scale=0.5 rows price depth-only input and half
-   resolution for curv and gtao (docs/DESIGN.md 11). */
+/* curv's ablation rows switch off one term each, the crease tiles' mask
+   (the same AO on every pixel: what the mask saves, docs/DESIGN.md 10.1)
+   and the footprint normal (10.2); the normals=depth and scale=0.5 rows
+   price depth-only input and half resolution for curv and gtao
+   (docs/DESIGN.md 11). */
 static const char *const k_full_methods[] = {"curv",
                                              "curv:crease=off",
                                              "curv:contact=off",
@@ -75,9 +75,8 @@ static const char *const k_sheet_methods[] = {
    stable than the per-vertex one), GTAO with its per-frame noise and with
    its denoiser (what users ship), HBAO: README's motion table and one cheap
    point more for the flicker plot (curv-ball), and curv:filter=off, what
-   the footprint normal buys under motion
-   (docs/DESIGN.md 10.2). gtao:noise=fixed, in the set before, cost as much as
-   gtao and is left to
+   the footprint normal buys under motion (docs/DESIGN.md 10.2).
+   gtao:noise=fixed, in the set before, cost as much as gtao and is left to
    --path-method (the suite's 3-minute budget, docs/DESIGN.md 12). */
 static const char *const k_path_methods[] = {
     "curv", "curv:filter=off", "curv-ball", "curv-ball:source=mesh",
