@@ -85,20 +85,6 @@ static int padded_base(int n)
     return top << (CAO_DEPTH_MIP_LEVELS - 1);
 }
 
-/* The linear depth in GL order (th_read_depth gives the top row first). */
-static float *depth_gl_order(const pipe_view *v)
-{
-    float *top = th_read_depth(v),
-          *gl = malloc(sizeof(float) * (size_t)v->width * v->height);
-    assert_non_null(gl);
-    for (int y = 0; y < v->height; y++)
-        memcpy(gl + (size_t)y * v->width,
-               top + (size_t)(v->height - 1 - y) * v->width,
-               sizeof(float) * (size_t)v->width);
-    free(top);
-    return gl;
-}
-
 /* The CPU's chain texel: depth level k (>= 1) at c of a w x h depth, the
    depth of the pixel nearest the centre of the block, 0 past the image. */
 static float cpu_pick(const float *depth, int w, int h, int k, int cx, int cy)
@@ -121,7 +107,7 @@ static void test_chain_matches_cpu(void **state)
     th_scene(th_mixed_scene_json(96, ""), &s);
     pipe_view v;
     th_view(&s, CW, CH, &v);
-    float *depth = depth_gl_order(&v);
+    float *depth = th_read_depth_gl(&v);
     const char *specs[] = {"gtao", "hbao", "gtao:slices=4,steps=8,denoise=1"};
     for (size_t m = 0; m < sizeof specs / sizeof *specs; m++) {
         chain c;
@@ -165,7 +151,7 @@ static void test_chain_at_half_resolution(void **state)
     th_scene(th_mixed_scene_json(96, ""), &s);
     pipe_view v;
     th_view(&s, CW, CH, &v);
-    float *depth = depth_gl_order(&v);
+    float *depth = th_read_depth_gl(&v);
     const int hw = (CW + 1) / 2, hh = (CH + 1) / 2;
     chain c;
     render_chain(&s, &v, "gtao:scale=0.5", &c);

@@ -36,31 +36,14 @@
 
 enum { CW = 131, CH = 97 }; /* odd: the last column and row are left out */
 
-/* The G-buffer in GL order (row 0 at the bottom), as the texture is. */
-static void gbuffer_gl_order(const pipe_view *v, float **depth, float **normal)
-{
-    float *d = th_read_depth(v), *n = th_read_normals(v);
-    int w = v->width, h = v->height;
-    *depth = malloc(sizeof(float) * (size_t)w * h);
-    *normal = malloc(sizeof(float) * 3 * (size_t)w * h);
-    assert_non_null(*depth);
-    assert_non_null(*normal);
-    for (int y = 0; y < h; y++) {
-        size_t src = (size_t)(h - 1 - y) * w, dst = (size_t)y * w;
-        memcpy(*depth + dst, d + src, sizeof(float) * (size_t)w);
-        memcpy(*normal + 3 * dst, n + 3 * src, sizeof(float) * 3 * (size_t)w);
-    }
-    free(d);
-    free(n);
-}
-
 /* The mixed scene's G-buffer at w x h, in GL order. */
 static void mixed_gbuffer(int w, int h, scene *s, pipe_view *v, float **depth,
                           float **normal)
 {
     th_scene(th_mixed_scene_json(96, ""), s);
     th_view(s, w, h, v);
-    gbuffer_gl_order(v, depth, normal);
+    *depth = th_read_depth_gl(v);
+    *normal = th_read_normals_gl(v);
 }
 
 /* The CPU's texel: (sum of unit normals, count) / 4 over the geometry

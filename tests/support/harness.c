@@ -81,18 +81,36 @@ static float *alloc_img(int w, int h, int c)
     return p;
 }
 
+/* A G-buffer texture of v with c channels, top row first or in GL order. */
+static float *read_gbuffer(const pipe_view *v, GLuint tex, GLenum format, int c,
+                           bool top_first)
+{
+    float *img = alloc_img(v->width, v->height, c);
+    if (top_first)
+        comp_read(tex, format, v->width, v->height, c, img);
+    else
+        glh_read_texture(tex, format, v->width, v->height, c, img);
+    return img;
+}
+
 float *th_read_depth(const pipe_view *v)
 {
-    float *d = alloc_img(v->width, v->height, 1);
-    comp_read(v->gbuffer.depth_tex, GL_RED, v->width, v->height, 1, d);
-    return d;
+    return read_gbuffer(v, v->gbuffer.depth_tex, GL_RED, 1, true);
 }
 
 float *th_read_normals(const pipe_view *v)
 {
-    float *n = alloc_img(v->width, v->height, 3);
-    comp_read(v->gbuffer.normal_tex, GL_RGB, v->width, v->height, 3, n);
-    return n;
+    return read_gbuffer(v, v->gbuffer.normal_tex, GL_RGB, 3, true);
+}
+
+float *th_read_depth_gl(const pipe_view *v)
+{
+    return read_gbuffer(v, v->gbuffer.depth_tex, GL_RED, 1, false);
+}
+
+float *th_read_normals_gl(const pipe_view *v)
+{
+    return read_gbuffer(v, v->gbuffer.normal_tex, GL_RGB, 3, false);
 }
 
 static float *run_desc(const cao_desc *d0, const cao_frame *f, int w, int h,

@@ -34,6 +34,10 @@ void th_view(const scene *s, int w, int h, pipe_view *out);
  * malloc'd. */
 float *th_read_depth(const pipe_view *v);
 float *th_read_normals(const pipe_view *v);
+/* The same in GL order (row 0 at the bottom), as the library's own
+ * textures are read back; malloc'd. */
+float *th_read_depth_gl(const pipe_view *v);
+float *th_read_normals_gl(const pipe_view *v);
 
 /* Runs a method spec ("curv-ball", "hbao:dirs=8") on the view into an R32F
  * output and returns AO, top row first, malloc'd. Fails the test if creation or
