@@ -19,9 +19,11 @@
 //     half-plane: exact for a crease between planar faces, an approximation
 //     for a curved or finite occluder (a sphere's tangent plane at the tap);
 //   - a tap is read as "another surface" only when its normal differs from
-//     the pixel's by more than CAO_CREASE_COS (or its depth jumps, a contact):
-//     gentle turns are left to the curvature term, so nothing is counted
-//     twice;
+//     the pixel's by more than CAO_CREASE_COS (a crease) or it lies off the
+//     pixel's plane (a contact): gentle turns are left to the curvature
+//     term, so nothing is counted twice; every such decision hands over
+//     linearly instead of switching, where a switch drew a line that
+//     flickered under camera motion (docs/DESIGN.md 10.3);
 //   - several taps that reveal the same plane (normals within
 //     CAO_CREASE_SAME_PLANE_COS and offsets within CAO_CREASE_SAME_PLANE_R x R)
 //     are one crease (the largest occlusion); different planes combine as
@@ -59,9 +61,14 @@ float cao_occlusion_wedge_cs(float c, float cg, float sg)
 }
 
 // The half-plane a tap reveals: its occlusion, or -1 when the tap does not
-// lie on a face that meets the pixel's plane at an edge between them (then
-// it may still be another object: cao_contact_from_tap), 0 when it is on
-// the pixel's own plane, turning away (a convex edge) or out of reach.
+// lie on a face that meets the pixel's plane at an edge between them -
+// beyond the crease's reach, a face parallel to the pixel's but raised off
+// its plane (a step, a terrace), a convex edge, a face whose edge is not
+// between them - and so may still be another surface, read as a horizon
+// (cao_contact_from_tap, which finds nothing below the pixel's plane);
+// 0 when it lies on the pixel's own plane. Departure from the first
+// version, which returned 0 for a raised parallel face and for taps out of
+// reach: both are surfaces above the pixel (docs/DESIGN.md 10.3).
 // pc, nc: the pixel's view position and normal; pq, nq: the tap's.
 float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
 {
@@ -71,10 +78,10 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
     vec3 v = pq - pc;
     float reach = CAO_CREASE_REACH_R * u_radius;
     if (!(dot(v, v) <= reach * reach))
-        return 0.0;
+        return -1.0;
     float cg = clamp(dot(nc, nq), -1.0, 1.0); // cos(gamma), gamma = pi - beta
     if (cg > CAO_CREASE_COS)
-        return 0.0;
+        return dot(nc, v) > CAO_CREASE_SIN * length(v) ? -1.0 : 0.0;
     vec3 w = nq - cg * nc; // the tap normal's part in the pixel's plane
     float sg = length(w);  // sin(gamma)
     if (!(sg > 1e-6))
@@ -105,9 +112,15 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
 // Contact: a tap on another surface (no crease between it and the pixel)
 // is not extrapolated - an object's tangent plane reaches far past the
 // object - but read as a horizon, as GTAO reads its samples: a point at
-// elevation h above the pixel's plane within reach blocks the directions below
-// h across the quarter of azimuths the tap stands for, a cosine-weighted share
-// sin^2(h) / 4 (rays are R long: only points nearer than R count).
+// elevation h above the pixel's plane blocks the directions below h across
+// the quarter of azimuths the tap stands for, a cosine-weighted share
+// sin^2(h) / 4. Rays are R long, but a point beyond R still stands for the
+// surface between it and the pixel, which rises to the same elevation
+// within R if it is connected to the pixel's; an object far in front of the
+// pixel is not, and would cast a halo. Departure, as GTAO's falloff: the
+// share counts fully within R and fades linearly to 0 at
+// CAO_CONTACT_FALLOFF_R x R (also no step at R, where a point crossing it
+// switched a quarter of the horizon on and off as the camera moved).
 float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
 {
 #if CAO_CONTACT != 1
@@ -115,42 +128,59 @@ float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
 #endif
     vec3 v = pq - pc;
     float dist = length(v);
-    if (!(dist > 0.0 && dist < u_radius))
+    if (!(dist > 0.0))
         return 0.0;
+    float fade = clamp((CAO_CONTACT_FALLOFF_R * u_radius - dist) /
+                           ((CAO_CONTACT_FALLOFF_R - 1.0) * u_radius),
+                       0.0, 1.0);
     float sin_h = max(dot(nc, v), 0.0) / dist;
-    return 0.25 * sin_h * sin_h;
+    return fade * 0.25 * sin_h * sin_h;
+}
+
+// How straight the surface runs from the pixel to its near tap: 1 when the
+// tap's normal is within acos(CAO_CREASE_STRAIGHT_COS) (2 degrees) of the
+// pixel's (flat faces before a crease turn by 0) or past the crease angle
+// (the crease lies before the near tap), 0 from acos(CAO_CREASE_BENT_COS)
+// (8 degrees) on: a smooth bend, which the curvature term sees, so the far
+// tap's turn is the same bend and no crease. Linear in the cosine between:
+// a hard switch at one angle made creases come and go on smooth low-poly
+// models as the camera moved (docs/DESIGN.md 10.3).
+float cao_crease_straightness(vec3 nc, cao_tap near)
+{
+    float cn = dot(nc, near.n);
+    if (!near.valid || cn < CAO_CREASE_COS)
+        return 1.0;
+    return clamp((cn - CAO_CREASE_BENT_COS) /
+                     (CAO_CREASE_STRAIGHT_COS - CAO_CREASE_BENT_COS),
+                 0.0, 1.0);
 }
 
 // The taps in direction dir: the far one (far_px) is a crease (the same
 // surface turning, cao_wedge_from_tap), a contact or nothing; the near one
 // (the curvature fit's tap) can only be a contact: an occluder nearer than
-// the far tap's reach, which rays of length R meet first. Returns the
-// occlusion; plane receives the crease's plane (w = -1e30 for contacts,
-// which never merge). nc is the pixel's normal for creases, nh for the
-// contacts' horizon (the same but with filter=on: docs/DESIGN.md 10.2).
+// the far tap's reach, which rays of length R meet first. Where the surface
+// bends smoothly on the way (cao_crease_straightness < 1) the far tap's
+// crease hands over to its contact reading. Returns the occlusion; plane
+// receives the crease's plane (w = -1e30 for contacts, which never merge).
+// nc is the pixel's normal for creases, nh for the contacts' horizon (the
+// same but with filter=on: docs/DESIGN.md 10.2).
 float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, vec3 nh,
                      cao_tap near, int far_px, out vec4 plane)
 {
     plane = vec4(0.0, 0.0, 0.0, -1e30);
-    float contact = 0.0;
-    bool bending = false;
-    if (near.valid) {
-        contact = cao_contact_from_tap(pc, nh, near.pos);
-        // The surface already turns at the near tap, gently (normal within
-        // the curvature term's range): a smooth bend, which the curvature
-        // term sees; the far tap's turn is the same bend, not a crease.
-        float cn = dot(nc, near.n);
-        bending = cn < CAO_CREASE_BEND_COS && cn >= CAO_CREASE_COS;
-    }
+    float contact = near.valid ? cao_contact_from_tap(pc, nh, near.pos) : 0.0;
     cao_tap far = cao_read_tap(p + dir * far_px);
     if (!far.valid)
         return contact;
-    float occ = bending ? -1.0 : cao_wedge_from_tap(pc, nc, far.pos, far.n);
+    float far_contact = cao_contact_from_tap(pc, nh, far.pos);
+    float straight = cao_crease_straightness(nc, near);
+    float occ =
+        straight > 0.0 ? cao_wedge_from_tap(pc, nc, far.pos, far.n) : -1.0;
     if (occ >= 0.0) {
         plane = vec4(far.n, dot(far.n, far.pos));
-        return max(occ, contact);
+        return max(contact, mix(far_contact, occ, straight));
     }
-    return max(contact, cao_contact_from_tap(pc, nh, far.pos));
+    return max(contact, far_contact);
 }
 
 bool cao_same_plane(vec4 a, vec4 b)

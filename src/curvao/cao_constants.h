@@ -71,11 +71,19 @@
    with this test 0.8401, and RMSE on the nine bench scenes moved by at most
    0.0002. */
 #define CAO_CREASE_SIN 0.3420f
-/* A near tap whose normal has turned by more than acos(CAO_CREASE_BEND_COS)
-   (5 degrees) but less than the crease angle marks a smooth bend: its far
-   tap is no crease (the curvature term has it). Flat faces before a crease
-   turn by 0. */
-#define CAO_CREASE_BEND_COS 0.9962f
+/* How far a near tap's normal may turn before the surface counts as
+   bending smoothly there, so that its far tap's turn is no crease
+   (cao_crease_straightness, shaders/ao/crease.glsl): a crease up to
+   acos(CAO_CREASE_STRAIGHT_COS) (2 degrees), a bend from
+   acos(CAO_CREASE_BENT_COS) (8 degrees), linear in the cosine between.
+   A hard switch at 5 degrees flickered on smooth low-poly models. Swept on
+   the path suite's motion frames (Suzanne, flicker in excess of the
+   reference's): the switch 0.0127 (contact cut at R), 0.0084 with 2-8
+   degrees; then with the contact falloff below, 3-7 degrees 0.0087, 2-8
+   0.0081, 1-10 0.0101. RMSE on the nine bench scenes moved by at most
+   0.0005 between them. */
+#define CAO_CREASE_STRAIGHT_COS 0.99939f
+#define CAO_CREASE_BENT_COS 0.99027f
 /* The crease tap's distance along the pixel's tangent plane, as a share of
    R: a crease nearer than this is found exactly (a tap on its far face gives
    the edge's distance), and one beyond cannot occlude rays of length R.
@@ -86,6 +94,16 @@
 /* Taps farther than this many R from the pixel cannot reveal an occluder
    within reach. */
 #define CAO_CREASE_REACH_R 2.0f
+/* A contact tap's horizon counts fully within R and fades linearly to 0
+   at this many R (shaders/ao/crease.glsl, cao_contact_from_tap). Swept
+   over the nine bench scenes at 640 x 360 (mean RMSE of curv; edge-band
+   RMSE on the spheres, where halos show first): a cut at 1 R 0.0877,
+   1.5 R 0.0857, 2 R 0.0848, 3 R 0.0841 / 0.170, 5 R 0.0836 / 0.168, no
+   falloff 0.0847 / 0.225 (halos around the spheres). 3 R, not 5: the
+   last 0.0005 is not worth letting objects five radii in front darken
+   what is behind them. (Swept before raised parallel faces and taps out of
+   the crease's reach were read as contacts too; with both, 0.0831.) */
+#define CAO_CONTACT_FALLOFF_R 3.0f
 /* A tap this far (in R) below the pixel's tangent plane cannot occlude it:
    background seen past a silhouette, the source of halos. */
 #define CAO_CREASE_BELOW_R 0.05f

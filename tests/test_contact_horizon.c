@@ -1,0 +1,127 @@
+/* test_contact_horizon.c - curv's contact reading (shaders/ao/crease.glsl,
+ * cao_contact_from_tap; docs/DESIGN.md 10.3) on synthetic G-buffers: a
+ * floor facing the camera and, right of the pixel looked at, a raised
+ * terrace parallel to it (the same normal, nearer to the camera). Checked:
+ *   - a terrace is another surface, read as a horizon: the floor pixel
+ *     whose near taps are on the floor and whose far tap lands on the
+ *     terrace top within R is occluded (the far tap used to be taken for
+ *     the pixel's own plane because its normal is the same, AO 1);
+ *   - no step at R: as the terrace rises so that its nearest tap crosses
+ *     the distance R, the AO changes continuously (a point crossing R used
+ *     to switch a quarter of the horizon on and off at once), and it is
+ *     still occluded past R, fading with distance;
+ *   - the fade ends: a terrace whose taps are all beyond
+ *     CAO_CONTACT_FALLOFF_R x R leaves the floor open.
+ */
+#include "harness.h"
+
+#include "cao_constants.h"
+
+#include <cglm/cglm.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+enum { W = 64, H = 48, PX = W / 2, PY = H / 2 };
+
+/* The floor's linear depth and the vertical field of view: a pixel is
+   2 * 2 * tan(30 deg) / 48 = 0.048 world units wide on the floor. */
+static const float k_floor_depth = 2.0f;
+static const float k_fov_deg = 60.0f;
+
+/* AO at the centre pixel with a terrace of the given height (world units,
+   toward the camera) over the columns x >= PX + gap_px. */
+static float terrace_ao(int gap_px, float height, float radius)
+{
+    float *depth = malloc((size_t)W * H * sizeof *depth);
+    float *normal = calloc((size_t)W * H * 4, sizeof *normal);
+    assert_non_null(depth);
+    assert_non_null(normal);
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            size_t i = (size_t)y * W + (size_t)x;
+            depth[i] = k_floor_depth - (x >= PX + gap_px ? height : 0.0f);
+            normal[4 * i + 2] = 1.0f;
+        }
+    mat4 proj;
+    glm_perspective(glm_rad(k_fov_deg), (float)W / H, 0.05f, 100.0f, proj);
+    float *ao =
+        th_run_arrays(depth, normal, W, H, (float *)proj, radius, "curv");
+    float centre = ao[(size_t)PY * W + PX]; /* GL order; PY is mid-height */
+    free(ao);
+    free(normal);
+    free(depth);
+    return centre;
+}
+
+/* R = 0.5 (about 10 px on the floor): the near taps (R / 4) stay on the
+   floor with the terrace 5 px away, the far tap (R along the pixel's
+   plane) lands on its top, 0.2 high: a point 0.49 away at an elevation
+   of about 24 degrees, one quarter of the horizon at sin^2(h) / 4 = 0.04. */
+static void test_terrace_is_a_contact(void **state)
+{
+    (void)state;
+    float open = terrace_ao(5, 0.0f, 0.5f);
+    float ao = terrace_ao(5, 0.2f, 0.5f);
+    printf("floor pixel: no terrace %.4f, terrace 0.2 high 5 px away %.4f\n",
+           open, ao);
+    assert_true(open > 0.999f);
+    assert_true(ao < 0.98f && ao > 0.9f);
+}
+
+/* R = 0.3 (about 6 px), terrace from the next column on: the near tap on
+   +x is on it from the start, at an in-plane distance of about 0.1, so
+   it crosses R as the height passes about 0.28. Heights 0.20 to 0.40 in
+   steps of 0.004 (0.013 R): the AO may move by little per step; a quarter
+   of the horizon switched off at R would be a step of about 0.2. */
+static void test_no_step_at_r(void **state)
+{
+    (void)state;
+    const float radius = 0.3f;
+    float prev = terrace_ao(1, 0.2f, radius), worst = 0.0f, at = 0.0f;
+    float last = prev;
+    for (int k = 1; k <= 50; k++) {
+        float h = 0.2f + 0.004f * (float)k;
+        float ao = terrace_ao(1, h, radius);
+        if (fabsf(ao - prev) > worst) {
+            worst = fabsf(ao - prev);
+            at = h;
+        }
+        prev = last = ao;
+    }
+    printf("terrace 0.20 -> 0.40 high: largest change per 0.004 %.4f "
+           "(at %.3f), AO at 0.40 %.4f\n",
+           worst, at, last);
+    assert_true(worst < 0.02f);
+    /* past R the horizon still counts, fading (its nearest point is at
+       about 1.35 R at 0.40 high) */
+    assert_true(last < 0.99f);
+}
+
+/* All of the terrace's taps beyond CAO_CONTACT_FALLOFF_R x R (R = 0.1,
+   the terrace 0.5 high, i.e. 5 R): the floor stays open. */
+static void test_fade_ends(void **state)
+{
+    (void)state;
+    const float radius = 0.1f, height = 0.5f;
+    assert_true(height > CAO_CONTACT_FALLOFF_R * radius);
+    float ao = terrace_ao(1, height, radius);
+    printf("terrace %.1f high at R = %.1f: AO %.4f\n", (double)height,
+           (double)radius, ao);
+    assert_true(ao > 0.999f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_terrace_is_a_contact),
+        cmocka_unit_test(test_no_step_at_r),
+        cmocka_unit_test(test_fade_ends),
+    };
+    th_test_filter_from_env();
+    return cmocka_run_group_tests(tests, NULL, th_group_teardown);
+}
