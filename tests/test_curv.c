@@ -494,8 +494,9 @@ static bool has_pass(const cao_resources *r, const char *name)
 
 /* Make only what is used: curv's crease and contact pass and its tile mask
    exist only while either term is on, the mask only with mask=on, the
-   footprint normals only for that term with filter=on, the quadric table
-   only with shape=quadric. */
+   footprint normals only for the crease half with filter=on (the contact
+   half reads the point normal), the quadric table only with
+   shape=quadric. */
 static void test_resources(void **state)
 {
     (void)state;
@@ -521,7 +522,7 @@ static void test_resources(void **state)
     /* the default: the footprint normals, classify, dilate, runs, then the
        curvature term alone on the unmarked tiles and with the crease term
        on the marked ones */
-    for (int i = 0; i < 3; i++) {
+    for (int i = 0; i < 3; i += 2) {
         assert_int_equal(r[i].programs, 6);
         assert_int_equal(r[i].passes, 6);
         assert_string_equal(r[i].pass_names[0], "footprint");
@@ -532,7 +533,11 @@ static void test_resources(void **state)
         assert_string_equal(r[i].pass_names[5], "crease");
     }
     assert_int_equal(r[0].texture_bytes, output + tiles + footprint);
-    assert_int_equal(r[1].texture_bytes, r[0].texture_bytes);
+    /* crease=off: the contacts alone, on the marked tiles, no footprint */
+    assert_int_equal(r[1].programs, 5);
+    assert_int_equal(r[1].passes, 5);
+    assert_false(has_pass(&r[1], "footprint"));
+    assert_int_equal(r[1].texture_bytes, output + tiles);
     /* the quadric table: one CAO_QUADRIC_TABLE_N^2 R16F texture on top */
     assert_int_equal(r[2].texture_bytes - r[0].texture_bytes,
                      (size_t)CAO_QUADRIC_TABLE_N * CAO_QUADRIC_TABLE_N * 2);

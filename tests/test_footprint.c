@@ -138,6 +138,7 @@ static void test_made_only_when_used(void **state)
                  {"curv:mask=off", true},
                  {"curv:scale=0.5", true},
                  {"curv:filter=off", false},
+                 {"curv:crease=off", false},
                  {"curv:crease=off,contact=off", false},
                  {"curv-ball:step=auto", false},
                  {"gtao", false}};

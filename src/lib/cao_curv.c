@@ -77,8 +77,9 @@ cao_result cao__setup_curvature(cao_context *ctx)
        only on the tiles that need it (cao_crease_mask.c). */
     bool creases = (ctx->def->info.knobs & (1u << CAO_KNOB_CREASE)) &&
                    (d->crease == CAO_ON || d->contact == CAO_ON);
-    /* that term's pixel normal over its footprint (cao_footprint.c) */
-    bool footprint = creases && d->tap_filter == CAO_ON;
+    /* the crease half's pixel normal over its footprint (cao_footprint.c);
+       the contact half reads the point normal, so crease=off makes none */
+    bool footprint = creases && d->crease == CAO_ON && d->tap_filter == CAO_ON;
     if (footprint && cao__footprint_setup(ctx) != CAO_OK)
         return ctx->status;
     char defines[224];
