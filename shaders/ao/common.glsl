@@ -126,6 +126,16 @@ ivec2 cao_plane_pixels(ivec2 p, vec3 pc, vec3 nc, float dist, int max_px)
     return px;
 }
 
+// Whether v, from a pixel, rises off the pixel's tangent plane (unit normal
+// n) by more than the crease angle as seen from the pixel (CAO_CREASE_SIN):
+// the test curv's fit uses (on either side) to tell another surface from a
+// curved one, and its crease term (above) to tell a raised face from the
+// pixel's own plane. No division: v may be zero.
+bool cao_rises_off_plane(vec3 n, vec3 v)
+{
+    return dot(n, v) > CAO_CREASE_SIN * length(v);
+}
+
 // One tap of a curvature pass: its depth, view position and normal, read
 // once and shared by the terms that use it (curv.frag, crease.glsl).
 struct cao_tap {

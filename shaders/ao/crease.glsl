@@ -81,7 +81,7 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
         return -1.0;
     float cg = clamp(dot(nc, nq), -1.0, 1.0); // cos(gamma), gamma = pi - beta
     if (cg > CAO_CREASE_COS)
-        return dot(nc, v) > CAO_CREASE_SIN * length(v) ? -1.0 : 0.0;
+        return cao_rises_off_plane(nc, v) ? -1.0 : 0.0;
     vec3 w = nq - cg * nc; // the tap normal's part in the pixel's plane
     float sg = length(w);  // sin(gamma)
     if (!(sg > 1e-6))
@@ -172,6 +172,10 @@ float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, vec3 nh,
     cao_tap far = cao_read_tap(p + dir * far_px);
     if (!far.valid)
         return contact;
+    // The far tap's contact reading for every far tap, also where a
+    // straight run's crease does not use it: branching around it (two call
+    // sites) made the spheres' crease pass slower on llvmpipe, 45.2 -> 46.6
+    // ms at 1280 x 720 (three interleaved runs each).
     float far_contact = cao_contact_from_tap(pc, nh, far.pos);
     float straight = cao_crease_straightness(nc, near);
     float occ =

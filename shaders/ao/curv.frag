@@ -74,7 +74,7 @@ bool cao_curv_tap_usable(vec3 pc, vec3 nc, cao_tap t)
     if (!t.valid)
         return false;
     vec3 v = t.pos - pc;
-    if (abs(dot(nc, v)) > CAO_CREASE_SIN * length(v))
+    if (cao_rises_off_plane(nc, v) || cao_rises_off_plane(-nc, v))
         return false;
 #ifdef CAO_CREASE_REJECT
     return dot(t.n, nc) >= CAO_CREASE_COS;
