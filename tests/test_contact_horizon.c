@@ -17,7 +17,6 @@
 
 #include "cao_constants.h"
 
-#include <cglm/cglm.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -47,10 +46,8 @@ static float terrace_ao(int gap_px, float height, float radius)
             depth[i] = k_floor_depth - (x >= PX + gap_px ? height : 0.0f);
             normal[4 * i + 2] = 1.0f;
         }
-    mat4 proj;
-    glm_perspective(glm_rad(k_fov_deg), (float)W / H, 0.05f, 100.0f, proj);
     float *ao =
-        th_run_arrays(depth, normal, W, H, (float *)proj, radius, "curv");
+        th_run_arrays_fov(depth, normal, W, H, k_fov_deg, radius, "curv");
     float centre = ao[(size_t)PY * W + PX]; /* GL order; PY is mid-height */
     free(ao);
     free(normal);
@@ -82,24 +79,18 @@ static void test_no_step_at_r(void **state)
 {
     (void)state;
     const float radius = 0.3f;
-    float prev = terrace_ao(1, 0.2f, radius), worst = 0.0f, at = 0.0f;
-    float last = prev;
-    for (int k = 1; k <= 50; k++) {
+    th_sweep sw = {0};
+    for (int k = 0; k <= 50; k++) {
         float h = 0.2f + 0.004f * (float)k;
-        float ao = terrace_ao(1, h, radius);
-        if (fabsf(ao - prev) > worst) {
-            worst = fabsf(ao - prev);
-            at = h;
-        }
-        prev = last = ao;
+        th_sweep_add(&sw, h, terrace_ao(1, h, radius));
     }
     printf("terrace 0.20 -> 0.40 high: largest change per 0.004 %.4f "
            "(at %.3f), AO at 0.40 %.4f\n",
-           worst, at, last);
-    assert_true(worst < 0.02f);
+           sw.worst, sw.worst_at, sw.last);
+    assert_true(sw.worst < 0.02);
     /* past R the horizon still counts, fading (its nearest point is at
        about 1.35 R at 0.40 high) */
-    assert_true(last < 0.99f);
+    assert_true(sw.last < 0.99);
 }
 
 /* All of the terrace's taps beyond CAO_CONTACT_FALLOFF_R x R (R = 0.1,

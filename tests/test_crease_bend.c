@@ -74,11 +74,8 @@ static float groove_ao(double alpha_deg, bool groove)
             normal[4 * i + 0] = (float)sin(a);
             normal[4 * i + 2] = (float)cos(a);
         }
-    mat4 proj;
-    glm_perspective(glm_rad((float)k_fov_deg), (float)W / H, 0.05f, 100.0f,
-                    proj);
-    float *ao = th_run_arrays(depth, normal, W, H, (float *)proj, k_radius,
-                              "curv:filter=off");
+    float *ao = th_run_arrays_fov(depth, normal, W, H, (float)k_fov_deg,
+                                  k_radius, "curv:filter=off");
     float centre = ao[(size_t)PY * W + PX];
     free(ao);
     free(normal);
@@ -101,22 +98,14 @@ static void test_crease_seen(void **state)
 static void test_bend_hands_over(void **state)
 {
     (void)state;
-    float first = groove_ao(0.0, true), prev = first, worst = 0.0f;
-    double at = 0.0;
-    for (int k = 1; k <= 40; k++) {
-        double alpha = 0.25 * k;
-        float ao = groove_ao(alpha, true);
-        if (fabsf(ao - prev) > worst) {
-            worst = fabsf(ao - prev);
-            at = alpha;
-        }
-        prev = ao;
-    }
+    th_sweep sw = {0};
+    for (int k = 0; k <= 40; k++)
+        th_sweep_add(&sw, 0.25 * k, groove_ao(0.25 * k, true));
     printf("near tap turned 0 -> 10 degrees: AO %.4f -> %.4f, largest "
            "change per 0.25 degrees %.4f (at %.2f)\n",
-           first, prev, worst, at);
-    assert_true(worst < 0.02f);
-    assert_true(prev - first > 0.03f);
+           sw.first, sw.last, sw.worst, sw.worst_at);
+    assert_true(sw.worst < 0.02);
+    assert_true(sw.last - sw.first > 0.03);
 }
 
 int main(void)

@@ -20,7 +20,6 @@
 
 #include "cao_constants.h"
 
-#include <cglm/cglm.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -212,10 +211,7 @@ static void test_every_tile_written(void **state)
         for (int x = 0; x < WW; x++)
             normal[4 * (y * WW + x) + 2] = 1.0f;
     }
-    mat4 proj;
-    glm_perspective(glm_rad(60.0f), (float)WW / WH, 0.05f, 100.0f, proj);
-    float *ao =
-        th_run_arrays(depth, normal, WW, WH, (float *)proj, 0.3f, "curv");
+    float *ao = th_run_arrays_fov(depth, normal, WW, WH, 60.0f, 0.3f, "curv");
     int unwritten = 0;
     float wire_min = 1.0f;
     for (int i = 0; i < WW * WH; i++) {

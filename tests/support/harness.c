@@ -189,6 +189,26 @@ float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
     return out;
 }
 
+float *th_run_arrays_fov(const float *depth, const float *normal_rgba, int w,
+                         int h, float fov_y_deg, float radius, const char *spec)
+{
+    mat4 proj;
+    glm_perspective(glm_rad(fov_y_deg), (float)w / (float)h, 0.05f, 100.0f,
+                    proj);
+    return th_run_arrays(depth, normal_rgba, w, h, (float *)proj, radius, spec);
+}
+
+void th_sweep_add(th_sweep *s, double param, double value)
+{
+    if (s->n++ == 0)
+        s->first = value;
+    else if (fabs(value - s->last) > s->worst) {
+        s->worst = fabs(value - s->last);
+        s->worst_at = param;
+    }
+    s->last = value;
+}
+
 double th_mean(const float *img, const unsigned char *mask, size_t n)
 {
     double sum = 0;

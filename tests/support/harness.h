@@ -54,6 +54,12 @@ float *th_run_share(const scene *s, const pipe_view *v, const char *spec,
 float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
                      const float proj[16], float radius, const char *spec);
 
+/* th_run_arrays with a perspective projection of vertical field of view
+ * fov_y_deg, the aspect of w x h, near 0.05 and far 100. */
+float *th_run_arrays_fov(const float *depth, const float *normal_rgba, int w,
+                         int h, float fov_y_deg, float radius,
+                         const char *spec);
+
 /* Texture bytes of the depth MIP chain hbao and gtao make at a working
  * size of w x h (src/lib/cao_depth_mip.c: CAO_DEPTH_MIP_LEVELS R32F levels
  * halving a level 0 of ceil(n / 2^L) 2^(L-1) per axis). */
@@ -84,6 +90,15 @@ typedef struct th_stats {
 } th_stats;
 void th_stats_add(th_stats *s, double err);
 double th_stats_rms(const th_stats *s);
+
+/* A sweep of a parameter: its first and latest value and the largest
+ * change between consecutive values, at the later one's parameter. Zero
+ * initialise, then th_sweep_add in order. */
+typedef struct th_sweep {
+    long n;
+    double first, last, worst, worst_at;
+} th_sweep;
+void th_sweep_add(th_sweep *s, double param, double value);
 
 /* Mean of img over pixels where mask (same size) is true. */
 double th_mean(const float *img, const unsigned char *mask, size_t n);
