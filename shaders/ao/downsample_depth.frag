@@ -29,6 +29,22 @@
 // at typical fields of view.
 #define CAO_DOWNSAMPLE_GRAZING 0.1
 
+// Depths within this relative difference of the nearest so far are a tie,
+// which the earlier sample of the block wins. Where two surfaces meet in a
+// block at near-equal depth (a face resting 2 cm above the floor), the
+// plain minimum turned on the last bits of depth: the one rounding of a
+// hardware depth buffer flipped the half-size pixel from one surface to
+// the other and moved AO by up to 0.56 (tests/test_depth_kinds.c,
+// orthographic). 1e-4 is far above float and 24-bit depth rounding (about
+// 1e-6 relative at the depths the tests use) and far below the 5 % of a
+// silhouette (docs/DESIGN.md 3).
+#define CAO_DOWNSAMPLE_TIE 1e-4
+
+// How far (relative) a block with background may move its sample's depth
+// along its plane: the 5 % of a silhouette (docs/DESIGN.md 3), which half a
+// pixel along a plane reaches only at grazing angles.
+#define CAO_DOWNSAMPLE_EDGE_MOVE 0.05
+
 layout(location = 1) out vec4 o_normal;
 uniform ivec2 u_half_size;
 
@@ -36,6 +52,7 @@ void main()
 {
     ivec2 h = ivec2(gl_FragCoord.xy);
     float best = 0.0, lo = 0.0, hi = 0.0;
+    int count = 0;
     ivec2 best_p = 2 * h;
     for (int i = 0; i < 4; i++) {
         ivec2 q = 2 * h + ivec2(i & 1, i >> 1);
@@ -43,12 +60,13 @@ void main()
         if (cao_is_background(dq))
             continue;
         bool first = best == 0.0;
-        if (first || dq < best) {
+        if (first || dq < best * (1.0 - CAO_DOWNSAMPLE_TIE)) {
             best = dq;
             best_p = q;
         }
         lo = first ? dq : min(lo, dq);
         hi = first ? dq : max(hi, dq);
+        count++;
     }
     if (best == 0.0) {
         o_color = vec4(0.0);
@@ -59,13 +77,26 @@ void main()
     gl_FragDepth = 0.0;
     vec3 n = cao_normal(best_p);
     vec3 s = cao_view_pos_at(best_p, best);
-    // The half-size pixel centre's ray, t * ray at linear depth t.
-    vec2 ndc = (vec2(h) + 0.5) / vec2(u_half_size) * 2.0 - 1.0;
-    vec3 ray = vec3((ndc + u_proj.zw) / u_proj.xy, -1.0);
+    // The half-size pixel centre's view ray, o + t * ray at linear depth t
+    // (from the eye, or parallel for an orthographic projection: a first
+    // version took every ray from the eye, which put orthographic samples
+    // off their planes), in full-size pixel units.
+    vec2 centre = (vec2(h) + 0.5) * vec2(u_size) / vec2(u_half_size);
+    vec3 o = cao_view_ray_origin(centre), ray = cao_view_ray_dir(centre);
     float cosine = dot(n, ray);
     float t = best;
+    // A block with background in it (a silhouette against the sky, the
+    // image border) has a depth range that need not hold the plane at the
+    // centre: one sample gives lo = hi, and the sample stayed half a pixel
+    // off its plane, which the contact term read as a rise of up to 6
+    // degrees along the edge (AO 0.987 on an open floor's far edge). There
+    // the move may reach CAO_DOWNSAMPLE_EDGE_MOVE of the depth.
+    if (count < 4) {
+        lo = min(lo, best * (1.0 - CAO_DOWNSAMPLE_EDGE_MOVE));
+        hi = max(hi, best * (1.0 + CAO_DOWNSAMPLE_EDGE_MOVE));
+    }
     if (abs(cosine) > CAO_DOWNSAMPLE_GRAZING * length(ray))
-        t = clamp(dot(n, s) / cosine, lo, hi);
+        t = clamp(dot(n, s - o) / cosine, lo, hi);
     o_color = vec4(t);
     o_normal = vec4(n, 0.0);
 }

@@ -45,11 +45,16 @@ void main()
     // The texels gathered at the border are clamped ones: their centres.
     vec4 qx = clamp(h0.x + ox, 0.0, hs.x - 1.0);
     vec4 qy = clamp(h0.y + oy, 0.0, hs.y - 1.0);
-    // Each sample's view position is z * ray; its distance from the
-    // pixel's tangent plane |n . (z ray) - n . c|.
-    vec4 rx = ((qx + 0.5) * (2.0 / hs.x) - 1.0 + u_proj.z) / u_proj.x;
-    vec4 ry = ((qy + 0.5) * (2.0 / hs.y) - 1.0 + u_proj.w) / u_proj.y;
-    vec4 dist = abs(z * (n.x * rx + n.y * ry - n.z) - dot(n, c)) / d;
+    // Each sample's view position, cao_view_pos for four samples at once
+    // (perspective and orthographic: a first version took z times the
+    // perspective ray, which put orthographic samples off the plane), and
+    // its distance from the pixel's tangent plane |n . pos - n . c|.
+    vec4 ndc_x = (qx + 0.5) * (2.0 / hs.x) - 1.0;
+    vec4 ndc_y = (qy + 0.5) * (2.0 / hs.y) - 1.0;
+    vec4 clip_w = u_proj2.w - u_proj2.z * z;
+    vec4 px = (ndc_x * clip_w + u_proj.z * z - u_proj2.x) / u_proj.x;
+    vec4 py = (ndc_y * clip_w + u_proj.w * z - u_proj2.y) / u_proj.y;
+    vec4 dist = abs(n.x * px + n.y * py - n.z * z - dot(n, c)) / d;
     vec4 valid = vec4(greaterThan(z, vec4(0.0)));
     vec4 r = dist / CAO_UPSAMPLE_DEPTH_TOLERANCE;
     vec4 w = mix(vec4(1.0 - f.x), vec4(f.x), ox) *
