@@ -11,9 +11,13 @@
  *     from anything run the pass on no tile, the sphere on a floor only on
  *     part of them, and a crease (the 90-degree wedge) on the tiles along
  *     its edge;
- *   - half resolution runs the mask on the half-size G-buffer: the open
- *     floor far from the objects stays at AO 1, where the unmasked pass
- *     reads the downsample's depth steps on a grazing floor as contacts;
+ *   - all of this at full size (curv:scale=1) and at curv's default half
+ *     size, where the mask runs on the half-size G-buffer and the two
+ *     agree to within HALF_SIZE_RESIDUE: what the unmasked pass still reads
+ *     on the half-size floor (a 16-bit normal's plane moved half a pixel,
+ *     and the far horizon, where the downsample leaves depth unmoved);
+ *     a first downsample left a floor's edge samples off their plane, read
+ *     as contacts (AO 0.987 on an open floor's far edge);
  *   - every tile is drawn, also one whose samples saw no geometry.
  */
 #include "harness.h"
@@ -90,7 +94,7 @@ static compare compare_json(const char *json, const char *masked,
     return c;
 }
 
-static compare compare_file(const char *name)
+static compare compare_file(const char *name, const char *const specs[2])
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/bench/scenes/%s.json", CURVAO_SOURCE_DIR,
@@ -101,7 +105,7 @@ static compare compare_file(const char *name)
         fail_msg("%s", e.msg);
     pipe_view v;
     th_view(&s, W, H, &v);
-    compare c = compare_masked(&s, &v, "curv", "curv:mask=off");
+    compare c = compare_masked(&s, &v, specs[0], specs[1]);
     pipe_view_destroy(&v);
     scene_free(&s);
     return c;
@@ -112,13 +116,27 @@ static compare compare_file(const char *name)
 #define SAME_SHARE 0.001
 #define SAME_RMS 1e-3
 
-static void assert_same(const char *name, const compare *c)
+/* At half size: at most 5 steps of the R16F output near 1 (measured: 4 on
+   the open floor's far horizon, 1 on the contact scene's floor). */
+#define HALF_SIZE_RESIDUE 0.0025
+
+/* The two sizes, as (masked, unmasked) specs: full size, then the
+   default. */
+static const char *const k_specs[2][2] = {
+    {"curv:scale=1", "curv:scale=1,mask=off"},
+    {"curv", "curv:mask=off"},
+};
+
+static void assert_same(const char *name, int size, const compare *c)
 {
-    printf("%-10s tiles run %.2f, |masked - unmasked| max %.3g, rms %.2g, "
-           "%ld of %ld px\n",
-           name, c->mask_share, c->max_diff, c->rms_diff, c->differing,
-           c->pixels);
-    assert_true((double)c->differing <= SAME_SHARE * (double)c->pixels);
+    printf("%-10s %s: tiles run %.2f, |masked - unmasked| max %.3g, rms "
+           "%.2g, %ld of %ld px\n",
+           name, size == 0 ? "full size" : "half size", c->mask_share,
+           c->max_diff, c->rms_diff, c->differing, c->pixels);
+    if (size == 0)
+        assert_true((double)c->differing <= SAME_SHARE * (double)c->pixels);
+    else
+        assert_true(c->max_diff <= HALF_SIZE_RESIDUE);
     assert_true(c->rms_diff <= SAME_RMS);
 }
 
@@ -127,34 +145,42 @@ static void test_mask_keeps_the_ao(void **state)
     (void)state;
     static const char *const files[] = {"spheres", "room", "suzanne",
                                         "wedge_90"};
-    for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
-        compare c = compare_file(files[i]);
-        assert_same(files[i], &c);
-        assert_true(c.mask_share > 0.0 && c.mask_share <= 1.0);
+    for (int size = 0; size < 2; size++) {
+        for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
+            compare c = compare_file(files[i], k_specs[size]);
+            assert_same(files[i], size, &c);
+            assert_true(c.mask_share > 0.0 && c.mask_share <= 1.0);
+        }
+        compare c = compare_json(th_contact_scene_json(), k_specs[size][0],
+                                 k_specs[size][1]);
+        assert_same("contact", size, &c);
+        /* the floor far from the sphere and the box needs no pass */
+        assert_true(c.mask_share > 0.05 && c.mask_share < 0.9);
     }
-    compare c = compare_json(th_contact_scene_json(), "curv", "curv:mask=off");
-    assert_same("contact", &c);
-    /* the floor far from the sphere and the box needs no pass */
-    assert_true(c.mask_share > 0.05 && c.mask_share < 0.9);
 }
 
 /* Nothing to find, nothing run. */
 static void test_mask_leaves_out_smooth_and_flat(void **state)
 {
     (void)state;
-    compare sphere = compare_json(k_lone_sphere, "curv", "curv:mask=off");
-    compare floor = compare_json(k_open_floor, "curv", "curv:mask=off");
-    printf("lone sphere tiles run %.2f (max diff %.2g); open floor %.2f (max "
-           "diff %.2g)\n",
-           sphere.mask_share, sphere.max_diff, floor.mask_share,
-           floor.max_diff);
-    assert_true(sphere.mask_share == 0.0);
-    assert_true(floor.mask_share == 0.0);
-    assert_true(sphere.max_diff <= 1e-6);
-    assert_true(floor.max_diff <= 1e-6);
+    for (int size = 0; size < 2; size++) {
+        const char *const *sp = k_specs[size];
+        compare sphere = compare_json(k_lone_sphere, sp[0], sp[1]);
+        compare floor = compare_json(k_open_floor, sp[0], sp[1]);
+        printf("%s: lone sphere tiles run %.2f (max diff %.2g); open floor "
+               "%.2f (max diff %.2g)\n",
+               sp[0], sphere.mask_share, sphere.max_diff, floor.mask_share,
+               floor.max_diff);
+        double bar = size == 0 ? 1e-6 : HALF_SIZE_RESIDUE;
+        assert_true(sphere.mask_share == 0.0);
+        assert_true(floor.mask_share == 0.0);
+        assert_true(sphere.max_diff <= bar);
+        assert_true(floor.max_diff <= bar);
+    }
 }
 
-/* Half resolution: the mask at the working size, same agreement. */
+/* Half resolution: the mask at the working size; the open floor far from
+   the objects reads no contact, with or without the mask. */
 static void test_mask_at_half_resolution(void **state)
 {
     (void)state;
@@ -166,9 +192,11 @@ static void test_mask_at_half_resolution(void **state)
     printf("contact at half size: tiles run %.2f, far floor min AO masked "
            "%.4f, unmasked %.4f\n",
            c.mask_share, c.masked_min_far, c.unmasked_min_far);
-    /* 0.995: the curvature term's own reading of the half-size floor */
+    /* 0.995: the curvature term's own reading of the half-size floor; the
+       unmasked pass read 0.987 near the floor's far edge, whose samples
+       the first downsample left off their plane */
     assert_true(c.masked_min_far >= 0.995);
-    assert_true(c.masked_min_far > c.unmasked_min_far + 0.005);
+    assert_true(c.unmasked_min_far >= 0.995);
     assert_true(c.mask_share > 0.05 && c.mask_share < 0.9);
 }
 

@@ -500,12 +500,14 @@ static bool has_pass(const cao_resources *r, const char *name)
 static void test_resources(void **state)
 {
     (void)state;
-    static const char *const specs[] = {"curv",
-                                        "curv:crease=off",
-                                        "curv:shape=quadric",
-                                        "curv:crease=off,contact=off",
-                                        "curv:mask=off",
-                                        "curv:filter=off"};
+    /* At full size (curv's default is half size: test_halfres.c has the
+       two passes and the half-size targets that adds). */
+    static const char *const specs[] = {"curv:scale=1",
+                                        "curv:scale=1,crease=off",
+                                        "curv:scale=1,shape=quadric",
+                                        "curv:scale=1,crease=off,contact=off",
+                                        "curv:scale=1,mask=off",
+                                        "curv:scale=1,filter=off"};
     enum { N = sizeof specs / sizeof *specs };
     cao_resources r[N];
     for (int i = 0; i < N; i++) {

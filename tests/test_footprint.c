@@ -79,10 +79,11 @@ static void test_block_means(void **state)
     pipe_view v;
     float *depth, *normal;
     mixed_gbuffer(CW, CH, &s, &v, &depth, &normal);
-    cao_context *ao = th_create("curv", &s, &v);
+    /* at full size, where the blocks are the G-buffer's own */
+    cao_context *ao = th_create("curv:scale=1", &s, &v);
     pipe_method m;
     char err[256];
-    assert_true(pipe_parse_method("curv", &m, err, sizeof err));
+    assert_true(pipe_parse_method("curv:scale=1", &m, err, sizeof err));
     cao_frame f = pipe_frame_for(&m, &v);
     assert_int_equal(cao_render(ao, &f), CAO_OK);
     GLuint tex = cao_footprint_normals(ao);
@@ -136,7 +137,7 @@ static void test_made_only_when_used(void **state)
         bool made;
     } cases[] = {{"curv", true},
                  {"curv:mask=off", true},
-                 {"curv:scale=0.5", true},
+                 {"curv:scale=1", true},
                  {"curv:filter=off", false},
                  {"curv:crease=off", false},
                  {"curv:crease=off,contact=off", false},
@@ -215,7 +216,11 @@ static void test_steadier_under_subpixel_detail(void **state)
     float *depth, *normal;
     mixed_gbuffer(NW, NH, &s, &v, &depth, &normal);
     float *draw[2] = {perturbed(normal, depth, 1), perturbed(normal, depth, 2)};
-    static const char *const specs[] = {"curv", "curv:filter=off"};
+    /* at full size: the footprint's own effect (at curv's default half
+       size the downsample already keeps one sample of each 2 x 2 block, and
+       the two read 0.0243 against 0.0279) */
+    static const char *const specs[] = {"curv:scale=1",
+                                        "curv:scale=1,filter=off"};
     double change[2];
     for (int m = 0; m < 2; m++) {
         float *a = th_run_arrays(depth, draw[0], NW, NH, v.proj, s.ao_radius,
@@ -229,7 +234,7 @@ static void test_steadier_under_subpixel_detail(void **state)
         free(a);
         free(b);
     }
-    /* measured: 0.0384 against 0.0504 */
+    /* measured: 0.0334 against 0.0437 */
     assert_true(change[1] > 0.01); /* the perturbation does move curv */
     assert_true(change[0] < 0.85 * change[1]);
     free(draw[0]);
@@ -255,8 +260,8 @@ static void test_open_floor_behind_objects(void **state)
     th_scene(th_contact_scene_json(), &s);
     pipe_view v;
     th_view(&s, W, H, &v);
-    static const char *const specs[] = {"curv", "curv:scale=0.5",
-                                        "curv:scale=0.5,filter=off"};
+    static const char *const specs[] = {"curv:scale=1", "curv",
+                                        "curv:filter=off"};
     double lo[3];
     for (int m = 0; m < 3; m++) {
         float *ao = th_run(&s, &v, specs[m]);

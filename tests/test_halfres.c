@@ -172,10 +172,11 @@ static cao_context *create_at(const char *spec, float scale, int w, int h)
     return th_create_parsed(&m, spec, w, h);
 }
 
-/* At scale 1 (and 0): no downsample, no upsample, no half-size target. At
-   0.5: downsample first, upsample last, the method's passes between, and
-   the half-size R32F depth, RGBA16F normals, R16F AO and 32-bit
-   depth buffer (and the blur's scratch targets at half size). */
+/* At scale 1: no downsample, no upsample, no half-size target; 0 is the
+   method's default, half size for curv (CAO_DEFAULT_CURV_SCALE) and full
+   size for the others. At 0.5: downsample first, upsample last, the method's
+   passes between, and the half-size R32F depth, RGBA16F normals, R16F AO and
+   32-bit depth buffer (and the blur's scratch targets at half size). */
 static size_t tile_count(int px)
 {
     return (size_t)((px + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX);
@@ -187,18 +188,20 @@ static void test_resources_only_at_half(void **state)
     const char *specs[] = {"curv", "gtao", "hbao"};
     const size_t half_px = (size_t)(W / 2) * (H / 2);
     for (size_t m = 0; m < 3; m++) {
-        cao_resources full, full0, half;
+        cao_resources full, by_default, half;
         cao_context *a = create_at(specs[m], 1.0f, W, H);
         cao_context *b = create_at(specs[m], 0.0f, W, H);
         cao_context *c = create_at(specs[m], 0.5f, W, H);
         cao_get_resources(a, &full);
-        cao_get_resources(b, &full0);
+        cao_get_resources(b, &by_default);
         assert_int_equal(cao_get_resources(c, &half), CAO_OK);
         printf("%s: passes %d / %d, programs %d / %d, bytes %zu / %zu\n",
                specs[m], full.passes, half.passes, full.programs, half.programs,
                full.texture_bytes, half.texture_bytes);
-        assert_int_equal(full.passes, full0.passes);
-        assert_int_equal(full.texture_bytes, full0.texture_bytes);
+        const cao_resources *expected =
+            strcmp(specs[m], "curv") == 0 ? &half : &full;
+        assert_int_equal(by_default.passes, expected->passes);
+        assert_int_equal(by_default.texture_bytes, expected->texture_bytes);
         assert_false(has_pass(&full, "downsample"));
         assert_false(has_pass(&full, "upsample"));
         assert_int_equal(half.passes, full.passes + 2);

@@ -6,13 +6,14 @@
  *   the normals then reconstructed) and the projection (perspective or
  *   orthographic), writes ambient occlusion (AO, cosine-weighted visibility
  *   in [0,1], 1 = open) into a GL texture, at full or half resolution
- *   (cao_desc.resolution_scale):
+ *   (cao_desc.resolution_scale; curv's default is half, the others' full):
  *     - CAO_METHOD_CURV (the default): curvature at the scale of R plus the
  *       creases and contacts that curvature cannot see, each in closed form
  *       (docs/DESIGN.md sections 2 and 10): the curvature term on every
  *       pixel, the crease and contact term in the same pass on the tiles
  *       where the G-buffer shows a crease or another surface within reach
- *       (10.1). No noise, no blur.
+ *       (10.1). At half size by default, upsampled with the full-size
+ *       depth and normals as guide (13.2, 13.3). No noise, no blur.
  *     - CAO_METHOD_CURV_BALL / _CAP / _PAPER: per pixel, principal curvatures
  *       from the G-buffer by a least-squares fit of the shape operator, then
  *       the occlusion of the local shape in closed form (Hattori, Kubo,
@@ -87,8 +88,8 @@
  *   finite number in [1e-30, 1e30] (t_h's range); and every knob, also the
  *   ones the method does not read, must be 0 (the default) or in its
  *   documented range (cao_knob_info_of(k)->min..max, or its special value:
- *   CAO_TAP_STEP_AUTO, bias_deg / blur_radius < 0); resolution_scale 0, 1
- *   or 0.5. So estimator = 99, resolution_scale = 0.25,
+ *   CAO_TAP_STEP_AUTO, bias_deg / blur_radius < 0); resolution_scale 0 (the
+ *   method's default), 1 or 0.5. So estimator = 99, resolution_scale = 0.25,
  *   source = 99, tap_step = -5, t_h = inf or NaN are refused with the
  *   field's name, whatever the method. A knob in range that the method
  *   does not read is ignored (its value has no effect).
@@ -243,6 +244,10 @@ typedef enum cao_noise_mode {
 #define CAO_MAX_BLUR_RADIUS 32
 #define CAO_MAX_DENOISE_PASSES 3 /* gtao, as XeGTAO's 0..3 */
 #define CAO_DEFAULT_SEED 1u
+/* curv's resolution_scale: it runs at half size unless asked for 1 (at
+   half the cost its error is lower and it flickers less under motion,
+   docs/DESIGN.md 13.3); every other method runs at full size. */
+#define CAO_DEFAULT_CURV_SCALE 0.5f
 #define CAO_MAX_SIZE 16384 /* width and height */
 
 typedef struct cao_desc {
@@ -293,11 +298,12 @@ typedef struct cao_desc {
     int denoise_passes;
 
     /* The size the AO passes run at, as a share of width/height: 1 or 0.5;
-       0: 1. At 0.5 a depth-aware downsample (the nearest depth of each
-       2x2, with its normal) feeds the method at ceil(w/2) x ceil(h/2) (its
-       blur too), and a joint bilateral upsample guided by the full-size
-       depth and normals writes full-size AO (docs/DESIGN.md 13.2). The
-       half-size targets and the two passes exist only at 0.5. Any other
+       0: the method's default, CAO_DEFAULT_CURV_SCALE (0.5) for
+       CAO_METHOD_CURV, 1 for the others. At 0.5 a depth-aware downsample (the
+       nearest depth of each 2x2, with its normal) feeds the method at ceil(w/2)
+       x ceil(h/2) (its blur too), and a joint bilateral upsample guided by the
+       full-size depth and normals writes full-size AO (docs/DESIGN.md 13.2).
+       The half-size targets and the two passes exist only at 0.5. Any other
        value is refused (desc.resolution_scale: expected 1 or 0.5). */
     float resolution_scale;
 

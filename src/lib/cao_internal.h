@@ -97,6 +97,9 @@ typedef struct cao__method_def {
         cao_knob knob;
         double value;
     } defaults[2];
+    /* What desc.resolution_scale = 0 means for it: 1, or 0.5 where the
+       half-size run is the better trade (curv, docs/DESIGN.md 13.3). */
+    float resolution_scale;
 } cao__method_def;
 
 /* The row of m, or NULL when m is not a method. */

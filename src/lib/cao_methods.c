@@ -20,6 +20,8 @@
             CAO_KNOB_COUNT_, 0                                                 \
         }                                                                      \
     }
+/* The size the AO passes run at when desc.resolution_scale is 0. */
+#define FULL_SIZE 1.0f
 #define CURV_KNOBS                                                             \
     (KNOB(CAO_KNOB_ESTIMATOR) | KNOB(CAO_KNOB_SOURCE) | KNOB(CAO_KNOB_T_H) |   \
      KNOB(CAO_KNOB_TAP_STEP))
@@ -36,7 +38,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                               CAO__NOISE_NONE,
                               false,
                               false,
-                              NO_DEFAULTS},
+                              NO_DEFAULTS,
+                              FULL_SIZE},
     [CAO_METHOD_CURV_CAP] = {{CAO_METHOD_CURV_CAP, "curv-cap",
                               CAO_FAMILY_CURVATURE,
                               "the paper's cut sphere, exact: kappa T_h / 2 "
@@ -48,7 +51,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                              CAO__NOISE_NONE,
                              false,
                              false,
-                             NO_DEFAULTS},
+                             NO_DEFAULTS,
+                             FULL_SIZE},
     [CAO_METHOD_CURV_PAPER] = {{CAO_METHOD_CURV_PAPER, "curv-paper",
                                 CAO_FAMILY_CURVATURE,
                                 "the paper's eq. (2)+(5) as printed, clamped",
@@ -59,7 +63,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                                CAO__NOISE_NONE,
                                false,
                                false,
-                               NO_DEFAULTS},
+                               NO_DEFAULTS,
+                               FULL_SIZE},
     [CAO_METHOD_HBAO] = {{CAO_METHOD_HBAO, "hbao", CAO_FAMILY_SSAO,
                           "Bavoil/Sainz horizon-based AO + bilateral blur",
                           KNOB(CAO_KNOB_DIRECTIONS) | KNOB(CAO_KNOB_STEPS) |
@@ -72,7 +77,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                          CAO__NOISE_ROTATION_DIRECTIONS,
                          true,
                          true,
-                         NO_DEFAULTS},
+                         NO_DEFAULTS,
+                         FULL_SIZE},
     [CAO_METHOD_CRYTEK] = {{CAO_METHOD_CRYTEK, "crytek", CAO_FAMILY_SSAO,
                             "Mittring 2007 sphere-sampling SSAO + blur",
                             KNOB(CAO_KNOB_SAMPLES) |
@@ -84,7 +90,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                            CAO__NOISE_PLANES,
                            true,
                            false,
-                           NO_DEFAULTS},
+                           NO_DEFAULTS,
+                           FULL_SIZE},
     [CAO_METHOD_GTAO] = {{CAO_METHOD_GTAO, "gtao", CAO_FAMILY_SSAO,
                           "Jimenez et al. 2016 ground-truth-based AO",
                           KNOB(CAO_KNOB_SLICES) | KNOB(CAO_KNOB_STEPS) |
@@ -97,7 +104,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                          false,
                          true,
                          {{CAO_KNOB_STEPS, CAO_DEFAULT_GTAO_STEPS},
-                          {CAO_KNOB_COUNT_, 0}}},
+                          {CAO_KNOB_COUNT_, 0}},
+                         FULL_SIZE},
     [CAO_METHOD_FLOOR] = {{CAO_METHOD_FLOOR, "floor", CAO_FAMILY_FLOOR,
                            "not AO: reads the G-buffer once, writes 1 (the "
                            "cost floor)",
@@ -108,7 +116,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                           CAO__NOISE_NONE,
                           false,
                           false,
-                          NO_DEFAULTS},
+                          NO_DEFAULTS,
+                          FULL_SIZE},
     [CAO_METHOD_CURV] = {{CAO_METHOD_CURV, "curv", CAO_FAMILY_CURVATURE,
                           "curvature at the scale of R (ball model) + "
                           "creases and contacts (wedge closed form)",
@@ -122,7 +131,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                          false,
                          false,
                          {{CAO_KNOB_TAP_STEP, CAO_TAP_STEP_AUTO},
-                          {CAO_KNOB_COUNT_, 0}}},
+                          {CAO_KNOB_COUNT_, 0}},
+                         CAO_DEFAULT_CURV_SCALE},
 };
 
 static const char *const k_estimator_names[] = {"fit", "div", NULL};
@@ -370,8 +380,9 @@ cao_desc cao_desc_defaults(const cao_desc *desc)
         d.method = CAO_METHOD_CURV;
     if (d.radius == 0)
         d.radius = CAO_DEFAULT_RADIUS;
+    const cao__method_def *md = cao__method_def_of(d.method);
     if (d.resolution_scale == 0)
-        d.resolution_scale = 1.0f;
+        d.resolution_scale = md ? md->resolution_scale : FULL_SIZE;
     for (int k = 0; k < CAO_KNOB_COUNT_; k++)
         if (cao_knob_get(&d, (cao_knob)k) == 0)
             knob_store(&d, (cao_knob)k,
@@ -418,7 +429,8 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n)
        (docs/DESIGN.md 13.2). */
     if (d->resolution_scale != 1.0f && d->resolution_scale != 0.5f) {
         snprintf(why, n,
-                 "desc.resolution_scale: expected 1 or 0.5 (0 = 1), "
+                 "desc.resolution_scale: expected 1 or 0.5 (0 = the "
+                 "method's default), "
                  "got %g",
                  (double)d->resolution_scale);
         return false;

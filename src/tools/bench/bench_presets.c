@@ -21,9 +21,10 @@ static const char *const k_default_scenes[] = {
 /* Presets: the first of each method is its default, shown in the sheets. */
 /* curv's ablation rows switch off one term each, the crease tiles' mask
    (the same AO on every pixel: what the mask saves, docs/DESIGN.md 10.1)
-   and the footprint normal (10.2); the normals=depth and scale=0.5 rows
-   price depth-only input and half resolution for curv and gtao
-   (docs/DESIGN.md 11). */
+   and the footprint normal (10.2); the normals=depth rows price
+   depth-only input for curv and gtao (docs/DESIGN.md 11), the scale rows
+   the other resolution: full size for curv (its default is half, 13.3),
+   half for gtao (13.2). */
 static const char *const k_full_methods[] = {"curv",
                                              "curv:crease=off",
                                              "curv:contact=off",
@@ -32,7 +33,7 @@ static const char *const k_full_methods[] = {"curv",
                                              "curv:filter=off",
                                              "curv:shape=quadric",
                                              "curv:normals=depth",
-                                             "curv:scale=0.5",
+                                             "curv:scale=1",
                                              "curv-ball",
                                              "curv-ball:est=div",
                                              "curv-ball:step=auto",
@@ -74,19 +75,23 @@ static const char *const k_sheet_methods[] = {
    per-vertex curvature (issue: the screen-space estimate must be no less
    stable than the per-vertex one), GTAO with its per-frame noise and with
    its denoiser (what users ship), HBAO: README's motion table and one cheap
-   point more for the flicker plot (curv-ball), and curv:filter=off, what
-   the footprint normal buys under motion (docs/DESIGN.md 10.2).
+   point more for the flicker plot (curv-ball), and curv:scale=1, what
+   the half-size default buys under motion (docs/DESIGN.md 13.3; the
+   footprint normal's share, curv:filter=off, is left to --path-method).
    gtao:noise=fixed, in the set before, cost as much as gtao and is left to
    --path-method (the suite's 3-minute budget, docs/DESIGN.md 12). */
 static const char *const k_path_methods[] = {
-    "curv", "curv:filter=off", "curv-ball", "curv-ball:source=mesh",
-    "gtao", "gtao:denoise=1",  "hbao"};
+    "curv", "curv:scale=1",   "curv-ball", "curv-ball:source=mesh",
+    "gtao", "gtao:denoise=1", "hbao"};
 static const char *const k_quick_path_methods[] = {"curv", "gtao",
                                                    "gtao:denoise=1"};
 static const char *const k_summary_path_methods[] = {
     "curv", "curv-ball:source=mesh", "gtao", "gtao:denoise=1", "hbao"};
+/* gtao:scale=0.5: GTAO at curv's own (half) size, the fair comparison
+   beside GTAO's default. */
 static const char *const k_summary_methods[] = {
-    "curv", "curv-ball:step=auto", "gtao:slices=1,steps=2", "gtao", "hbao"};
+    "curv", "curv-ball:step=auto", "gtao:slices=1,steps=2",
+    "gtao", "gtao:scale=0.5",      "hbao"};
 _Static_assert(sizeof k_sheet_methods / sizeof *k_sheet_methods ==
                    BENCH_SHEET_PANELS,
                "BENCH_SHEET_PANELS counts k_sheet_methods");
