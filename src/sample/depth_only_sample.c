@@ -14,9 +14,11 @@
  * read-only, only after), and normal_texture = 0 (normals reconstructed
  * from depth, docs/DESIGN.md 13.1). With "half" the AO runs at half
  * resolution and is upsampled (cao_desc.resolution_scale = 0.5,
- * docs/DESIGN.md 13.2). The AO goes to a PGM; a renderer would multiply
- * its ambient term by it in its next pass.
- *   usage: curvao_depth_only_sample [OUT.pgm] [METHOD] [half]
+ * docs/DESIGN.md 13.2), with "full" at full resolution (1), without
+ * either at the method's default (0: half for curv, full for the others,
+ * 13.3). The AO goes to a PGM; a renderer would multiply its ambient term
+ * by it in its next pass.
+ *   usage: curvao_depth_only_sample [OUT.pgm] [METHOD] [half|full]
  */
 #define GL_GLEXT_PROTOTYPES
 #include <EGL/egl.h>
@@ -209,6 +211,7 @@ int main(int argc, char **argv)
 {
     const char *out = argc > 1 ? argv[1] : "ao.pgm";
     bool half = argc > 3 && strcmp(argv[3], "half") == 0;
+    bool full = argc > 3 && strcmp(argv[3], "full") == 0;
     if (!make_context()) {
         fprintf(stderr, "depth-only sample: no EGL context\n");
         return 1;
@@ -230,7 +233,8 @@ int main(int argc, char **argv)
     desc.radius = 0.5f; /* AO radius, world units */
     desc.width = W;
     desc.height = H;
-    desc.resolution_scale = half ? 0.5f : 0; /* 0 = full resolution */
+    /* 0 = the method's default */
+    desc.resolution_scale = half ? 0.5f : full ? 1.0f : 0.0f;
     cao_context *ao = NULL;
     if (cao_create(&desc, &ao) != CAO_OK) {
         fprintf(stderr, "depth-only sample: %s\n", cao_last_error(ao));
@@ -260,7 +264,10 @@ int main(int argc, char **argv)
         return 1;
     }
     printf("depth-only sample: wrote %s (%dx%d, %s%s, passes:", out, W, H,
-           cao_method_name(desc.method), half ? ", half resolution" : "");
+           cao_method_name(desc.method),
+           cao_desc_defaults(&desc).resolution_scale == 0.5f
+               ? ", half resolution"
+               : "");
     for (int i = 0; i < r.passes; i++)
         printf(" %s", r.pass_names[i]);
     printf(")\n");
