@@ -11,7 +11,12 @@
  *     to switch a quarter of the horizon on and off at once), and it is
  *     still occluded past R, fading with distance;
  *   - the fade ends: a terrace whose taps are all beyond
- *     CAO_CONTACT_FALLOFF_R x R leaves the floor open.
+ *     CAO_CONTACT_FALLOFF_R x R leaves the floor open;
+ *   - horizons in different directions add: at the bottom of a square pit
+ *     (the terrace on all four sides) the four quarter-horizon shares sum,
+ *     as they cover disjoint quarters of the azimuths; the first version
+ *     combined them as independent occluders, 1 - prod(1 - o_i), which
+ *     reads a pit too open.
  */
 #include "harness.h"
 
@@ -22,6 +27,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <cmocka.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -33,8 +39,10 @@ static const float k_floor_depth = 2.0f;
 static const float k_fov_deg = 60.0f;
 
 /* AO at the centre pixel with a terrace of the given height (world units,
-   toward the camera) over the columns x >= PX + gap_px. */
-static float terrace_ao(int gap_px, float height, float radius)
+   toward the camera) over the columns x >= PX + gap_px, or (all_sides)
+   over every pixel gap_px or more from the centre along x or y. */
+static float terrace_or_pit_ao(int gap_px, float height, float radius,
+                               bool all_sides)
 {
     float *depth = malloc((size_t)W * H * sizeof *depth);
     float *normal = calloc((size_t)W * H * 4, sizeof *normal);
@@ -43,7 +51,10 @@ static float terrace_ao(int gap_px, float height, float radius)
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
             size_t i = (size_t)y * W + (size_t)x;
-            depth[i] = k_floor_depth - (x >= PX + gap_px ? height : 0.0f);
+            bool raised = all_sides
+                              ? abs(x - PX) >= gap_px || abs(y - PY) >= gap_px
+                              : x >= PX + gap_px;
+            depth[i] = k_floor_depth - (raised ? height : 0.0f);
             normal[4 * i + 2] = 1.0f;
         }
     float *ao =
@@ -53,6 +64,11 @@ static float terrace_ao(int gap_px, float height, float radius)
     free(normal);
     free(depth);
     return centre;
+}
+
+static float terrace_ao(int gap_px, float height, float radius)
+{
+    return terrace_or_pit_ao(gap_px, height, radius, false);
 }
 
 /* R = 0.5 (about 10 px on the floor): the near taps (R / 4) stay on the
@@ -106,12 +122,31 @@ static void test_fade_ends(void **state)
     assert_true(ao > 0.999f);
 }
 
+/* The terrace of test_terrace_is_a_contact on all four sides: each
+   direction's far tap reads the same quarter-horizon share o (to within
+   the half-size image's one-pixel asymmetry), and the four add up to 4 o;
+   as independent occluders they would make 1 - (1 - o)^4, 0.009 less at
+   o = 0.04. */
+static void test_pit_horizons_add(void **state)
+{
+    (void)state;
+    float one = 1.0f - terrace_ao(5, 0.2f, 0.5f);
+    float pit = 1.0f - terrace_or_pit_ao(5, 0.2f, 0.5f, true);
+    float product = 1.0f - powf(1.0f - one, 4.0f);
+    printf("occlusion: one terrace %.4f, pit %.4f (sum %.4f, as independent "
+           "occluders %.4f)\n",
+           one, pit, 4.0f * one, product);
+    assert_true(fabsf(pit - 4.0f * one) < 0.004f);
+    assert_true(pit > product + 0.005f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_terrace_is_a_contact),
         cmocka_unit_test(test_no_step_at_r),
         cmocka_unit_test(test_fade_ends),
+        cmocka_unit_test(test_pit_horizons_add),
     };
     th_test_filter_from_env();
     return cmocka_run_group_tests(tests, NULL, th_group_teardown);

@@ -28,7 +28,16 @@
 //     CAO_CREASE_SAME_PLANE_COS and offsets within CAO_CREASE_SAME_PLANE_R x R)
 //     are one crease (the largest occlusion); different planes combine as
 //     independent occluders, 1 - prod(1 - o_i), which is exact for
-//     orthogonal walls meeting at a corner (0.75 at c = 0).
+//     orthogonal walls meeting at a corner (0.75 at c = 0);
+//   - contact readings are quarter-horizon shares of disjoint quarters of
+//     the azimuths, so they add (and their sum combines with the creases as
+//     one more independent occluder). A direction whose crease hands over
+//     to its contact reading (cao_crease_straightness) splits its occlusion
+//     between the two in that proportion. Departure from the first
+//     version, which combined every direction as an independent occluder
+//     and so read a pit too open (1 - (1 - o)^4 for 4 o; on the nine
+//     scenes at 640 x 360 RMSE lower on six, by up to 1.2 %, the engine
+//     0.1229 -> 0.1214, none higher by more than 0.0001).
 
 #ifndef CAO_CREASE
 #define CAO_CREASE 1
@@ -163,11 +172,15 @@ float cao_crease_straightness(vec3 nc, cao_tap near)
 // crease hands over to its contact reading. Returns the occlusion; plane
 // receives the crease's plane (w = -1e30 for contacts, which never merge).
 // nc is the pixel's normal for creases, nh for the contacts' horizon (the
-// same but with filter=on: docs/DESIGN.md 10.2).
+// same but with filter=on: docs/DESIGN.md 10.2). wedge_share receives the
+// part of the occlusion that is a crease's (the straightness, 0 for a
+// contact), the rest is a horizon share.
 float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, vec3 nh,
-                     cao_tap near, int far_px, out vec4 plane)
+                     cao_tap near, int far_px, out vec4 plane,
+                     out float wedge_share)
 {
     plane = vec4(0.0, 0.0, 0.0, -1e30);
+    wedge_share = 0.0;
     float contact = near.valid ? cao_contact_from_tap(pc, nh, near.pos) : 0.0;
     cao_tap far = cao_read_tap(p + dir * far_px);
     if (!far.valid)
@@ -182,6 +195,7 @@ float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, vec3 nh,
         straight > 0.0 ? cao_wedge_from_tap(pc, nc, far.pos, far.n) : -1.0;
     if (occ >= 0.0) {
         plane = vec4(far.n, dot(far.n, far.pos));
+        wedge_share = straight;
         return max(contact, mix(far_contact, occ, straight));
     }
     return max(contact, far_contact);
@@ -218,7 +232,7 @@ void cao_merge_same_plane(inout float occ_later, inout float occ_earlier,
 // four screen axes, far_px pixels away (per axis); nc and nh as for
 // cao_crease_tap.
 // A plane found twice is one crease (its larger occlusion); distinct planes
-// combine as independent occluders.
+// combine as independent occluders, contact shares add (header).
 // The six pairs are written out, not looped over arrays: llvmpipe keeps a
 // dynamically indexed array in memory and gathers it per lane, which made
 // this merge cost more than all of the pass's taps (spheres 960x540: the
@@ -226,20 +240,24 @@ void cao_merge_same_plane(inout float occ_later, inout float occ_earlier,
 float cao_crease_occlusion(ivec2 p, vec3 pc, vec3 nc, vec3 nh, cao_tap near[4],
                            ivec2 far_px)
 {
-    vec4 pl0, pl1, pl2, pl3;
+    vec4 pl0, pl1, pl2, pl3, a;
     float o0 =
-        cao_crease_tap(p, ivec2(1, 0), pc, nc, nh, near[0], far_px.x, pl0);
-    float o1 =
-        cao_crease_tap(p, ivec2(-1, 0), pc, nc, nh, near[1], far_px.x, pl1);
+        cao_crease_tap(p, ivec2(1, 0), pc, nc, nh, near[0], far_px.x, pl0, a.x);
+    float o1 = cao_crease_tap(p, ivec2(-1, 0), pc, nc, nh, near[1], far_px.x,
+                              pl1, a.y);
     float o2 =
-        cao_crease_tap(p, ivec2(0, 1), pc, nc, nh, near[2], far_px.y, pl2);
-    float o3 =
-        cao_crease_tap(p, ivec2(0, -1), pc, nc, nh, near[3], far_px.y, pl3);
+        cao_crease_tap(p, ivec2(0, 1), pc, nc, nh, near[2], far_px.y, pl2, a.z);
+    float o3 = cao_crease_tap(p, ivec2(0, -1), pc, nc, nh, near[3], far_px.y,
+                              pl3, a.w);
     cao_merge_same_plane(o1, o0, pl1, pl0);
     cao_merge_same_plane(o2, o0, pl2, pl0);
     cao_merge_same_plane(o2, o1, pl2, pl1);
     cao_merge_same_plane(o3, o0, pl3, pl0);
     cao_merge_same_plane(o3, o1, pl3, pl1);
     cao_merge_same_plane(o3, o2, pl3, pl2);
-    return 1.0 - (1.0 - o0) * (1.0 - o1) * (1.0 - o2) * (1.0 - o3);
+    vec4 o = vec4(o0, o1, o2, o3);
+    vec4 wedge = a * o, horizon = o - wedge;
+    float contacts = min(dot(horizon, vec4(1.0)), 1.0);
+    vec4 open = 1.0 - wedge;
+    return 1.0 - (1.0 - contacts) * open.x * open.y * open.z * open.w;
 }
