@@ -142,10 +142,9 @@ static void test_chain_matches_cpu(void **state)
    half size's levels, and each texel's value the depth of a half-size
    pixel, which the downsample takes from its full-size 2x2 block (the
    nearest one's, moved along its tangent plane and clamped to the block's
-   depth range, or to within EDGE_MOVE of the nearest depth where the block
-   holds background: docs/DESIGN.md 13.2). A chain from the full-size depth
-   would have the full size's levels. */
-#define EDGE_MOVE 0.05 /* CAO_DOWNSAMPLE_EDGE_MOVE, downsample_depth.frag */
+   depth range, or to within CAO_DOWNSAMPLE_EDGE_MOVE of the nearest depth
+   where the block holds background: docs/DESIGN.md 13.2). A chain from the
+   full-size depth would have the full size's levels. */
 static void test_chain_at_half_resolution(void **state)
 {
     (void)state;
@@ -194,8 +193,9 @@ static void test_chain_at_half_resolution(void **state)
                 checked++;
                 if (n < 4) { /* background in the block: the downsample
                                 may move 5 % off the nearest depth */
-                    hi = fmax(hi, lo * (1 + EDGE_MOVE) * (1 + 1e-4));
-                    lo *= 1 - EDGE_MOVE;
+                    hi = fmax(hi, lo * (1 + CAO_DOWNSAMPLE_EDGE_MOVE) *
+                                      (1 + CAO_DOWNSAMPLE_TIE));
+                    lo *= 1 - CAO_DOWNSAMPLE_EDGE_MOVE;
                 }
                 outside += !(got >= lo * (1 - 1e-6) && got <= hi * (1 + 1e-6));
             }

@@ -29,21 +29,7 @@
 // at typical fields of view.
 #define CAO_DOWNSAMPLE_GRAZING 0.1
 
-// Depths within this relative difference of the nearest so far are a tie,
-// which the earlier sample of the block wins. Where two surfaces meet in a
-// block at near-equal depth (a face resting 2 cm above the floor), the
-// plain minimum turned on the last bits of depth: the one rounding of a
-// hardware depth buffer flipped the half-size pixel from one surface to
-// the other and moved AO by up to 0.56 (tests/test_depth_kinds.c,
-// orthographic). 1e-4 is far above float and 24-bit depth rounding (about
-// 1e-6 relative at the depths the tests use) and far below the 5 % of a
-// silhouette (docs/DESIGN.md 3).
-#define CAO_DOWNSAMPLE_TIE 1e-4
-
-// How far (relative) a block with background may move its sample's depth
-// along its plane: the 5 % of a silhouette (docs/DESIGN.md 3), which half a
-// pixel along a plane reaches only at grazing angles.
-#define CAO_DOWNSAMPLE_EDGE_MOVE 0.05
+// CAO_DOWNSAMPLE_TIE and CAO_DOWNSAMPLE_EDGE_MOVE: cao_constants.h.
 
 layout(location = 1) out vec4 o_normal;
 uniform ivec2 u_half_size;

@@ -163,4 +163,22 @@
 #define CAO_DEPTH_MIP_LEVELS 5
 #define CAO_DEPTH_MIP_LOG2_OFFSET 3
 
+/* The half-size downsample (shaders/ao/downsample_depth.frag, docs/DESIGN.md
+   13.2). */
+/* Depths within this relative difference of the nearest so far are a tie,
+   which the earlier sample of the block wins. Where two surfaces meet in a
+   block at near-equal depth (a face resting 2 cm above the floor), the
+   plain minimum turned on the last bits of depth: one float rounding of
+   the linear depth flipped half-size pixels from one surface to the other,
+   230 px of the perspective scene's curv beyond the convention bar with
+   normals from depth, 8 px with the tie (tests/test_depth_kinds.c, its
+   "rounding alone" line at half size). 1e-4 is far above float and 24-bit depth
+   rounding (about 1e-6 relative at the depths the tests use) and far below the
+   5 % of a silhouette (docs/DESIGN.md 3). */
+#define CAO_DOWNSAMPLE_TIE 1e-4f
+/* How far (relative) a block with background may move its sample's depth
+   along its plane: the 5 % of a silhouette (docs/DESIGN.md 3), which half a
+   pixel along a plane reaches only at grazing angles. */
+#define CAO_DOWNSAMPLE_EDGE_MOVE 0.05f
+
 #endif
