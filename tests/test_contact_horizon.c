@@ -123,10 +123,11 @@ static void test_fade_ends(void **state)
 }
 
 /* The terrace of test_terrace_is_a_contact on all four sides: each
-   direction's far tap reads the same quarter-horizon share o (to within
-   the half-size image's one-pixel asymmetry), and the four add up to 4 o;
-   as independent occluders they would make 1 - (1 - o)^4, 0.009 less at
-   o = 0.04. */
+   direction's taps read the same quarter-horizon share o (to within the
+   half-size image's one-pixel asymmetry, 1.2 % of the sum at o = 0.094),
+   and the four add up to 4 o; as independent occluders they would make
+   1 - (1 - o)^4, 0.05 less at that o. The pit must read within a quarter
+   of that gap of the sum. */
 static void test_pit_horizons_add(void **state)
 {
     (void)state;
@@ -136,7 +137,7 @@ static void test_pit_horizons_add(void **state)
     printf("occlusion: one terrace %.4f, pit %.4f (sum %.4f, as independent "
            "occluders %.4f)\n",
            one, pit, 4.0f * one, product);
-    assert_true(fabsf(pit - 4.0f * one) < 0.004f);
+    assert_true(fabsf(pit - 4.0f * one) < 0.25f * (4.0f * one - product));
     assert_true(pit > product + 0.005f);
 }
 

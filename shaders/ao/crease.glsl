@@ -146,6 +146,55 @@ float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
     return fade * 0.25 * sin_h * sin_h;
 }
 
+// The view position of the point at pixel q from its depth alone (the
+// horizon needs no normal); false for background.
+bool cao_point_at(ivec2 q, out vec3 pos)
+{
+    float dq = cao_depth(q);
+    pos = cao_view_pos_at(q, dq);
+    return !cao_is_background(dq);
+}
+
+// The close tap's reading counts only what rises off the pixel's plane:
+// a point a pixel or two away that lies within the crease angle of it is
+// the same surface curving, the curvature term's, and its elevation there
+// is of the order of the G-buffer's rounding. The share hands over linearly
+// from the mask's angle (CAO_CREASE_MASK_SIN, below which the tile mask
+// sees no jump and may leave the pixel out) to the crease angle.
+float cao_close_contact_at(ivec2 q, vec3 pc, vec3 nh)
+{
+    vec3 pq;
+    if (!cao_point_at(q, pq))
+        return 0.0;
+    vec3 v = pq - pc;
+    float rise = dot(nh, v) / max(length(v), 1e-30);
+    float w = clamp((rise - CAO_CREASE_MASK_SIN) /
+                        (CAO_CREASE_SIN - CAO_CREASE_MASK_SIN),
+                    0.0, 1.0);
+    return w * cao_contact_from_tap(pc, nh, pq);
+}
+
+float cao_contact_at(ivec2 q, vec3 pc, vec3 nh)
+{
+    vec3 pq;
+    return cao_point_at(q, pq) ? cao_contact_from_tap(pc, nh, pq) : 0.0;
+}
+
+// The horizon along dir from the taps between the pixel and the far tap:
+// the near tap (the curvature fit's) and two read for the horizon only, a
+// close one and one between the near and the far tap
+// (CAO_CONTACT_CLOSE_FAR, CAO_CONTACT_MID_FAR: the maximum of too few
+// samples reads the horizon too low).
+float cao_inner_contact(ivec2 p, ivec2 dir, vec3 pc, vec3 nh, cao_tap near,
+                        int far_px)
+{
+    float contact = near.valid ? cao_contact_from_tap(pc, nh, near.pos) : 0.0;
+    int close_px = max(int(float(far_px) * CAO_CONTACT_CLOSE_FAR + 0.5), 1);
+    int mid_px = max(int(float(far_px) * CAO_CONTACT_MID_FAR), 1);
+    contact = max(contact, cao_close_contact_at(p + dir * close_px, pc, nh));
+    return max(contact, cao_contact_at(p + dir * mid_px, pc, nh));
+}
+
 // How straight the surface runs from the pixel to its near tap: 1 when the
 // tap's normal is within acos(CAO_CREASE_STRAIGHT_COS) (2 degrees) of the
 // pixel's (flat faces before a crease turn by 0) or past the crease angle
@@ -165,8 +214,8 @@ float cao_crease_straightness(vec3 nc, cao_tap near)
 }
 
 // The taps in direction dir: the far one (far_px) is a crease (the same
-// surface turning, cao_wedge_from_tap), a contact or nothing; the near one
-// (the curvature fit's tap) can only be a contact: an occluder nearer than
+// surface turning, cao_wedge_from_tap), a contact or nothing; the nearer
+// ones (cao_inner_contact) can only be contacts: an occluder nearer than
 // the far tap's reach, which rays of length R meet first. Where the surface
 // bends smoothly on the way (cao_crease_straightness < 1) the far tap's
 // crease hands over to its contact reading. Returns the occlusion; plane
@@ -181,7 +230,7 @@ float cao_crease_tap(ivec2 p, ivec2 dir, vec3 pc, vec3 nc, vec3 nh,
 {
     plane = vec4(0.0, 0.0, 0.0, -1e30);
     wedge_share = 0.0;
-    float contact = near.valid ? cao_contact_from_tap(pc, nh, near.pos) : 0.0;
+    float contact = cao_inner_contact(p, dir, pc, nh, near, far_px);
     cao_tap far = cao_read_tap(p + dir * far_px);
     if (!far.valid)
         return contact;

@@ -46,8 +46,13 @@ struct cao_mask_sample {
     vec3 pos, n;
 };
 
+// Samples past the image's last row or column are read at it: a jump
+// between the tile's last sample inside and the border (a ceiling's crease
+// in the top 3 px) is seen, where a sample outside the image was
+// background and hid it from the pass's taps that reach it.
 cao_mask_sample cao_mask_read(ivec2 q)
 {
+    q = min(q, u_size - 1);
     float d = cao_depth(q);
     bool geom = !cao_is_background(d);
     return cao_mask_sample(geom, geom ? cao_view_pos_at(q, d) : vec3(0.0),

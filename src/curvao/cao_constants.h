@@ -104,6 +104,20 @@
    what is behind them. (Swept before raised parallel faces and taps out of
    the crease's reach were read as contacts too; with both, 0.0831.) */
 #define CAO_CONTACT_FALLOFF_R 3.0f
+/* Two more horizon taps per direction, between the pixel and the crease's
+   far tap, from depth alone (shaders/ao/crease.glsl, cao_crease_tap), at
+   these fractions of the far tap's pixel distance (R along the tangent
+   plane; the close one at least 1 px). The maximum of too few samples
+   reads a horizon too low: a 1-2 px dark ring where Suzanne's eyes meet
+   their sockets lies between the pixel and its R / 4 tap. Swept on the
+   nine bench scenes at 640 x 360 with the close tap at 0.08 (RMSE of
+   curv, Suzanne / engine / room): without both 0.0903 / 0.1214 / 0.1169;
+   mid 0.5 alone 0.0894 / 0.1195 / 0.1130; with close: mid 0.4 0.0861 /
+   0.1186 / 0.1134, 0.5 0.0860 / 0.1180 / 0.1126, 0.65 0.0860 / 0.1180 /
+   0.1129 (lower than 0.5 on six of nine); close at 0.04, 0.08, 0.15 (mid
+   0.5): Suzanne 0.0862, 0.0860, 0.0869, the rest within 0.0003. */
+#define CAO_CONTACT_CLOSE_FAR 0.08f
+#define CAO_CONTACT_MID_FAR 0.65f
 /* A tap this far (in R) below the pixel's tangent plane cannot occlude it:
    background seen past a silhouette, the source of halos. */
 #define CAO_CREASE_BELOW_R 0.05f
