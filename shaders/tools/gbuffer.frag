@@ -24,11 +24,21 @@ void main()
 {
     vec3 n = normalize(v_view_normal);
     // Seen from behind, the surface faces the other way: flip the normal so
-    // it faces the camera (docs/DESIGN.md section 1).
+    // it faces the camera (docs/DESIGN.md section 1). The side is the
+    // triangle's: its plane's normal (from the position's screen
+    // derivatives) turned toward the camera, and the shading normal flipped
+    // when it lies on the other side of that plane. Departure from the first
+    // version, which flipped the shading normal whenever it faced away from
+    // the eye: at a silhouette the interpolated normal of a triangle that
+    // faces the camera can face slightly away, and negating it made a normal
+    // that points into the surface (Suzanne's top row; docs/DESIGN.md 10.5).
     // The camera is along -v_view_pos, or along +Z for parallel
     // (orthographic) rays.
     vec3 to_eye = u_proj[2][3] == 0.0 ? vec3(0.0, 0.0, 1.0) : -v_view_pos;
-    bool flipped = dot(n, to_eye) < 0.0;
+    vec3 ng = cross(dFdx(v_view_pos), dFdy(v_view_pos));
+    // A triangle seen exactly edge-on has no plane to go by: the eye decides.
+    vec3 side = dot(ng, ng) > 0.0 ? ng * sign(dot(ng, to_eye)) : to_eye;
+    bool flipped = dot(n, side) < 0.0;
     if (flipped)
         n = -n;
     o_normal = vec4(n, 1.0);

@@ -31,8 +31,10 @@
 #include <unistd.h>
 
 /* Bump whenever the image a given key produces changes (sampling, offsets,
- * estimator, file layout), so old cache entries are never reused. */
-#define REF_CACHE_VERSION 1u
+ * estimator, file layout), so old cache entries are never reused. 2: the
+ * shading normal flipped to the camera's side of its triangle, not by its
+ * own facing (reference.c). */
+#define REF_CACHE_VERSION 2u
 
 static const char *const ref_file_names[4] = {"ao.exr", "stderr.exr",
                                               "depth.exr", "normal.exr"};

@@ -12,8 +12,9 @@
  * What it does not: no falloff, no anti-aliasing, no GL.
  *
  * Choices, and why:
- * - Hemisphere about the shading normal (what the G-buffer holds), both
- *   normals flipped to face the camera. Rays start off the surface along the
+ * - Hemisphere about the shading normal (what the G-buffer holds): the
+ *   geometric normal flipped to face the camera, the shading normal to the
+ *   geometric normal's side. Rays start off the surface along the
  *   camera-facing *geometric* normal, by an offset proportional to the scene's
  *   scale (max(distance to camera, R)) plus a few float ulps of the hit's
  *   coordinates, so a scene scaled by 1e-4 or 1e4 gives the same AO. Where
@@ -172,7 +173,11 @@ static bool trace_primary(const ref_job *job, struct RTCIntersectContext *ctx,
             hit->ng[i] = -hit->ng[i];
     if (!normalize3(hit->ns))
         memcpy(hit->ns, hit->ng, sizeof hit->ns);
-    if (dot3(hit->ns, d) > 0.0)
+    /* The shading normal goes to the camera's side of the triangle (ng,
+       already facing it), as the G-buffer does (gbuffer.frag): at a
+       silhouette it may face slightly away from the ray and still belong
+       to a triangle that faces the camera (docs/DESIGN.md 10.5). */
+    if (dot3(hit->ns, hit->ng) < 0.0)
         for (int i = 0; i < 3; i++)
             hit->ns[i] = -hit->ns[i];
     hit->depth = rh.ray.tfar;
