@@ -25,10 +25,16 @@ static const char *k_vs =
     "uniform mat4 view, proj; out vec3 vp, vn;\n"
     "void main(){ vec4 q = view*vec4(p,1); vp=q.xyz; vn=mat3(view)*n;"
     " gl_Position=proj*q; }\n";
+/* The normal goes to the camera's side of its triangle (g, the plane from
+   the position's screen derivatives), not by its own facing: at a
+   silhouette an interpolated normal of a triangle that faces the camera can
+   face slightly away, and negating it would point it into the surface
+   (docs/DESIGN.md 10.5). */
 static const char *k_fs =
     "#version 450 core\n in vec3 vp, vn;\n"
     "layout(location=0) out vec4 normal; layout(location=1) out float depth;\n"
-    "void main(){ vec3 n=normalize(vn); if(dot(n,-vp)<0.0) n=-n;"
+    "void main(){ vec3 n=normalize(vn), g=cross(dFdx(vp),dFdy(vp));"
+    " if(dot(n,g)*dot(g,-vp)<0.0) n=-n;"
     " normal=vec4(n,1); depth=-vp.z; }\n";
 
 static bool make_context(void)
