@@ -130,20 +130,27 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
 // share counts fully within R and fades linearly to 0 at
 // CAO_CONTACT_FALLOFF_R x R (also no step at R, where a point crossing it
 // switched a quarter of the horizon on and off as the camera moved).
-float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
+// The share itself, for a point dist away whose elevation above the
+// pixel's plane has sine rise (none below the plane).
+float cao_horizon_share(float dist, float rise)
 {
 #if CAO_CONTACT != 1
     return 0.0; // contact=off
 #endif
+    float fade = clamp((CAO_CONTACT_FALLOFF_R * u_radius - dist) /
+                           ((CAO_CONTACT_FALLOFF_R - 1.0) * u_radius),
+                       0.0, 1.0);
+    float sin_h = max(rise, 0.0);
+    return fade * 0.25 * sin_h * sin_h;
+}
+
+float cao_contact_from_tap(vec3 pc, vec3 nc, vec3 pq)
+{
     vec3 v = pq - pc;
     float dist = length(v);
     if (!(dist > 0.0))
         return 0.0;
-    float fade = clamp((CAO_CONTACT_FALLOFF_R * u_radius - dist) /
-                           ((CAO_CONTACT_FALLOFF_R - 1.0) * u_radius),
-                       0.0, 1.0);
-    float sin_h = max(dot(nc, v), 0.0) / dist;
-    return fade * 0.25 * sin_h * sin_h;
+    return cao_horizon_share(dist, dot(nc, v) / dist);
 }
 
 // The view position of the point at pixel q from its depth alone (the
@@ -167,11 +174,14 @@ float cao_close_contact_at(ivec2 q, vec3 pc, vec3 nh)
     if (!cao_point_at(q, pq))
         return 0.0;
     vec3 v = pq - pc;
-    float rise = dot(nh, v) / max(length(v), 1e-30);
+    float dist = length(v);
+    if (!(dist > 0.0))
+        return 0.0;
+    float rise = dot(nh, v) / dist;
     float w = clamp((rise - CAO_CREASE_MASK_SIN) /
                         (CAO_CREASE_SIN - CAO_CREASE_MASK_SIN),
                     0.0, 1.0);
-    return w * cao_contact_from_tap(pc, nh, pq);
+    return w * cao_horizon_share(dist, rise);
 }
 
 float cao_contact_at(ivec2 q, vec3 pc, vec3 nh)
