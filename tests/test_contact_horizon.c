@@ -1,5 +1,6 @@
-/* test_contact_horizon.c - curv's contact reading (shaders/ao/crease.glsl,
- * cao_contact_from_tap; docs/DESIGN.md 10.3) on synthetic G-buffers: a
+/* test_contact_horizon.c - curv's contact reading with horizon=wedge
+ * (shaders/ao/crease.glsl, cao_contact_from_tap; docs/DESIGN.md 10.3) on
+ * synthetic G-buffers: a
  * floor facing the camera and, right of the pixel looked at, a raised
  * terrace parallel to it (the same normal, nearer to the camera). Checked:
  *   - a terrace is another surface, read as a horizon: the floor pixel
@@ -57,8 +58,8 @@ static float terrace_or_pit_ao(int gap_px, float height, float radius,
             depth[i] = k_floor_depth - (raised ? height : 0.0f);
             normal[4 * i + 2] = 1.0f;
         }
-    float *ao =
-        th_run_arrays_fov(depth, normal, W, H, k_fov_deg, radius, "curv");
+    float *ao = th_run_arrays_fov(depth, normal, W, H, k_fov_deg, radius,
+                                  "curv:horizon=wedge");
     float centre = ao[(size_t)PY * W + PX]; /* GL order; PY is mid-height */
     free(ao);
     free(normal);

@@ -1,7 +1,7 @@
 /* test_crease_bend.c - curv's crease half hands a far tap's crease over to
  * its contact reading as the surface on the way bends (shaders/ao/
- * crease.glsl, cao_crease_straightness; docs/DESIGN.md 10.3), on a
- * synthetic G-buffer: a concave V-groove seen head-on, two planar faces
+ * crease.glsl, cao_crease_straightness; docs/DESIGN.md 10.3; horizon=wedge), on
+ * a synthetic G-buffer: a concave V-groove seen head-on, two planar faces
  * tilted by 45 degrees toward each other (a 90-degree crease), meeting at a
  * vertical edge right of the pixel looked at, so that the pixel's near tap (R /
  * 4) lies on its own face and its far tap (R) on the other. The near tap's
@@ -75,7 +75,7 @@ static float groove_ao(double alpha_deg, bool groove)
             normal[4 * i + 2] = (float)cos(a);
         }
     float *ao = th_run_arrays_fov(depth, normal, W, H, (float)k_fov_deg,
-                                  k_radius, "curv:filter=off");
+                                  k_radius, "curv:horizon=wedge,filter=off");
     float centre = ao[(size_t)PY * W + PX];
     free(ao);
     free(normal);

@@ -228,12 +228,12 @@ static wedge_result measure_wedge(int angle, const char *spec)
     return r;
 }
 
-static void print_band(int angle, const band *b, double lo, double hi,
-                       const char *note)
+static void print_band(const char *spec, int angle, const band *b, double lo,
+                       double hi, const char *note)
 {
-    printf("curv wedge %3d deg: s/R in (%.2f, %.2f): %ld px, mean |e| %.4f "
+    printf("%s wedge %3d deg: s/R in (%.2f, %.2f): %ld px, mean |e| %.4f "
            "(signed %+.4f), max |e| %.4f at s/R %.3f%s\n",
-           angle, lo, hi, b->n, band_mean_abs(b),
+           spec, angle, lo, hi, b->n, band_mean_abs(b),
            b->n ? b->sum / (double)b->n : 0.0, b->max_abs, b->max_at, note);
 }
 
@@ -241,17 +241,22 @@ static void test_wedge_against_closed_form(void **state)
 {
     (void)state;
     static const int angles[] = {90, 120, 150};
-    for (size_t a = 0; a < sizeof angles / sizeof *angles; a++) {
-        wedge_result r = measure_wedge(angles[a], "curv");
-        print_band(angles[a], &r.near_, WEDGE_C_LO, WEDGE_C_HI, "");
-        print_band(angles[a], &r.footprint, WEDGE_C_LO, WEDGE_C_HI,
-                   " [within 2 px of the wall: reported only]");
-        print_band(angles[a], &r.far_, WEDGE_C_HI, WEDGE_C_FAR,
-                   " [reported only]");
-        /* the band is populated: the check is not vacuous */
-        assert_true(r.near_.n >= 200);
-        assert_true(band_mean_abs(&r.near_) <= WEDGE_MEAN_TOL);
-    }
+    /* both readings of the crease tiles: the slices (the default) and the
+       wedge closed form itself */
+    static const char *const specs[] = {"curv", "curv:horizon=wedge"};
+    for (size_t m = 0; m < 2; m++)
+        for (size_t a = 0; a < sizeof angles / sizeof *angles; a++) {
+            const char *sp = specs[m];
+            wedge_result r = measure_wedge(angles[a], sp);
+            print_band(sp, angles[a], &r.near_, WEDGE_C_LO, WEDGE_C_HI, "");
+            print_band(sp, angles[a], &r.footprint, WEDGE_C_LO, WEDGE_C_HI,
+                       " [within 2 px of the wall: reported only]");
+            print_band(sp, angles[a], &r.far_, WEDGE_C_HI, WEDGE_C_FAR,
+                       " [reported only]");
+            /* the band is populated: the check is not vacuous */
+            assert_true(r.near_.n >= 200);
+            assert_true(band_mean_abs(&r.near_) <= WEDGE_MEAN_TOL);
+        }
 }
 
 /* The overhang (45 degrees), measured and reported, not asserted: curv
@@ -265,13 +270,17 @@ static void test_wedge_against_closed_form(void **state)
 static void test_wedge_45_reported(void **state)
 {
     (void)state;
-    wedge_result r = measure_wedge(45, "curv");
-    print_band(45, &r.near_, WEDGE_C_LO, WEDGE_C_HI,
-               band_mean_abs(&r.near_) <= WEDGE_MEAN_TOL
-                   ? " [reported only: within the bar]"
-                   : " [reported only: FAILS the bar]");
-    print_band(45, &r.far_, WEDGE_C_HI, WEDGE_C_FAR, " [reported only]");
-    assert_true(r.near_.n >= 200);
+    static const char *const specs[] = {"curv", "curv:horizon=wedge"};
+    for (size_t m = 0; m < 2; m++) {
+        wedge_result r = measure_wedge(45, specs[m]);
+        print_band(specs[m], 45, &r.near_, WEDGE_C_LO, WEDGE_C_HI,
+                   band_mean_abs(&r.near_) <= WEDGE_MEAN_TOL
+                       ? " [reported only: within the bar]"
+                       : " [reported only: FAILS the bar]");
+        print_band(specs[m], 45, &r.far_, WEDGE_C_HI, WEDGE_C_FAR,
+                   " [reported only]");
+        assert_true(r.near_.n >= 200);
+    }
 }
 
 /* ---- 2. deterministic, noise-free ------------------------------------ */
@@ -304,8 +313,8 @@ static size_t count_different(const float *a, const float *b, size_t n)
 static void test_deterministic(void **state)
 {
     (void)state;
-    static const char *const specs[] = {"curv", "curv:crease=off",
-                                        "curv:shape=quadric"};
+    static const char *const specs[] = {"curv", "curv:contact=off",
+                                        "curv:horizon=wedge"};
     scene s; /* planes, spheres, a box (creases), a torus, contacts */
     th_scene(th_mixed_scene_json(64, ""), &s);
     pipe_view v;
@@ -345,9 +354,9 @@ static void test_deterministic(void **state)
         cao_destroy(b);
         cao_destroy(a);
     }
-    /* the crease term does something on this scene (creases, contacts) */
+    /* the horizon does something on this scene (creases, contacts) */
     size_t crease_px = count_different(first[0], first[1], n);
-    printf("curv vs curv:crease=off: %zu px differ\n", crease_px);
+    printf("curv vs curv:contact=off: %zu px differ\n", crease_px);
     assert_true(crease_px > n / 100);
     for (size_t m = 0; m < 3; m++)
         free(first[m]);
@@ -500,14 +509,18 @@ static bool has_pass(const cao_resources *r, const char *name)
 static void test_resources(void **state)
 {
     (void)state;
-    /* At full size (curv's default is half size: test_halfres.c has the
-       two passes and the half-size targets that adds). */
-    static const char *const specs[] = {"curv:scale=1",
-                                        "curv:scale=1,crease=off",
-                                        "curv:scale=1,shape=quadric",
-                                        "curv:scale=1,crease=off,contact=off",
-                                        "curv:scale=1,mask=off",
-                                        "curv:scale=1,filter=off"};
+    /* At full size, the default (test_halfres.c has the two passes and the
+       half-size targets that half size adds). The first six read the
+       crease tiles as wedges, which has the footprint normals. */
+    static const char *const specs[] = {"curv:horizon=wedge",
+                                        "curv:horizon=wedge,crease=off",
+                                        "curv:horizon=wedge,shape=quadric",
+                                        "curv:crease=off,contact=off",
+                                        "curv:horizon=wedge,mask=off",
+                                        "curv:horizon=wedge,filter=off",
+                                        "curv",
+                                        "curv:contact=off",
+                                        "curv:mask=off"};
     enum { N = sizeof specs / sizeof *specs };
     cao_resources r[N];
     for (int i = 0; i < N; i++) {
@@ -560,6 +573,21 @@ static void test_resources(void **state)
     assert_int_equal(r[5].passes, 5);
     assert_false(has_pass(&r[5], "footprint"));
     assert_int_equal(r[5].texture_bytes, output + tiles);
+    /* horizon=slice (the default): the tiles and both passes, no
+       footprint normals (its horizon reads the point normal) */
+    assert_int_equal(r[6].programs, 5);
+    assert_int_equal(r[6].passes, 5);
+    assert_false(has_pass(&r[6], "footprint"));
+    assert_string_equal(r[6].pass_names[0], "crease-classify");
+    assert_string_equal(r[6].pass_names[4], "crease");
+    assert_int_equal(r[6].texture_bytes, output + tiles);
+    /* its horizon off: the curvature pass alone */
+    assert_int_equal(r[7].passes, 1);
+    assert_int_equal(r[7].texture_bytes, output);
+    /* without the mask: the horizon everywhere, in one pass */
+    assert_int_equal(r[8].passes, 1);
+    assert_string_equal(r[8].pass_names[0], "crease");
+    assert_int_equal(r[8].texture_bytes, output);
 }
 
 int main(void)

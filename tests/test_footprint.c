@@ -4,10 +4,11 @@
  *   - the block means are what they say: texel (x, y) the coverage-weighted
  *     box mean (sum of unit normals, count) / 4 of the 2 x 2 block at
  *     (2x, 2y), against the CPU's mean of the G-buffer, at an odd size;
- *   - they exist only where they are read: curv with its crease term and
- *     filter=on, also at half size and without the mask; not with
- *     filter=off, without the crease term, for other methods, for a NULL
- *     context;
+ *   - they exist only where they are read: curv:horizon=wedge with its
+ *     crease term and filter=on, also at half size and without the mask;
+ *     not with filter=off, without the crease term, with horizon=slice
+ *     (the default: its horizon reads the point normal), for other
+ *     methods, for a NULL context;
  *   - what they are for: with the normals perturbed per pixel (independent
  *     draws, as sub-pixel detail that a camera move samples afresh), the
  *     AO of two draws differs less with filter=on than with filter=off;
@@ -80,10 +81,11 @@ static void test_block_means(void **state)
     float *depth, *normal;
     mixed_gbuffer(CW, CH, &s, &v, &depth, &normal);
     /* at full size, where the blocks are the G-buffer's own */
-    cao_context *ao = th_create("curv:scale=1", &s, &v);
+    cao_context *ao = th_create("curv:scale=1,horizon=wedge", &s, &v);
     pipe_method m;
     char err[256];
-    assert_true(pipe_parse_method("curv:scale=1", &m, err, sizeof err));
+    assert_true(
+        pipe_parse_method("curv:scale=1,horizon=wedge", &m, err, sizeof err));
     cao_frame f = pipe_frame_for(&m, &v);
     assert_int_equal(cao_render(ao, &f), CAO_OK);
     GLuint tex = cao_footprint_normals(ao);
@@ -135,11 +137,12 @@ static void test_made_only_when_used(void **state)
     static const struct {
         const char *spec;
         bool made;
-    } cases[] = {{"curv", true},
-                 {"curv:mask=off", true},
-                 {"curv:scale=1", true},
-                 {"curv:filter=off", false},
-                 {"curv:crease=off", false},
+    } cases[] = {{"curv:horizon=wedge", true},
+                 {"curv:horizon=wedge,mask=off", true},
+                 {"curv:horizon=wedge,scale=0.5", true},
+                 {"curv", false},
+                 {"curv:horizon=wedge,filter=off", false},
+                 {"curv:horizon=wedge,crease=off", false},
                  {"curv:crease=off,contact=off", false},
                  {"curv-ball:step=auto", false},
                  {"gtao", false}};
@@ -219,8 +222,8 @@ static void test_steadier_under_subpixel_detail(void **state)
     /* at full size: the footprint's own effect (at curv's default half
        size the downsample already keeps one sample of each 2 x 2 block, and
        the two read 0.0243 against 0.0279) */
-    static const char *const specs[] = {"curv:scale=1",
-                                        "curv:scale=1,filter=off"};
+    static const char *const specs[] = {"curv:horizon=wedge",
+                                        "curv:horizon=wedge,filter=off"};
     double change[2];
     for (int m = 0; m < 2; m++) {
         float *a = th_run_arrays(depth, draw[0], NW, NH, v.proj, s.ao_radius,
@@ -260,10 +263,11 @@ static void test_open_floor_behind_objects(void **state)
     th_scene(th_contact_scene_json(), &s);
     pipe_view v;
     th_view(&s, W, H, &v);
-    static const char *const specs[] = {"curv:scale=1", "curv",
-                                        "curv:filter=off"};
-    double lo[3];
-    for (int m = 0; m < 3; m++) {
+    static const char *const specs[] = {"curv", "curv:horizon=wedge",
+                                        "curv:horizon=wedge,scale=0.5",
+                                        "curv:horizon=wedge,filter=off"};
+    double lo[4];
+    for (int m = 0; m < 4; m++) {
         float *ao = th_run(&s, &v, specs[m]);
         lo[m] = 1.0;
         for (int i = 0; i < W * (H / 3); i++) /* top row first */
@@ -272,13 +276,14 @@ static void test_open_floor_behind_objects(void **state)
                lo[m]);
         free(ao);
     }
-    /* measured: 0.9999, 0.9921, 0.9995. At half size two floor pixels by
-       the box's silhouette read 0.992: the crease half still compares the
-       footprint normal there, and a half-size footprint is 6 px of the
-       image (reported; the bar is 0.99). */
+    /* measured (horizon=wedge): 0.9999, 0.9921, 0.9995. At half size two
+       floor pixels by the box's silhouette read 0.992: the crease half
+       still compares the footprint normal there, and a half-size
+       footprint is 6 px of the image (reported; the bar is 0.99). */
     assert_true(lo[0] >= 0.995);
-    assert_true(lo[1] >= 0.99);
-    assert_true(lo[2] >= 0.995);
+    assert_true(lo[1] >= 0.995);
+    assert_true(lo[2] >= 0.99);
+    assert_true(lo[3] >= 0.995);
     pipe_view_destroy(&v);
     scene_free(&s);
 }

@@ -173,8 +173,8 @@ static cao_context *create_at(const char *spec, float scale, int w, int h)
 }
 
 /* At scale 1: no downsample, no upsample, no half-size target; 0 is the
-   method's default, half size for curv (CAO_DEFAULT_CURV_SCALE) and full
-   size for the others. At 0.5: downsample first, upsample last, the method's
+   method's default (CAO_DEFAULT_CURV_SCALE for curv, full size for the
+   others). At 0.5: downsample first, upsample last, the method's
    passes between, and the half-size R32F depth, RGBA16F normals, R16F AO and
    32-bit depth buffer (and the blur's scratch targets at half size). */
 static size_t tile_count(int px)
@@ -199,7 +199,9 @@ static void test_resources_only_at_half(void **state)
                specs[m], full.passes, half.passes, full.programs, half.programs,
                full.texture_bytes, half.texture_bytes);
         const cao_resources *expected =
-            strcmp(specs[m], "curv") == 0 ? &half : &full;
+            strcmp(specs[m], "curv") == 0 && CAO_DEFAULT_CURV_SCALE < 1.0f
+                ? &half
+                : &full;
         assert_int_equal(by_default.passes, expected->passes);
         assert_int_equal(by_default.texture_bytes, expected->texture_bytes);
         assert_false(has_pass(&full, "downsample"));
@@ -215,15 +217,13 @@ static void test_resources_only_at_half(void **state)
         size_t blur = (size_t)full.blur_targets * 2;
         assert_int_equal(half.blur_targets, full.blur_targets);
         /* curv's crease tiles (RG16F classes + R8 mask + R16F runs, one
-           texel per CAO_CREASE_TILE_PX square) and footprint normals, and
+           texel per CAO_CREASE_TILE_PX square), and
            hbao's and gtao's depth MIP chain follow the working size too */
         size_t tiles = 0, chain_full = 0, chain_half = 0;
         if (strcmp(specs[m], "curv") == 0) {
-            /* and its footprint normals (half the working size) */
+            /* (its default horizon=slice makes no footprint normals) */
             tiles = 7 * (tile_count(W) * tile_count(H) -
                          tile_count((W + 1) / 2) * tile_count((H + 1) / 2));
-            chain_full = th_footprint_bytes(W, H);
-            chain_half = th_footprint_bytes((W + 1) / 2, (H + 1) / 2);
         } else {
             chain_full = th_depth_mip_bytes(W, H);
             chain_half = th_depth_mip_bytes(W / 2, H / 2);

@@ -1,12 +1,16 @@
 // curv.frag - the combined curvature AO method: the surface's own shape
 // from its curvature (Hattori, Kubo, Morishima: occlusion of the local shape
 // in closed form), and, with CAO_CREASE_TERM, the creases and contacts that
-// curvature cannot see (crease.glsl), from the same near taps plus four far
-// ones; the two combine as independent occluders,
-// 1 - (1 - o_curv)(1 - o_crease). The library runs it on the tiles where
-// the G-buffer shows a jump within reach with the term, on the others
-// without (crease_classify.frag, crease_dilate.frag, tiles.vert;
-// docs/DESIGN.md 10.1).
+// curvature cannot see. The library runs it on the tiles where the G-buffer
+// shows a jump within reach with the term, on the others without
+// (crease_classify.frag, crease_dilate.frag, tiles.vert; docs/DESIGN.md
+// 10.1). With CAO_HORIZON 1 (horizon=slice, the default) the term is the
+// horizon of two fixed slices through GTAO's slice integral
+// (curv_horizon.glsl), which reads the surface's own shape too and so
+// replaces the curvature on those tiles (docs/DESIGN.md 10.6); with
+// CAO_HORIZON 2 (horizon=wedge) it is crease.glsl's wedges and contact
+// shares from the same near taps plus four far ones, combined with the
+// curvature as independent occluders, 1 - (1 - o_curv)(1 - o_crease).
 //
 // The curvature term: principal curvatures by the shape-operator fit with
 // taps at a quarter of R (curvature.glsl), through the two-curvature
@@ -19,7 +23,8 @@
 // where that term does not run, so that both kinds of tile agree.
 // Deterministic: no noise texture, no blur, the same AO every frame.
 // Knobs: CAO_CREASE (1 on / 2 off: the tap rejection and the crease half),
-// CAO_CONTACT (1 on / 2 off), CAO_SHAPE (1 ball, 2 quadric), CAO_CREASE_TERM
+// CAO_CONTACT (1 on / 2 off), CAO_SHAPE (1 ball, 2 quadric), CAO_HORIZON
+// (1 slice, 2 wedge), CAO_CREASE_TERM
 // (defined: the crease and contact term runs here), u_tap_step (px or -1 =
 // auto), u_radius.
 
@@ -28,6 +33,9 @@
 #endif
 #ifndef CAO_SHAPE
 #define CAO_SHAPE 1
+#endif
+#ifndef CAO_HORIZON
+#define CAO_HORIZON 1
 #endif
 #if CAO_CREASE == 1
 #define CAO_CREASE_REJECT 1
@@ -40,6 +48,10 @@
 #endif
 #ifdef CAO_CREASE_TERM
 #include "crease.glsl"
+#if CAO_HORIZON == 1
+#include "horizon.glsl"
+#include "curv_horizon.glsl"
+#endif
 #endif
 
 #if CAO_SHAPE == 2
@@ -105,6 +117,12 @@ void main()
     }
     int step = cao_tap_step(d);
     vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
+#if defined(CAO_CREASE_TERM) && CAO_HORIZON == 1
+    // horizon=slice on a crease tile: the horizon alone, which reads the
+    // surface's own shape too, so no curvature is fitted here.
+    cao_write_ao(1.0 - cao_slice_horizon_occlusion(p, d, pc, nc));
+    return;
+#endif
     cao_tap near[4];
     cao_read_cross(p, step, near);
     vec3 dp0, dn0, dp1, dn1;
@@ -117,7 +135,7 @@ void main()
     float occ = cao_occlusion_ball(k.k1, k.k2, u_radius);
 #endif
     float ao = 1.0 - occ;
-#ifdef CAO_CREASE_TERM
+#if defined(CAO_CREASE_TERM) && CAO_HORIZON != 1
     // The crease half's own plane: the pixel's position and, with
     // filter=on, its normal over its 3 px footprint, which a sub-pixel move
     // changes continuously (footprint.glsl). The contacts' horizon keeps the

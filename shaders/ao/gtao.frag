@@ -55,6 +55,7 @@
 // Knobs: CAO_SLICES, CAO_STEPS (#defines), u_radius (R, world units).
 #include "common.glsl"
 #include "ssao_common.glsl"
+#include "horizon.glsl"
 
 #ifndef CAO_SLICES
 #define CAO_SLICES 2 // cao_desc default
@@ -62,8 +63,6 @@
 #ifndef CAO_STEPS
 #define CAO_STEPS 3 // cao_desc default for gtao
 #endif
-
-#define CAO_HALF_PI 1.57079632679490
 
 // Cosine of the highest horizon within R along screen direction dir from p,
 // starting from the hemisphere boundary cos_start.
@@ -89,42 +88,19 @@ float horizon_cos(ivec2 p, vec3 P, vec3 V, vec2 dir, float radius_px,
     return best;
 }
 
-// Eq. (10): the cosine-weighted visible arc of one slice.
-float inner_integral(float h1, float h2, float n)
-{
-    float cn = cos(n), sn = sin(n);
-    return 0.25 * (-cos(2.0 * h1 - n) + cn + 2.0 * h1 * sn) +
-           0.25 * (-cos(2.0 * h2 - n) + cn + 2.0 * h2 * sn);
-}
-
-// (|n_p| a, |n_p| a_open): the slice's weighted visible arc, and the same
-// for an unoccluded hemisphere (h = n -+ pi/2: a_open = cos n + n sin n).
+// (|n_p| a, |n_p| a_open) of the slice along dir (horizon.glsl): each side's
+// search starts at its hemisphere boundary, n +- pi/2.
 vec2 slice_visibility(ivec2 p, vec3 P, vec3 N, vec3 V, vec2 dir,
                       float radius_px, float jitter)
 {
-    vec3 D = vec3(dir, 0.0);
-    vec3 ortho = D - dot(D, V) * V; // the slice's +phi direction across V
-    vec3 axis = cross(ortho, V);
-    float axis_len2 = dot(axis, axis);
-    if (!(axis_len2 > 1e-20))
-        return vec2(0.0);
-    axis *= inversesqrt(axis_len2);
-    vec3 np = N - axis * dot(N, axis);
-    float np_len = length(np);
-    if (!(np_len > 1e-6)) // normal across the slice: it carries no weight
-        return vec2(0.0);
-    float cos_n = clamp(dot(np, V) / np_len, -1.0, 1.0);
-    float n = (dot(np, ortho) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
-    // Each side starts at its hemisphere boundary, n +- pi/2.
-    float c2 =
-        horizon_cos(p, P, V, dir, radius_px, jitter, cos(n + CAO_HALF_PI));
-    float c1 =
-        horizon_cos(p, P, V, -dir, radius_px, jitter, cos(n - CAO_HALF_PI));
-    float h1 = -acos(clamp(c1, -1.0, 1.0));
-    float h2 = acos(clamp(c2, -1.0, 1.0));
-    h1 = n + max(h1 - n, -CAO_HALF_PI);
-    h2 = n + min(h2 - n, CAO_HALF_PI);
-    return np_len * vec2(inner_integral(h1, h2, n), cos(n) + n * sin(n));
+    cao_slice s;
+    if (!cao_slice_setup(N, V, dir, s))
+        return vec2(0.0); // the normal across the slice: it carries no weight
+    float c2 = horizon_cos(p, P, V, dir, radius_px, jitter,
+                           cao_slice_open_cos(s, 1.0));
+    float c1 = horizon_cos(p, P, V, -dir, radius_px, jitter,
+                           cao_slice_open_cos(s, -1.0));
+    return cao_slice_arc(s, c1, c2);
 }
 
 void main()

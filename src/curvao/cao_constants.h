@@ -118,6 +118,21 @@
    0.5): Suzanne 0.0862, 0.0860, 0.0869, the rest within 0.0003. */
 #define CAO_CONTACT_CLOSE_FAR 0.08f
 #define CAO_CONTACT_MID_FAR 0.65f
+/* curv's slice horizon (horizon=slice, shaders/ao/curv_horizon.glsl): four
+   taps on each side of each slice, at CAO_CONTACT_CLOSE_FAR, this,
+   CAO_CONTACT_MID_FAR and 1 times R projected at the nearest depth a point
+   within R can have (as gtao.frag's radius), rounded to pixels, at least
+   1 px. */
+#define CAO_HORIZON_NEAR_FAR 0.25f
+/* A slice tap's horizon counts fully within R and falls to the open
+   horizon at this many R. Swept on the nine bench scenes at 640 x 360
+   (curv at full size, RMSE): a cut at R: higher on seven of nine (spheres
+   0.0974, room 0.1247, duck 0.0712); 2 R: spheres 0.0645, room 0.1069,
+   duck 0.0534, objects 0.0541, truck 0.0411; 3 R: 0.0639, 0.1028, 0.0384,
+   0.0607, 0.0472; 4 R: 0.0684, 0.1010, 0.0319, 0.0703, 0.0516. 2 R: the
+   lowest on five of nine and the only one below GTAO 2 x 3 on all nine
+   (objects and truck, where a far object's halo shows first). */
+#define CAO_HORIZON_FALLOFF_R 2.0f
 /* A tap this far (in R) below the pixel's tangent plane cannot occlude it:
    background seen past a silhouette, the source of halos. */
 #define CAO_CREASE_BELOW_R 0.05f

@@ -6,14 +6,15 @@
  *   the normals then reconstructed) and the projection (perspective or
  *   orthographic), writes ambient occlusion (AO, cosine-weighted visibility
  *   in [0,1], 1 = open) into a GL texture, at full or half resolution
- *   (cao_desc.resolution_scale; curv's default is half, the others' full):
+ *   (cao_desc.resolution_scale; full by default):
  *     - CAO_METHOD_CURV (the default): curvature at the scale of R plus the
  *       creases and contacts that curvature cannot see, each in closed form
- *       (docs/DESIGN.md sections 2 and 10): the curvature term on every
- *       pixel, the crease and contact term in the same pass on the tiles
- *       where the G-buffer shows a crease or another surface within reach
- *       (10.1). At half size by default, upsampled with the full-size
- *       depth and normals as guide (13.2, 13.3). No noise, no blur.
+ *       (docs/DESIGN.md sections 2 and 10): the curvature term where the
+ *       surface is alone, and on the tiles where the G-buffer shows a
+ *       crease or another surface within reach (10.1) the horizon of two
+ *       fixed slices through GTAO's slice integral instead (10.6). At
+ *       half size on request, upsampled with the full-size depth and
+ *       normals as guide (13.2, 13.3). No noise, no blur.
  *     - CAO_METHOD_CURV_BALL / _CAP / _PAPER: per pixel, principal curvatures
  *       from the G-buffer by a least-squares fit of the shape operator, then
  *       the occlusion of the local shape in closed form (Hattori, Kubo,
@@ -204,6 +205,19 @@ typedef enum cao_shape_model {
     CAO_SHAPE_QUADRIC,
 } cao_shape_model;
 
+/* How curv reads the other surfaces near a pixel, on the tiles that have
+   one (docs/DESIGN.md 10.6). */
+typedef enum cao_horizon_model {
+    CAO_HORIZON_DEFAULT = 0, /* = CAO_HORIZON_SLICE */
+    /* the highest of four taps on each side of two slices, through GTAO's
+       slice integral (creases, contacts and the surface's own shape at
+       once; the curvature term decides the other tiles) */
+    CAO_HORIZON_SLICE,
+    /* a crease's far face extrapolated as a half-plane (wedge closed form)
+       and contacts as quarter-horizon shares, both beside the curvature */
+    CAO_HORIZON_WEDGE,
+} cao_horizon_model;
+
 /* An on/off knob; 0 = the method's default. */
 typedef enum cao_switch {
     CAO_SWITCH_DEFAULT = 0,
@@ -244,10 +258,11 @@ typedef enum cao_noise_mode {
 #define CAO_MAX_BLUR_RADIUS 32
 #define CAO_MAX_DENOISE_PASSES 3 /* gtao, as XeGTAO's 0..3 */
 #define CAO_DEFAULT_SEED 1u
-/* curv's resolution_scale: it runs at half size unless asked for 1 (at
-   half the cost its error is lower and it flickers less under motion,
-   docs/DESIGN.md 13.3); every other method runs at full size. */
-#define CAO_DEFAULT_CURV_SCALE 0.5f
+/* curv's resolution_scale: full size, as every method (with horizon=slice
+   its RMSE at half size is higher on six of nine bench scenes, the CAD
+   engine 0.063 against 0.043, and Suzanne flickers three times as much;
+   horizon=wedge ran at half size by default, docs/DESIGN.md 13.3, 10.6). */
+#define CAO_DEFAULT_CURV_SCALE 1.0f
 #define CAO_MAX_SIZE 16384 /* width and height */
 
 typedef struct cao_desc {
@@ -263,25 +278,32 @@ typedef struct cao_desc {
      * CAO_TAP_STEP_AUTO: a quarter of R projected at each pixel's depth
      * (curvature at the scale of the AO) */
     int tap_step;
-    /* curv: the crease term (wedge closed form); 0: CAO_ON */
+    /* curv: the crease term (with horizon=wedge: the wedge closed form;
+       with horizon=slice only the fit's leaving out of taps across a
+       crease); 0: CAO_ON */
     cao_switch crease;
-    /* curv: the contact term (horizon of another object); 0: CAO_ON */
+    /* curv: the contact term (the horizon of other surfaces; with
+       horizon=slice the whole crease-tile term); 0: CAO_ON */
     cao_switch contact;
     /* curv: the crease and contact terms only on the tiles where the
        G-buffer shows a crease or another surface within their reach
        (docs/DESIGN.md 10.1; CAO_OFF: on every pixel, the same AO for more
        work); 0: CAO_ON */
     cao_switch crease_mask;
-    /* curv: the crease term reads the pixel's normal as the mean over its
-       3 px footprint (docs/DESIGN.md 10.2), which a sub-pixel camera move
-       changes continuously (CAO_OFF: the point sample; measured: flicker
-       lower on six of nine scenes, contacts narrower than 2 px lighter);
-       0: CAO_ON */
+    /* curv, horizon=wedge: the crease term reads the pixel's normal as the
+       mean over its 3 px footprint (docs/DESIGN.md 10.2), which a sub-pixel
+       camera move changes continuously (CAO_OFF: the point sample;
+       measured: flicker lower on six of nine scenes, contacts narrower
+       than 2 px lighter); 0: CAO_ON */
     cao_switch tap_filter;
     /* curv: the shape of the curvature term; 0: CAO_SHAPE_BALL (measured:
        the quadric table gives the same RMSE within 0.0005 on the built-in
        scenes once creases are left to the crease term, and costs a table) */
     cao_shape_model shape;
+    /* curv: how the crease tiles read other surfaces; 0:
+       CAO_HORIZON_SLICE (measured: RMSE lower on all nine bench scenes
+       than CAO_HORIZON_WEDGE, docs/DESIGN.md 10.6) */
+    cao_horizon_model horizon;
 
     /* screen-space baselines (0 = the CAO_DEFAULT_* above) */
     int directions;  /* hbao */
@@ -475,6 +497,7 @@ typedef enum cao_knob {
     CAO_KNOB_DENOISE, /* "denoise": 0..3 passes */
     CAO_KNOB_MASK,    /* "mask": on | off (curv's crease tiles) */
     CAO_KNOB_FILTER,  /* "filter": on | off (curv's footprint normal) */
+    CAO_KNOB_HORIZON, /* "horizon": slice | wedge (curv's crease tiles) */
     CAO_KNOB_COUNT_
 } cao_knob;
 

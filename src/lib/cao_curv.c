@@ -72,21 +72,29 @@ cao_result cao__setup_curvature(cao_context *ctx)
                    (ctx->def->info.knobs & (1u << CAO_KNOB_SHAPE));
     if (quadric && make_quadric_table(ctx) != CAO_OK)
         return ctx->status;
-    /* curv's crease and contact term (either half on): in the same shader
-       as the curvature term, on the taps the fit has read; with the mask,
-       only on the tiles that need it (cao_crease_mask.c). */
+    /* curv's crease and contact term: in the same shader as the curvature
+       term; with the mask, only on the tiles that need it
+       (cao_crease_mask.c). horizon=slice reads both as one horizon, which
+       contact=off turns off (crease=off then only stops the fit leaving
+       out taps across a crease); horizon=wedge runs with either half on. */
+    bool slice = d->horizon != CAO_HORIZON_WEDGE;
     bool creases = (ctx->def->info.knobs & (1u << CAO_KNOB_CREASE)) &&
-                   (d->crease == CAO_ON || d->contact == CAO_ON);
-    /* the crease half's pixel normal over its footprint (cao_footprint.c);
-       the contact half reads the point normal, so crease=off makes none */
-    bool footprint = creases && d->crease == CAO_ON && d->tap_filter == CAO_ON;
+                   (slice ? d->contact == CAO_ON
+                          : d->crease == CAO_ON || d->contact == CAO_ON);
+    /* the wedge's pixel normal over its footprint (cao_footprint.c); the
+       horizons read the point normal, so only horizon=wedge with crease=on
+       makes one */
+    bool footprint =
+        creases && !slice && d->crease == CAO_ON && d->tap_filter == CAO_ON;
     if (footprint && cao__footprint_setup(ctx) != CAO_OK)
         return ctx->status;
     char defines[224];
     snprintf(defines, sizeof defines,
              "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n"
-             "#define CAO_CONTACT %d\n#define CAO_SHAPE %d\n%s%s",
+             "#define CAO_CONTACT %d\n#define CAO_SHAPE %d\n"
+             "#define CAO_HORIZON %d\n%s%s",
              (int)d->estimator, (int)d->crease, (int)d->contact, (int)d->shape,
+             slice ? 1 : 2,
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "",
              footprint ? "#define CAO_FOOTPRINT 1\n" : "");

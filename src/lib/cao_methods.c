@@ -120,10 +120,11 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                           FULL_SIZE},
     [CAO_METHOD_CURV] = {{CAO_METHOD_CURV, "curv", CAO_FAMILY_CURVATURE,
                           "curvature at the scale of R (ball model) + "
-                          "creases and contacts (wedge closed form)",
+                          "creases and contacts (GTAO's slice integral)",
                           KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE) |
                               KNOB(CAO_KNOB_CONTACT) | KNOB(CAO_KNOB_SHAPE) |
-                              KNOB(CAO_KNOB_MASK) | KNOB(CAO_KNOB_FILTER)},
+                              KNOB(CAO_KNOB_MASK) | KNOB(CAO_KNOB_FILTER) |
+                              KNOB(CAO_KNOB_HORIZON)},
                          "curv.frag",
                          cao__setup_curvature,
                          CAO__MODEL_BALL,
@@ -139,6 +140,7 @@ static const char *const k_estimator_names[] = {"fit", "div", NULL};
 static const char *const k_source_names[] = {"screen", "texture", NULL};
 static const char *const k_switch_names[] = {"on", "off", NULL};
 static const char *const k_shape_names[] = {"ball", "quadric", NULL};
+static const char *const k_horizon_names[] = {"slice", "wedge", NULL};
 static const char *const k_noise_names[] = {"frame", "fixed", NULL};
 
 /* Knobs: public info, where the value lives in cao_desc, its default. */
@@ -236,6 +238,12 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                          offsetof(cao_desc, tap_filter),
                          false,
                          CAO_ON},
+    [CAO_KNOB_HORIZON] = {{"horizon", "slice or wedge", 1, 2, 1,
+                           k_horizon_names, NULL, 0, 0},
+                          "horizon",
+                          offsetof(cao_desc, horizon),
+                          false,
+                          CAO_HORIZON_SLICE},
     [CAO_KNOB_NOISE] = {{"noise", "frame or fixed", 1, 2, 1, k_noise_names,
                          NULL, 0, 0},
                         "noise",

@@ -19,21 +19,21 @@ static const char *const k_default_scenes[] = {
     "bench/scenes/suzanne.json", "bench/scenes/dragon.json"};
 
 /* Presets: the first of each method is its default, shown in the sheets. */
-/* curv's ablation rows switch off one term each, the crease tiles' mask
-   (the same AO on every pixel: what the mask saves, docs/DESIGN.md 10.1)
-   and the footprint normal (10.2); the normals=depth rows price
+/* curv's ablation rows: the curvature term alone (contact=off), the
+   crease tiles read as wedges and quarter-horizon shares instead of
+   slices (horizon=wedge, the earlier default, docs/DESIGN.md 10.6), and
+   that without its crease half, the crease tiles' mask (the same AO on
+   every pixel: what the mask saves, 10.1); the normals=depth rows price
    depth-only input for curv and gtao (docs/DESIGN.md 11), the scale rows
-   the other resolution: full size for curv (its default is half, 13.3),
-   half for gtao (13.2). */
+   half size for both (13.2, 13.3). */
 static const char *const k_full_methods[] = {"curv",
-                                             "curv:crease=off",
                                              "curv:contact=off",
-                                             "curv:crease=off,contact=off",
+                                             "curv:horizon=wedge",
+                                             "curv:horizon=wedge,crease=off",
                                              "curv:mask=off",
-                                             "curv:filter=off",
                                              "curv:shape=quadric",
                                              "curv:normals=depth",
-                                             "curv:scale=1",
+                                             "curv:scale=0.5",
                                              "curv-ball",
                                              "curv-ball:est=div",
                                              "curv-ball:step=auto",
@@ -75,20 +75,20 @@ static const char *const k_sheet_methods[] = {
    per-vertex curvature (issue: the screen-space estimate must be no less
    stable than the per-vertex one), GTAO with its per-frame noise and with
    its denoiser (what users ship), HBAO: README's motion table and one cheap
-   point more for the flicker plot (curv-ball), and curv:scale=1, what
-   the half-size default buys under motion (docs/DESIGN.md 13.3; the
-   footprint normal's share, curv:filter=off, is left to --path-method).
+   point more for the flicker plot (curv-ball), and curv:horizon=wedge, the
+   earlier default, what the slices cost under motion (docs/DESIGN.md
+   10.6).
    gtao:noise=fixed, in the set before, cost as much as gtao and is left to
    --path-method (the suite's 3-minute budget, docs/DESIGN.md 12). */
 static const char *const k_path_methods[] = {
-    "curv", "curv:scale=1",   "curv-ball", "curv-ball:source=mesh",
-    "gtao", "gtao:denoise=1", "hbao"};
+    "curv", "curv:horizon=wedge", "curv-ball", "curv-ball:source=mesh",
+    "gtao", "gtao:denoise=1",     "hbao"};
 static const char *const k_quick_path_methods[] = {"curv", "gtao",
                                                    "gtao:denoise=1"};
 static const char *const k_summary_path_methods[] = {
     "curv", "curv-ball:source=mesh", "gtao", "gtao:denoise=1", "hbao"};
-/* gtao:scale=0.5: GTAO at curv's own (half) size, the fair comparison
-   beside GTAO's default. */
+/* gtao:scale=0.5: GTAO at half size, the cheapest preset near curv's
+   cost. */
 static const char *const k_summary_methods[] = {
     "curv", "curv-ball:step=auto", "gtao:slices=1,steps=2",
     "gtao", "gtao:scale=0.5",      "hbao"};
