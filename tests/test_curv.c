@@ -259,14 +259,11 @@ static void test_wedge_against_closed_form(void **state)
         }
 }
 
-/* The overhang (45 degrees), measured and reported, not asserted: curv
- * misses it (measured mean |e| 0.51 in the asserted band, AO too high). In
- * cao_wedge_from_tap the test "the edge lies between the pixel and the tap"
- * (s <= along + slack) holds only for beta >= 90 degrees: a tap on an
- * overhanging face projects back over the pixel's own plane (along = s -
- * a cos(beta) < s for a tap a from the edge), so the tap falls through to
- * the contact term. Turn this into an assertion (move 45 into the list
- * above) once the shader handles acute wedges. */
+/* The overhang (45 degrees), measured and reported, not asserted: the
+ * slices read it too light (mean |e| 0.13 in the asserted band), the wedge
+ * misses it (0.51: cao_wedge_from_tap takes a face as a crease only when
+ * its edge lies between the pixel and the tap, beta >= 90 degrees). Move 45
+ * into the list above once the default handles acute wedges. */
 static void test_wedge_45_reported(void **state)
 {
     (void)state;
