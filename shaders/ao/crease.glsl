@@ -130,6 +130,16 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
 // share counts fully within R and fades linearly to 0 at
 // CAO_CONTACT_FALLOFF_R x R (also no step at R, where a point crossing it
 // switched a quarter of the horizon on and off as the camera moved).
+// The weight of a point dist away: 1 within R, falling linearly to 0 at
+// falloff_r x R (falloff_r > 1); the horizons of both readings use it
+// (CAO_CONTACT_FALLOFF_R here, CAO_HORIZON_FALLOFF_R in
+// curv_horizon.glsl).
+float cao_falloff(float dist, float falloff_r)
+{
+    return clamp((falloff_r * u_radius - dist) / ((falloff_r - 1.0) * u_radius),
+                 0.0, 1.0);
+}
+
 // The share itself, for a point dist away whose elevation above the
 // pixel's plane has sine rise (none below the plane).
 float cao_horizon_share(float dist, float rise)
@@ -137,9 +147,7 @@ float cao_horizon_share(float dist, float rise)
 #if CAO_CONTACT != 1
     return 0.0; // contact=off
 #endif
-    float fade = clamp((CAO_CONTACT_FALLOFF_R * u_radius - dist) /
-                           ((CAO_CONTACT_FALLOFF_R - 1.0) * u_radius),
-                       0.0, 1.0);
+    float fade = cao_falloff(dist, CAO_CONTACT_FALLOFF_R);
     float sin_h = max(rise, 0.0);
     return fade * 0.25 * sin_h * sin_h;
 }

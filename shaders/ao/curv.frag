@@ -115,14 +115,15 @@ void main()
         cao_write_ao(1.0);
         return;
     }
-    int step = cao_tap_step(d);
     vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
 #if defined(CAO_CREASE_TERM) && CAO_HORIZON == 1
     // horizon=slice on a crease tile: the horizon alone, which reads the
-    // surface's own shape too, so no curvature is fitted here.
+    // surface's own shape too, so no curvature is fitted here (not even its
+    // tap step).
     cao_write_ao(1.0 - cao_slice_horizon_occlusion(p, d, pc, nc));
     return;
 #endif
+    int step = cao_tap_step(d);
     cao_tap near[4];
     cao_read_cross(p, step, near);
     vec3 dp0, dn0, dp1, dn1;

@@ -5,7 +5,7 @@
 // surface's own shape - from the highest of four taps on each side of two
 // fixed slices, the screen axes, through GTAO's slice integral (Jimenez et
 // al. 2016, section 4, eq. (10); horizon.glsl). docs/DESIGN.md 10.6.
-// Included after crease.glsl (cao_point_at).
+// Included after crease.glsl (cao_point_at, cao_falloff).
 //
 // Departures from GTAO (gtao.frag), labelled:
 //   - no noise: the slices are the screen axes and the taps sit at fixed
@@ -33,10 +33,8 @@ float cao_slice_tap_cos(ivec2 q, vec3 pc, vec3 V, float open_cos)
     float dist = length(D);
     if (!(dist > 0.0))
         return open_cos;
-    float fade = clamp((CAO_HORIZON_FALLOFF_R * u_radius - dist) /
-                           ((CAO_HORIZON_FALLOFF_R - 1.0) * u_radius),
-                       0.0, 1.0);
-    return mix(open_cos, dot(D, V) / dist, fade);
+    return mix(open_cos, dot(D, V) / dist,
+               cao_falloff(dist, CAO_HORIZON_FALLOFF_R));
 }
 
 int cao_slice_tap_px(float radius_px, float share)
@@ -84,11 +82,8 @@ vec2 cao_axis_slice(ivec2 p, ivec2 dir, vec3 pc, vec3 n, vec3 V,
 float cao_slice_horizon_occlusion(ivec2 p, float d, vec3 pc, vec3 n)
 {
     vec3 V = cao_to_eye_at(p);
-    // R projected at the nearest depth a point within R can have, as
-    // gtao.frag's search radius, bounded like the crease taps.
-    float d_near = max(d - u_radius, 0.5 * d);
-    float radius_px =
-        min(u_radius * cao_pixels_per_unit(d_near), float(CAO_CREASE_MAX_PX));
+    // gtao.frag's search radius, bounded like the crease taps
+    float radius_px = min(cao_horizon_radius_px(d), float(CAO_CREASE_MAX_PX));
     vec2 vis = cao_axis_slice(p, ivec2(1, 0), pc, n, V, radius_px) +
                cao_axis_slice(p, ivec2(0, 1), pc, n, V, radius_px);
     return vis.y > 1e-6 ? clamp(1.0 - vis.x / vis.y, 0.0, 1.0) : 0.0;

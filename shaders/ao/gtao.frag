@@ -111,9 +111,7 @@ void main()
         cao_write_ao(1.0);
         return;
     }
-    float d_near = max(d - u_radius, 0.5 * d);
-    float radius_px =
-        min(u_radius * cao_pixels_per_unit(d_near), length(vec2(u_size)));
+    float radius_px = min(cao_horizon_radius_px(d), length(vec2(u_size)));
     if (!(radius_px >= 1.0)) {
         cao_write_ao(1.0);
         return;
