@@ -47,9 +47,12 @@ static void test_zero_desc_means_documented_defaults(void **state)
     assert_int_equal(d.steps, 8);
     assert_true(d.bias_deg == 30.0f);
     assert_int_equal(d.samples, 16);
-    assert_int_equal(d.slices, 2);
+    /* curv: the screen axes and diagonals; gtao: two slices */
+    assert_int_equal(d.slices, CAO_DEFAULT_CURV_SLICES);
+    assert_int_equal(d.slices, 4);
     cao_desc g = {.method = CAO_METHOD_GTAO};
     assert_int_equal(cao_desc_defaults(&g).steps, 3);
+    assert_int_equal(cao_desc_defaults(&g).slices, 2);
     cao_desc r = {.radius = 0.25f};
     assert_true(cao_desc_defaults(&r).t_h == 0.25f); /* T_h follows R */
 

@@ -5,7 +5,7 @@
  *     against the wedge closed form 1 - cao_occlusion_wedge(s/R, beta) of
  *     docs/DESIGN.md section 2.4, where the crease tap can see the edge
  *     (s < CAO_CREASE_FAR x R); farther out, reported only; the 45-degree
- *     overhang is measured and reported, not asserted (curv misses it);
+ *     overhang asserted for the default, reported for the other readings;
  *   - deterministic and noise-free: two renders of one context, and two
  *     contexts from one desc, are bit-identical;
  *   - closed-form sanity: inside a sphere (ball model, 1 - (R/2rho)^2), an
@@ -241,10 +241,11 @@ static void test_wedge_against_closed_form(void **state)
 {
     (void)state;
     static const int angles[] = {90, 120, 150};
-    /* both readings of the crease tiles: the slices (the default) and the
-       wedge closed form itself */
-    static const char *const specs[] = {"curv", "curv:horizon=wedge"};
-    for (size_t m = 0; m < 2; m++)
+    /* both readings of the crease tiles: the slices (the default four, and
+       the two axes alone) and the wedge closed form itself */
+    static const char *const specs[] = {"curv", "curv:slices=2",
+                                        "curv:horizon=wedge"};
+    for (size_t m = 0; m < sizeof specs / sizeof *specs; m++)
         for (size_t a = 0; a < sizeof angles / sizeof *angles; a++) {
             const char *sp = specs[m];
             wedge_result r = measure_wedge(angles[a], sp);
@@ -259,24 +260,28 @@ static void test_wedge_against_closed_form(void **state)
         }
 }
 
-/* The overhang (45 degrees), measured and reported, not asserted: the
- * slices read it too light (mean |e| 0.13 in the asserted band), the wedge
- * misses it (0.51: cao_wedge_from_tap takes a face as a crease only when
- * its edge lies between the pixel and the tap, beta >= 90 degrees). Move 45
- * into the list above once the default handles acute wedges. */
-static void test_wedge_45_reported(void **state)
+/* The overhang (45 degrees): the default's four slices read it within the
+ * bar (mean |e| 0.015 in the band, asserted); the two axes alone read it
+ * too light (0.10) and the wedge misses it (0.49: cao_wedge_from_tap takes
+ * a face as a crease only when its edge lies between the pixel and the
+ * tap, beta >= 90 degrees) - those two reported, not asserted. */
+static void test_wedge_45(void **state)
 {
     (void)state;
-    static const char *const specs[] = {"curv", "curv:horizon=wedge"};
-    for (size_t m = 0; m < 2; m++) {
+    static const char *const specs[] = {"curv", "curv:slices=2",
+                                        "curv:horizon=wedge"};
+    for (size_t m = 0; m < sizeof specs / sizeof *specs; m++) {
         wedge_result r = measure_wedge(45, specs[m]);
+        bool within = band_mean_abs(&r.near_) <= WEDGE_MEAN_TOL;
         print_band(specs[m], 45, &r.near_, WEDGE_C_LO, WEDGE_C_HI,
-                   band_mean_abs(&r.near_) <= WEDGE_MEAN_TOL
-                       ? " [reported only: within the bar]"
-                       : " [reported only: FAILS the bar]");
+                   m == 0   ? ""
+                   : within ? " [reported only: within the bar]"
+                            : " [reported only: FAILS the bar]");
         print_band(specs[m], 45, &r.far_, WEDGE_C_HI, WEDGE_C_FAR,
                    " [reported only]");
         assert_true(r.near_.n >= 200);
+        if (m == 0)
+            assert_true(within);
     }
 }
 
@@ -506,18 +511,19 @@ static bool has_pass(const cao_resources *r, const char *name)
 static void test_resources(void **state)
 {
     (void)state;
-    /* At full size, the default (test_halfres.c has the two passes and the
-       half-size targets that half size adds). The first six read the
+    /* At full size (test_halfres.c has the two passes and the half-size
+       targets that half size, the default, adds). The first six read the
        crease tiles as wedges, which has the footprint normals. */
-    static const char *const specs[] = {"curv:horizon=wedge",
-                                        "curv:horizon=wedge,crease=off",
-                                        "curv:horizon=wedge,shape=quadric",
-                                        "curv:crease=off,contact=off",
-                                        "curv:horizon=wedge,mask=off",
-                                        "curv:horizon=wedge,filter=off",
-                                        "curv",
-                                        "curv:contact=off",
-                                        "curv:mask=off"};
+    static const char *const specs[] = {
+        "curv:scale=1,horizon=wedge",
+        "curv:scale=1,horizon=wedge,crease=off",
+        "curv:scale=1,horizon=wedge,shape=quadric",
+        "curv:scale=1,crease=off,contact=off",
+        "curv:scale=1,horizon=wedge,mask=off",
+        "curv:scale=1,horizon=wedge,filter=off",
+        "curv:scale=1",
+        "curv:scale=1,contact=off",
+        "curv:scale=1,mask=off"};
     enum { N = sizeof specs / sizeof *specs };
     cao_resources r[N];
     for (int i = 0; i < N; i++) {
@@ -591,7 +597,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_wedge_against_closed_form),
-        cmocka_unit_test(test_wedge_45_reported),
+        cmocka_unit_test(test_wedge_45),
         cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_inside_sphere),
         cmocka_unit_test(test_open_plane),

@@ -222,8 +222,8 @@ static void test_steadier_under_subpixel_detail(void **state)
     /* at full size: the footprint's own effect (at curv's default half
        size the downsample already keeps one sample of each 2 x 2 block, and
        the two read 0.0243 against 0.0279) */
-    static const char *const specs[] = {"curv:horizon=wedge",
-                                        "curv:horizon=wedge,filter=off"};
+    static const char *const specs[] = {
+        "curv:scale=1,horizon=wedge", "curv:scale=1,horizon=wedge,filter=off"};
     double change[2];
     for (int m = 0; m < 2; m++) {
         float *a = th_run_arrays(depth, draw[0], NW, NH, v.proj, s.ao_radius,
@@ -263,9 +263,9 @@ static void test_open_floor_behind_objects(void **state)
     th_scene(th_contact_scene_json(), &s);
     pipe_view v;
     th_view(&s, W, H, &v);
-    static const char *const specs[] = {"curv", "curv:horizon=wedge",
-                                        "curv:horizon=wedge,scale=0.5",
-                                        "curv:horizon=wedge,filter=off"};
+    static const char *const specs[] = {
+        "curv", "curv:scale=1,horizon=wedge", "curv:horizon=wedge,scale=0.5",
+        "curv:scale=1,horizon=wedge,filter=off"};
     double lo[4];
     for (int m = 0; m < 4; m++) {
         float *ao = th_run(&s, &v, specs[m]);
@@ -276,7 +276,8 @@ static void test_open_floor_behind_objects(void **state)
                lo[m]);
         free(ao);
     }
-    /* measured (horizon=wedge): 0.9999, 0.9921, 0.9995. At half size two
+    /* measured (horizon=wedge; full size, half size, full size without
+       the footprint): 0.9999, 0.9921, 0.9995. At half size two
        floor pixels by the box's silhouette read 0.992: the crease half
        still compares the footprint normal there, and a half-size
        footprint is 6 px of the image (reported; the bar is 0.99). */

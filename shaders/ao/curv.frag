@@ -5,9 +5,10 @@
 // shows a jump within reach with the term, on the others without
 // (crease_classify.frag, crease_dilate.frag, tiles.vert; docs/DESIGN.md
 // 10.1). With CAO_HORIZON 1 (horizon=slice, the default) the term is the
-// horizon of two fixed slices through GTAO's slice integral
-// (curv_horizon.glsl), which reads the surface's own shape too and so
-// replaces the curvature on those tiles (docs/DESIGN.md 10.6); with
+// horizon of fixed slices (CAO_CURV_SLICES: 4, the screen axes and
+// diagonals, or 2) through GTAO's slice integral (curv_horizon.glsl),
+// which reads the surface's own shape too and so replaces the curvature
+// on those tiles (docs/DESIGN.md 10.6, 10.7); with
 // CAO_HORIZON 2 (horizon=wedge) it is crease.glsl's wedges and contact
 // shares from the same near taps plus four far ones, combined with the
 // curvature as independent occluders, 1 - (1 - o_curv)(1 - o_crease).

@@ -2,18 +2,22 @@
 // on the tiles where the G-buffer shows another surface within reach
 // (docs/DESIGN.md 10.1), the occlusion of everything the depth buffer holds
 // within R - a crease's other face, a contact, another object and the
-// surface's own shape - from the highest of four taps on each side of two
-// fixed slices, the screen axes, through GTAO's slice integral (Jimenez et
-// al. 2016, section 4, eq. (10); horizon.glsl). docs/DESIGN.md 10.6.
-// Included after crease.glsl (cao_point_at, cao_falloff).
+// surface's own shape - from the highest of four taps on each side of
+// fixed slices, through GTAO's slice integral (Jimenez et al. 2016, section
+// 4, eq. (10); horizon.glsl). CAO_CURV_SLICES (the slices knob): 4, the
+// default, the screen axes and the two diagonals; 2, the axes alone.
+// docs/DESIGN.md 10.6, 10.7. Included after common.glsl and horizon.glsl.
 //
 // Departures from GTAO (gtao.frag), labelled:
-//   - no noise: the slices are the screen axes and the taps sit at fixed
-//     fractions of the projected radius (CAO_CONTACT_CLOSE_FAR,
-//     CAO_HORIZON_NEAR_FAR, CAO_CONTACT_MID_FAR, 1), so two frames of a
+//   - no noise: the slices are fixed screen directions and the taps sit at
+//     fixed fractions of the projected radius (CAO_SLICE_TAP_*: 0.1, 0.25,
+//     0.5, 0.8; two slices: CAO_SLICE2_TAP_*), so two frames of a
 //     still camera are bit-identical; fixed slices are a biased quadrature
 //     of the azimuth integral, which the division by the open hemisphere
-//     through the same slices keeps exact on planes (horizon.glsl);
+//     through the same slices keeps exact on planes (horizon.glsl). Its
+//     error turns with the camera (a slice is fixed to the screen, not to
+//     the surface), which is what flickers under motion: four slices cut
+//     that flicker by a half or more (docs/DESIGN.md 10.7);
 //   - falloff: a tap's horizon counts fully within R and falls linearly to
 //     the open horizon at CAO_HORIZON_FALLOFF_R x R (as XeGTAO's falloff;
 //     gtao.frag cuts at R), which measured lower RMSE on eight of nine
@@ -22,59 +26,95 @@
 //     already reads the surface's own concavity, and counting both darkened
 //     every concave tile (docs/DESIGN.md 10.6).
 
-// The cosine from V of the horizon one tap stands for, or open_cos (the
-// hemisphere's boundary) when it is background or beyond the falloff.
-float cao_slice_tap_cos(ivec2 q, vec3 pc, vec3 V, float open_cos)
+#ifndef CAO_CURV_SLICES
+#define CAO_CURV_SLICES 4
+#endif
+
+// The view rays along one slice's pixel step (an axis or a diagonal):
+// cao_view_pos is affine in the pixel centre and in depth, so the point m
+// steps along at depth d is (o + m o_step) + d (r + m r_step), one
+// multiply-add per component where cao_view_pos_at divides by the size and
+// the projection.
+struct cao_axis_rays {
+    vec3 o, r;           // the pixel's ray: origin and direction (depth 1)
+    vec3 o_step, r_step; // their change per pixel along the axis
+};
+
+cao_axis_rays cao_axis_rays_at(ivec2 p, ivec2 axis)
 {
-    vec3 pq;
-    if (!cao_point_at(q, pq))
-        return open_cos;
-    vec3 D = pq - pc;
-    float dist = length(D);
-    if (!(dist > 0.0))
-        return open_cos;
-    return mix(open_cos, dot(D, V) / dist,
-               cao_falloff(dist, CAO_HORIZON_FALLOFF_R));
+    vec2 c = vec2(p) + 0.5, c1 = c + vec2(axis);
+    vec3 o = cao_view_ray_origin(c), r = cao_view_ray_dir(c);
+    return cao_axis_rays(o, r, cao_view_ray_origin(c1) - o,
+                         cao_view_ray_dir(c1) - r);
 }
 
-int cao_slice_tap_px(float radius_px, float share)
+// What one slice side reads: the pixel, its ray's geometry, and the
+// highest-horizon search's start and falloff.
+struct cao_slice_search {
+    vec3 pc, V;
+    float open_cos;
+    float fade_far, fade_inv; // cao_falloff's k R and 1 / ((k - 1) R)
+};
+
+// The cosine from V of the horizon of the tap m pixels along the axis (m
+// < 0 on the -axis side), or open_cos (the hemisphere's boundary) when it
+// is background or beyond the falloff - cao_falloff(dist,
+// CAO_HORIZON_FALLOFF_R) with its division hoisted.
+float cao_slice_tap_cos(ivec2 p, ivec2 axis, int m, cao_axis_rays a,
+                        cao_slice_search s)
 {
-    return max(int(radius_px * share + 0.5), 1);
+    float dq = cao_depth(p + axis * m);
+    if (cao_is_background(dq))
+        return s.open_cos;
+    float fm = float(m);
+    vec3 D = (a.o + fm * a.o_step) + dq * (a.r + fm * a.r_step) - s.pc;
+    float dist2 = dot(D, D);
+    if (!(dist2 > 0.0))
+        return s.open_cos;
+    float inv_dist = inversesqrt(dist2);
+    float fade = clamp((s.fade_far - dist2 * inv_dist) * s.fade_inv, 0.0, 1.0);
+    return mix(s.open_cos, dot(D, s.V) * inv_dist, fade);
 }
 
-// The highest horizon along dir: the largest cosine of the four taps.
-float cao_slice_side(ivec2 p, ivec2 dir, vec3 pc, vec3 V, float radius_px,
-                     float open_cos)
+// The taps' offsets in steps of a slice: CAO_SLICE_TAP_* (CAO_SLICE2_TAP_*
+// with two slices) times the radius in steps, at least 1.
+ivec4 cao_slice_taps_px(float radius_px)
 {
-    float best = open_cos;
-    best = max(best,
-               cao_slice_tap_cos(
-                   p + dir * cao_slice_tap_px(radius_px, CAO_CONTACT_CLOSE_FAR),
-                   pc, V, open_cos));
-    best = max(best,
-               cao_slice_tap_cos(
-                   p + dir * cao_slice_tap_px(radius_px, CAO_HORIZON_NEAR_FAR),
-                   pc, V, open_cos));
-    best = max(best,
-               cao_slice_tap_cos(
-                   p + dir * cao_slice_tap_px(radius_px, CAO_CONTACT_MID_FAR),
-                   pc, V, open_cos));
-    return max(best,
-               cao_slice_tap_cos(p + dir * cao_slice_tap_px(radius_px, 1.0), pc,
-                                 V, open_cos));
+#if CAO_CURV_SLICES == 4
+    vec4 share = vec4(CAO_SLICE_TAP_CLOSE, CAO_SLICE_TAP_NEAR,
+                      CAO_SLICE_TAP_MID, CAO_SLICE_TAP_FAR);
+#else
+    vec4 share = vec4(CAO_SLICE2_TAP_CLOSE, CAO_SLICE2_TAP_NEAR,
+                      CAO_SLICE2_TAP_MID, CAO_SLICE2_TAP_FAR);
+#endif
+    return max(ivec4(radius_px * share + 0.5), ivec4(1));
 }
 
-// (|n_p| a, |n_p| a_open) of the slice along screen axis dir.
-vec2 cao_axis_slice(ivec2 p, ivec2 dir, vec3 pc, vec3 n, vec3 V,
-                    float radius_px)
+// The highest horizon on one side (side = 1 along the axis, -1 against
+// it): the largest cosine of the four taps.
+float cao_slice_side(ivec2 p, ivec2 axis, int side, ivec4 taps, cao_axis_rays a,
+                     cao_slice_search s)
+{
+    float best = s.open_cos;
+    for (int i = 0; i < 4; ++i)
+        best = max(best, cao_slice_tap_cos(p, axis, side * taps[i], a, s));
+    return best;
+}
+
+// (|n_p| a, |n_p| a_open) of the slice along screen axis `axis`.
+vec2 cao_axis_slice(ivec2 p, ivec2 axis, vec3 pc, vec3 n, vec3 V, ivec4 taps)
 {
     cao_slice s;
-    if (!cao_slice_setup(n, V, vec2(dir), s))
+    if (!cao_slice_setup(n, V, vec2(axis), s))
         return vec2(0.0);
-    float c_minus =
-        cao_slice_side(p, -dir, pc, V, radius_px, cao_slice_open_cos(s, -1.0));
-    float c_plus =
-        cao_slice_side(p, dir, pc, V, radius_px, cao_slice_open_cos(s, 1.0));
+    cao_axis_rays a = cao_axis_rays_at(p, axis);
+    float far_r = CAO_HORIZON_FALLOFF_R * u_radius;
+    cao_slice_search search =
+        cao_slice_search(pc, V, cao_slice_open_cos(s, -1.0), far_r,
+                         1.0 / ((CAO_HORIZON_FALLOFF_R - 1.0) * u_radius));
+    float c_minus = cao_slice_side(p, axis, -1, taps, a, search);
+    search.open_cos = cao_slice_open_cos(s, 1.0);
+    float c_plus = cao_slice_side(p, axis, 1, taps, a, search);
     return cao_slice_arc(s, c_minus, c_plus);
 }
 
@@ -84,7 +124,14 @@ float cao_slice_horizon_occlusion(ivec2 p, float d, vec3 pc, vec3 n)
     vec3 V = cao_to_eye_at(p);
     // gtao.frag's search radius, bounded like the crease taps
     float radius_px = min(cao_horizon_radius_px(d), float(CAO_CREASE_MAX_PX));
-    vec2 vis = cao_axis_slice(p, ivec2(1, 0), pc, n, V, radius_px) +
-               cao_axis_slice(p, ivec2(0, 1), pc, n, V, radius_px);
+    ivec4 taps = cao_slice_taps_px(radius_px);
+    vec2 vis = cao_axis_slice(p, ivec2(1, 0), pc, n, V, taps) +
+               cao_axis_slice(p, ivec2(0, 1), pc, n, V, taps);
+#if CAO_CURV_SLICES == 4
+    // a diagonal step is sqrt(2) px: the same distances in fewer steps
+    ivec4 diagonal_taps = cao_slice_taps_px(radius_px * 0.70710678);
+    vis += cao_axis_slice(p, ivec2(1, 1), pc, n, V, diagonal_taps) +
+           cao_axis_slice(p, ivec2(1, -1), pc, n, V, diagonal_taps);
+#endif
     return vis.y > 1e-6 ? clamp(1.0 - vis.x / vis.y, 0.0, 1.0) : 0.0;
 }

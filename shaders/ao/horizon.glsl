@@ -52,10 +52,10 @@ bool cao_slice_setup(vec3 N, vec3 V, vec2 dir, out cao_slice s)
     s.np_len = length(np);
     if (!(s.np_len > 1e-6))
         return false;
-    float cos_n = clamp(dot(np, V) / s.np_len, -1.0, 1.0);
-    s.n = (dot(np, s.ortho) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
-    s.cos_n = cos(s.n);
-    s.sin_n = sin(s.n);
+    float sign_n = dot(np, s.ortho) < 0.0 ? -1.0 : 1.0;
+    s.cos_n = clamp(dot(np, V) / s.np_len, -1.0, 1.0);
+    s.sin_n = sign_n * sqrt(max(1.0 - s.cos_n * s.cos_n, 0.0));
+    s.n = sign_n * acos(s.cos_n);
     return true;
 }
 
@@ -64,26 +64,36 @@ bool cao_slice_setup(vec3 N, vec3 V, vec2 dir, out cao_slice s)
 // starts.
 float cao_slice_open_cos(cao_slice s, float side)
 {
-    return cos(s.n + side * CAO_HALF_PI);
+    return -side * s.sin_n; // cos(n + side pi/2)
 }
 
-// Eq. (10): the cosine-weighted visible arc of slice s between the
-// horizons h1 (-dir side) and h2 (+dir side).
-float cao_inner_integral(float h1, float h2, cao_slice s)
+// One side's half of eq. (10), 1/4 (-cos(2 h - n) + cos n + 2 h sin n), for
+// the horizon of cosine c on that side (side = 1: h = acos c; -1: h = -acos
+// c). cos(2 h - n) is expanded through cos 2h = 2 c^2 - 1 and sin 2h = 2 c
+// sin h, so a side costs one acos and one sqrt where the direct form costs
+// an acos and a cos. A horizon within CAO_HORIZON_OPEN_SNAP of its
+// hemisphere's boundary is taken at the boundary itself, h = n + side pi/2:
+// there the direct form is stationary in h, this one is not, and an open
+// plane's taps (which lie on the boundary to rounding) would read acos's
+// rounding (5e-5 of AO on an open floor with llvmpipe) instead of 1.
+float cao_inner_half(float c, float side, cao_slice s)
 {
-    return 0.25 * (-cos(2.0 * h1 - s.n) + s.cos_n + 2.0 * h1 * s.sin_n) +
-           0.25 * (-cos(2.0 * h2 - s.n) + s.cos_n + 2.0 * h2 * s.sin_n);
+    float open_cos = cao_slice_open_cos(s, side);
+    if (c <= open_cos + CAO_HORIZON_OPEN_SNAP)
+        return 0.5 * (s.cos_n + (s.n + side * CAO_HALF_PI) * s.sin_n);
+    float h = side * acos(c);
+    float sin_h = side * sqrt(max(1.0 - c * c, 0.0));
+    float cos_2h_n = (2.0 * c * c - 1.0) * s.cos_n + 2.0 * c * sin_h * s.sin_n;
+    return 0.25 * (-cos_2h_n + s.cos_n + 2.0 * h * s.sin_n);
 }
 
 // (|n_p| a, |n_p| a_open) of a slice whose highest horizons have cosines
-// c_minus (-dir side) and c_plus (+dir side), clamped to the normal's
-// hemisphere; a_open = cos n + n sin n is the same for h = n -+ pi/2.
+// c_minus (-dir side) and c_plus (+dir side), clamped to 1 (cao_inner_half
+// clamps them to the normal's hemisphere); a_open = cos n + n sin n is the
+// same for h = n -+ pi/2.
 vec2 cao_slice_arc(cao_slice s, float c_minus, float c_plus)
 {
-    float h1 = -acos(clamp(c_minus, -1.0, 1.0));
-    float h2 = acos(clamp(c_plus, -1.0, 1.0));
-    h1 = s.n + max(h1 - s.n, -CAO_HALF_PI);
-    h2 = s.n + min(h2 - s.n, CAO_HALF_PI);
-    return s.np_len *
-           vec2(cao_inner_integral(h1, h2, s), s.cos_n + s.n * s.sin_n);
+    float a = cao_inner_half(min(c_minus, 1.0), -1.0, s) +
+              cao_inner_half(min(c_plus, 1.0), 1.0, s);
+    return s.np_len * vec2(a, s.cos_n + s.n * s.sin_n);
 }

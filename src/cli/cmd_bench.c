@@ -60,7 +60,7 @@ static const char k_usage[] =
     "                      where its time went, per scene and stage)\n"
     "  --path-only         the path suite alone\n"
     "  --path-method SPEC  a path preset (repeatable; default: curv,\n"
-    "                      curv:horizon=wedge, curv-ball,\n"
+    "                      curv:scale=1, curv:slices=2,scale=1, curv-ball,\n"
     "                      curv-ball:source=mesh, gtao, gtao:denoise=1,\n"
     "                      hbao; quick: curv, gtao, gtao:denoise=1)\n"
     "  --path-frames N     frames over the whole path (default 30; quick 24)\n"

@@ -118,12 +118,34 @@
    0.5): Suzanne 0.0862, 0.0860, 0.0869, the rest within 0.0003. */
 #define CAO_CONTACT_CLOSE_FAR 0.08f
 #define CAO_CONTACT_MID_FAR 0.65f
-/* curv's slice horizon (horizon=slice, shaders/ao/curv_horizon.glsl): four
-   taps on each side of each slice, at CAO_CONTACT_CLOSE_FAR, this,
-   CAO_CONTACT_MID_FAR and 1 times R projected at the nearest depth a point
-   within R can have (as gtao.frag's radius), rounded to pixels, at least
-   1 px. */
-#define CAO_HORIZON_NEAR_FAR 0.25f
+/* curv's slice horizon (horizon=slice, shaders/ao/curv_horizon.glsl), four
+   slices (the default): four taps on each side of each slice, at these
+   times R projected at the
+   nearest depth a point within R can have (as gtao.frag's radius), rounded
+   to steps of the slice, at least 1. Swept with four slices at full size
+   (640 x 360, RMSE on the nine bench scenes; mean |e| of the wedge test in
+   its band, 90 / 45 degrees): 0.08, 0.25, 0.65, 1 (the taps with two
+   slices): mean 0.0412, wedge 0.026 / 0.049; 0.1, 0.3, 0.6, 1: wedge
+   0.034 / 0.026; 0.08, 0.2, 0.45, 0.8: 0.006 / 0.028; 0.08, 0.2, 0.4,
+   0.7: 0.026 / 0.028; 0.1, 0.22, 0.45, 0.9: 0.022 / 0.051; 0.12, 0.28,
+   0.55, 0.8: 0.005 / 0.013, mean 0.0401; these: 0.005 / 0.015, mean
+   0.0398 (lower than the first on six of nine scenes, higher on Suzanne,
+   objects and the truck by at most 0.0023). A last tap at R reaches past
+   R where the surface turns toward the camera, and the falloff then
+   lowers its horizon: the wedge read too light near its edge. */
+#define CAO_SLICE_TAP_CLOSE 0.1f
+#define CAO_SLICE_TAP_NEAR 0.25f
+#define CAO_SLICE_TAP_MID 0.5f
+#define CAO_SLICE_TAP_FAR 0.8f
+/* The same with the two axes alone (slices=2), as swept for them (10.6:
+   0.08, 0.25, 0.65, 1). With the taps above the two slices read the wedge
+   too dark (mean |e| 0.026 at 90 degrees, signed -0.022): the two-point
+   quadrature's darkening, which the farther taps' lighter reading had
+   balanced. */
+#define CAO_SLICE2_TAP_CLOSE CAO_CONTACT_CLOSE_FAR
+#define CAO_SLICE2_TAP_NEAR 0.25f
+#define CAO_SLICE2_TAP_MID CAO_CONTACT_MID_FAR
+#define CAO_SLICE2_TAP_FAR 1.0f
 /* A slice tap's horizon counts fully within R and falls to the open
    horizon at this many R. Swept on the nine bench scenes at 640 x 360
    (curv at full size, RMSE): a cut at R: higher on seven of nine (spheres
@@ -133,6 +155,13 @@
    lowest on five of nine and the only one below GTAO 2 x 3 on all nine
    (objects and truck, where a far object's halo shows first). */
 #define CAO_HORIZON_FALLOFF_R 2.0f
+/* horizon.glsl: a slice's horizon cosine within this much of its
+   hemisphere's boundary is read at the boundary. The expanded form of eq.
+   (10) there carries acos's rounding linearly (about 1e-4 rad with llvmpipe:
+   5e-5 of AO on an open floor), where the direct form was stationary; an
+   open plane's taps lie on the boundary to the positions' rounding, well
+   within this, and what the snap leaves out is of the order of its square. */
+#define CAO_HORIZON_OPEN_SNAP 1e-4f
 /* A tap this far (in R) below the pixel's tangent plane cannot occlude it:
    background seen past a silhouette, the source of halos. */
 #define CAO_CREASE_BELOW_R 0.05f

@@ -6,15 +6,17 @@
  *   the normals then reconstructed) and the projection (perspective or
  *   orthographic), writes ambient occlusion (AO, cosine-weighted visibility
  *   in [0,1], 1 = open) into a GL texture, at full or half resolution
- *   (cao_desc.resolution_scale; full by default):
+ *   (cao_desc.resolution_scale; half by default for CAO_METHOD_CURV, full
+ *   for the others):
  *     - CAO_METHOD_CURV (the default): curvature at the scale of R plus the
  *       creases and contacts that curvature cannot see, each in closed form
  *       (docs/DESIGN.md sections 2 and 10): the curvature term where the
  *       surface is alone, and on the tiles where the G-buffer shows a
- *       crease or another surface within reach (10.1) the horizon of two
- *       fixed slices through GTAO's slice integral instead (10.6). At
- *       half size on request, upsampled with the full-size depth and
- *       normals as guide (13.2, 13.3). No noise, no blur.
+ *       crease or another surface within reach (10.1) the horizon of four
+ *       fixed slices (the screen axes and diagonals) through GTAO's slice
+ *       integral instead (10.6, 10.7). At half size by default, upsampled
+ *       with the full-size depth and normals as guide (13.2, 13.3). No
+ *       noise, no blur.
  *     - CAO_METHOD_CURV_BALL / _CAP / _PAPER: per pixel, principal curvatures
  *       from the G-buffer by a least-squares fit of the shape operator, then
  *       the occlusion of the local shape in closed form (Hattori, Kubo,
@@ -209,7 +211,8 @@ typedef enum cao_shape_model {
    one (docs/DESIGN.md 10.6). */
 typedef enum cao_horizon_model {
     CAO_HORIZON_DEFAULT = 0, /* = CAO_HORIZON_SLICE */
-    /* the highest of four taps on each side of two slices, through GTAO's
+    /* the highest of four taps on each side of desc.slices fixed slices
+       (4: the screen axes and diagonals; 2: the axes), through GTAO's
        slice integral (creases, contacts and the surface's own shape at
        once; the curvature term decides the other tiles) */
     CAO_HORIZON_SLICE,
@@ -258,11 +261,17 @@ typedef enum cao_noise_mode {
 #define CAO_MAX_BLUR_RADIUS 32
 #define CAO_MAX_DENOISE_PASSES 3 /* gtao, as XeGTAO's 0..3 */
 #define CAO_DEFAULT_SEED 1u
-/* curv's resolution_scale: full size, as every method (with horizon=slice
-   its RMSE at half size is higher on six of nine bench scenes, the CAD
-   engine 0.063 against 0.043, and Suzanne flickers three times as much;
-   horizon=wedge ran at half size by default, docs/DESIGN.md 13.3, 10.6). */
-#define CAO_DEFAULT_CURV_SCALE 1.0f
+/* curv's slices: the screen axes and the diagonals. Against the two axes
+   (both at half size, main job 1280 x 720): RMSE lower on all nine bench
+   scenes, flicker under motion lower by a third to a half, for about 1.4x
+   the AO time (docs/DESIGN.md 10.7). */
+#define CAO_DEFAULT_CURV_SLICES 4
+/* curv's resolution_scale: half size. With four slices the AO time at full
+   size is 0.5-0.65x GTAO 2 x 3's, past the half the method is for; at half
+   size 0.3-0.4x, with RMSE within 0.001 of full size on five of nine
+   scenes (the CAD engine 0.058 against 0.032, Suzanne 0.034 against 0.028;
+   docs/DESIGN.md 10.7, 13.3). */
+#define CAO_DEFAULT_CURV_SCALE 0.5f
 #define CAO_MAX_SIZE 16384 /* width and height */
 
 typedef struct cao_desc {
@@ -310,7 +319,7 @@ typedef struct cao_desc {
     int steps;       /* hbao (default 8), gtao (default 3) */
     float bias_deg;  /* hbao angle bias, degrees; < 0 means none */
     int samples;     /* crytek */
-    int slices;      /* gtao */
+    int slices;      /* gtao (default 2), curv (2 or 4, default 4) */
     int blur_radius; /* hbao, crytek: px; < 0 turns the blur off */
     uint32_t seed;   /* noise texture seed */
     /* hbao, gtao, crytek: 0: CAO_NOISE_FRAME */

@@ -88,13 +88,13 @@ cao_result cao__setup_curvature(cao_context *ctx)
         creases && !slice && d->crease == CAO_ON && d->tap_filter == CAO_ON;
     if (footprint && cao__footprint_setup(ctx) != CAO_OK)
         return ctx->status;
-    char defines[224];
+    char defines[256];
     snprintf(defines, sizeof defines,
              "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n"
              "#define CAO_CONTACT %d\n#define CAO_SHAPE %d\n"
-             "#define CAO_HORIZON %d\n%s%s",
+             "#define CAO_HORIZON %d\n#define CAO_CURV_SLICES %d\n%s%s",
              (int)d->estimator, (int)d->crease, (int)d->contact, (int)d->shape,
-             slice ? 1 : 2,
+             slice ? 1 : 2, d->slices == 2 ? 2 : 4,
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "",
              footprint ? "#define CAO_FOOTPRINT 1\n" : "");
@@ -103,7 +103,7 @@ cao_result cao__setup_curvature(cao_context *ctx)
         add_curv_pass(ctx, name, defines, CAO__TILES_NONE, quadric);
         return ctx->status;
     }
-    char with_crease[256];
+    char with_crease[288];
     snprintf(with_crease, sizeof with_crease, "%s#define CAO_CREASE_TERM 1\n",
              defines);
     if (d->crease_mask == CAO_OFF) {

@@ -124,7 +124,7 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                           KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE) |
                               KNOB(CAO_KNOB_CONTACT) | KNOB(CAO_KNOB_SHAPE) |
                               KNOB(CAO_KNOB_MASK) | KNOB(CAO_KNOB_FILTER) |
-                              KNOB(CAO_KNOB_HORIZON)},
+                              KNOB(CAO_KNOB_HORIZON) | KNOB(CAO_KNOB_SLICES)},
                          "curv.frag",
                          cao__setup_curvature,
                          CAO__MODEL_BALL,
@@ -132,7 +132,7 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                          false,
                          false,
                          {{CAO_KNOB_TAP_STEP, CAO_TAP_STEP_AUTO},
-                          {CAO_KNOB_COUNT_, 0}},
+                          {CAO_KNOB_SLICES, CAO_DEFAULT_CURV_SLICES}},
                          CAO_DEFAULT_CURV_SCALE},
 };
 
@@ -455,6 +455,15 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n)
                      k_knobs[k].info.expected, v);
             return false;
         }
+    }
+    /* curv's slices are fixed screen directions on the pixel lattice: the
+       two axes, or those and the two diagonals (curv_horizon.glsl). */
+    if (d->method == CAO_METHOD_CURV && d->slices != 2 && d->slices != 4) {
+        snprintf(why, n,
+                 "desc.slices (curv): expected 2 (the screen axes) or 4 (and "
+                 "the diagonals), got %d",
+                 d->slices);
+        return false;
     }
     return true;
 }
