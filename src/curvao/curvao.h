@@ -262,15 +262,17 @@ typedef enum cao_noise_mode {
 #define CAO_MAX_DENOISE_PASSES 3 /* gtao, as XeGTAO's 0..3 */
 #define CAO_DEFAULT_SEED 1u
 /* curv's slices: the screen axes and the diagonals. Against the two axes
-   (both at half size, main job 1280 x 720): RMSE lower on all nine bench
-   scenes, flicker under motion lower by a third to a half, for about 1.4x
-   the AO time (docs/DESIGN.md 10.7). */
+   (main job 20261223-190542, 1280 x 720, both at half size): RMSE lower on
+   all nine bench scenes, for 1.1-1.25x the AO time; flicker under motion
+   lower than the two axes at full size (the default before) on seven of
+   nine (docs/DESIGN.md 10.7). */
 #define CAO_DEFAULT_CURV_SLICES 4
 /* curv's resolution_scale: half size. With four slices the AO time at full
-   size is 0.5-0.65x GTAO 2 x 3's, past the half the method is for; at half
-   size 0.3-0.4x, with RMSE within 0.001 of full size on five of nine
-   scenes (the CAD engine 0.058 against 0.032, Suzanne 0.034 against 0.028;
-   docs/DESIGN.md 10.7, 13.3). */
+   size is 0.44-0.62x GTAO 2 x 3's, past the half the method is for; at
+   half size 0.29-0.39x, with RMSE lower or within 0.001 on six of nine
+   scenes and higher where the detail is fine (the CAD engine 0.057
+   against 0.029, Suzanne 0.035 against 0.029, the truck 0.042 against
+   0.037; docs/DESIGN.md 10.7, 13.3). */
 #define CAO_DEFAULT_CURV_SCALE 0.5f
 #define CAO_MAX_SIZE 16384 /* width and height */
 
