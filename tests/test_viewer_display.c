@@ -266,11 +266,18 @@ static const char k_divider_session[] =
     "\"$1\" view --scene \"$2\" --size 640x360 --method curv:step=auto "
     "--split hbao:dirs=4,steps=4 --divider 0.75 --display ao --save "
     "\"$3/dv\" &\n" TH_XDOTOOL_FIND_WINDOW
+    /* the first frames compile both sides' programs, from a cold shader
+       cache in a fresh clone: the drag starts after them */
+    "sleep 3\n"
     "xdotool mousemove --window \"$w\" 480 300 mousedown 1\n"
+    "sleep 0.5\n"
     "for x in 500 520 540 560; do\n"
-    "  xdotool mousemove --window \"$w\" $x 300; sleep 0.2\n"
+    "  xdotool mousemove --window \"$w\" $x 300; sleep 0.5\n"
     "done\n"
-    "sleep 1\n" /* a frame sees the button still down at x = 560 */
+    /* frames see the button still down at x = 560: under a loaded CI
+       machine (ctest -j2) 0.2 s steps and a 1 s hold once left the
+       divider near x = 500 */
+    "sleep 3\n"
     "xdotool mouseup 1\n"
     "sleep 1\n"
     "xdotool key --window \"$w\" F12\n"
