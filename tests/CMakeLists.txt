@@ -81,7 +81,8 @@ foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv
           test_curvature_gpu_shapes
           test_curvature_gpu_oracle test_vertex_source test_ssao test_resources
           test_stiff test_bench_metrics test_bench_temporal test_sample
-          test_curv test_curv_wedge test_hostile_outputs test_scene_path test_scene_path_frames
+          test_curv test_curv_wedge test_hostile_outputs test_scene_path
+          test_scene_path_frames
           test_noise test_depth_kinds test_ortho test_depth_only test_halfres
           test_bench_failures test_crease_mask test_depth_mip
           test_depth_mip_radius test_set_radius test_footprint

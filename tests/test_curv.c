@@ -14,10 +14,8 @@
 #include "harness.h"
 
 #include "cao_constants.h"
-#include "curvao_math.h"
 #include "glh.h"
 
-#include <cglm/cglm.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>

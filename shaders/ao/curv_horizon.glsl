@@ -6,7 +6,8 @@
 // fixed slices, through GTAO's slice integral (Jimenez et al. 2016, section
 // 4, eq. (10); horizon.glsl). CAO_CURV_SLICES (the slices knob): 4, the
 // default, the screen axes and the two diagonals; 2, the axes alone.
-// docs/DESIGN.md 10.6, 10.7. Included after common.glsl and horizon.glsl.
+// docs/DESIGN.md 10.6, 10.7. Included after crease.glsl (cao_falloff) and
+// horizon.glsl.
 //
 // Departures from GTAO (gtao.frag), labelled:
 //   - no noise: the slices are fixed screen directions and the taps sit at
@@ -30,50 +31,55 @@
 #define CAO_CURV_SLICES 4
 #endif
 
-// The view rays along one slice's pixel step (an axis or a diagonal):
-// cao_view_pos is affine in the pixel centre and in depth, so the point m
-// steps along at depth d is (o + m o_step) + d (r + m r_step), one
-// multiply-add per component where cao_view_pos_at divides by the size and
-// the projection.
+// The pixel's view ray and its change per pixel step along a slice (an axis
+// or a diagonal): cao_view_pos is affine in the pixel centre and in depth,
+// so the point m steps along at depth d is (o + m o_step) + d (r + m
+// r_step), one multiply-add per component where cao_view_pos_at divides by
+// the size and the projection.
 struct cao_axis_rays {
     vec3 o, r;           // the pixel's ray: origin and direction (depth 1)
-    vec3 o_step, r_step; // their change per pixel along the axis
+    vec3 o_step, r_step; // their change per step along the slice
 };
 
-cao_axis_rays cao_axis_rays_at(ivec2 p, ivec2 axis)
+// The pixel's ray with its change per pixel in x and in y, read once for
+// all slices: a slice's step is the sum of those along its axis.
+struct cao_pixel_rays {
+    vec3 o, r, o_x, r_x, o_y, r_y;
+};
+
+cao_pixel_rays cao_pixel_rays_at(ivec2 p)
 {
-    vec2 c = vec2(p) + 0.5, c1 = c + vec2(axis);
+    vec2 c = vec2(p) + 0.5;
     vec3 o = cao_view_ray_origin(c), r = cao_view_ray_dir(c);
-    return cao_axis_rays(o, r, cao_view_ray_origin(c1) - o,
-                         cao_view_ray_dir(c1) - r);
+    vec2 cx = c + vec2(1.0, 0.0), cy = c + vec2(0.0, 1.0);
+    return cao_pixel_rays(o, r, cao_view_ray_origin(cx) - o,
+                          cao_view_ray_dir(cx) - r, cao_view_ray_origin(cy) - o,
+                          cao_view_ray_dir(cy) - r);
 }
 
-// What one slice side reads: the pixel, its ray's geometry, and the
-// highest-horizon search's start and falloff.
-struct cao_slice_search {
-    vec3 pc, V;
-    float open_cos;
-    float fade_far, fade_inv; // cao_falloff's k R and 1 / ((k - 1) R)
-};
+cao_axis_rays cao_axis_rays_of(cao_pixel_rays p, ivec2 axis)
+{
+    vec2 f = vec2(axis);
+    return cao_axis_rays(p.o, p.r, f.x * p.o_x + f.y * p.o_y,
+                         f.x * p.r_x + f.y * p.r_y);
+}
 
-// The cosine from V of the horizon of the tap m pixels along the axis (m
+// The cosine from V of the horizon of the tap m steps along the slice (m
 // < 0 on the -axis side), or open_cos (the hemisphere's boundary) when it
-// is background or beyond the falloff - cao_falloff(dist,
-// CAO_HORIZON_FALLOFF_R) with its division hoisted.
-float cao_slice_tap_cos(ivec2 p, ivec2 axis, int m, cao_axis_rays a,
-                        cao_slice_search s)
+// is background or beyond the falloff.
+float cao_slice_tap_cos(ivec2 p, ivec2 axis, int m, cao_axis_rays a, vec3 pc,
+                        vec3 V, float open_cos)
 {
     float dq = cao_depth(p + axis * m);
     if (cao_is_background(dq))
-        return s.open_cos;
+        return open_cos;
     float fm = float(m);
-    vec3 D = (a.o + fm * a.o_step) + dq * (a.r + fm * a.r_step) - s.pc;
-    float dist2 = dot(D, D);
-    if (!(dist2 > 0.0))
-        return s.open_cos;
-    float inv_dist = inversesqrt(dist2);
-    float fade = clamp((s.fade_far - dist2 * inv_dist) * s.fade_inv, 0.0, 1.0);
-    return mix(s.open_cos, dot(D, s.V) * inv_dist, fade);
+    vec3 D = (a.o + fm * a.o_step) + dq * (a.r + fm * a.r_step) - pc;
+    float dist = length(D);
+    if (!(dist > 0.0))
+        return open_cos;
+    return mix(open_cos, dot(D, V) / dist,
+               cao_falloff(dist, CAO_HORIZON_FALLOFF_R));
 }
 
 // The taps' offsets in steps of a slice: CAO_SLICE_TAP_* (CAO_SLICE2_TAP_*
@@ -93,28 +99,27 @@ ivec4 cao_slice_taps_px(float radius_px)
 // The highest horizon on one side (side = 1 along the axis, -1 against
 // it): the largest cosine of the four taps.
 float cao_slice_side(ivec2 p, ivec2 axis, int side, ivec4 taps, cao_axis_rays a,
-                     cao_slice_search s)
+                     vec3 pc, vec3 V, float open_cos)
 {
-    float best = s.open_cos;
+    float best = open_cos;
     for (int i = 0; i < 4; ++i)
-        best = max(best, cao_slice_tap_cos(p, axis, side * taps[i], a, s));
+        best = max(best, cao_slice_tap_cos(p, axis, side * taps[i], a, pc, V,
+                                           open_cos));
     return best;
 }
 
 // (|n_p| a, |n_p| a_open) of the slice along screen axis `axis`.
-vec2 cao_axis_slice(ivec2 p, ivec2 axis, vec3 pc, vec3 n, vec3 V, ivec4 taps)
+vec2 cao_axis_slice(ivec2 p, ivec2 axis, vec3 pc, vec3 n, vec3 V, ivec4 taps,
+                    cao_pixel_rays rays)
 {
     cao_slice s;
     if (!cao_slice_setup(n, V, vec2(axis), s))
         return vec2(0.0);
-    cao_axis_rays a = cao_axis_rays_at(p, axis);
-    float far_r = CAO_HORIZON_FALLOFF_R * u_radius;
-    cao_slice_search search =
-        cao_slice_search(pc, V, cao_slice_open_cos(s, -1.0), far_r,
-                         1.0 / ((CAO_HORIZON_FALLOFF_R - 1.0) * u_radius));
-    float c_minus = cao_slice_side(p, axis, -1, taps, a, search);
-    search.open_cos = cao_slice_open_cos(s, 1.0);
-    float c_plus = cao_slice_side(p, axis, 1, taps, a, search);
+    cao_axis_rays a = cao_axis_rays_of(rays, axis);
+    float c_minus = cao_slice_side(p, axis, -1, taps, a, pc, V,
+                                   cao_slice_open_cos(s, -1.0));
+    float c_plus =
+        cao_slice_side(p, axis, 1, taps, a, pc, V, cao_slice_open_cos(s, 1.0));
     return cao_slice_arc(s, c_minus, c_plus);
 }
 
@@ -125,13 +130,14 @@ float cao_slice_horizon_occlusion(ivec2 p, float d, vec3 pc, vec3 n)
     // gtao.frag's search radius, bounded like the crease taps
     float radius_px = min(cao_horizon_radius_px(d), float(CAO_CREASE_MAX_PX));
     ivec4 taps = cao_slice_taps_px(radius_px);
-    vec2 vis = cao_axis_slice(p, ivec2(1, 0), pc, n, V, taps) +
-               cao_axis_slice(p, ivec2(0, 1), pc, n, V, taps);
+    cao_pixel_rays rays = cao_pixel_rays_at(p);
+    vec2 vis = cao_axis_slice(p, ivec2(1, 0), pc, n, V, taps, rays) +
+               cao_axis_slice(p, ivec2(0, 1), pc, n, V, taps, rays);
 #if CAO_CURV_SLICES == 4
     // a diagonal step is sqrt(2) px: the same distances in fewer steps
     ivec4 diagonal_taps = cao_slice_taps_px(radius_px * 0.70710678);
-    vis += cao_axis_slice(p, ivec2(1, 1), pc, n, V, diagonal_taps) +
-           cao_axis_slice(p, ivec2(1, -1), pc, n, V, diagonal_taps);
+    vis += cao_axis_slice(p, ivec2(1, 1), pc, n, V, diagonal_taps, rays) +
+           cao_axis_slice(p, ivec2(1, -1), pc, n, V, diagonal_taps, rays);
 #endif
     return vis.y > 1e-6 ? clamp(1.0 - vis.x / vis.y, 0.0, 1.0) : 0.0;
 }

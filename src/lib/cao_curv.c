@@ -94,7 +94,7 @@ cao_result cao__setup_curvature(cao_context *ctx)
              "#define CAO_CONTACT %d\n#define CAO_SHAPE %d\n"
              "#define CAO_HORIZON %d\n#define CAO_CURV_SLICES %d\n%s%s",
              (int)d->estimator, (int)d->crease, (int)d->contact, (int)d->shape,
-             slice ? 1 : 2, d->slices == 2 ? 2 : 4,
+             slice ? 1 : 2, d->slices,
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "",
              footprint ? "#define CAO_FOOTPRINT 1\n" : "");
