@@ -140,11 +140,10 @@ static void test_chain_matches_cpu(void **state)
 
 /* At half resolution the chain is built from the downsampled depth: the
    half size's levels, and each texel's value the depth of a half-size
-   pixel, which the downsample takes from its full-size 2x2 block (the
-   nearest one's, moved along its tangent plane and clamped to the block's
-   depth range, or to within CAO_DOWNSAMPLE_EDGE_MOVE of the nearest depth
-   where the block holds background: docs/DESIGN.md 13.2). A chain from the
-   full-size depth would have the full size's levels. */
+   pixel, which the downsample takes from its full-size 2x2 block as it is:
+   the nearest one, or one within CAO_DOWNSAMPLE_TIE of it (docs/DESIGN.md
+   13.2). A chain from the full-size depth would have the full size's
+   levels. */
 static void test_chain_at_half_resolution(void **state)
 {
     (void)state;
@@ -172,7 +171,7 @@ static void test_chain_at_half_resolution(void **state)
                 sx = sx + (1 << (k - 1)) < hw ? sx + (1 << (k - 1)) : hw - 1;
                 sy = sy + (1 << (k - 1)) < hh ? sy + (1 << (k - 1)) : hh - 1;
                 /* the full-size block of half-size pixel (sx, sy) */
-                double lo = INFINITY, hi = 0;
+                double lo = INFINITY;
                 int n = 0;
                 for (int dy = 0; dy < 2; dy++)
                     for (int dx = 0; dx < 2; dx++) {
@@ -182,7 +181,6 @@ static void test_chain_at_half_resolution(void **state)
                         double d = depth[(size_t)fy * CW + fx];
                         if (d > 0) {
                             lo = fmin(lo, d);
-                            hi = fmax(hi, d);
                             n++;
                         }
                     }
@@ -191,17 +189,12 @@ static void test_chain_at_half_resolution(void **state)
                     continue;
                 }
                 checked++;
-                if (n < 4) { /* background in the block: the downsample
-                                may move 5 % off the nearest depth */
-                    hi = fmax(hi, lo * (1 + CAO_DOWNSAMPLE_EDGE_MOVE) *
-                                      (1 + CAO_DOWNSAMPLE_TIE));
-                    lo *= 1 - CAO_DOWNSAMPLE_EDGE_MOVE;
-                }
+                double hi = lo * (1 + CAO_DOWNSAMPLE_TIE);
                 outside += !(got >= lo * (1 - 1e-6) && got <= hi * (1 + 1e-6));
             }
     }
     printf("gtao:scale=0.5 chain %dx%d (half size %dx%d): %ld texels on "
-           "geometry, %ld outside their block's depth range, %ld background "
+           "geometry, %ld not their block's nearest depth, %ld background "
            "texels not 0\n",
            c.w[0], c.h[0], hw, hh, checked, outside, background_wrong);
     assert_true(checked > 1000);

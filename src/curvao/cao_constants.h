@@ -233,9 +233,13 @@
    rounding (about 1e-6 relative at the depths the tests use) and far below the
    5 % of a silhouette (docs/DESIGN.md 3). */
 #define CAO_DOWNSAMPLE_TIE 1e-4f
-/* How far (relative) a block with background may move its sample's depth
-   along its plane: the 5 % of a silhouette (docs/DESIGN.md 3), which half a
-   pixel along a plane reaches only at grazing angles. */
-#define CAO_DOWNSAMPLE_EDGE_MOVE 0.05f
+/* The half-size normal is the mean of the block's normals whose depth is
+   within this (relative) of the nearest one: the samples on the nearest
+   surface, not the one behind a silhouette (5 %, docs/DESIGN.md 3). On
+   the motion frames, curv's flicker excess with the nearest sample's
+   normal against this mean: dragon 0.0052 / 0.0022, objects 0.0066 /
+   0.0062, engine 0.0059 / -0.0117 (docs/DESIGN.md 13.2); a 5 % window
+   read the objects scene's edges worse (edge RMSE 0.119 against 0.117). */
+#define CAO_DOWNSAMPLE_NORMAL_REL 0.01f
 
 #endif
