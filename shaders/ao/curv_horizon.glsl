@@ -13,10 +13,12 @@
 //   - no noise: the slices are fixed screen directions and the taps sit at
 //     fixed fractions of the projected radius (CAO_SLICE_TAP_*: 0.1, 0.25,
 //     0.5, 0.8; two slices: CAO_SLICE2_TAP_*), so two frames of a
-//     still camera are bit-identical; fixed slices are a biased quadrature
-//     of the azimuth integral, which the division by the open hemisphere
-//     through the same slices keeps exact on planes (horizon.glsl). Its
-//     error turns with the camera (a slice is fixed to the screen, not to
+//     still camera are bit-identical; a tap between pixels mixes the
+//     cosines of the two it lies between (twice the fetches of GTAO's
+//     rounded taps, for a horizon continuous in the radius); fixed slices are a
+//     biased quadrature of the azimuth integral, which the division by the open
+//     hemisphere through the same slices keeps exact on planes (horizon.glsl).
+//     Its error turns with the camera (a slice is fixed to the screen, not to
 //     the surface), which is what flickers under motion: four slices cut
 //     that flicker by a half or more (docs/DESIGN.md 10.7);
 //   - falloff: a tap's horizon counts fully within R and falls linearly to
@@ -83,8 +85,9 @@ float cao_slice_tap_cos(ivec2 p, ivec2 axis, int m, cao_axis_rays a, vec3 pc,
 }
 
 // The taps' offsets in steps of a slice: CAO_SLICE_TAP_* (CAO_SLICE2_TAP_*
-// with two slices) times the radius in steps, at least 1.
-ivec4 cao_slice_taps_px(float radius_px)
+// with two slices) times the radius in steps, at least 1, not rounded
+// (cao_slice_side reads between pixels).
+vec4 cao_slice_taps_px(float radius_px)
 {
 #if CAO_CURV_SLICES == 4
     vec4 share = vec4(CAO_SLICE_TAP_CLOSE, CAO_SLICE_TAP_NEAR,
@@ -93,23 +96,32 @@ ivec4 cao_slice_taps_px(float radius_px)
     vec4 share = vec4(CAO_SLICE2_TAP_CLOSE, CAO_SLICE2_TAP_NEAR,
                       CAO_SLICE2_TAP_MID, CAO_SLICE2_TAP_FAR);
 #endif
-    return max(ivec4(radius_px * share + 0.5), ivec4(1));
+    return max(radius_px * share, vec4(1.0));
 }
 
 // The highest horizon on one side (side = 1 along the axis, -1 against
-// it): the largest cosine of the four taps.
-float cao_slice_side(ivec2 p, ivec2 axis, int side, ivec4 taps, cao_axis_rays a,
+// it): the largest cosine of the four taps. A tap between two pixels of
+// the slice reads both and mixes their cosines by its fraction, so that
+// its horizon changes continuously with the projected radius; rounded to
+// the nearest pixel, a tap jumped by a pixel where the radius crossed a
+// half step, which at the motion frames' radii (a few pixels) moved the
+// far tap by 20 % and flickered (docs/DESIGN.md 10.7).
+float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
                      vec3 pc, vec3 V, float open_cos)
 {
     float best = open_cos;
-    for (int i = 0; i < 4; ++i)
-        best = max(best, cao_slice_tap_cos(p, axis, side * taps[i], a, pc, V,
-                                           open_cos));
+    for (int i = 0; i < 4; ++i) {
+        float below = floor(taps[i]);
+        int m = side * int(below);
+        float c0 = cao_slice_tap_cos(p, axis, m, a, pc, V, open_cos);
+        float c1 = cao_slice_tap_cos(p, axis, m + side, a, pc, V, open_cos);
+        best = max(best, mix(c0, c1, taps[i] - below));
+    }
     return best;
 }
 
 // (|n_p| a, |n_p| a_open) of the slice along screen axis `axis`.
-vec2 cao_axis_slice(ivec2 p, ivec2 axis, vec3 pc, vec3 n, vec3 V, ivec4 taps,
+vec2 cao_axis_slice(ivec2 p, ivec2 axis, vec3 pc, vec3 n, vec3 V, vec4 taps,
                     cao_pixel_rays rays)
 {
     cao_slice s;
@@ -129,13 +141,13 @@ float cao_slice_horizon_occlusion(ivec2 p, float d, vec3 pc, vec3 n)
     vec3 V = cao_to_eye_at(p);
     // gtao.frag's search radius, bounded like the crease taps
     float radius_px = min(cao_horizon_radius_px(d), float(CAO_CREASE_MAX_PX));
-    ivec4 taps = cao_slice_taps_px(radius_px);
+    vec4 taps = cao_slice_taps_px(radius_px);
     cao_pixel_rays rays = cao_pixel_rays_at(p);
     vec2 vis = cao_axis_slice(p, ivec2(1, 0), pc, n, V, taps, rays) +
                cao_axis_slice(p, ivec2(0, 1), pc, n, V, taps, rays);
 #if CAO_CURV_SLICES == 4
     // a diagonal step is sqrt(2) px: the same distances in fewer steps
-    ivec4 diagonal_taps = cao_slice_taps_px(radius_px * 0.70710678);
+    vec4 diagonal_taps = cao_slice_taps_px(radius_px * 0.70710678);
     vis += cao_axis_slice(p, ivec2(1, 1), pc, n, V, diagonal_taps, rays) +
            cao_axis_slice(p, ivec2(1, -1), pc, n, V, diagonal_taps, rays);
 #endif
