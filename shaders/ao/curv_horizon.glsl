@@ -67,12 +67,11 @@ cao_axis_rays cao_axis_rays_of(cao_pixel_rays p, ivec2 axis)
 }
 
 // The cosine from V of the horizon of the tap m steps along the slice (m
-// < 0 on the -axis side), or open_cos (the hemisphere's boundary) when it
-// is background or beyond the falloff.
-float cao_slice_tap_cos(ivec2 p, ivec2 axis, int m, cao_axis_rays a, vec3 pc,
-                        vec3 V, float open_cos)
+// < 0 on the -axis side) at linear depth dq, or open_cos (the hemisphere's
+// boundary) when it is background or beyond the falloff.
+float cao_slice_tap_cos(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
+                        float open_cos)
 {
-    float dq = cao_depth(p + axis * m);
     if (cao_is_background(dq))
         return open_cos;
     float fm = float(m);
@@ -99,6 +98,25 @@ vec4 cao_slice_taps_px(float radius_px)
     return max(radius_px * share, vec4(1.0));
 }
 
+// The texel at offset o (0 or 1 in x and y) of a textureGather's 2x2
+// footprint, whose components are (0,1), (1,1), (1,0), (0,0).
+float cao_gathered(vec4 g, ivec2 o)
+{
+    return o.y == 1 ? (o.x == 1 ? g.y : g.x) : (o.x == 1 ? g.z : g.w);
+}
+
+// The linear depths at q0 and q1, neighbours along a slice (an axis or a
+// diagonal step, so both lie in one 2x2 footprint), by one textureGather
+// where two fetches cost twice as much on llvmpipe; 0 outside the image,
+// as cao_depth.
+vec2 cao_depth_pair(ivec2 q0, ivec2 q1)
+{
+    ivec2 lo = min(q0, q1);
+    vec4 g = textureGather(u_depth, vec2(lo + 1) / vec2(u_size), 0);
+    return vec2(cao_in_image(q0) ? cao_gathered(g, q0 - lo) : 0.0,
+                cao_in_image(q1) ? cao_gathered(g, q1 - lo) : 0.0);
+}
+
 // The highest horizon on one side (side = 1 along the axis, -1 against
 // it): the largest cosine of the four taps. A tap between two pixels of
 // the slice reads both and mixes their cosines by its fraction, so that
@@ -113,8 +131,9 @@ float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
     for (int i = 0; i < 4; ++i) {
         float below = floor(taps[i]);
         int m = side * int(below);
-        float c0 = cao_slice_tap_cos(p, axis, m, a, pc, V, open_cos);
-        float c1 = cao_slice_tap_cos(p, axis, m + side, a, pc, V, open_cos);
+        vec2 d = cao_depth_pair(p + axis * m, p + axis * (m + side));
+        float c0 = cao_slice_tap_cos(d.x, m, a, pc, V, open_cos);
+        float c1 = cao_slice_tap_cos(d.y, m + side, a, pc, V, open_cos);
         best = max(best, mix(c0, c1, taps[i] - below));
     }
     return best;
