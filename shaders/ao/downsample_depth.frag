@@ -39,18 +39,19 @@ uniform ivec2 u_half_size;
 void main()
 {
     ivec2 h = ivec2(gl_FragCoord.xy);
-    float depth[4];
+    // One gather per component where four fetches cost four times as much
+    // on llvmpipe; texels outside the image (an odd size's last block) are
+    // background, as cao_depth reads them.
+    vec2 uv = vec2(2 * h + 1) / vec2(u_size);
+    vec4 depth = textureGather(u_depth, uv, 0).wzxy;
     float best = 0.0;
-    ivec2 best_p = 2 * h;
     for (int i = 0; i < 4; i++) {
-        ivec2 q = 2 * h + ivec2(i & 1, i >> 1);
-        depth[i] = cao_depth(q); // 0 outside the image
+        if (!cao_in_image(2 * h + ivec2(i & 1, i >> 1)))
+            depth[i] = 0.0;
         if (cao_is_background(depth[i]))
             continue;
-        if (best == 0.0 || depth[i] < best * (1.0 - CAO_DOWNSAMPLE_TIE)) {
+        if (best == 0.0 || depth[i] < best * (1.0 - CAO_DOWNSAMPLE_TIE))
             best = depth[i];
-            best_p = q;
-        }
     }
     if (best == 0.0) {
         o_color = vec4(0.0);
@@ -59,12 +60,14 @@ void main()
         return;
     }
     gl_FragDepth = 0.0;
+    vec4 nx = textureGather(u_normal, uv, 0).wzxy;
+    vec4 ny = textureGather(u_normal, uv, 1).wzxy;
+    vec4 nz = textureGather(u_normal, uv, 2).wzxy;
     vec3 n = vec3(0.0);
     for (int i = 0; i < 4; i++) {
-        ivec2 q = 2 * h + ivec2(i & 1, i >> 1);
         if (!cao_is_background(depth[i]) &&
             depth[i] <= best * (1.0 + CAO_DOWNSAMPLE_NORMAL_REL))
-            n += cao_normal(q);
+            n += cao_unit_or_z(vec3(nx[i], ny[i], nz[i]));
     }
     o_color = vec4(best);
     o_normal = vec4(cao_unit_or_z(n), 0.0);
