@@ -123,11 +123,13 @@ static compare compare_file(const char *name, const char *const specs[2])
 #define FULL_SIZE_RESIDUE 5e-5
 
 /* At half size, what mask=off reads on the smooth sphere and the open
-   floor: the slice horizon sees the downsample's samples left off their
-   planes where the view grazes them (the floor's far edge at 5 degrees,
-   the sphere's rim; CAO_DOWNSAMPLE_GRAZING), up to 0.017 - which the mask,
-   finding no jump there, leaves out of the default. */
-#define HALF_SIZE_UNMASKED 0.02
+   floor: measured one R16F step (4.9e-4). The downsample keeps each
+   block's nearest sample as it is, the same corner of every block on a
+   plane, so the floor stays a plane to the horizon (docs/DESIGN.md
+   13.2). Until the downsample moved its samples along their tangent
+   planes, this read up to 0.017 where the view grazes (the floor's far
+   edge at 5 degrees, the sphere's rim). */
+#define HALF_SIZE_UNMASKED 0.0025
 
 /* At half size: at most 5 steps of the R16F output near 1 (measured: 4 on
    the open floor's far horizon, 1 on the contact scene's floor). */
