@@ -36,6 +36,17 @@ float cao_depth(ivec2 p)
     return cao_in_image(p) ? texelFetch(u_depth, p, 0).r : 0.0;
 }
 
+// The linear depths of the 2x2 block whose lowest texel is q, from one
+// textureGather (four texel fetches cost four times as much on llvmpipe),
+// in block order: index x + 2 y of the texel's offset from q, where the
+// gather's own order is (0,1), (1,1), (1,0), (0,0). Not checked against
+// the image: a texel outside it reads as the texture's wrap mode gives it,
+// so a caller that can reach one tests cao_in_image as cao_depth does.
+vec4 cao_depth_block(ivec2 q)
+{
+    return textureGather(u_depth, vec2(q + 1) / vec2(u_size), 0).wzxy;
+}
+
 // n scaled to unit length; a zero-length, infinite or NaN n becomes +Z
 // (facing the camera) so that no pass divides by its length.
 vec3 cao_unit_or_z(vec3 n)

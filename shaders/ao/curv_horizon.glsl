@@ -6,7 +6,7 @@
 // fixed slices, through GTAO's slice integral (Jimenez et al. 2016, section
 // 4, eq. (10); horizon.glsl). CAO_CURV_SLICES (the slices knob): 4, the
 // default, the screen axes and the two diagonals; 2, the axes alone.
-// docs/DESIGN.md 10.6, 10.7. Included after crease.glsl (cao_falloff) and
+// docs/DESIGN.md 10.6-10.8. Included after crease.glsl (cao_falloff) and
 // horizon.glsl.
 //
 // Departures from GTAO (gtao.frag), labelled:
@@ -14,13 +14,13 @@
 //     fixed fractions of the projected radius (CAO_SLICE_TAP_*: 0.1, 0.25,
 //     0.5, 0.8; two slices: CAO_SLICE2_TAP_*), so two frames of a
 //     still camera are bit-identical; a tap between pixels mixes the
-//     cosines of the two it lies between (twice the fetches of GTAO's
-//     rounded taps, for a horizon continuous in the radius); fixed slices are a
-//     biased quadrature of the azimuth integral, which the division by the open
-//     hemisphere through the same slices keeps exact on planes (horizon.glsl).
-//     Its error turns with the camera (a slice is fixed to the screen, not to
-//     the surface), which is what flickers under motion: four slices cut
-//     that flicker by a half or more (docs/DESIGN.md 10.7);
+//     cosines of the two it lies between (read by one gather, for a
+//     horizon continuous in the radius: docs/DESIGN.md 10.8); fixed slices are
+//     a biased quadrature of the azimuth integral, which the division by the
+//     open hemisphere through the same slices keeps exact on planes
+//     (horizon.glsl). Its error turns with the camera (a slice is fixed to the
+//     screen, not to the surface), which is what flickers under motion: four
+//     slices cut that flicker by a half or more (docs/DESIGN.md 10.7);
 //   - falloff: a tap's horizon counts fully within R and falls linearly to
 //     the open horizon at CAO_HORIZON_FALLOFF_R x R (as XeGTAO's falloff;
 //     gtao.frag cuts at R), which measured lower RMSE on eight of nine
@@ -98,23 +98,15 @@ vec4 cao_slice_taps_px(float radius_px)
     return max(radius_px * share, vec4(1.0));
 }
 
-// The texel at offset o (0 or 1 in x and y) of a textureGather's 2x2
-// footprint, whose components are (0,1), (1,1), (1,0), (0,0).
-float cao_gathered(vec4 g, ivec2 o)
-{
-    return o.y == 1 ? (o.x == 1 ? g.y : g.x) : (o.x == 1 ? g.z : g.w);
-}
-
 // The linear depths at q0 and q1, neighbours along a slice (an axis or a
-// diagonal step, so both lie in one 2x2 footprint), by one textureGather
-// where two fetches cost twice as much on llvmpipe; 0 outside the image,
-// as cao_depth.
+// diagonal step, so both lie in one 2x2 block): one cao_depth_block; 0
+// outside the image, as cao_depth.
 vec2 cao_depth_pair(ivec2 q0, ivec2 q1)
 {
-    ivec2 lo = min(q0, q1);
-    vec4 g = textureGather(u_depth, vec2(lo + 1) / vec2(u_size), 0);
-    return vec2(cao_in_image(q0) ? cao_gathered(g, q0 - lo) : 0.0,
-                cao_in_image(q1) ? cao_gathered(g, q1 - lo) : 0.0);
+    ivec2 lo = min(q0, q1), o0 = q0 - lo, o1 = q1 - lo;
+    vec4 b = cao_depth_block(lo);
+    return vec2(cao_in_image(q0) ? b[o0.x + 2 * o0.y] : 0.0,
+                cao_in_image(q1) ? b[o1.x + 2 * o1.y] : 0.0);
 }
 
 // The highest horizon on one side (side = 1 along the axis, -1 against
@@ -123,7 +115,7 @@ vec2 cao_depth_pair(ivec2 q0, ivec2 q1)
 // its horizon changes continuously with the projected radius; rounded to
 // the nearest pixel, a tap jumped by a pixel where the radius crossed a
 // half step, which at the motion frames' radii (a few pixels) moved the
-// far tap by 20 % and flickered (docs/DESIGN.md 10.7).
+// far tap by 20 % and flickered (docs/DESIGN.md 10.8).
 float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
                      vec3 pc, vec3 V, float open_cos)
 {

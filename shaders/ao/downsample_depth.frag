@@ -34,16 +34,13 @@
 // CAO_DOWNSAMPLE_TIE and CAO_DOWNSAMPLE_NORMAL_REL: cao_constants.h.
 
 layout(location = 1) out vec4 o_normal;
-uniform ivec2 u_half_size;
 
 void main()
 {
     ivec2 h = ivec2(gl_FragCoord.xy);
-    // One gather per component where four fetches cost four times as much
-    // on llvmpipe; texels outside the image (an odd size's last block) are
-    // background, as cao_depth reads them.
-    vec2 uv = vec2(2 * h + 1) / vec2(u_size);
-    vec4 depth = textureGather(u_depth, uv, 0).wzxy;
+    // Texels outside the image (an odd size's last block) are background,
+    // as cao_depth reads them.
+    vec4 depth = cao_depth_block(2 * h);
     float best = 0.0;
     for (int i = 0; i < 4; i++) {
         if (!cao_in_image(2 * h + ivec2(i & 1, i >> 1)))
@@ -60,6 +57,8 @@ void main()
         return;
     }
     gl_FragDepth = 0.0;
+    // the normals' three channels as cao_depth_block reads depth
+    vec2 uv = vec2(2 * h + 1) / vec2(u_size);
     vec4 nx = textureGather(u_normal, uv, 0).wzxy;
     vec4 ny = textureGather(u_normal, uv, 1).wzxy;
     vec4 nz = textureGather(u_normal, uv, 2).wzxy;

@@ -121,16 +121,17 @@
 /* curv's slice horizon (horizon=slice, shaders/ao/curv_horizon.glsl), four
    slices (the default): four taps on each side of each slice, at these times R
    projected at the nearest depth a point within R can have (as gtao.frag's
-   radius), rounded to steps of the slice, at least 1. Swept with four slices at
-   full size (640 x 360, RMSE on the nine bench scenes; mean |e| of the wedge
-   test in its band, 90 / 45 degrees): 0.08, 0.25, 0.65, 1 (the taps with two
-   slices): mean 0.0412, wedge 0.026 / 0.049; 0.1, 0.3, 0.6, 1: wedge 0.034 /
-   0.026; 0.08, 0.2, 0.45, 0.8: 0.006 / 0.028; 0.08, 0.2, 0.4, 0.7: 0.026 /
-   0.028; 0.1, 0.22, 0.45, 0.9: 0.022 / 0.051; 0.12, 0.28, 0.55, 0.8: 0.005 /
-   0.013, mean 0.0401; these: 0.005 / 0.015, mean 0.0398 (lower than the first
-   on six of nine scenes, higher on Suzanne, objects and the truck by at most
-   0.0023). A last tap at R reaches past R where the surface turns toward the
-   camera, and the falloff then lowers its horizon: the wedge read too light
+   radius), in steps of the slice, at least 1 (not rounded: a tap between
+   two pixels mixes them, docs/DESIGN.md 10.8). Swept before that with four
+   slices at full size (640 x 360, RMSE on the nine bench scenes; mean |e| of
+   the wedge test in its band, 90 / 45 degrees): 0.08, 0.25, 0.65, 1 (the taps
+   with two slices): mean 0.0412, wedge 0.026 / 0.049; 0.1, 0.3, 0.6, 1: wedge
+   0.034 / 0.026; 0.08, 0.2, 0.45, 0.8: 0.006 / 0.028; 0.08, 0.2, 0.4, 0.7:
+   0.026 / 0.028; 0.1, 0.22, 0.45, 0.9: 0.022 / 0.051; 0.12, 0.28, 0.55, 0.8:
+   0.005 / 0.013, mean 0.0401; these: 0.005 / 0.015, mean 0.0398 (lower than the
+   first on six of nine scenes, higher on Suzanne, objects and the truck by at
+   most 0.0023). A last tap at R reaches past R where the surface turns toward
+   the camera, and the falloff then lowers its horizon: the wedge read too light
    near its edge. */
 #define CAO_SLICE_TAP_CLOSE 0.1f
 #define CAO_SLICE_TAP_NEAR 0.25f

@@ -36,16 +36,6 @@ static void make_half_targets(cao_context *ctx)
                                            ctx->work_w, ctx->work_h);
 }
 
-static void set_half_size(cao_context *ctx)
-{
-    for (int i = 0; i < ctx->pass_count; i++)
-        if (ctx->passes[i].target == CAO__DST_HALF)
-            glProgramUniform2i(
-                ctx->passes[i].program,
-                glGetUniformLocation(ctx->passes[i].program, "u_half_size"),
-                ctx->work_w, ctx->work_h);
-}
-
 /* The method's passes (already in the list) read the half-size depth and
    normals, and what wrote the output now writes the half-size AO. */
 static void redirect_method_passes(cao_context *ctx)
@@ -86,7 +76,6 @@ cao_result cao__halfres_setup(cao_context *ctx)
         !cao__add_pass(ctx, "upsample", CAO_PASS_UPSAMPLE, up, CAO__SRC_HALF_AO,
                        CAO__SRC_HALF_DEPTH, CAO__DST_OUTPUT))
         return ctx->status;
-    set_half_size(ctx);
     return CAO_OK;
 }
 
@@ -97,5 +86,4 @@ void cao__halfres_resize(cao_context *ctx)
     if (!cao__halfres_on(ctx))
         return;
     make_half_targets(ctx);
-    set_half_size(ctx);
 }
