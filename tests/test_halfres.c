@@ -155,6 +155,67 @@ static void test_sphere_on_plane_matches_full_size(void **state)
     scene_free(&s);
 }
 
+/* The upsample's tiles (docs/DESIGN.md 13.5) against the bilateral
+   upsample on every pixel (desc.crease_mask off), on the contact scene (a
+   sphere and a box on a floor: silhouettes, a contact, creases, the
+   floor's open far edge). On a tile the classify calls one surface, every
+   sample lies within CAO_UPSAMPLE_PLANAR_TOL of the pixel's tangent plane,
+   so the bilateral weights are within 0.7 % of the bilinear ones:
+   measured 4e-5 (gtao), 2.3e-6 (hbao); a tile with a depth step or
+   background read bilinearly differs by the AO across the step (0.29 with
+   the tolerance at 1, which calls every tile with geometry one surface). Some
+   pixels must differ at all, or no tile was bilinear. Without the z-buffer in
+   the frame the bilinear tiles run the program that tests for background: the
+   same AO on geometry, and 1 on background. */
+#define TILED_UPSAMPLE_TOL 0.001
+
+static void test_tiled_upsample_matches_bilateral(void **state)
+{
+    (void)state;
+    scene s;
+    th_scene(th_contact_scene_json(), &s);
+    pipe_view v;
+    float *depth = th_view_depth(&s, W, H, &v);
+    static const char *const specs[] = {"gtao:scale=0.5", "hbao:scale=0.5"};
+    for (size_t m = 0; m < sizeof specs / sizeof *specs; m++) {
+        pipe_method pm;
+        char err[256];
+        assert_true(pipe_parse_method(specs[m], &pm, err, sizeof err));
+        float *tiled = th_run_method(&pm, &s, &v, true);
+        float *untested = th_run_method(&pm, &s, &v, false);
+        pm.desc.crease_mask = CAO_OFF;
+        float *bilateral = th_run_method(&pm, &s, &v, true);
+        double worst = 0, worst_untested = 0, worst_background = 0;
+        long differ = 0, geometry = 0;
+        for (int i = 0; i < W * H; i++) {
+            if (!(depth[i] > 0)) {
+                worst_background =
+                    fmax(worst_background, fabs(untested[i] - 1.0));
+                continue;
+            }
+            geometry++;
+            double e = fabs(tiled[i] - bilateral[i]);
+            worst = fmax(worst, e);
+            differ += e > 0;
+            worst_untested = fmax(worst_untested, fabs(untested[i] - tiled[i]));
+        }
+        printf("%s: tiled against bilateral: %ld of %ld px differ, worst "
+               "%.2g; without the z-buffer worst %.2g, background %.2g\n",
+               specs[m], differ, geometry, worst, worst_untested,
+               worst_background);
+        assert_true(differ > 0);
+        assert_true(worst <= TILED_UPSAMPLE_TOL);
+        assert_true(worst_untested == 0.0);
+        assert_true(worst_background == 0.0);
+        free(tiled);
+        free(untested);
+        free(bilateral);
+    }
+    free(depth);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
 static bool has_pass(const cao_resources *r, const char *name)
 {
     for (int i = 0; i < r->passes; i++)
@@ -174,12 +235,15 @@ static cao_context *create_at(const char *spec, float scale, int w, int h)
 
 /* At scale 1: no downsample, no upsample, no half-size target; 0 is the
    method's default (CAO_DEFAULT_CURV_SCALE for curv, full size for the
-   others). At 0.5: downsample first, upsample last, the method's
-   passes between, and the half-size R32F depth, RGBA16F normals, R16F AO and
-   32-bit depth buffer (and the blur's scratch targets at half size). */
-static size_t tile_count(int px)
+   others). At 0.5: downsample first, the method's passes, then the
+   upsample's four (classify, runs, its bilinear and its bilateral tiles:
+   five programs, the bilinear one also without its background test), and
+   the half-size R32F depth, RGBA16F normals, R16F AO and 32-bit depth
+   buffer, the upsample's tiles (R8 classes, R16F runs) and the blur's
+   scratch targets at half size. */
+static size_t tile_count(int px, int tile_px)
 {
-    return (size_t)((px + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX);
+    return (size_t)((px + tile_px - 1) / tile_px);
 }
 
 static void test_resources_only_at_half(void **state)
@@ -206,10 +270,15 @@ static void test_resources_only_at_half(void **state)
         assert_int_equal(by_default.texture_bytes, expected->texture_bytes);
         assert_false(has_pass(&full, "downsample"));
         assert_false(has_pass(&full, "upsample"));
-        assert_int_equal(half.passes, full.passes + 2);
-        assert_int_equal(half.programs, full.programs + 2);
+        assert_false(has_pass(&full, "upsample-classify"));
+        assert_int_equal(half.passes, full.passes + 5);
+        assert_int_equal(half.programs, full.programs + 6);
         assert_string_equal(half.pass_names[0], "downsample");
-        assert_string_equal(half.pass_names[half.passes - 1], "upsample");
+        const char *const upsample[4] = {"upsample-classify", "upsample-runs",
+                                         "upsample", "upsample-edges"};
+        for (int i = 0; i < 4; i++)
+            assert_string_equal(half.pass_names[half.passes - 4 + i],
+                                upsample[i]);
         assert_int_equal(cao_pass_kind_of(c, 0), CAO_PASS_PREFILTER);
         assert_int_equal(cao_pass_kind_of(c, half.passes - 1),
                          CAO_PASS_UPSAMPLE);
@@ -220,18 +289,22 @@ static void test_resources_only_at_half(void **state)
            texel per CAO_CREASE_TILE_PX square), and
            hbao's and gtao's depth MIP chain follow the working size too */
         size_t tiles = 0, chain_full = 0, chain_half = 0;
+        const size_t upsample_tiles = 3 * tile_count(W, CAO_UPSAMPLE_TILE_PX) *
+                                      tile_count(H, CAO_UPSAMPLE_TILE_PX);
         if (strcmp(specs[m], "curv") == 0) {
             /* (its default horizon=slice makes no footprint normals) */
-            tiles = 7 * (tile_count(W) * tile_count(H) -
-                         tile_count((W + 1) / 2) * tile_count((H + 1) / 2));
+            tiles = 7 * (tile_count(W, CAO_CREASE_TILE_PX) *
+                             tile_count(H, CAO_CREASE_TILE_PX) -
+                         tile_count((W + 1) / 2, CAO_CREASE_TILE_PX) *
+                             tile_count((H + 1) / 2, CAO_CREASE_TILE_PX));
         } else {
             chain_full = th_depth_mip_bytes(W, H);
             chain_half = th_depth_mip_bytes(W / 2, H / 2);
         }
         assert_int_equal(half.texture_bytes,
                          full.texture_bytes - blur * W * H + blur * half_px +
-                             half_px * (4 + 8 + 2 + 4) - tiles - chain_full +
-                             chain_half);
+                             half_px * (4 + 8 + 2 + 4) + upsample_tiles -
+                             tiles - chain_full + chain_half);
         cao_destroy(a);
         cao_destroy(b);
         cao_destroy(c);
@@ -309,6 +382,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_open_plane_stays_open),
         cmocka_unit_test(test_sphere_on_plane_matches_full_size),
+        cmocka_unit_test(test_tiled_upsample_matches_bilateral),
         cmocka_unit_test(test_resources_only_at_half),
         cmocka_unit_test(test_resize_at_half),
         cmocka_unit_test(test_bad_scale_refused),

@@ -1,5 +1,7 @@
 // crease_runs.frag - the tile mask of curv's crease and contact term, third
-// step (docs/DESIGN.md 10.1): the mask as runs along each tile row, so that
+// step (docs/DESIGN.md 10.1), and of the upsample's tiles (13.5, where the
+// classes are the mask: CAO_RUNS_MARKED_AT 0.75 marks upsample_classify's
+// 1 and not its 0.5): the mask as runs along each tile row, so that
 // the tiled passes draw one quad per run and not one per tile: fewer
 // triangles for llvmpipe to set up, which it does on the calling thread
 // (measured together with drawing the tiles as one non-instanced draw: one
@@ -20,6 +22,10 @@
 
 #include "common.glsl"
 
+#ifndef CAO_RUNS_MARKED_AT
+#define CAO_RUNS_MARKED_AT 0.5 // crease_dilate.frag's R8: 0 or 1
+#endif
+
 layout(binding = 2) uniform sampler2D u_classes; // crease_classify.frag
 layout(binding = 3) uniform sampler2D u_mask;    // crease_dilate.frag
 uniform int u_skip_empty; // 1: leave out the tiles with no geometry
@@ -29,7 +35,7 @@ int cao_tile_state(ivec2 t)
 {
     if (u_skip_empty == 1 && texelFetch(u_classes, t, 0).r < 0.5)
         return 0;
-    return texelFetch(u_mask, t, 0).r >= 0.5 ? 2 : 1;
+    return texelFetch(u_mask, t, 0).r >= CAO_RUNS_MARKED_AT ? 2 : 1;
 }
 
 void main()

@@ -13,6 +13,16 @@
 // the AO alone. The four samples come from two textureGather calls, so the
 // pass reads four texels per pixel (llvmpipe's cost is in the fetches).
 // Background: AO = 1.
+//
+// With CAO_UPSAMPLE_BILINEAR: the bilinear interpolation alone, for the
+// tiles whose half-size depth upsample_classify.frag found to be one smooth
+// surface (docs/DESIGN.md 13.5). There every sample lies on the pixel's
+// tangent plane to within CAO_UPSAMPLE_PLANAR_TOL of depth, so the range
+// weights are 1 to within 0.7 %; leaving them out saves the normal's fetch,
+// the second gather and their arithmetic, half of the pass on llvmpipe.
+// With CAO_UPSAMPLE_DEPTH_TESTED too (the program for frames with a
+// z-buffer, whose depth test has left out the background): not even the
+// depth is read.
 #include "common.glsl"
 
 // A relative plane distance of 1 % halves the weight, 3 % leaves 2^-9: a
@@ -26,13 +36,13 @@ layout(binding = 3) uniform sampler2D u_half_depth; // R32F, 0 = background
 void main()
 {
     ivec2 p = ivec2(gl_FragCoord.xy);
+#if !defined(CAO_UPSAMPLE_BILINEAR) || !defined(CAO_UPSAMPLE_DEPTH_TESTED)
     float d = cao_depth(p);
     if (cao_is_background(d)) {
         cao_write_ao(1.0);
         return;
     }
-    vec3 n = cao_normal(p);
-    vec3 c = cao_view_pos_at(p, d);
+#endif
     vec2 hs = vec2(textureSize(u_half_ao, 0));
     vec2 hpos = (vec2(p) + 0.5) * hs / vec2(u_size) - 0.5;
     vec2 h0 = floor(hpos);
@@ -40,8 +50,15 @@ void main()
     // textureGather's order: (0,1), (1,1), (1,0), (0,0) from h0.
     vec2 uv = (h0 + 1.0) / hs;
     vec4 ao = textureGather(u_half_ao, uv, 0);
-    vec4 z = textureGather(u_half_depth, uv, 0);
     const vec4 ox = vec4(0.0, 1.0, 1.0, 0.0), oy = vec4(1.0, 1.0, 0.0, 0.0);
+    vec4 bilinear = mix(vec4(1.0 - f.x), vec4(f.x), ox) *
+                    mix(vec4(1.0 - f.y), vec4(f.y), oy);
+#ifdef CAO_UPSAMPLE_BILINEAR
+    cao_write_ao(dot(bilinear, ao));
+#else
+    vec3 n = cao_normal(p);
+    vec3 c = cao_view_pos_at(p, d);
+    vec4 z = textureGather(u_half_depth, uv, 0);
     // The texels gathered at the border are clamped ones: their centres.
     vec4 qx = clamp(h0.x + ox, 0.0, hs.x - 1.0);
     vec4 qy = clamp(h0.y + oy, 0.0, hs.y - 1.0);
@@ -57,8 +74,7 @@ void main()
     vec4 dist = abs(n.x * px + n.y * py - n.z * z - dot(n, c)) / d;
     vec4 valid = vec4(greaterThan(z, vec4(0.0)));
     vec4 r = dist / CAO_UPSAMPLE_DEPTH_TOLERANCE;
-    vec4 w = mix(vec4(1.0 - f.x), vec4(f.x), ox) *
-             mix(vec4(1.0 - f.y), vec4(f.y), oy) * exp2(-r * r) * valid;
+    vec4 w = bilinear * exp2(-r * r) * valid;
     float wsum = dot(w, vec4(1.0));
     if (wsum > 1e-4) {
         cao_write_ao(dot(w, ao) / wsum);
@@ -71,4 +87,5 @@ void main()
                     : dv.z == m ? ao.z
                                 : ao.w;
     cao_write_ao(m < 1e30 ? nearest : 1.0);
+#endif
 }

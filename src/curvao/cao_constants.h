@@ -243,4 +243,16 @@
    read the objects scene's edges worse (edge RMSE 0.119 against 0.117). */
 #define CAO_DOWNSAMPLE_NORMAL_REL 0.01f
 
+/* The upsample runs on tiles of CAO_UPSAMPLE_TILE_PX full-size pixels
+   (docs/DESIGN.md 13.5): bilinear where the half-size depth the tile's
+   pixels read is one smooth surface, the joint bilateral upsample
+   elsewhere. One surface: every second difference of 1/w and z/w (clip w;
+   both affine in screen position along any plane, perspective or
+   orthographic) along the rows and columns, relative to the middle
+   sample's value, within CAO_UPSAMPLE_PLANAR_TOL, and no background. A
+   step of that relative size moves the bilateral weight of a sample across
+   it by 1 - exp2(-(0.001 / 0.01)^2) = 0.7 % (upsample_ao.frag). */
+#define CAO_UPSAMPLE_TILE_PX 16
+#define CAO_UPSAMPLE_PLANAR_TOL 0.001f
+
 #endif

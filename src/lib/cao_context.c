@@ -59,16 +59,23 @@ GLuint cao__program_vs(cao_context *ctx, const char *vert_file,
 
 /* u_size changes only with the context's size: set at set-up and resize,
  * not per frame. It is the size of what the pass reads on units 0 and 1. */
-void cao__set_pass_size(const cao_context *ctx, const cao__pass *pass)
+static void set_program_size(const cao_context *ctx, const cao__pass *pass,
+                             GLuint program)
 {
-    GLint loc = glGetUniformLocation(pass->program, "u_size");
+    GLint loc = glGetUniformLocation(program, "u_size");
     if (loc < 0)
         return;
     if (pass->half_inputs)
-        glProgramUniform2i(pass->program, loc, ctx->work_w, ctx->work_h);
+        glProgramUniform2i(program, loc, ctx->work_w, ctx->work_h);
     else
-        glProgramUniform2i(pass->program, loc, ctx->desc.width,
-                           ctx->desc.height);
+        glProgramUniform2i(program, loc, ctx->desc.width, ctx->desc.height);
+}
+
+void cao__set_pass_size(const cao_context *ctx, const cao__pass *pass)
+{
+    set_program_size(ctx, pass, pass->program);
+    if (pass->depth_tested_program)
+        set_program_size(ctx, pass, pass->depth_tested_program);
 }
 
 bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
@@ -78,20 +85,19 @@ bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
     if (ctx->pass_count == CAO__MAX_PASSES)
         return cao__fail(ctx, CAO_ERROR_INVALID_ARGUMENT, "too many passes"),
                false;
-    ctx->passes[ctx->pass_count++] =
-        (cao__pass){name,
-                    kind,
-                    program,
-                    unit2,
-                    unit3,
-                    target,
-                    glGetUniformLocation(program, "u_proj"),
-                    glGetUniformLocation(program, "u_proj2"),
-                    glGetUniformLocation(program, "u_frame_noise"),
-                    false,
-                    false,
-                    CAO__TILES_NONE,
-                    false};
+    ctx->passes[ctx->pass_count++] = (cao__pass){
+        .name = name,
+        .kind = kind,
+        .program = program,
+        .unit2 = unit2,
+        .unit3 = unit3,
+        .target = target,
+        .proj_location = glGetUniformLocation(program, "u_proj"),
+        .proj2_location = glGetUniformLocation(program, "u_proj2"),
+        .frame_location = glGetUniformLocation(program, "u_frame_noise"),
+        .tiles = CAO__TILES_NONE,
+        .grid = CAO__GRID_CREASE,
+    };
     cao__set_pass_size(ctx, &ctx->passes[ctx->pass_count - 1]);
     return true;
 }
@@ -238,17 +244,16 @@ cao_result cao_create(const cao_desc *desc, cao_context **out)
 /* Every size-dependent texture (glDeleteTextures ignores 0). */
 static void delete_targets(cao_context *ctx)
 {
-    GLuint tex[7] = {ctx->output_tex,     ctx->temp_tex[0],
-                     ctx->temp_tex[1],    ctx->normals_tex,
-                     ctx->half_depth_tex, ctx->half_normal_tex,
-                     ctx->half_ao_tex};
-    glDeleteTextures(7, tex);
+    GLuint tex[4] = {ctx->output_tex, ctx->temp_tex[0], ctx->temp_tex[1],
+                     ctx->normals_tex};
+    glDeleteTextures(4, tex);
     ctx->output_tex = ctx->temp_tex[0] = ctx->temp_tex[1] = 0;
     cao__prefilter_delete(ctx);
-    cao__crease_delete(ctx);
+    for (int g = 0; g < CAO__GRID_COUNT; g++)
+        cao__grid_delete(ctx, (cao__grid)g);
     cao__depth_mip_delete(ctx);
     cao__footprint_delete(ctx);
-    ctx->half_depth_tex = ctx->half_normal_tex = ctx->half_ao_tex = 0;
+    cao__halfres_delete(ctx);
     /* normals_tex is remade below if it existed: keep the name as a flag */
     cao__delete_framebuffers(ctx);
 }

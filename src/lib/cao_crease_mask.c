@@ -18,56 +18,91 @@
 
 #include <stdlib.h>
 
-static void make_tile_targets(cao_context *ctx)
+/* A grid's targets at its size: the classes in classes_format, the runs
+   (R16F), and a mask of its own (R8) or, where the classes are the mask,
+   none. */
+bool cao__grid_make(cao_context *ctx, cao__grid grid, GLenum classes_format,
+                    bool own_mask)
 {
-    ctx->tiles_w = (ctx->work_w + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX;
-    ctx->tiles_h = (ctx->work_h + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX;
-    ctx->tile_classes_tex =
-        cao__owned_texture(ctx, GL_RG16F, ctx->tiles_w, ctx->tiles_h);
-    ctx->tile_mask_tex =
-        cao__owned_texture(ctx, GL_R8, ctx->tiles_w, ctx->tiles_h);
-    ctx->tile_runs_tex =
-        cao__owned_texture(ctx, GL_R16F, ctx->tiles_w, ctx->tiles_h);
+    cao__tile_grid *g = &ctx->grids[grid];
+    g->classes_tex = cao__owned_texture(ctx, classes_format, g->w, g->h);
+    g->mask_tex =
+        own_mask ? cao__owned_texture(ctx, GL_R8, g->w, g->h) : g->classes_tex;
+    g->runs_tex = cao__owned_texture(ctx, GL_R16F, g->w, g->h);
+    return g->classes_tex && g->mask_tex && g->runs_tex;
+}
+
+void cao__grid_delete(cao_context *ctx, cao__grid grid)
+{
+    cao__tile_grid *g = &ctx->grids[grid];
+    GLuint tex[3] = {g->classes_tex,
+                     g->mask_tex != g->classes_tex ? g->mask_tex : 0,
+                     g->runs_tex};
+    glDeleteTextures(3, tex);
+    g->classes_tex = g->mask_tex = g->runs_tex = 0;
+}
+
+/* The crease grid: CAO_CREASE_TILE_PX pixels of the working size. */
+static bool make_crease_grid(cao_context *ctx)
+{
+    cao__tile_grid *g = &ctx->grids[CAO__GRID_CREASE];
+    g->tile_px = CAO_CREASE_TILE_PX;
+    g->w = (ctx->work_w + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX;
+    g->h = (ctx->work_h + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX;
+    return cao__grid_make(ctx, CAO__GRID_CREASE, GL_RG16F, true);
 }
 
 static bool add_mask_pass(cao_context *ctx, const char *name, GLuint program,
                           cao__source unit2, cao__source unit3,
                           cao__target target)
 {
-    return program &&
-           cao__add_pass(ctx, name, CAO_PASS_AO, program, unit2, unit3, target);
+    if (!program ||
+        !cao__add_pass(ctx, name, CAO_PASS_AO, program, unit2, unit3, target))
+        return false;
+    ctx->passes[ctx->pass_count - 1].grid = CAO__GRID_CREASE;
+    return true;
 }
 
-/* A program drawn per tile (tiles.vert): on the tiles the mask marks, or
-   on the others. */
+/* A program drawn per tile of a grid (tiles.vert): on the tiles its mask
+   marks, or on the others. */
 GLuint cao__tiled_program(cao_context *ctx, const char *frag_file,
-                          const char *defines, cao__tiles tiles)
+                          const char *defines, cao__grid grid, cao__tiles tiles)
 {
     GLuint p = cao__program_vs(ctx, "tiles.vert", frag_file, defines);
-    if (p)
+    if (p) {
         cao__uniform1i(p, "u_tiles_wanted", tiles == CAO__TILES_MARKED);
+        cao__uniform1i(p, "u_tile_px", ctx->grids[grid].tile_px);
+    }
     return p;
 }
 
-static bool add_runs_pass(cao_context *ctx, const char *defines)
+/* The grid's mask as runs along each row (crease_runs.frag). */
+bool cao__add_runs_pass(cao_context *ctx, cao__grid grid, const char *defines,
+                        cao__source classes, cao__source mask)
 {
+    cao__tile_grid *g = &ctx->grids[grid];
     GLuint runs = cao__program(ctx, "crease_runs.frag", defines);
-    ctx->tile_runs_program = runs;
-    ctx->tile_runs_skip_location =
+    g->runs_program = runs;
+    g->runs_skip_location =
         runs ? glGetUniformLocation(runs, "u_skip_empty") : -1;
-    return add_mask_pass(ctx, "crease-runs", runs, CAO__SRC_TILE_CLASSES,
-                         CAO__SRC_TILE_MASK, CAO__DST_TILE_RUNS);
+    if (!runs ||
+        !cao__add_pass(
+            ctx, grid == CAO__GRID_CREASE ? "crease-runs" : "upsample-runs",
+            CAO_PASS_AO, runs, classes, mask, CAO__DST_TILE_RUNS))
+        return false;
+    ctx->passes[ctx->pass_count - 1].grid = grid;
+    return true;
 }
 
 cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines)
 {
     const cao_desc *d = &ctx->desc;
-    make_tile_targets(ctx);
-    if (!ctx->tile_classes_tex || !ctx->tile_mask_tex || !ctx->tile_runs_tex)
+    if (!make_crease_grid(ctx))
         return cao__fail(ctx, CAO_ERROR_GL,
                          "crease mask: could not allocate the %dx%d tile "
                          "targets",
-                         ctx->tiles_w, ctx->tiles_h);
+                         ctx->grids[CAO__GRID_CREASE].w,
+                         ctx->grids[CAO__GRID_CREASE].h);
     GLuint classify = cao__program(ctx, "crease_classify.frag", defines);
     if (classify)
         cao__uniform1f(classify, "u_radius", d->radius);
@@ -76,34 +111,29 @@ cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines)
         add_mask_pass(ctx, "crease-dilate",
                       cao__program(ctx, "crease_dilate.frag", defines),
                       CAO__SRC_TILE_CLASSES, CAO__SRC_NONE, CAO__DST_TILE_MASK))
-        add_runs_pass(ctx, defines);
+        cao__add_runs_pass(ctx, CAO__GRID_CREASE, defines,
+                           CAO__SRC_TILE_CLASSES, CAO__SRC_TILE_MASK);
     return ctx->status;
 }
 
-/* Per frame: whether the curvature passes are depth-tested against a depth
-   buffer (the caller's, or at half size the library's). Then the tiles
-   whose samples saw no geometry are left out: the passes' clear has
+/* Per frame: whether the grid's tiled passes are depth-tested against a
+   depth buffer (the caller's, or at half size the library's). Then the
+   tiles whose samples saw no geometry are left out: the passes' clear has
    written 1 there, and a feature thinner than the sample spacing keeps it.
    Without one nothing else writes those pixels, so they are drawn. */
-void cao__crease_runs_frame(const cao_context *ctx, bool depth_tested)
+void cao__grid_runs_frame(const cao_context *ctx, cao__grid grid,
+                          bool depth_tested)
 {
-    if (ctx->tile_runs_skip_location >= 0)
-        glProgramUniform1i(ctx->tile_runs_program, ctx->tile_runs_skip_location,
+    const cao__tile_grid *g = &ctx->grids[grid];
+    if (g->runs_skip_location >= 0)
+        glProgramUniform1i(g->runs_program, g->runs_skip_location,
                            depth_tested ? 1 : 0);
 }
 
 void cao__crease_resize(cao_context *ctx)
 {
-    if (ctx->tiles_w)
-        make_tile_targets(ctx);
-}
-
-void cao__crease_delete(cao_context *ctx)
-{
-    GLuint tex[3] = {ctx->tile_classes_tex, ctx->tile_mask_tex,
-                     ctx->tile_runs_tex};
-    glDeleteTextures(3, tex);
-    ctx->tile_classes_tex = ctx->tile_mask_tex = ctx->tile_runs_tex = 0;
+    if (ctx->grids[CAO__GRID_CREASE].w)
+        make_crease_grid(ctx);
 }
 
 cao_result cao_tile_share(cao_context *ctx, double *share)
@@ -113,9 +143,10 @@ cao_result cao_tile_share(cao_context *ctx, double *share)
     *share = -1.0;
     if (ctx->status != CAO_OK)
         return ctx->status;
-    if (!ctx->tile_mask_tex)
+    const cao__tile_grid *g = &ctx->grids[CAO__GRID_CREASE];
+    if (!g->mask_tex)
         return CAO_OK;
-    size_t n = (size_t)ctx->tiles_w * (size_t)ctx->tiles_h;
+    size_t n = (size_t)g->w * (size_t)g->h;
     float *classes = malloc(sizeof *classes * 2 * n);
     unsigned char *mask = malloc(n);
     if (!classes || !mask) {
@@ -126,10 +157,10 @@ cao_result cao_tile_share(cao_context *ctx, double *share)
     GLint alignment = 4; /* rows of R8 texels are not 4-byte multiples */
     glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(ctx->tile_classes_tex, 0, GL_RG, GL_FLOAT,
+    glGetTextureImage(g->classes_tex, 0, GL_RG, GL_FLOAT,
                       (GLsizei)(sizeof *classes * 2 * n), classes);
-    glGetTextureImage(ctx->tile_mask_tex, 0, GL_RED, GL_UNSIGNED_BYTE,
-                      (GLsizei)n, mask);
+    glGetTextureImage(g->mask_tex, 0, GL_RED, GL_UNSIGNED_BYTE, (GLsizei)n,
+                      mask);
     glPixelStorei(GL_PACK_ALIGNMENT, alignment);
     size_t geometry = 0, marked = 0;
     for (size_t i = 0; i < n; i++) {

@@ -44,9 +44,10 @@ static bool add_curv_pass(cao_context *ctx, const char *name,
 {
     const cao_desc *d = &ctx->desc;
     const char *frag = ctx->def->shader;
-    GLuint p = tiles == CAO__TILES_NONE
-                   ? cao__program(ctx, frag, defines)
-                   : cao__tiled_program(ctx, frag, defines, tiles);
+    GLuint p =
+        tiles == CAO__TILES_NONE
+            ? cao__program(ctx, frag, defines)
+            : cao__tiled_program(ctx, frag, defines, CAO__GRID_CREASE, tiles);
     if (!p)
         return false;
     cao__uniform1f(p, "u_radius", d->radius);

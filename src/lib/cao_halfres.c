@@ -1,9 +1,14 @@
 /* cao_halfres.c - the method at half resolution (cao_desc.resolution_scale
  * = 0.5; docs/DESIGN.md 13.2): a depth-aware downsample of the G-buffer
  * (downsample_depth.frag) in front of the method's passes, which then read
- * and write half-size images, and a joint bilateral upsample
- * (upsample_ao.frag) into the full-size output behind them. At scale 1
- * nothing here allocates or adds anything. */
+ * and write half-size images, and an upsample into the full-size output
+ * behind them. The upsample runs on tiles of CAO_UPSAMPLE_TILE_PX
+ * full-size pixels (docs/DESIGN.md 13.5): a classify pass
+ * (upsample_classify.frag) says per tile whether the half-size depth its
+ * pixels read is one surface, crease_runs.frag turns that into runs, and
+ * upsample_ao.frag draws the bilinear interpolation on those tiles and the
+ * joint bilateral upsample on the others. With mask=off the bilateral one
+ * runs full screen. At scale 1 nothing here allocates or adds anything. */
 #include "cao_internal.h"
 
 bool cao__halfres_on(const cao_context *ctx)
@@ -59,6 +64,81 @@ static bool add_downsample_first(cao_context *ctx)
     return true;
 }
 
+/* The upsample's grid: tiles of CAO_UPSAMPLE_TILE_PX full-size pixels, one
+   R8 class per tile (upsample_classify.frag) that is its mask too. */
+static bool make_upsample_grid(cao_context *ctx)
+{
+    cao__tile_grid *g = &ctx->grids[CAO__GRID_UPSAMPLE];
+    g->tile_px = CAO_UPSAMPLE_TILE_PX;
+    g->w = (ctx->desc.width + CAO_UPSAMPLE_TILE_PX - 1) / CAO_UPSAMPLE_TILE_PX;
+    g->h = (ctx->desc.height + CAO_UPSAMPLE_TILE_PX - 1) / CAO_UPSAMPLE_TILE_PX;
+    return cao__grid_make(ctx, CAO__GRID_UPSAMPLE, GL_R8, false);
+}
+
+/* A pass on the upsample's grid, added last. */
+static bool add_upsample_grid_pass(cao_context *ctx, const char *name,
+                                   GLuint program, cao__source unit2,
+                                   cao__source unit3, cao__target target,
+                                   cao__tiles tiles)
+{
+    if (!program || !cao__add_pass(ctx, name, CAO_PASS_UPSAMPLE, program, unit2,
+                                   unit3, target))
+        return false;
+    cao__pass *pass = &ctx->passes[ctx->pass_count - 1];
+    pass->grid = CAO__GRID_UPSAMPLE;
+    pass->tiles = tiles;
+    /* the bilateral tiles come second, onto what the first pass wrote */
+    pass->keeps_target = tiles == CAO__TILES_MARKED;
+    return true;
+}
+
+/* Classify (reading the half-size depth, so with the half-size inputs and
+   size), runs, then the bilinear tiles and the bilateral ones. */
+static void add_tiled_upsample(cao_context *ctx)
+{
+    if (!make_upsample_grid(ctx)) {
+        cao__fail(ctx, CAO_ERROR_GL,
+                  "upsample: could not allocate the %dx%d tile targets",
+                  ctx->grids[CAO__GRID_UPSAMPLE].w,
+                  ctx->grids[CAO__GRID_UPSAMPLE].h);
+        return;
+    }
+    GLuint classify = cao__program(ctx, "upsample_classify.frag", NULL);
+    if (!add_upsample_grid_pass(ctx, "upsample-classify", classify,
+                                CAO__SRC_NONE, CAO__SRC_NONE,
+                                CAO__DST_TILE_CLASSES, CAO__TILES_NONE))
+        return;
+    cao__pass *classify_pass = &ctx->passes[ctx->pass_count - 1];
+    classify_pass->half_inputs = true;
+    cao__set_pass_size(ctx, classify_pass);
+    /* The class is the mask: 0 no geometry, 0.5 one surface, 1 not. */
+    if (!cao__add_runs_pass(ctx, CAO__GRID_UPSAMPLE,
+                            "#define CAO_RUNS_MARKED_AT 0.75\n",
+                            CAO__SRC_TILE_CLASSES, CAO__SRC_TILE_CLASSES))
+        return;
+    GLuint bilinear = cao__tiled_program(
+        ctx, "upsample_ao.frag", "#define CAO_UPSAMPLE_BILINEAR 1\n",
+        CAO__GRID_UPSAMPLE, CAO__TILES_UNMARKED);
+    GLuint bilinear_tested =
+        cao__tiled_program(ctx, "upsample_ao.frag",
+                           "#define CAO_UPSAMPLE_BILINEAR 1\n#define "
+                           "CAO_UPSAMPLE_DEPTH_TESTED 1\n",
+                           CAO__GRID_UPSAMPLE, CAO__TILES_UNMARKED);
+    GLuint bilateral = cao__tiled_program(
+        ctx, "upsample_ao.frag", NULL, CAO__GRID_UPSAMPLE, CAO__TILES_MARKED);
+    if (!bilinear_tested ||
+        !add_upsample_grid_pass(ctx, "upsample", bilinear, CAO__SRC_HALF_AO,
+                                CAO__SRC_HALF_DEPTH, CAO__DST_OUTPUT,
+                                CAO__TILES_UNMARKED))
+        return;
+    cao__pass *pass = &ctx->passes[ctx->pass_count - 1];
+    pass->depth_tested_program = bilinear_tested;
+    cao__set_pass_size(ctx, pass);
+    add_upsample_grid_pass(ctx, "upsample-edges", bilateral, CAO__SRC_HALF_AO,
+                           CAO__SRC_HALF_DEPTH, CAO__DST_OUTPUT,
+                           CAO__TILES_MARKED);
+}
+
 cao_result cao__halfres_setup(cao_context *ctx)
 {
     make_half_targets(ctx);
@@ -71,19 +151,34 @@ cao_result cao__halfres_setup(cao_context *ctx)
     redirect_method_passes(ctx);
     if (!add_downsample_first(ctx))
         return ctx->status;
-    GLuint up = cao__program(ctx, "upsample_ao.frag", NULL);
-    if (!up ||
-        !cao__add_pass(ctx, "upsample", CAO_PASS_UPSAMPLE, up, CAO__SRC_HALF_AO,
-                       CAO__SRC_HALF_DEPTH, CAO__DST_OUTPUT))
+    if (ctx->desc.crease_mask == CAO_OFF) {
+        GLuint up = cao__program(ctx, "upsample_ao.frag", NULL);
+        if (up)
+            cao__add_pass(ctx, "upsample", CAO_PASS_UPSAMPLE, up,
+                          CAO__SRC_HALF_AO, CAO__SRC_HALF_DEPTH,
+                          CAO__DST_OUTPUT);
         return ctx->status;
-    return CAO_OK;
+    }
+    add_tiled_upsample(ctx);
+    return ctx->status;
 }
 
 /* After cao_resize deleted every target: the half-size ones again, at the
-   new working size. */
+   new working size, and the upsample's tile grid. */
 void cao__halfres_resize(cao_context *ctx)
 {
     if (!cao__halfres_on(ctx))
         return;
     make_half_targets(ctx);
+    if (ctx->grids[CAO__GRID_UPSAMPLE].w)
+        make_upsample_grid(ctx);
+}
+
+void cao__halfres_delete(cao_context *ctx)
+{
+    GLuint tex[4] = {ctx->half_depth_tex, ctx->half_normal_tex,
+                     ctx->half_ao_tex, ctx->half_zbuffer};
+    glDeleteTextures(4, tex);
+    ctx->half_depth_tex = ctx->half_normal_tex = ctx->half_ao_tex = 0;
+    ctx->half_zbuffer = 0;
 }

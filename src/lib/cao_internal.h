@@ -19,10 +19,11 @@
 /* The library's embedded shaders (shaders/ao, generated). */
 const char *cao__shader_find(const char *name);
 
-/* 8 passes at most: normals + downsample + depth MIP + AO + three denoise
-   passes + upsample (gtao), normals + downsample + the three mask passes +
-   two AO passes + upsample (curv). The hardware-depth prefilter is run
-   outside the list, and cao_resources lists it first. */
+/* 11 passes at most: normals + downsample + depth MIP + AO + three denoise
+   passes + the upsample's four (its classify and runs, its two tiled
+   passes) for gtao, normals + downsample + the three mask passes + two AO
+   passes + the upsample's four for curv. The hardware-depth prefilter is
+   run outside the list, and cao_resources lists it first. */
 #define CAO__MAX_PASSES (CAO_MAX_PASSES - 1)
 #define CAO__MAX_PROGRAMS CAO_MAX_PROGRAMS
 #define CAO__MAX_FBOS 12
@@ -30,16 +31,17 @@ const char *cao__shader_find(const char *name);
 
 typedef enum cao__source {
     CAO__SRC_NONE = 0,
-    CAO__SRC_CURVATURE,    /* frame->curvature_texture */
-    CAO__SRC_NOISE,        /* ctx->noise_tex */
-    CAO__SRC_TEMP0,        /* ctx->temp_tex[0] */
-    CAO__SRC_TEMP1,        /* ctx->temp_tex[1] */
-    CAO__SRC_QUADRIC,      /* ctx->quadric_tex: the two-curvature table */
-    CAO__SRC_HALF_AO,      /* ctx->half_ao_tex: the AO at half size */
-    CAO__SRC_HALF_DEPTH,   /* ctx->half_depth_tex */
-    CAO__SRC_TILE_CLASSES, /* ctx->tile_classes_tex (cao_crease_mask.c) */
-    CAO__SRC_TILE_MASK,    /* ctx->tile_mask_tex */
-    CAO__SRC_DEPTH_MIP,    /* ctx->depth_mip_tex: the depth MIP chain */
+    CAO__SRC_CURVATURE,  /* frame->curvature_texture */
+    CAO__SRC_NOISE,      /* ctx->noise_tex */
+    CAO__SRC_TEMP0,      /* ctx->temp_tex[0] */
+    CAO__SRC_TEMP1,      /* ctx->temp_tex[1] */
+    CAO__SRC_QUADRIC,    /* ctx->quadric_tex: the two-curvature table */
+    CAO__SRC_HALF_AO,    /* ctx->half_ao_tex: the AO at half size */
+    CAO__SRC_HALF_DEPTH, /* ctx->half_depth_tex */
+    /* the pass's tile grid's (cao__tile_grid): classes and mask */
+    CAO__SRC_TILE_CLASSES,
+    CAO__SRC_TILE_MASK,
+    CAO__SRC_DEPTH_MIP, /* ctx->depth_mip_tex: the depth MIP chain */
 } cao__source;
 
 typedef enum cao__target {
@@ -49,8 +51,9 @@ typedef enum cao__target {
     CAO__DST_NORMALS, /* ctx->normals_tex (normals from depth) */
     CAO__DST_HALF,    /* ctx->half_depth_tex + ctx->half_normal_tex (MRT) */
     CAO__DST_HALF_AO, /* ctx->half_ao_tex */
-    /* Tile-resolution targets (tiles_w x tiles_h, no depth test): the
-       crease pass's mask (cao_crease_mask.c) */
+    /* Targets at the resolution of the pass's tile grid (no depth test):
+       curv's crease mask (cao_crease_mask.c), the upsample's
+       (cao_halfres.c) */
     CAO__DST_TILE_CLASSES,
     CAO__DST_TILE_MASK,
     CAO__DST_TILE_RUNS,
@@ -110,6 +113,24 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n);
 /* Where a pass draws (cao_crease_mask.c, tiles.vert); the tile mask's runs
    are bound on their own unit, so that units 2 and 3 stay the pass's. */
 #define CAO__TILE_MASK_UNIT 4u
+/* The grids of tiles a context may draw passes on: curv's crease mask
+   (CAO_CREASE_TILE_PX pixels of the working size) and the upsample's
+   (CAO_UPSAMPLE_TILE_PX pixels of the full size). */
+typedef enum cao__grid {
+    CAO__GRID_CREASE = 0,
+    CAO__GRID_UPSAMPLE,
+    CAO__GRID_COUNT,
+} cao__grid;
+/* One grid: its size in tiles and pixels, the targets its mask passes
+   write (a texel per tile; 0 where the grid is not made) and the runs
+   pass's u_skip_empty, set per frame (cao__grid_runs_frame). */
+typedef struct cao__tile_grid {
+    int w, h;    /* tiles */
+    int tile_px; /* pixels per tile side in the image its passes draw */
+    GLuint classes_tex, mask_tex, runs_tex;
+    GLuint runs_program;
+    GLint runs_skip_location;
+} cao__tile_grid;
 /* The footprint normals (cao_footprint.c): bound for every pass of a
    context that has them, on a unit no other pass uses. */
 #define CAO__FOOTPRINT_UNIT 5u
@@ -140,9 +161,17 @@ typedef struct cao__pass {
        4), on the marked or the unmarked tiles, not as one full-screen
        triangle. */
     cao__tiles tiles;
+    /* The grid its tiles, its tile-resolution target and its
+       CAO__SRC_TILE_* sources belong to. */
+    cao__grid grid;
     /* Writes into what an earlier pass of the same target wrote (the other
        tiles) instead of clearing it first. */
     bool keeps_target;
+    /* 0, or what runs instead of program when the pass is depth-tested:
+       the same shader less its test for background, which the depth test
+       has done (the upsample's bilinear tiles: llvmpipe runs both sides of
+       a branch, a uniform one too). Only u_size is set on it. */
+    GLuint depth_tested_program;
 } cao__pass;
 
 struct cao_context {
@@ -197,14 +226,11 @@ struct cao_context {
     GLuint linearize_program;
     GLuint linear_depth_tex; /* R32F, the size of the output */
 
-    /* curv's crease and contact pass (cao_crease_mask.c): per tile of
-       CAO_CREASE_TILE_PX pixels of the working size, its class (RG16F) and
-       whether the pass runs there (R8). */
-    GLuint tile_classes_tex, tile_mask_tex, tile_runs_tex;
-    /* crease_runs.frag's u_skip_empty, set per frame (cao_crease_mask.c) */
-    GLuint tile_runs_program;
-    GLint tile_runs_skip_location;
-    int tiles_w, tiles_h;
+    /* The tile grids: curv's crease mask (cao_crease_mask.c: per tile its
+       class, RG16F, and whether the crease pass runs there, R8) and the
+       upsample's (cao_halfres.c: per tile whether its half-size depth is
+       one surface, R8, which is its mask too). */
+    cao__tile_grid grids[CAO__GRID_COUNT];
     /* The depth MIP chain (cao_depth_mip.c): made at cao_create for a
        method whose row says depth_mip, at the working size. */
     GLuint depth_mip_program;
@@ -270,11 +296,22 @@ void cao__frame_noise_upload(const cao_context *ctx, const cao__pass *pass,
  * and dilate passes and the tiled, multiplying crease pass, with the
  * curvature family's defines; and the tile targets again after a resize. */
 cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines);
-void cao__crease_runs_frame(const cao_context *ctx, bool depth_tested);
-GLuint cao__tiled_program(cao_context *ctx, const char *frag_file,
-                          const char *defines, cao__tiles tiles);
 void cao__crease_resize(cao_context *ctx);
-void cao__crease_delete(cao_context *ctx);
+
+/* Tile grids (cao_crease_mask.c): a program drawn on a grid's marked or
+ * unmarked tiles (tiles.vert); a grid's runs pass (crease_runs.frag with
+ * defines) added to the list; its u_skip_empty for this frame; its
+ * targets made at the grid's size, and deleted. */
+GLuint cao__tiled_program(cao_context *ctx, const char *frag_file,
+                          const char *defines, cao__grid grid,
+                          cao__tiles tiles);
+bool cao__add_runs_pass(cao_context *ctx, cao__grid grid, const char *defines,
+                        cao__source classes, cao__source mask);
+void cao__grid_runs_frame(const cao_context *ctx, cao__grid grid,
+                          bool depth_tested);
+bool cao__grid_make(cao_context *ctx, cao__grid grid, GLenum classes_format,
+                    bool own_mask);
+void cao__grid_delete(cao_context *ctx, cao__grid grid);
 
 /* Normals from depth (cao_normals.c): the pass, program and target are
  * made by the first frame without normals; cao__normals_resize remakes
@@ -288,6 +325,7 @@ void cao__normals_resize(cao_context *ctx);
 void cao__halfres_work_size(cao_context *ctx);
 cao_result cao__halfres_setup(cao_context *ctx);
 void cao__halfres_resize(cao_context *ctx);
+void cao__halfres_delete(cao_context *ctx);
 bool cao__halfres_on(const cao_context *ctx);
 
 /* The framebuffer for (colours, depth), from the context's cache or made

@@ -62,8 +62,9 @@ static void restore_state(const saved_state *s)
 }
 
 static GLuint source_texture(const cao_context *ctx, const cao_frame *f,
-                             cao__source src)
+                             const cao__pass *pass, cao__source src)
 {
+    const cao__tile_grid *g = &ctx->grids[pass->grid];
     switch (src) {
     case CAO__SRC_CURVATURE: return f->curvature_texture;
     case CAO__SRC_NOISE: return ctx->noise_tex;
@@ -72,16 +73,18 @@ static GLuint source_texture(const cao_context *ctx, const cao_frame *f,
     case CAO__SRC_QUADRIC: return ctx->quadric_tex;
     case CAO__SRC_HALF_AO: return ctx->half_ao_tex;
     case CAO__SRC_HALF_DEPTH: return ctx->half_depth_tex;
-    case CAO__SRC_TILE_CLASSES: return ctx->tile_classes_tex;
-    case CAO__SRC_TILE_MASK: return ctx->tile_mask_tex;
+    case CAO__SRC_TILE_CLASSES: return g->classes_tex;
+    case CAO__SRC_TILE_MASK: return g->mask_tex;
     case CAO__SRC_DEPTH_MIP: return ctx->depth_mip_tex;
     default: return 0;
     }
 }
 
 static GLuint target_texture(const cao_context *ctx, const cao_frame *f,
-                             cao__target dst)
+                             const cao__pass *pass)
 {
+    const cao__target dst = pass->target;
+    const cao__tile_grid *g = &ctx->grids[pass->grid];
     if (dst == CAO__DST_TEMP0)
         return ctx->temp_tex[0];
     if (dst == CAO__DST_TEMP1)
@@ -93,11 +96,11 @@ static GLuint target_texture(const cao_context *ctx, const cao_frame *f,
     if (dst == CAO__DST_HALF_AO)
         return ctx->half_ao_tex;
     if (dst == CAO__DST_TILE_CLASSES)
-        return ctx->tile_classes_tex;
+        return g->classes_tex;
     if (dst == CAO__DST_TILE_MASK)
-        return ctx->tile_mask_tex;
+        return g->mask_tex;
     if (dst == CAO__DST_TILE_RUNS)
-        return ctx->tile_runs_tex;
+        return g->runs_tex;
     return f->output_texture ? f->output_texture : ctx->output_tex;
 }
 
@@ -124,8 +127,8 @@ static void bind_geometry(const cao_context *ctx, const cao_frame *f,
                       f->normal_texture ? f->normal_texture : ctx->normals_tex);
 }
 
-/* The tile-resolution targets of curv's crease mask (cao_crease_mask.c):
-   drawn with no depth test. */
+/* The tile-resolution targets of a tile grid (cao_crease_mask.c): drawn
+   with no depth test. */
 static bool target_is_tiles(cao__target dst)
 {
     return dst == CAO__DST_TILE_CLASSES || dst == CAO__DST_TILE_MASK ||
@@ -460,12 +463,27 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
     return r != CAO_OK ? r : run_passes(ctx, frame, first, count);
 }
 
+/* Whether the tiled passes of a runs pass's grid are depth-tested, so that
+   it may leave out the tiles with no geometry: the upsample's draw the
+   full-size output against the caller's z-buffer, the crease grid's the
+   working size against the depth buffer there (cao__grid_runs_frame). */
+static bool tiles_depth_tested(const cao_context *ctx, const cao__pass *pass,
+                               GLuint zbuffer)
+{
+    if (pass->grid == CAO__GRID_UPSAMPLE)
+        return zbuffer != 0;
+    bool full =
+        ctx->work_w == ctx->desc.width && ctx->work_h == ctx->desc.height;
+    return (full ? zbuffer : ctx->half_zbuffer) != 0;
+}
+
 /* One full-screen triangle, or one quad per tile (tiles.vert, which
    collapses the tiles the pass does not run on). */
 static void draw_pass(const cao_context *ctx, const cao__pass *pass)
 {
+    const cao__tile_grid *g = &ctx->grids[pass->grid];
     if (pass->tiles != CAO__TILES_NONE)
-        glDrawArrays(GL_TRIANGLES, 0, 6 * ctx->tiles_w * ctx->tiles_h);
+        glDrawArrays(GL_TRIANGLES, 0, 6 * g->w * g->h);
     else
         glDrawArrays(GL_TRIANGLES, 0, 3);
 }
@@ -524,14 +542,15 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         bool full = target_is_full_size(ctx, pass->target);
         GLuint z = depth_test_for(ctx, pass, full, zbuffer, reverse);
         GLuint fbo = cao__framebuffer_for(
-            ctx, target_texture(ctx, frame, pass->target),
+            ctx, target_texture(ctx, frame, pass),
             pass->target == CAO__DST_HALF ? ctx->half_normal_tex : 0, z);
         if (!fbo) {
             result = CAO_ERROR_INVALID_ARGUMENT;
             break;
         }
         if (target_is_tiles(pass->target))
-            glViewport(0, 0, ctx->tiles_w, ctx->tiles_h);
+            glViewport(0, 0, ctx->grids[pass->grid].w,
+                       ctx->grids[pass->grid].h);
         else if (full)
             glViewport(0, 0, ctx->desc.width, ctx->desc.height);
         else
@@ -542,19 +561,23 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
             static const float open[4] = {1, 1, 1, 1};
             glClearNamedFramebufferfv(fbo, GL_COLOR, 0, open);
         }
-        glUseProgram(pass->program);
+        /* the program for a depth-tested frame, if the pass has one */
+        glUseProgram(z && pass->depth_tested_program
+                         ? pass->depth_tested_program
+                         : pass->program);
         if (pass->proj_location >= 0)
             glProgramUniform4fv(pass->program, pass->proj_location, 1, proj);
         if (pass->proj2_location >= 0)
             glProgramUniform4fv(pass->program, pass->proj2_location, 1, proj2);
         cao__frame_noise_upload(ctx, pass, frame->frame_index);
         if (pass->target == CAO__DST_TILE_RUNS)
-            cao__crease_runs_frame(ctx,
-                                   (full ? zbuffer : ctx->half_zbuffer) != 0);
-        glBindTextureUnit(2, source_texture(ctx, frame, pass->unit2));
-        glBindTextureUnit(3, source_texture(ctx, frame, pass->unit3));
+            cao__grid_runs_frame(ctx, pass->grid,
+                                 tiles_depth_tested(ctx, pass, zbuffer));
+        glBindTextureUnit(2, source_texture(ctx, frame, pass, pass->unit2));
+        glBindTextureUnit(3, source_texture(ctx, frame, pass, pass->unit3));
         if (pass->tiles != CAO__TILES_NONE)
-            glBindTextureUnit(CAO__TILE_MASK_UNIT, ctx->tile_runs_tex);
+            glBindTextureUnit(CAO__TILE_MASK_UNIT,
+                              ctx->grids[pass->grid].runs_tex);
         if (ctx->footprint_tex)
             glBindTextureUnit(CAO__FOOTPRINT_UNIT, ctx->footprint_tex);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);

@@ -168,6 +168,19 @@ float *th_run_share(const scene *s, const pipe_view *v, const char *spec,
     return run_desc(&m.desc, &f, v->width, v->height, spec, true, tile_share);
 }
 
+float *th_run_method(const pipe_method *m, const scene *s, const pipe_view *v,
+                     bool zbuffer)
+{
+    cao_desc d = m->desc;
+    d.width = v->width;
+    d.height = v->height;
+    d.radius = s->ao_radius;
+    cao_frame f = pipe_frame_for(m, v);
+    if (!zbuffer)
+        f.zbuffer_texture = 0;
+    return run_desc(&d, &f, v->width, v->height, m->spec, true, NULL);
+}
+
 float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
                      const float proj[16], float radius, const char *spec)
 {

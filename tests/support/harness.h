@@ -48,6 +48,11 @@ float *th_run(const scene *s, const pipe_view *v, const char *spec);
 float *th_run_share(const scene *s, const pipe_view *v, const char *spec,
                     double *tile_share);
 
+/* th_run for a parsed method whose desc the test may have changed, with or
+ * without the view's z-buffer in the frame. */
+float *th_run_method(const pipe_method *m, const scene *s, const pipe_view *v,
+                     bool zbuffer);
+
 /* Runs a method on synthetic G-buffer arrays (GL order: row 0 = bottom;
  * normals 4 floats per pixel) with projection proj and radius R; returns AO
  * in GL order, malloc'd. */
