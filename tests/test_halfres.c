@@ -158,11 +158,11 @@ static void test_sphere_on_plane_matches_full_size(void **state)
 /* The upsample's tiles (docs/DESIGN.md 13.5) against the bilateral
    upsample on every pixel (desc.crease_mask off), on the contact scene (a
    sphere and a box on a floor: silhouettes, a contact, creases, the
-   floor's open far edge). On a tile the classify calls one surface, every
-   sample lies within CAO_UPSAMPLE_PLANAR_TOL of the pixel's tangent plane,
-   so the bilateral weights are within 0.7 % of the bilinear ones:
-   measured 4e-5 (gtao), 2.3e-6 (hbao); a tile with a depth step or
-   background read bilinearly differs by the AO across the step (0.29 with
+   floor's open far edge). On a tile the classify calls one surface, the
+   samples lie on one plane with the pixel to within a few
+   CAO_UPSAMPLE_PLANAR_TOL of depth, so the bilateral weights are near the
+   bilinear ones: measured 4e-5 (gtao), 2.3e-6 (hbao); a tile with a depth step
+   or background read bilinearly differs by the AO across the step (0.29 with
    the tolerance at 1, which calls every tile with geometry one surface). Some
    pixels must differ at all, or no tile was bilinear. Without the z-buffer in
    the frame the bilinear tiles run the program that tests for background: the

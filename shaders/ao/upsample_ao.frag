@@ -16,10 +16,11 @@
 //
 // With CAO_UPSAMPLE_BILINEAR: the bilinear interpolation alone, for the
 // tiles whose half-size depth upsample_classify.frag found to be one smooth
-// surface (docs/DESIGN.md 13.5). There every sample lies on the pixel's
-// tangent plane to within CAO_UPSAMPLE_PLANAR_TOL of depth, so the range
-// weights are 1 to within 0.7 %; leaving them out saves the normal's fetch,
-// the second gather and their arithmetic, half of the pass on llvmpipe.
+// surface (docs/DESIGN.md 13.5). There the samples lie on one plane with
+// the pixel to within a few CAO_UPSAMPLE_PLANAR_TOL of depth, where the
+// range weights are near 1 (within 6 % for one such step); leaving them out
+// saves the normal's fetch, the second gather and their arithmetic, half
+// of the pass on llvmpipe.
 // With CAO_UPSAMPLE_DEPTH_TESTED too (the program for frames with a
 // z-buffer, whose depth test has left out the background): not even the
 // depth is read.

@@ -9,13 +9,14 @@
 // pixels read the half-size samples CAO_UP_H * tile - 1 .. CAO_UP_H * (tile
 // + 1) along each axis; one sample more on each side gives every adjacent
 // pair of them two second differences. One surface: no background among
-// the samples read, and every second difference along a row or a column of
+// those samples, and every second difference along a row or a column of
 // 1/w (w the clip w; z where w does not vary, an orthographic projection:
 // either is affine in screen position along any plane, so a plane however
 // slanted passes) within CAO_UPSAMPLE_PLANAR_TOL of the middle sample's
-// value. A depth step, a crease or a surface curving fast
-// against that scale fails it. Samples outside the image take no part:
-// the upsample reads the border's own there.
+// value. A depth step, a crease or a surface curving fast against that
+// scale fails it. Past the image the gather reads the border's texels, as
+// the upsample does; where that reads as a bend the tile runs bilaterally,
+// which is right anywhere.
 //
 // Output (R8, the grid's classes and its mask, crease_runs.frag with
 // CAO_RUNS_MARKED_AT 0.75): 0 no geometry, 0.5 one surface, 1 otherwise.
@@ -25,20 +26,18 @@
 #define CAO_UP_H (CAO_UPSAMPLE_TILE_PX / 2) // half-size pixels per tile side
 #define CAO_UP_N (CAO_UP_H + 4)             // samples read per axis
 
-// A sample: q, its screen-affine depth quantity (1/w, or z where w does
-// not vary: an orthographic projection), and whether it is geometry (y)
-// and in the image (z).
-vec3 cao_up_sample(ivec2 q, float z)
+// A sample: its screen-affine depth quantity (1/w, or z where w does
+// not vary: an orthographic projection), and whether it is geometry.
+vec2 cao_up_sample(float z)
 {
-    bool inside = cao_in_image(q);
-    bool geom = inside && !cao_is_background(z);
+    bool geom = !cao_is_background(z);
     float affine = u_proj2.z != 0.0 ? 1.0 / cao_clip_w(z) : z;
-    return vec3(geom ? affine : 0.0, geom ? 1.0 : 0.0, inside ? 1.0 : 0.0);
+    return vec2(geom ? affine : 0.0, geom ? 1.0 : 0.0);
 }
 
 // Three consecutive samples on geometry whose second difference leaves the
 // tolerance.
-bool cao_up_bends(vec3 a, vec3 b, vec3 c)
+bool cao_up_bends(vec2 a, vec2 b, vec2 c)
 {
     return a.y * b.y * c.y > 0.5 &&
            abs(a.x - 2.0 * b.x + c.x) > CAO_UPSAMPLE_PLANAR_TOL * abs(b.x);
@@ -51,28 +50,22 @@ bool cao_up_bends(vec3 a, vec3 b, vec3 c)
 void main()
 {
     ivec2 origin = ivec2(gl_FragCoord.xy) * CAO_UP_H - 2;
-    vec3 up2[CAO_UP_N], up1[CAO_UP_N];
+    vec2 up2[CAO_UP_N], up1[CAO_UP_N];
     for (int i = 0; i < CAO_UP_N; ++i)
-        up2[i] = up1[i] = vec3(0.0);
-    bool bends = false, geometry = false, open = false;
+        up2[i] = up1[i] = vec2(0.0);
+    bool bends = false;
+    float geometry = 0.0; // samples on geometry, of CAO_UP_N^2
     for (int j = 0; j < CAO_UP_N; j += 2) {
-        vec3 a[CAO_UP_N], b[CAO_UP_N];
+        vec2 a[CAO_UP_N], b[CAO_UP_N];
         for (int i = 0; i < CAO_UP_N; i += 2) {
-            ivec2 q = origin + ivec2(i, j);
-            vec4 z = cao_depth_block(q);
-            a[i] = cao_up_sample(q, z.x);
-            a[i + 1] = cao_up_sample(q + ivec2(1, 0), z.y);
-            b[i] = cao_up_sample(q + ivec2(0, 1), z.z);
-            b[i + 1] = cao_up_sample(q + ivec2(1, 1), z.w);
+            vec4 z = cao_depth_block(origin + ivec2(i, j));
+            a[i] = cao_up_sample(z.x);
+            a[i + 1] = cao_up_sample(z.y);
+            b[i] = cao_up_sample(z.z);
+            b[i + 1] = cao_up_sample(z.w);
         }
         for (int i = 0; i < CAO_UP_N; ++i) {
-            // the samples the tile's pixels read: 1 .. CAO_UP_N - 2
-            bool read_a = i > 0 && i < CAO_UP_N - 1 && j > 0;
-            bool read_b = i > 0 && i < CAO_UP_N - 1 && j + 1 < CAO_UP_N - 1;
-            geometry = geometry || (read_a && a[i].y > 0.5) ||
-                       (read_b && b[i].y > 0.5);
-            open = open || (read_a && a[i].z > 0.5 && a[i].y < 0.5) ||
-                   (read_b && b[i].z > 0.5 && b[i].y < 0.5);
+            geometry += a[i].y + b[i].y;
             if (i > 0 && i < CAO_UP_N - 1)
                 bends = bends || cao_up_bends(a[i - 1], a[i], a[i + 1]) ||
                         cao_up_bends(b[i - 1], b[i], b[i + 1]);
@@ -83,5 +76,6 @@ void main()
             up1[i] = b[i];
         }
     }
-    o_color = vec4(geometry ? (bends || open ? 1.0 : 0.5) : 0.0);
+    bool open = geometry < float(CAO_UP_N * CAO_UP_N) - 0.5;
+    o_color = vec4(geometry > 0.5 ? (bends || open ? 1.0 : 0.5) : 0.0);
 }

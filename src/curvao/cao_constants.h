@@ -246,13 +246,18 @@
 /* The upsample runs on tiles of CAO_UPSAMPLE_TILE_PX full-size pixels
    (docs/DESIGN.md 13.5): bilinear where the half-size depth the tile's
    pixels read is one smooth surface, the joint bilateral upsample
-   elsewhere. One surface: every second difference of 1/w and z/w (clip w;
-   both affine in screen position along any plane, perspective or
-   orthographic) along the rows and columns, relative to the middle
-   sample's value, within CAO_UPSAMPLE_PLANAR_TOL, and no background. A
-   step of that relative size moves the bilateral weight of a sample across
-   it by 1 - exp2(-(0.001 / 0.01)^2) = 0.7 % (upsample_ao.frag). */
+   elsewhere. One surface: no background, and every second difference of
+   1/w (the clip w; z for an orthographic projection: either is affine in
+   screen position along any plane) along the rows and columns within
+   CAO_UPSAMPLE_PLANAR_TOL of the middle sample's value. A step of that
+   relative size would move the bilateral weight of a sample across it by
+   1 - exp2(-(0.003 / 0.01)^2) = 6 % (upsample_ao.frag). 0.001 gave the
+   same RMSE, edge RMSE and flicker to four digits on the nine scenes and
+   sent more tiles to the bilateral pass: 19-35 % of the tiles with
+   geometry against 15-29 %, the faceted rock of docs/DESIGN.md 13.5 64 %
+   against 37 %. 16 px tiles: 8 px cost more (the runs and the quads'
+   set-up), 32 px too (the classify's longer loops). */
 #define CAO_UPSAMPLE_TILE_PX 16
-#define CAO_UPSAMPLE_PLANAR_TOL 0.001f
+#define CAO_UPSAMPLE_PLANAR_TOL 0.003f
 
 #endif
