@@ -239,7 +239,8 @@ static cao_context *create_at(const char *spec, float scale, int w, int h)
    upsample's four (classify, runs, its bilinear and its bilateral tiles:
    five programs, the bilinear one also without its background test), and
    the half-size R32F depth, RGBA16F normals, R16F AO and 32-bit depth
-   buffer, the upsample's tiles (R8 classes, R16F runs) and the blur's
+   buffer, the upsample's tiles (two R8 classes and an R16F run each) and
+   the blur's
    scratch targets at half size. */
 static size_t tile_count(int px, int tile_px)
 {
@@ -289,7 +290,8 @@ static void test_resources_only_at_half(void **state)
            texel per CAO_CREASE_TILE_PX square), and
            hbao's and gtao's depth MIP chain follow the working size too */
         size_t tiles = 0, chain_full = 0, chain_half = 0;
-        const size_t upsample_tiles = 3 * tile_count(W, CAO_UPSAMPLE_TILE_PX) *
+        /* two R8 classes and one R16F run per upsample tile */
+        const size_t upsample_tiles = 4 * tile_count(W, CAO_UPSAMPLE_TILE_PX) *
                                       tile_count(H, CAO_UPSAMPLE_TILE_PX);
         if (strcmp(specs[m], "curv") == 0) {
             /* (its default horizon=slice makes no footprint normals) */

@@ -1,6 +1,9 @@
-// upsample_classify.frag - the upsample's tiles (docs/DESIGN.md 13.5): one
-// fragment per tile of CAO_UPSAMPLE_TILE_PX full-size pixels says whether
-// the half-size depth its pixels read is one smooth surface, where the
+// upsample_classify.frag - the upsample's tiles (docs/DESIGN.md 13.5): two
+// fragments per tile of CAO_UPSAMPLE_TILE_PX full-size pixels (x = 2 tile
+// + part, part 0 the upper half of its sample rows, part 1 the lower, with
+// the two rows between them read by both, so that every column's second
+// differences are taken) say whether the half-size depth its pixels read
+// is one smooth surface, where the
 // joint bilateral upsample (upsample_ao.frag) equals the bilinear one, so
 // that only the other tiles pay for the pixel's normal and the samples'
 // plane distances.
@@ -18,13 +21,15 @@
 // the upsample does; where that reads as a bend the tile runs bilaterally,
 // which is right anywhere.
 //
-// Output (R8, the grid's classes and its mask, crease_runs.frag with
-// CAO_RUNS_MARKED_AT 0.75): 0 no geometry, 0.5 one surface, 1 otherwise.
+// Output (R8, two texels per tile, the grid's classes and its mask,
+// crease_runs.frag with CAO_RUNS_HALVES): per part, 0 no geometry in its
+// rows, 0.5 one surface, 1 otherwise.
 
 #include "common.glsl"
 
 #define CAO_UP_H (CAO_UPSAMPLE_TILE_PX / 2) // half-size pixels per tile side
 #define CAO_UP_N (CAO_UP_H + 4)             // samples read per axis
+#define CAO_UP_ROWS (CAO_UP_N / 2 + 2)      // rows read by each part
 
 // A sample: its screen-affine depth quantity (1/w, or z where w does
 // not vary: an orthographic projection), and whether it is geometry.
@@ -49,13 +54,16 @@ bool cao_up_bends(vec2 a, vec2 b, vec2 c)
 // registers (crease_classify.frag says why).
 void main()
 {
-    ivec2 origin = ivec2(gl_FragCoord.xy) * CAO_UP_H - 2;
+    ivec2 f = ivec2(gl_FragCoord.xy);
+    int part = f.x & 1;
+    ivec2 origin = ivec2(f.x >> 1, f.y) * CAO_UP_H - 2 +
+                   ivec2(0, part * (CAO_UP_N - CAO_UP_ROWS));
     vec2 up2[CAO_UP_N], up1[CAO_UP_N];
     for (int i = 0; i < CAO_UP_N; ++i)
         up2[i] = up1[i] = vec2(0.0);
     bool bends = false;
-    float geometry = 0.0; // samples on geometry, of CAO_UP_N^2
-    for (int j = 0; j < CAO_UP_N; j += 2) {
+    float geometry = 0.0; // samples on geometry, of CAO_UP_N CAO_UP_ROWS
+    for (int j = 0; j < CAO_UP_ROWS; j += 2) {
         vec2 a[CAO_UP_N], b[CAO_UP_N];
         for (int i = 0; i < CAO_UP_N; i += 2) {
             vec4 z = cao_depth_block(origin + ivec2(i, j));
@@ -76,6 +84,6 @@ void main()
             up1[i] = b[i];
         }
     }
-    bool open = geometry < float(CAO_UP_N * CAO_UP_N) - 0.5;
+    bool open = geometry < float(CAO_UP_N * CAO_UP_ROWS) - 0.5;
     o_color = vec4(geometry > 0.5 ? (bends || open ? 1.0 : 0.5) : 0.0);
 }

@@ -36,7 +36,7 @@ curvao_check_shaders(TARGET curvao_ao_shader_check DIRS ${ao_dir} ${api_dir}
            "${ao_dir}/denoise.frag|CAO_DENOISE_FINAL=1"
            "${ao_dir}/upsample_ao.frag|CAO_UPSAMPLE_BILINEAR=1"
            "${ao_dir}/upsample_ao.frag|CAO_UPSAMPLE_BILINEAR=1,CAO_UPSAMPLE_DEPTH_TESTED=1"
-           "${ao_dir}/crease_runs.frag|CAO_RUNS_MARKED_AT=0.75")
+           "${ao_dir}/crease_runs.frag|CAO_RUNS_HALVES=1")
 set(embedded ${CMAKE_BINARY_DIR}/generated/cao_shaders.c)
 curvao_embed_shaders(OUT ${embedded} FUNC cao__shader_find FILES ${ao_shaders})
 

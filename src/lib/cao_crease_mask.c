@@ -18,14 +18,16 @@
 
 #include <stdlib.h>
 
-/* A grid's targets at its size: the classes in classes_format, the runs
-   (R16F), and a mask of its own (R8) or, where the classes are the mask,
-   none. */
+/* A grid's targets at its size: the classes in classes_format (one or two
+   texels per tile along the row), the runs (R16F), and a mask of its own
+   (R8) or, where the classes are the mask, none. */
 bool cao__grid_make(cao_context *ctx, cao__grid grid, GLenum classes_format,
-                    bool own_mask)
+                    bool own_mask, int classes_per_tile)
 {
     cao__tile_grid *g = &ctx->grids[grid];
-    g->classes_tex = cao__owned_texture(ctx, classes_format, g->w, g->h);
+    g->classes_w = g->w * classes_per_tile;
+    g->classes_tex =
+        cao__owned_texture(ctx, classes_format, g->classes_w, g->h);
     g->mask_tex =
         own_mask ? cao__owned_texture(ctx, GL_R8, g->w, g->h) : g->classes_tex;
     g->runs_tex = cao__owned_texture(ctx, GL_R16F, g->w, g->h);
@@ -49,7 +51,7 @@ static bool make_crease_grid(cao_context *ctx)
     g->tile_px = CAO_CREASE_TILE_PX;
     g->w = (ctx->work_w + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX;
     g->h = (ctx->work_h + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX;
-    return cao__grid_make(ctx, CAO__GRID_CREASE, GL_RG16F, true);
+    return cao__grid_make(ctx, CAO__GRID_CREASE, GL_RG16F, true, 1);
 }
 
 static bool add_mask_pass(cao_context *ctx, const char *name, GLuint program,

@@ -64,15 +64,18 @@ static bool add_downsample_first(cao_context *ctx)
     return true;
 }
 
-/* The upsample's grid: tiles of CAO_UPSAMPLE_TILE_PX full-size pixels, one
-   R8 class per tile (upsample_classify.frag) that is its mask too. */
+/* The upsample's grid: tiles of CAO_UPSAMPLE_TILE_PX full-size pixels, two
+   R8 classes per tile (upsample_classify.frag, one for each half of its
+   rows), which are its mask too. Two per tile, so that the pass spreads
+   over more than one of llvmpipe's 64 x 64 bins, each drawn by one thread:
+   one fragment per tile fitted one bin at 960 x 540. */
 static bool make_upsample_grid(cao_context *ctx)
 {
     cao__tile_grid *g = &ctx->grids[CAO__GRID_UPSAMPLE];
     g->tile_px = CAO_UPSAMPLE_TILE_PX;
     g->w = (ctx->desc.width + CAO_UPSAMPLE_TILE_PX - 1) / CAO_UPSAMPLE_TILE_PX;
     g->h = (ctx->desc.height + CAO_UPSAMPLE_TILE_PX - 1) / CAO_UPSAMPLE_TILE_PX;
-    return cao__grid_make(ctx, CAO__GRID_UPSAMPLE, GL_R8, false);
+    return cao__grid_make(ctx, CAO__GRID_UPSAMPLE, GL_R8, false, 2);
 }
 
 /* A pass on the upsample's grid, added last. */
@@ -111,9 +114,9 @@ static void add_tiled_upsample(cao_context *ctx)
     cao__pass *classify_pass = &ctx->passes[ctx->pass_count - 1];
     classify_pass->half_inputs = true;
     cao__set_pass_size(ctx, classify_pass);
-    /* The class is the mask: 0 no geometry, 0.5 one surface, 1 not. */
+    /* The classes are the mask (crease_runs.frag, CAO_RUNS_HALVES). */
     if (!cao__add_runs_pass(ctx, CAO__GRID_UPSAMPLE,
-                            "#define CAO_RUNS_MARKED_AT 0.75\n",
+                            "#define CAO_RUNS_HALVES 1\n",
                             CAO__SRC_TILE_CLASSES, CAO__SRC_TILE_CLASSES))
         return;
     GLuint bilinear = cao__tiled_program(

@@ -125,8 +125,10 @@ typedef enum cao__grid {
    write (a texel per tile; 0 where the grid is not made) and the runs
    pass's u_skip_empty, set per frame (cao__grid_runs_frame). */
 typedef struct cao__tile_grid {
-    int w, h;    /* tiles */
-    int tile_px; /* pixels per tile side in the image its passes draw */
+    int w, h;      /* tiles */
+    int classes_w; /* texels per row of its classes: w, or 2 w where two
+                      fragments classify each tile (the upsample's) */
+    int tile_px;   /* pixels per tile side in the image its passes draw */
     GLuint classes_tex, mask_tex, runs_tex;
     GLuint runs_program;
     GLint runs_skip_location;
@@ -310,7 +312,7 @@ bool cao__add_runs_pass(cao_context *ctx, cao__grid grid, const char *defines,
 void cao__grid_runs_frame(const cao_context *ctx, cao__grid grid,
                           bool depth_tested);
 bool cao__grid_make(cao_context *ctx, cao__grid grid, GLenum classes_format,
-                    bool own_mask);
+                    bool own_mask, int classes_per_tile);
 void cao__grid_delete(cao_context *ctx, cao__grid grid);
 
 /* Normals from depth (cao_normals.c): the pass, program and target are

@@ -549,7 +549,10 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
             break;
         }
         if (target_is_tiles(pass->target))
-            glViewport(0, 0, ctx->grids[pass->grid].w,
+            glViewport(0, 0,
+                       pass->target == CAO__DST_TILE_CLASSES
+                           ? ctx->grids[pass->grid].classes_w
+                           : ctx->grids[pass->grid].w,
                        ctx->grids[pass->grid].h);
         else if (full)
             glViewport(0, 0, ctx->desc.width, ctx->desc.height);
