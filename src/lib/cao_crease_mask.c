@@ -49,20 +49,33 @@ static bool make_crease_grid(cao_context *ctx)
 {
     cao__tile_grid *g = &ctx->grids[CAO__GRID_CREASE];
     g->tile_px = CAO_CREASE_TILE_PX;
+    g->full_size =
+        ctx->work_w == ctx->desc.width && ctx->work_h == ctx->desc.height;
     g->w = (ctx->work_w + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX;
     g->h = (ctx->work_h + CAO_CREASE_TILE_PX - 1) / CAO_CREASE_TILE_PX;
     return cao__grid_make(ctx, CAO__GRID_CREASE, GL_RG16F, true, 1);
+}
+
+bool cao__add_grid_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
+                        GLuint program, cao__source unit2, cao__source unit3,
+                        cao__target target, cao__grid grid, cao__tiles tiles)
+{
+    if (!program ||
+        !cao__add_pass(ctx, name, kind, program, unit2, unit3, target))
+        return false;
+    cao__pass *pass = &ctx->passes[ctx->pass_count - 1];
+    pass->grid = grid;
+    pass->tiles = tiles;
+    pass->keeps_target = tiles == CAO__TILES_MARKED;
+    return true;
 }
 
 static bool add_mask_pass(cao_context *ctx, const char *name, GLuint program,
                           cao__source unit2, cao__source unit3,
                           cao__target target)
 {
-    if (!program ||
-        !cao__add_pass(ctx, name, CAO_PASS_AO, program, unit2, unit3, target))
-        return false;
-    ctx->passes[ctx->pass_count - 1].grid = CAO__GRID_CREASE;
-    return true;
+    return cao__add_grid_pass(ctx, name, CAO_PASS_AO, program, unit2, unit3,
+                              target, CAO__GRID_CREASE, CAO__TILES_NONE);
 }
 
 /* A program drawn per tile of a grid (tiles.vert): on the tiles its mask
@@ -87,13 +100,10 @@ bool cao__add_runs_pass(cao_context *ctx, cao__grid grid, const char *defines,
     g->runs_program = runs;
     g->runs_skip_location =
         runs ? glGetUniformLocation(runs, "u_skip_empty") : -1;
-    if (!runs ||
-        !cao__add_pass(
-            ctx, grid == CAO__GRID_CREASE ? "crease-runs" : "upsample-runs",
-            CAO_PASS_AO, runs, classes, mask, CAO__DST_TILE_RUNS))
-        return false;
-    ctx->passes[ctx->pass_count - 1].grid = grid;
-    return true;
+    return cao__add_grid_pass(
+        ctx, grid == CAO__GRID_CREASE ? "crease-runs" : "upsample-runs",
+        CAO_PASS_AO, runs, classes, mask, CAO__DST_TILE_RUNS, grid,
+        CAO__TILES_NONE);
 }
 
 cao_result cao__crease_mask_setup(cao_context *ctx, const char *defines)

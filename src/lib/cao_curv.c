@@ -53,17 +53,11 @@ static bool add_curv_pass(cao_context *ctx, const char *name,
     cao__uniform1f(p, "u_radius", d->radius);
     cao__uniform1f(p, "u_t_h", d->t_h);
     cao__uniform1i(p, "u_tap_step", d->tap_step);
-    if (!cao__add_pass(ctx, name, CAO_PASS_AO, p,
-                       d->source == CAO_SOURCE_TEXTURE ? CAO__SRC_CURVATURE
-                                                       : CAO__SRC_NONE,
-                       quadric ? CAO__SRC_QUADRIC : CAO__SRC_NONE,
-                       CAO__DST_OUTPUT))
-        return false;
-    cao__pass *pass = &ctx->passes[ctx->pass_count - 1];
-    pass->tiles = tiles;
-    /* the marked tiles come second, onto what the first pass wrote */
-    pass->keeps_target = tiles == CAO__TILES_MARKED;
-    return true;
+    return cao__add_grid_pass(
+        ctx, name, CAO_PASS_AO, p,
+        d->source == CAO_SOURCE_TEXTURE ? CAO__SRC_CURVATURE : CAO__SRC_NONE,
+        quadric ? CAO__SRC_QUADRIC : CAO__SRC_NONE, CAO__DST_OUTPUT,
+        CAO__GRID_CREASE, tiles);
 }
 
 cao_result cao__setup_curvature(cao_context *ctx)

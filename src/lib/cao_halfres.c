@@ -73,6 +73,7 @@ static bool make_upsample_grid(cao_context *ctx)
 {
     cao__tile_grid *g = &ctx->grids[CAO__GRID_UPSAMPLE];
     g->tile_px = CAO_UPSAMPLE_TILE_PX;
+    g->full_size = true;
     g->w = (ctx->desc.width + CAO_UPSAMPLE_TILE_PX - 1) / CAO_UPSAMPLE_TILE_PX;
     g->h = (ctx->desc.height + CAO_UPSAMPLE_TILE_PX - 1) / CAO_UPSAMPLE_TILE_PX;
     return cao__grid_make(ctx, CAO__GRID_UPSAMPLE, GL_R8, false, 2);
@@ -84,15 +85,8 @@ static bool add_upsample_grid_pass(cao_context *ctx, const char *name,
                                    cao__source unit3, cao__target target,
                                    cao__tiles tiles)
 {
-    if (!program || !cao__add_pass(ctx, name, CAO_PASS_UPSAMPLE, program, unit2,
-                                   unit3, target))
-        return false;
-    cao__pass *pass = &ctx->passes[ctx->pass_count - 1];
-    pass->grid = CAO__GRID_UPSAMPLE;
-    pass->tiles = tiles;
-    /* the bilateral tiles come second, onto what the first pass wrote */
-    pass->keeps_target = tiles == CAO__TILES_MARKED;
-    return true;
+    return cao__add_grid_pass(ctx, name, CAO_PASS_UPSAMPLE, program, unit2,
+                              unit3, target, CAO__GRID_UPSAMPLE, tiles);
 }
 
 /* Classify (reading the half-size depth, so with the half-size inputs and

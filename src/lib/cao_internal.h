@@ -134,6 +134,10 @@ typedef struct cao__tile_grid {
     int classes_w; /* texels per row of its classes: w, or 2 w where two
                       fragments classify each tile (the upsample's) */
     int tile_px;   /* pixels per tile side in the image its passes draw */
+    /* that image is the full-size output, which the caller's z-buffer
+       tests, not the working size (whose depth buffer at half size is the
+       library's) */
+    bool full_size;
     GLuint classes_tex, mask_tex, runs_tex;
     GLuint runs_program;
     GLint runs_skip_location;
@@ -314,6 +318,13 @@ GLuint cao__tiled_program(cao_context *ctx, const char *frag_file,
                           cao__tiles tiles);
 bool cao__add_runs_pass(cao_context *ctx, cao__grid grid, const char *defines,
                         cao__source classes, cao__source mask);
+/* cao__add_pass for a pass of the grid (its tile targets and sources are
+   the grid's), full screen (CAO__TILES_NONE) or on the marked or unmarked
+   tiles, the marked second onto what the unmarked wrote. False, adding
+   nothing, where program is 0. */
+bool cao__add_grid_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
+                        GLuint program, cao__source unit2, cao__source unit3,
+                        cao__target target, cao__grid grid, cao__tiles tiles);
 void cao__grid_runs_frame(const cao_context *ctx, cao__grid grid,
                           bool depth_tested);
 bool cao__grid_make(cao_context *ctx, cao__grid grid, GLenum classes_format,

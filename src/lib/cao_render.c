@@ -464,17 +464,14 @@ cao_result cao_render_passes(cao_context *ctx, const cao_frame *frame,
 }
 
 /* Whether the tiled passes of a runs pass's grid are depth-tested, so that
-   it may leave out the tiles with no geometry: the upsample's draw the
-   full-size output against the caller's z-buffer, the crease grid's the
-   working size against the depth buffer there (cao__grid_runs_frame). */
+   it may leave out the tiles with no geometry (cao__grid_runs_frame): by
+   the caller's z-buffer where they draw the full size, by the library's
+   half-size one where they draw the working size at half size. */
 static bool tiles_depth_tested(const cao_context *ctx, const cao__pass *pass,
                                GLuint zbuffer)
 {
-    if (pass->grid == CAO__GRID_UPSAMPLE)
-        return zbuffer != 0;
-    bool full =
-        ctx->work_w == ctx->desc.width && ctx->work_h == ctx->desc.height;
-    return (full ? zbuffer : ctx->half_zbuffer) != 0;
+    return (ctx->grids[pass->grid].full_size ? zbuffer : ctx->half_zbuffer) !=
+           0;
 }
 
 /* One full-screen triangle, or one quad per tile (tiles.vert, which
