@@ -157,19 +157,10 @@ float *th_run(const scene *s, const pipe_view *v, const char *spec)
     return th_run_share(s, v, spec, NULL);
 }
 
-float *th_run_share(const scene *s, const pipe_view *v, const char *spec,
-                    double *tile_share)
-{
-    pipe_method m = parse(spec);
-    m.desc.width = v->width;
-    m.desc.height = v->height;
-    m.desc.radius = s->ao_radius;
-    cao_frame f = pipe_frame_for(&m, v);
-    return run_desc(&m.desc, &f, v->width, v->height, spec, true, tile_share);
-}
-
-float *th_run_method(const pipe_method *m, const scene *s, const pipe_view *v,
-                     bool zbuffer)
+/* A parsed method on the view at the scene's R, with or without the
+   view's z-buffer in the frame. */
+static float *run_on_view(const pipe_method *m, const scene *s,
+                          const pipe_view *v, bool zbuffer, double *tile_share)
 {
     cao_desc d = m->desc;
     d.width = v->width;
@@ -178,7 +169,20 @@ float *th_run_method(const pipe_method *m, const scene *s, const pipe_view *v,
     cao_frame f = pipe_frame_for(m, v);
     if (!zbuffer)
         f.zbuffer_texture = 0;
-    return run_desc(&d, &f, v->width, v->height, m->spec, true, NULL);
+    return run_desc(&d, &f, v->width, v->height, m->spec, true, tile_share);
+}
+
+float *th_run_share(const scene *s, const pipe_view *v, const char *spec,
+                    double *tile_share)
+{
+    pipe_method m = parse(spec);
+    return run_on_view(&m, s, v, true, tile_share);
+}
+
+float *th_run_method(const pipe_method *m, const scene *s, const pipe_view *v,
+                     bool zbuffer)
+{
+    return run_on_view(m, s, v, zbuffer, NULL);
 }
 
 float *th_run_arrays(const float *depth, const float *normal_rgba, int w, int h,
