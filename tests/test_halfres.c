@@ -235,12 +235,12 @@ static cao_context *create_at(const char *spec, float scale, int w, int h)
 
 /* At scale 1: no downsample, no upsample, no half-size target; 0 is the
    method's default (CAO_DEFAULT_CURV_SCALE for curv, full size for the
-   others). At 0.5: downsample first, the method's passes, then the
-   upsample's four (classify, runs, its bilinear and its bilateral tiles:
-   five programs, the bilinear one also without its background test), and
-   the half-size R32F depth, RGBA16F normals, R16F AO and 32-bit depth
-   buffer, the upsample's tiles (two R8 classes and an R16F run each) and
-   the blur's
+   others). At 0.5: the downsample's two first (depth, then the normals
+   where it found geometry), the method's passes, then the upsample's four
+   (classify, runs, its bilinear and its bilateral tiles: five programs,
+   the bilinear one also without its background test), and the half-size
+   R32F depth, RGBA16F normals, R16F AO and 32-bit depth buffer, the
+   upsample's tiles (two R8 classes and an R16F run each) and the blur's
    scratch targets at half size. */
 static size_t tile_count(int px, int tile_px)
 {
@@ -272,15 +272,17 @@ static void test_resources_only_at_half(void **state)
         assert_false(has_pass(&full, "downsample"));
         assert_false(has_pass(&full, "upsample"));
         assert_false(has_pass(&full, "upsample-classify"));
-        assert_int_equal(half.passes, full.passes + 5);
-        assert_int_equal(half.programs, full.programs + 6);
+        assert_int_equal(half.passes, full.passes + 6);
+        assert_int_equal(half.programs, full.programs + 7);
         assert_string_equal(half.pass_names[0], "downsample");
+        assert_string_equal(half.pass_names[1], "downsample-normals");
         const char *const upsample[4] = {"upsample-classify", "upsample-runs",
                                          "upsample", "upsample-edges"};
         for (int i = 0; i < 4; i++)
             assert_string_equal(half.pass_names[half.passes - 4 + i],
                                 upsample[i]);
         assert_int_equal(cao_pass_kind_of(c, 0), CAO_PASS_PREFILTER);
+        assert_int_equal(cao_pass_kind_of(c, 1), CAO_PASS_PREFILTER);
         assert_int_equal(cao_pass_kind_of(c, half.passes - 1),
                          CAO_PASS_UPSAMPLE);
         /* the scratch targets (2 bytes a texel) shrink to half size */

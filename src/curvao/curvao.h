@@ -406,7 +406,7 @@ typedef struct cao_frame {
 
 /* The most programs and passes a context has (cao_resources). */
 #define CAO_MAX_PROGRAMS 16
-#define CAO_MAX_PASSES 12
+#define CAO_MAX_PASSES 16
 
 /* What a context allocated and compiled (for --report-resources). */
 typedef struct cao_resources {

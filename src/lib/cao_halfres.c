@@ -54,11 +54,24 @@ static void redirect_method_passes(cao_context *ctx)
     }
 }
 
+/* The downsample in two passes (docs/DESIGN.md 13.6): the nearest depth of
+   each block, which also writes the half-size depth buffer, then the
+   normals, depth-tested against it, so that the three gathers and the mean
+   of normals run only where there is geometry. In one pass they ran on
+   every block: 2.0 of curv's 5.1 ms on a figure that covers 5 % of the
+   picture (960 x 540). Put in front of the method's passes, in that
+   order. */
 static bool add_downsample_first(cao_context *ctx)
 {
-    GLuint p = cao__program(ctx, "downsample_depth.frag", NULL);
-    if (!p || !cao__add_pass(ctx, "downsample", CAO_PASS_PREFILTER, p,
-                             CAO__SRC_NONE, CAO__SRC_NONE, CAO__DST_HALF))
+    GLuint depth = cao__program(ctx, "downsample_depth.frag", NULL);
+    GLuint normal = cao__program(ctx, "downsample_normal.frag", NULL);
+    if (!depth || !normal ||
+        !cao__add_pass(ctx, "downsample-normals", CAO_PASS_PREFILTER, normal,
+                       CAO__SRC_NONE, CAO__SRC_NONE, CAO__DST_HALF_NORMAL))
+        return false;
+    cao__move_last_pass_first(ctx);
+    if (!cao__add_pass(ctx, "downsample", CAO_PASS_PREFILTER, depth,
+                       CAO__SRC_NONE, CAO__SRC_NONE, CAO__DST_HALF_DEPTH))
         return false;
     cao__move_last_pass_first(ctx);
     return true;

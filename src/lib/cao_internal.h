@@ -19,10 +19,10 @@
 /* The library's embedded shaders (shaders/ao, generated). */
 const char *cao__shader_find(const char *name);
 
-/* 11 passes at most: normals + downsample + depth MIP + AO + three denoise
-   passes + the upsample's four (its classify and runs, its two tiled
-   passes) for gtao, normals + downsample + the three mask passes + two AO
-   passes + the upsample's four for curv. The hardware-depth prefilter is
+/* 12 passes at most: normals + the downsample's two (depth, normals) +
+   depth MIP + AO + three denoise passes + the upsample's four (its classify
+   and runs, its two tiled passes) for gtao, normals + the downsample's two
+   + the three mask passes + two AO passes + the upsample's four for curv. The hardware-depth prefilter is
    run outside the list, and cao_resources lists it first. */
 #define CAO__MAX_PASSES (CAO_MAX_PASSES - 1)
 #define CAO__MAX_PROGRAMS CAO_MAX_PROGRAMS
@@ -54,7 +54,10 @@ typedef enum cao__target {
     CAO__DST_TEMP0,
     CAO__DST_TEMP1,
     CAO__DST_NORMALS, /* ctx->normals_tex (normals from depth) */
-    CAO__DST_HALF,    /* ctx->half_depth_tex + ctx->half_normal_tex (MRT) */
+    /* ctx->half_depth_tex, and ctx->half_zbuffer written (GL_ALWAYS) */
+    CAO__DST_HALF_DEPTH,
+    /* ctx->half_normal_tex, depth-tested against ctx->half_zbuffer */
+    CAO__DST_HALF_NORMAL,
     CAO__DST_HALF_AO, /* ctx->half_ao_tex */
     /* Targets at the resolution of the pass's tile grid (no depth test):
        curv's crease mask (cao_crease_mask.c), the upsample's
@@ -211,7 +214,7 @@ struct cao_context {
        the caller's z-buffer. Rebuilt lazily; a benchmark alternating two
        outputs must not time FBO creation. */
     struct cao__fbo_entry {
-        GLuint color, color2, depth, fbo; /* color2: 0 but for the MRT */
+        GLuint color, depth, fbo;
     } fbos[CAO__MAX_FBOS];
     int fbo_next;
 
@@ -346,11 +349,9 @@ void cao__halfres_resize(cao_context *ctx);
 void cao__halfres_delete(cao_context *ctx);
 bool cao__halfres_on(const cao_context *ctx);
 
-/* The framebuffer for (colours, depth), from the context's cache or made
- * now; 0 after refusing the call (cao_render.c). color2 is 0 but for the
- * downsample's second target. */
-GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint color2,
-                            GLuint depth);
+/* The framebuffer for (colour, depth), from the context's cache or made
+ * now; 0 after refusing the call (cao_render.c). */
+GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth);
 void cao__delete_framebuffers(cao_context *ctx);
 /* Forgets which caller textures were checked (cao_render.c). */
 void cao__forget_checked(cao_context *ctx);

@@ -154,7 +154,7 @@ void cao__prefilter_delete(cao_context *ctx)
    so it must not be attached), every pixel written. */
 static bool run_prefilter(cao_context *ctx, const cao_frame *f)
 {
-    GLuint fbo = cao__framebuffer_for(ctx, ctx->linear_depth_tex, 0, 0);
+    GLuint fbo = cao__framebuffer_for(ctx, ctx->linear_depth_tex, 0);
     if (!fbo)
         return false;
     GLuint p = ctx->linearize_program;

@@ -91,8 +91,10 @@ static GLuint target_texture(const cao_context *ctx, const cao_frame *f,
         return ctx->temp_tex[1];
     if (dst == CAO__DST_NORMALS)
         return ctx->normals_tex;
-    if (dst == CAO__DST_HALF)
+    if (dst == CAO__DST_HALF_DEPTH)
         return ctx->half_depth_tex;
+    if (dst == CAO__DST_HALF_NORMAL)
+        return ctx->half_normal_tex;
     if (dst == CAO__DST_HALF_AO)
         return ctx->half_ao_tex;
     if (dst == CAO__DST_TILE_CLASSES)
@@ -149,7 +151,7 @@ static GLuint depth_test_for(const cao_context *ctx, const cao__pass *pass,
     GLuint z = target_is_tiles(pass->target) ? 0
                : full                        ? zbuffer
                                              : ctx->half_zbuffer;
-    bool writes = pass->target == CAO__DST_HALF;
+    bool writes = pass->target == CAO__DST_HALF_DEPTH;
     if (!z) {
         glDisable(GL_DEPTH_TEST);
         return 0;
@@ -162,12 +164,11 @@ static GLuint depth_test_for(const cao_context *ctx, const cao__pass *pass,
     return z;
 }
 
-GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint color2,
-                            GLuint depth)
+GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint depth)
 {
     for (int i = 0; i < CAO__MAX_FBOS; i++)
         if (ctx->fbos[i].fbo && ctx->fbos[i].color == color &&
-            ctx->fbos[i].color2 == color2 && ctx->fbos[i].depth == depth)
+            ctx->fbos[i].depth == depth)
             return ctx->fbos[i].fbo;
     struct cao__fbo_entry *e = &ctx->fbos[ctx->fbo_next];
     ctx->fbo_next = (ctx->fbo_next + 1) % CAO__MAX_FBOS;
@@ -175,16 +176,14 @@ GLuint cao__framebuffer_for(cao_context *ctx, GLuint color, GLuint color2,
         glDeleteFramebuffers(1, &e->fbo);
     char err[256];
     e->color = color;
-    e->color2 = color2;
     e->depth = depth;
-    GLuint colors[2] = {color, color2};
-    e->fbo = glh_framebuffer(colors, color2 ? 2 : 1, depth, err, sizeof err);
+    e->fbo = glh_framebuffer(&color, 1, depth, err, sizeof err);
     if (!e->fbo) {
         cao__refuse(ctx,
                     "frame.output_texture/zbuffer_texture: %s (a "
                     "colour-renderable and a depth format?)",
                     err);
-        e->color = e->color2 = e->depth = 0;
+        e->color = e->depth = 0;
     }
     return e->fbo;
 }
@@ -474,6 +473,16 @@ static bool tiles_depth_tested(const cao_context *ctx, const cao__pass *pass,
            0;
 }
 
+/* What the pixels that a depth-tested pass rejects keep: background's
+   normal (downsample_normal.frag) or background's AO, 1. */
+static void clear_rejected(GLuint fbo, cao__target target)
+{
+    static const float facing[4] = {0, 0, 1, 0};
+    static const float open[4] = {1, 1, 1, 1};
+    glClearNamedFramebufferfv(fbo, GL_COLOR, 0,
+                              target == CAO__DST_HALF_NORMAL ? facing : open);
+}
+
 /* One full-screen triangle, or one quad per tile (tiles.vert, which
    collapses the tiles the pass does not run on). */
 static void draw_pass(const cao_context *ctx, const cao__pass *pass)
@@ -538,9 +547,8 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         }
         bool full = target_is_full_size(ctx, pass->target);
         GLuint z = depth_test_for(ctx, pass, full, zbuffer, reverse);
-        GLuint fbo = cao__framebuffer_for(
-            ctx, target_texture(ctx, frame, pass),
-            pass->target == CAO__DST_HALF ? ctx->half_normal_tex : 0, z);
+        GLuint fbo =
+            cao__framebuffer_for(ctx, target_texture(ctx, frame, pass), z);
         if (!fbo) {
             result = CAO_ERROR_INVALID_ARGUMENT;
             break;
@@ -556,11 +564,8 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         else
             glViewport(0, 0, ctx->work_w, ctx->work_h);
         bind_geometry(ctx, frame, pass, depth);
-        if (z && pass->target != CAO__DST_HALF && !pass->keeps_target) {
-            /* Rejected pixels keep this: background AO = 1. */
-            static const float open[4] = {1, 1, 1, 1};
-            glClearNamedFramebufferfv(fbo, GL_COLOR, 0, open);
-        }
+        if (z && pass->target != CAO__DST_HALF_DEPTH && !pass->keeps_target)
+            clear_rejected(fbo, pass->target);
         /* the program for a depth-tested frame, if the pass has one */
         glUseProgram(z && pass->depth_tested_program
                          ? pass->depth_tested_program
