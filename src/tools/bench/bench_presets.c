@@ -73,9 +73,11 @@ static const char *const k_sweep_methods[] = {"floor",
 static const char *const k_sheet_methods[] = {
     "curv",   "curv-ball", "curv-ball:step=auto", "curv-paper", "hbao",
     "crytek", "gtao"};
-/* The path suite: the default curvature method, the screen-space and the
-   per-vertex curvature (issue: the screen-space estimate must be no less
-   stable than the per-vertex one), GTAO with its per-frame noise and with
+/* The path suite: the default curvature method, its screen-space
+   curvature term alone (contact=off: the same estimate without the horizon
+   of the crease tiles), the screen-space and the per-vertex curvature
+   (issue: the screen-space estimate must be no less stable than the
+   per-vertex one), GTAO with its per-frame noise and with
    its denoiser (what users ship), HBAO: README's motion table and one cheap
    point more for the flicker plot (curv-ball); curv at full size, and with
    the two axes alone at full size (the default before), what the half size
@@ -83,6 +85,7 @@ static const char *const k_sheet_methods[] = {
    gtao:noise=fixed, in the set before, cost as much as gtao and is left to
    --path-method (the suite's 3-minute budget, docs/DESIGN.md 12). */
 static const char *const k_path_methods[] = {"curv",
+                                             "curv:contact=off",
                                              "curv:scale=1",
                                              "curv:slices=2,scale=1",
                                              "curv-ball",
@@ -93,7 +96,8 @@ static const char *const k_path_methods[] = {"curv",
 static const char *const k_quick_path_methods[] = {"curv", "gtao",
                                                    "gtao:denoise=1"};
 static const char *const k_summary_path_methods[] = {
-    "curv", "curv-ball:source=mesh", "gtao", "gtao:denoise=1", "hbao"};
+    "curv", "curv:contact=off", "curv-ball:source=mesh",
+    "gtao", "gtao:denoise=1",   "hbao"};
 /* gtao:scale=0.5: GTAO at half size, the cheapest preset near curv's
    cost. */
 static const char *const k_summary_methods[] = {
