@@ -22,8 +22,9 @@ const char *cao__shader_find(const char *name);
 /* 12 passes at most: normals + the downsample's two (depth, normals) +
    depth MIP + AO + three denoise passes + the upsample's four (its classify
    and runs, its two tiled passes) for gtao, normals + the downsample's two
-   + the three mask passes + two AO passes + the upsample's four for curv. The hardware-depth prefilter is
-   run outside the list, and cao_resources lists it first. */
+   + the three mask passes + two AO passes + the upsample's four for curv. The
+   hardware-depth prefilter is run outside the list, and cao_resources lists it
+   first. */
 #define CAO__MAX_PASSES (CAO_MAX_PASSES - 1)
 #define CAO__MAX_PROGRAMS CAO_MAX_PROGRAMS
 /* Framebuffers kept (cao__framebuffer_for): curv at half size with

@@ -84,15 +84,12 @@ static const char *const k_sheet_methods[] = {
    and the diagonals do under motion (docs/DESIGN.md 10.7).
    gtao:noise=fixed, in the set before, cost as much as gtao and is left to
    --path-method (the suite's 3-minute budget, docs/DESIGN.md 12). */
-static const char *const k_path_methods[] = {"curv",
-                                             "curv:contact=off",
-                                             "curv:scale=1",
-                                             "curv:slices=2,scale=1",
-                                             "curv-ball",
-                                             "curv-ball:source=mesh",
-                                             "gtao",
-                                             "gtao:denoise=1",
-                                             "hbao"};
+static const char *const k_path_methods[] = {
+    "curv",         "curv:contact=off",
+    "curv:scale=1", "curv:slices=2,scale=1",
+    "curv-ball",    "curv-ball:source=mesh",
+    "gtao",         "gtao:denoise=1",
+    "hbao"};
 static const char *const k_quick_path_methods[] = {"curv", "gtao",
                                                    "gtao:denoise=1"};
 static const char *const k_summary_path_methods[] = {
