@@ -382,7 +382,10 @@ static const bad_case k_bad[] = {
      "camera_path.keyframes[1].eye", "expected an array of 3 numbers"},
     {"{\"keyframes\": [" K0 ", {\"eye\": [1,1,3], \"target\": [0,0,0]}]}",
      "camera_path.keyframes[1].t", "missing"},
-    {"[1, 2]", "camera_path", "expected an object"},
+    {"[1, 2]", "camera_path",
+     "expected an object, got an array (the keyframes go in "
+     "{\"keyframes\": [...]}"},
+    {"3", "camera_path", "{\"keyframes\": [...]} or {\"orbit\": {...}}"},
 };
 
 static void test_bad_paths_are_clear_errors(void **state)
