@@ -28,10 +28,10 @@ const char *cao__shader_find(const char *name);
 #define CAO__MAX_PASSES (CAO_MAX_PASSES - 1)
 #define CAO__MAX_PROGRAMS CAO_MAX_PROGRAMS
 /* Framebuffers kept (cao__framebuffer_for): curv at half size with
-   hardware depth and no normals uses 9 plus one per caller output (the
-   prefilter, the normals, the downsample, three crease-mask targets, the
-   half-size AO, two upsample-grid targets), so a benchmark alternating
-   two outputs needs 11; a few more for a caller with more outputs. */
+   hardware depth and no normals uses 10 plus one per caller output (the
+   prefilter, the normals, the downsample's two, three crease-mask targets,
+   the half-size AO, two upsample-grid targets), so a benchmark alternating
+   two outputs needs 12; a few more for a caller with more outputs. */
 #define CAO__MAX_FBOS 16
 #define CAO__MAX_CHECKED 8
 
