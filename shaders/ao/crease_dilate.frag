@@ -1,8 +1,17 @@
 // crease_dilate.frag - the tile mask of curv's crease and contact pass,
 // second step (docs/DESIGN.md 10.1): a tile with geometry runs the pass when
 // a tile in its row or column, within the reach of its pixels' crease taps,
-// shows a jump (crease_classify.frag). The taps lie on the pixel's screen
-// axes, so the row and column bands are all they can reach.
+// shows a jump (crease_classify.frag). The row and column bands are what
+// the axis slices' taps reach.
+// Departure, labelled: with four slices (the default) the diagonal taps
+// reach the diagonal bands too, which this leaves out. Marking them as well
+// (the tiles (k, k), (k, k - 1), (k - 1, k) in each diagonal direction)
+// ran the term on 4-12 points more of the geometry tiles at 1280 x 720
+// (spheres 80 -> 89 %, objects 43 -> 53 %) and changed the AO by at most
+// 0.05 on 0.2 % of the pixels (the room), the RMSE on the nine scenes not
+// in four digits: a jump that only a diagonal reaches is rare, since a
+// crease or a silhouette is a line that crosses the row or the column
+// band too (docs/DESIGN.md 10.1).
 //
 // Output (R8): 1 the pass runs on this tile, 0 it does not.
 
