@@ -81,8 +81,25 @@ static const cJSON *member(const cJSON *obj, const char *key)
     return cJSON_GetObjectItemCaseSensitive(obj, key);
 }
 
-bool sj_object(const sj_ctx *c, const cJSON *parent, const char *key,
-               const char *path, bool required, const cJSON **out)
+/* What a JSON value is, for "got ..." in a message. */
+static const char *json_kind(const cJSON *v)
+{
+    if (cJSON_IsArray(v))
+        return "an array";
+    if (cJSON_IsNumber(v))
+        return "a number";
+    if (cJSON_IsString(v))
+        return "a string";
+    if (cJSON_IsBool(v))
+        return "a boolean";
+    if (cJSON_IsNull(v))
+        return "null";
+    return "an object";
+}
+
+bool sj_object_hinted(const sj_ctx *c, const cJSON *parent, const char *key,
+                      const char *path, bool required, const char *hint,
+                      const cJSON **out)
 {
     char p[256];
     sj_join_path(p, sizeof p, path, key);
@@ -91,9 +108,16 @@ bool sj_object(const sj_ctx *c, const cJSON *parent, const char *key,
     if (!v)
         return required ? sj_fail(c, p, "missing (expected an object)") : true;
     if (!cJSON_IsObject(v))
-        return sj_fail(c, p, "expected an object");
+        return sj_fail(c, p, "expected an object, got %s%s%s%s", json_kind(v),
+                       hint ? " (" : "", hint ? hint : "", hint ? ")" : "");
     *out = v;
     return true;
+}
+
+bool sj_object(const sj_ctx *c, const cJSON *parent, const char *key,
+               const char *path, bool required, const cJSON **out)
+{
+    return sj_object_hinted(c, parent, key, path, required, NULL, out);
 }
 
 bool sj_number(const sj_ctx *c, const cJSON *obj, const char *key,

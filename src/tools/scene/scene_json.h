@@ -23,6 +23,12 @@ bool sj_only_keys(const sj_ctx *c, const cJSON *obj, const char *path,
                   const char *const *allowed);
 bool sj_object(const sj_ctx *c, const cJSON *parent, const char *key,
                const char *path, bool required, const cJSON **out);
+/* The same; a value of another type is refused with what it is and the
+   hint (what the object holds), e.g. "expected an object, got an array
+   (HINT)". */
+bool sj_object_hinted(const sj_ctx *c, const cJSON *parent, const char *key,
+                      const char *path, bool required, const char *hint,
+                      const cJSON **out);
 /* A number in [lo, hi] (open ends when the open flag is set); def if absent
  * and not required. The range is checked on the float stored: values that
  * overflow, or underflow to zero or a subnormal, are refused. */

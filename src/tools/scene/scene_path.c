@@ -330,16 +330,10 @@ bool scene_parse_path(const sj_ctx *c, const cJSON *root,
     static const char *const keys[] = {"keyframes", "orbit", NULL};
     const cJSON *o;
     memset(out, 0, sizeof *out);
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(root, "camera_path");
-    if (v && !cJSON_IsObject(v))
-        return sj_fail(c, "camera_path",
-                       cJSON_IsArray(v)
-                           ? "expected an object, got an array (the "
-                             "keyframes go in {\"keyframes\": [...]}; or "
-                             "{\"orbit\": {...}})"
-                           : "expected an object: {\"keyframes\": [...]} or "
-                             "{\"orbit\": {...}}");
-    if (!sj_object(c, root, "camera_path", "", false, &o))
+    if (!sj_object_hinted(c, root, "camera_path", "", false,
+                          "the keyframes go in {\"keyframes\": [...]} or "
+                          "{\"orbit\": {...}} for an orbit",
+                          &o))
         return false;
     if (!o)
         return true;
