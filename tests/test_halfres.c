@@ -77,6 +77,45 @@ static void test_open_plane_stays_open(void **state)
     scene_free(&s);
 }
 
+/* Two planes meeting at a crease (a 90-degree wedge, its edge oblique on
+   screen) have no curvature on either face, so curv's curvature term alone
+   (contact=off: no horizon) must leave them open at half size. A 2x2
+   block that straddles the edge averages the two faces' normals; where
+   one of its four samples lies on the other face the mean turns by 18
+   degrees, inside the crease angle, and before the fit left such taps
+   out (docs/DESIGN.md 13.2) it read them as curvature: dark dots along
+   the edge (here min AO 0.80, 1231 px below 0.98), which crawled under
+   motion. */
+static void test_crease_reads_no_curvature_at_half(void **state)
+{
+    (void)state;
+    scene s;
+    th_scene("{\"camera\": {\"eye\": [-2.6, 2.1, 1.7], \"target\": [-0.5, 0, "
+             "-0.4], \"fov_y_deg\": 45, \"near\": 0.05, \"far\": 100},"
+             " \"ao\": {\"radius\": 0.5}, \"objects\": [{\"type\": "
+             "\"wedge\", \"size\": [12, 6], \"angle_deg\": 90}]}",
+             &s);
+    pipe_view v;
+    float *depth = th_view_depth(&s, W, H, &v);
+    float *ao = th_run(&s, &v, "curv:contact=off,scale=0.5");
+    double lo = 1;
+    long dark = 0;
+    for (size_t i = 0; i < (size_t)W * H; i++) {
+        if (depth[i] > 0) {
+            lo = fmin(lo, ao[i]);
+            dark += ao[i] < 0.98f;
+        }
+    }
+    printf("90-degree crease, curv:contact=off,scale=0.5: min AO %.4f, %ld "
+           "px below 0.98\n",
+           lo, dark);
+    assert_true(lo >= 0.98);
+    free(ao);
+    free(depth);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
 /* Half against full size on a sphere resting on a plane (contact, a
    silhouette, curvature), over pixels at least 4 px from any depth step:
    the upsample is meant to change AO only through the coarser sampling.
@@ -385,6 +424,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_open_plane_stays_open),
+        cmocka_unit_test(test_crease_reads_no_curvature_at_half),
         cmocka_unit_test(test_sphere_on_plane_matches_full_size),
         cmocka_unit_test(test_tiled_upsample_matches_bilateral),
         cmocka_unit_test(test_resources_only_at_half),

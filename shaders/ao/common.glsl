@@ -154,14 +154,18 @@ struct cao_tap {
     float depth; // linear depth
     vec3 pos;    // view position
     vec3 n;      // unit normal
+    bool mixed;  // half-size normals: the mean of a crease's two faces
+                 // (downsample_normal.frag's .w; curv.frag reads it)
 };
 
 cao_tap cao_read_tap(ivec2 q)
 {
     float dq = cao_depth(q); // 0 outside the image
     if (cao_is_background(dq))
-        return cao_tap(false, 0.0, vec3(0.0), vec3(0.0, 0.0, 1.0));
-    return cao_tap(true, dq, cao_view_pos_at(q, dq), cao_normal(q));
+        return cao_tap(false, 0.0, vec3(0.0), vec3(0.0, 0.0, 1.0), false);
+    vec4 n = texelFetch(u_normal, q, 0);
+    return cao_tap(true, dq, cao_view_pos_at(q, dq), cao_unit_or_z(n.xyz),
+                   n.w > 0.5);
 }
 
 // The four taps step pixels from p along the screen axes: +x, -x, +y, -y

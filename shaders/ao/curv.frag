@@ -21,7 +21,13 @@
 // crease term on, taps across a crease (normal turning by more than
 // CAO_CREASE_COS) are rejected like taps across a depth edge, so the crease
 // is left to the crease term and not counted twice - also on the tiles
-// where that term does not run, so that both kinds of tile agree.
+// where that term does not run, so that both kinds of tile agree. With
+// CAO_MIXED_NORMALS (half size), a tap or pixel whose half-size normal
+// is the mean of a crease's two faces (downsample_normal.frag flags it)
+// is left out of the fit too: one sample of four on the other face of a
+// right angle turns the mean by 18 degrees, inside the crease angle, and
+// the fit read that as curvature, dots along every crease that crawled as
+// the blocks' alignment moved (docs/DESIGN.md 13.7).
 // Deterministic: no noise texture, no blur, the same AO every frame.
 // Knobs: CAO_CREASE (1 on / 2 off: the tap rejection and the crease half),
 // CAO_CONTACT (1 on / 2 off), CAO_SHAPE (1 ball, 2 quadric), CAO_HORIZON
@@ -78,7 +84,8 @@ float cao_occlusion_quadric(float k1, float k2)
 // A near tap is on the pixel's own surface, usable by the curvature fit:
 // within the crease angle of the pixel's tangent plane as seen from the
 // pixel, and (crease on) a normal within the crease angle: a tap across a
-// crease is left to the crease term, like a tap across a depth edge.
+// crease is left to the crease term, like a tap across a depth edge; at
+// half size also a tap whose normal mixes a crease's two faces.
 // Departure from curvature.glsl's same-surface test (a relative depth jump,
 // CAO_EDGE_REL_DEPTH): at taps a quarter of R apart that test rejects a
 // curved wall seen obliquely, and the fit reads it flat (CAO_CREASE_SIN).
@@ -86,6 +93,10 @@ bool cao_curv_tap_usable(vec3 pc, vec3 nc, cao_tap t)
 {
     if (!t.valid)
         return false;
+#ifdef CAO_MIXED_NORMALS
+    if (t.mixed)
+        return false;
+#endif
     vec3 v = t.pos - pc;
     if (cao_rises_off_plane(nc, v) || cao_rises_off_plane(-nc, v))
         return false;
@@ -116,7 +127,8 @@ void main()
         cao_write_ao(1.0);
         return;
     }
-    vec3 pc = cao_view_pos_at(p, d), nc = cao_normal(p);
+    vec4 n_texel = texelFetch(u_normal, p, 0);
+    vec3 pc = cao_view_pos_at(p, d), nc = cao_unit_or_z(n_texel.xyz);
 #if defined(CAO_CREASE_TERM) && CAO_HORIZON == 1
     // horizon=slice on a crease tile: the horizon alone, which reads the
     // surface's own shape too, so no curvature is fitted here (not even its
@@ -130,6 +142,10 @@ void main()
     vec3 dp0, dn0, dp1, dn1;
     bool have0 = cao_curv_axis(pc, nc, near[0], near[1], dp0, dn0);
     bool have1 = cao_curv_axis(pc, nc, near[2], near[3], dp1, dn1);
+#ifdef CAO_MIXED_NORMALS
+    if (n_texel.w > 0.5) // the pixel's own normal mixes a crease's faces
+        have0 = have1 = false;
+#endif
     cao_curv k = cao_curvature_fit_axes(nc, have0, dp0, dn0, have1, dp1, dn1);
 #if CAO_SHAPE == 2
     float occ = cao_occlusion_quadric(k.k1, k.k2);

@@ -83,16 +83,20 @@ cao_result cao__setup_curvature(cao_context *ctx)
         creases && !slice && d->crease == CAO_ON && d->tap_filter == CAO_ON;
     if (footprint && cao__footprint_setup(ctx) != CAO_OK)
         return ctx->status;
+    /* at half size the fit leaves out normals that mix a crease's two faces
+       (downsample_normal.frag flags them in .w; a caller's .w means
+       nothing, so only there) */
     char defines[256];
     snprintf(defines, sizeof defines,
              "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n"
              "#define CAO_CONTACT %d\n#define CAO_SHAPE %d\n"
-             "#define CAO_HORIZON %d\n#define CAO_CURV_SLICES %d\n%s%s",
+             "#define CAO_HORIZON %d\n#define CAO_CURV_SLICES %d\n%s%s%s",
              (int)d->estimator, (int)d->crease, (int)d->contact, (int)d->shape,
              slice ? 1 : 2, d->slices,
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "",
-             footprint ? "#define CAO_FOOTPRINT 1\n" : "");
+             footprint ? "#define CAO_FOOTPRINT 1\n" : "",
+             cao__halfres_on(ctx) ? "#define CAO_MIXED_NORMALS 1\n" : "");
     const char *name = ctx->def->info.name;
     if (!creases) {
         add_curv_pass(ctx, name, defines, CAO__TILES_NONE, quadric);
