@@ -61,32 +61,18 @@ static cJSON *vec3_json(const float v[3])
     return a;
 }
 
-static char *read_text(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n) {
-        free(buf);
-        buf = NULL;
-    }
-    if (buf)
-        buf[n] = '\0';
-    fclose(f);
-    return buf;
-}
-
 /* The scene file with the current camera, R and method: same schema, so
  * `curvao render --scene FILE` reproduces the picture. Relative mesh paths
  * become absolute (the state may be saved elsewhere). */
 bool viewer_save_state(const viewer *vw, const char *path, char *err, size_t n)
 {
-    char *text = read_text(vw->o.scene);
-    cJSON *root = text ? cJSON_Parse(text) : NULL;
+    scene_error e;
+    char *text = scene_read_file(vw->o.scene, &e);
+    if (!text) {
+        snprintf(err, n, "%s", e.msg);
+        return false;
+    }
+    cJSON *root = cJSON_Parse(text);
     free(text);
     if (!root) {
         snprintf(err, n, "%s: cannot re-read the scene", vw->o.scene);

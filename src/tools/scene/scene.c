@@ -479,19 +479,21 @@ static bool load_fail(scene_error *err, const char *path, const char *what)
     return false;
 }
 
-bool scene_load(const char *path, scene *out, scene_error *err)
+char *scene_read_file(const char *path, scene_error *err)
 {
-    memset(out, 0, sizeof *out);
     /* O_NONBLOCK: a FIFO must not block the open; then only a regular file
        is read (fstat on what was opened, no race). */
     int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0)
-        return load_fail(err, path, "cannot open scene file");
+    if (fd < 0) {
+        load_fail(err, path, "cannot open scene file");
+        return NULL;
+    }
     struct stat st;
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         close(fd);
-        return load_fail(err, path,
-                         "cannot read scene file (expected a regular file)");
+        load_fail(err, path,
+                  "cannot read scene file (expected a regular file)");
+        return NULL;
     }
     if (st.st_size > SCENE_MAX_FILE_BYTES) {
         close(fd);
@@ -499,7 +501,8 @@ bool scene_load(const char *path, scene *out, scene_error *err)
         snprintf(what, sizeof what,
                  "cannot read scene file (expected at most %ld bytes)",
                  SCENE_MAX_FILE_BYTES);
-        return load_fail(err, path, what);
+        load_fail(err, path, what);
+        return NULL;
     }
     size_t n = (size_t)st.st_size, got = 0;
     char *text = malloc(n + 1);
@@ -512,7 +515,8 @@ bool scene_load(const char *path, scene *out, scene_error *err)
     close(fd);
     if (!text || got != n) {
         free(text);
-        return load_fail(err, path, "cannot read scene file");
+        load_fail(err, path, "cannot read scene file");
+        return NULL;
     }
     text[n] = '\0';
     const char *nul = memchr(text, '\0', n);
@@ -528,8 +532,17 @@ bool scene_load(const char *path, scene *out, scene_error *err)
                  path, line, col);
         util_escape_controls(err->msg, sizeof err->msg);
         free(text);
-        return false;
+        return NULL;
     }
+    return text;
+}
+
+bool scene_load(const char *path, scene *out, scene_error *err)
+{
+    memset(out, 0, sizeof *out);
+    char *text = scene_read_file(path, err);
+    if (!text)
+        return false;
     bool ok = scene_load_string(path, text, out, err);
     free(text);
     return ok;

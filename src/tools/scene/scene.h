@@ -124,6 +124,10 @@ typedef struct scene_error {
 /* Loads and tessellates. On failure returns false, fills err (one line:
  * "FILE: JSON.PATH: what was expected") and leaves *out zeroed. */
 bool scene_load(const char *path, scene *out, scene_error *err);
+/* The text of a scene file, as scene_load reads it: a regular file of at
+ * most SCENE_MAX_FILE_BYTES with no NUL byte, NUL-terminated; the caller
+ * frees it. NULL with err filled on failure. */
+char *scene_read_file(const char *path, scene_error *err);
 /* Parses from a string; name is used in messages and to resolve relative
  * mesh paths (its directory). */
 bool scene_load_string(const char *name, const char *json, scene *out,
