@@ -1,6 +1,7 @@
 /* test_api_render.c - the library's contract (curvao.h) as an application
  * sees it, rendering: resize gives what a fresh context of that size
- * gives, the caller's GL state is restored, bad frames are refused and
+ * gives, the caller's GL state is restored and its sampler objects do not
+ * apply to the library's textures, bad frames are refused and
  * leave the context usable, the frame's textures are checked (target,
  * format, sample count, aliasing) with the field and what was expected,
  * and each pass has its kind. Creation, the desc and NULL arguments:
@@ -144,6 +145,50 @@ static void test_gl_state_is_restored(void **state)
     assert_true(ta_gl_check("state test", err, sizeof err));
     cao_destroy(ao);
     ta_gbuffer_free(&g);
+}
+
+/* A sampler object the caller left bound overrides its unit's texture
+   parameters: nearest filtering would read the footprint normals of
+   curv's wedge reading (horizon=wedge,filter=on: half size, read between
+   texels) in steps (424 px differed before cao_render unbound them),
+   repeating wrap would have gathers past the image read its far side.
+   cao_render applies none of the caller's to its units and leaves sampler 0 on
+   units 0-5 (curvao.h, GL STATE). */
+static void test_callers_samplers_do_not_apply(void **state)
+{
+    (void)state;
+    enum { W = 160, H = 96 };
+    const char *specs[] = {"curv", "curv:horizon=wedge,filter=on", "gtao"};
+    for (size_t i = 0; i < sizeof specs / sizeof *specs; i++) {
+        float *clean = render_at(specs[i], W, H, false);
+        GLuint samplers[6];
+        glCreateSamplers(6, samplers);
+        for (GLuint unit = 0; unit < 6; unit++) {
+            GLuint sm = samplers[unit];
+            glSamplerParameteri(sm, GL_TEXTURE_WRAP_S, GL_REPEAT);
+            glSamplerParameteri(sm, GL_TEXTURE_WRAP_T, GL_MIRRORED_REPEAT);
+            glSamplerParameteri(sm, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glSamplerParameteri(sm, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glBindSampler(unit, sm);
+        }
+        float *bound = render_at(specs[i], W, H, false);
+        long differ = 0;
+        for (int p = 0; p < W * H; p++)
+            differ += clean[p] != bound[p];
+        printf("%s with the caller's samplers bound: %ld of %d px differ\n",
+               specs[i], differ, W * H);
+        assert_int_equal(differ, 0);
+        for (GLuint unit = 0; unit < 6; unit++) {
+            GLint got = -1;
+            glActiveTexture(GL_TEXTURE0 + unit);
+            glGetIntegerv(GL_SAMPLER_BINDING, &got);
+            assert_int_equal(got, 0);
+        }
+        glActiveTexture(GL_TEXTURE0);
+        glDeleteSamplers(6, samplers);
+        free(clean);
+        free(bound);
+    }
 }
 
 static void test_bad_frames_are_refused(void **state)
@@ -356,6 +401,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_resize_equals_fresh_context),
         cmocka_unit_test(test_gl_state_is_restored),
+        cmocka_unit_test(test_callers_samplers_do_not_apply),
         cmocka_unit_test(test_bad_frames_are_refused),
         cmocka_unit_test(test_pass_kinds),
         cmocka_unit_test(test_frame_textures_are_checked),

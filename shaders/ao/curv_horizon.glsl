@@ -98,15 +98,20 @@ vec4 cao_slice_taps_px(float radius_px)
     return max(radius_px * share, vec4(1.0));
 }
 
-// The linear depths at q0 and q1, neighbours along a slice (an axis or a
-// diagonal step, so both lie in one 2x2 block): one cao_depth_block; 0
-// outside the image, as cao_depth.
-vec2 cao_depth_pair(ivec2 q0, ivec2 q1)
+// The linear depths at q0 and q0 + s, neighbours along a slice (s an axis
+// or a diagonal step, so both lie in one 2x2 block): one textureGather; 0
+// outside the image, as cao_depth, since the library binds this pass's
+// depth through a sampler with a border of 0 (cao_curv.c), which cost
+// nothing where testing each texel cost 1.3 ms of the spheres' 16 ms pass
+// at 1280 x 720. s is a constant where this is inlined, so the block's
+// corner and the two texels' places in it fold to constants (a corner
+// found by min(q0, q1) left a dynamic index into the gathered vec4: 1 ms
+// more). docs/DESIGN.md 13.8.
+vec2 cao_depth_pair(ivec2 q0, ivec2 s)
 {
-    ivec2 lo = min(q0, q1), o0 = q0 - lo, o1 = q1 - lo;
-    vec4 b = cao_depth_block(lo);
-    return vec2(cao_in_image(q0) ? b[o0.x + 2 * o0.y] : 0.0,
-                cao_in_image(q1) ? b[o1.x + 2 * o1.y] : 0.0);
+    ivec2 o0 = -min(s, ivec2(0)), o1 = max(s, ivec2(0));
+    vec4 b = cao_depth_block(q0 - o0);
+    return vec2(b[o0.x + 2 * o0.y], b[o1.x + 2 * o1.y]);
 }
 
 // The highest horizon on one side (side = 1 along the axis, -1 against
@@ -123,7 +128,7 @@ float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
     for (int i = 0; i < 4; ++i) {
         float below = floor(taps[i]);
         int m = side * int(below);
-        vec2 d = cao_depth_pair(p + axis * m, p + axis * (m + side));
+        vec2 d = cao_depth_pair(p + axis * m, axis * side);
         float c0 = cao_slice_tap_cos(d.x, m, a, pc, V, open_cos);
         float c1 = cao_slice_tap_cos(d.y, m + side, a, pc, V, open_cos);
         best = max(best, mix(c0, c1, taps[i] - below));

@@ -134,8 +134,9 @@
  *   and viewport, disables blending, scissor and face culling, and restores
  *   the framebuffer binding, viewport, program, VAO, active texture unit,
  *   depth test enable, depth function, depth mask and blend function it
- *   found. Texture units 0-5 are left unbound; blending, scissor and
- *   culling are left disabled.
+ *   found. Texture units 0-5 are left unbound, with no sampler object
+ *   (a sampler of yours bound there does not apply to its textures);
+ *   blending, scissor and culling are left disabled.
  *   It never writes the depth buffer you pass.
  */
 #ifndef CURVAO_H

@@ -73,6 +73,10 @@
     X(PFNGLGETTEXTURELEVELPARAMETERIVPROC, GetTextureLevelParameteriv)         \
     X(PFNGLGETTEXTUREPARAMETERIVPROC, GetTextureParameteriv)                   \
     X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                   \
+    X(PFNGLCREATESAMPLERSPROC, CreateSamplers)                                 \
+    X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)                                 \
+    X(PFNGLBINDSAMPLERPROC, BindSampler)                                       \
+    X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)                           \
     X(PFNGLCREATEFRAMEBUFFERSPROC, CreateFramebuffers)                         \
     X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                         \
     X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                               \
@@ -171,6 +175,10 @@ bool cao__gl_load(void *(*get_proc)(const char *name), const char **missing);
 #define glGetTextureLevelParameteriv cao__gl.GetTextureLevelParameteriv
 #define glGetTextureParameteriv cao__gl.GetTextureParameteriv
 #define glActiveTexture cao__gl.ActiveTexture
+#define glCreateSamplers cao__gl.CreateSamplers
+#define glDeleteSamplers cao__gl.DeleteSamplers
+#define glBindSampler cao__gl.BindSampler
+#define glSamplerParameteri cao__gl.SamplerParameteri
 #define glCreateFramebuffers cao__gl.CreateFramebuffers
 #define glDeleteFramebuffers cao__gl.DeleteFramebuffers
 #define glBindFramebuffer cao__gl.BindFramebuffer

@@ -51,7 +51,7 @@ add_library(curvao_gl_api INTERFACE)
 target_include_directories(curvao_gl_api INTERFACE ${PROJECT_SOURCE_DIR}/src/gl)
 
 add_library(curvao_lib
-  cao_context.c cao_methods.c cao_render.c cao_curv.c cao_ssao.c
+  cao_context.c cao_methods.c cao_render.c cao_gl_state.c cao_curv.c cao_ssao.c
   cao_frame_noise.c cao_prefilter.c cao_normals.c cao_halfres.c
   cao_crease_mask.c cao_depth_mip.c cao_footprint.c
   curvao_math.c cao_closed_forms.c $<TARGET_OBJECTS:curvao_gl> ${embedded})

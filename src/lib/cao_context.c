@@ -327,6 +327,8 @@ void cao_destroy(cao_context *ctx)
             glDeleteTextures(1, &ctx->noise_tex);
         if (ctx->quadric_tex)
             glDeleteTextures(1, &ctx->quadric_tex);
+        if (ctx->border_sampler)
+            glDeleteSamplers(1, &ctx->border_sampler);
         for (int i = 0; i < ctx->program_count; i++)
             glDeleteProgram(ctx->programs[i]);
         if (ctx->vao)

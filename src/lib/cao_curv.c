@@ -60,6 +60,39 @@ static bool add_curv_pass(cao_context *ctx, const char *name,
         CAO__GRID_CREASE, tiles);
 }
 
+/* The slice horizon's pass (the one just added) reads depth through a
+   sampler whose border is 0, background: its 32 gathers a pixel then need
+   no test that their texels lie in the image, which cost 1.3 ms of the
+   spheres' 16 ms pass at 1280 x 720 (docs/DESIGN.md 13.8). */
+static bool read_depth_past_image_as_background(cao_context *ctx)
+{
+    if (!ctx->border_sampler) {
+        glCreateSamplers(1, &ctx->border_sampler);
+        if (!ctx->border_sampler) {
+            cao__fail(ctx, CAO_ERROR_GL, "crease pass: no sampler object");
+            return false;
+        }
+        GLuint s = ctx->border_sampler;
+        glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        /* the border colour's default is (0, 0, 0, 0) */
+        glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+        glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    }
+    ctx->passes[ctx->pass_count - 1].depth_border = true;
+    return true;
+}
+
+/* The crease and contact term's pass on the tiles the mask marks (or full
+   screen), with its depth read past the image as background for the
+   slice horizon. */
+static bool add_crease_pass(cao_context *ctx, const char *defines,
+                            cao__tiles tiles, bool quadric, bool slice)
+{
+    return add_curv_pass(ctx, "crease", defines, tiles, quadric) &&
+           (!slice || read_depth_past_image_as_background(ctx));
+}
+
 cao_result cao__setup_curvature(cao_context *ctx)
 {
     const cao_desc *d = &ctx->desc;
@@ -106,11 +139,11 @@ cao_result cao__setup_curvature(cao_context *ctx)
     snprintf(with_crease, sizeof with_crease, "%s#define CAO_CREASE_TERM 1\n",
              defines);
     if (d->crease_mask == CAO_OFF) {
-        add_curv_pass(ctx, "crease", with_crease, CAO__TILES_NONE, quadric);
+        add_crease_pass(ctx, with_crease, CAO__TILES_NONE, quadric, slice);
         return ctx->status;
     }
     if (cao__crease_mask_setup(ctx, defines) == CAO_OK &&
         add_curv_pass(ctx, name, defines, CAO__TILES_UNMARKED, quadric))
-        add_curv_pass(ctx, "crease", with_crease, CAO__TILES_MARKED, quadric);
+        add_crease_pass(ctx, with_crease, CAO__TILES_MARKED, quadric, slice);
     return ctx->status;
 }

@@ -187,6 +187,10 @@ typedef struct cao__pass {
        has done (the upsample's bilinear tiles: llvmpipe runs both sides of
        a branch, a uniform one too). Only u_size is set on it. */
     GLuint depth_tested_program;
+    /* Unit 0 read through ctx->border_sampler: texels past the image read
+       0, background, so the pass's gathers need no test of their own
+       (curv_horizon.glsl). */
+    bool depth_border;
 } cao__pass;
 
 struct cao_context {
@@ -200,6 +204,8 @@ struct cao_context {
     GLuint output_tex; /* the library's own output */
     GLuint noise_tex;
     GLuint quadric_tex; /* curv with shape=quadric only */
+    /* Nearest, clamped to a border of 0: a pass with depth_border only */
+    GLuint border_sampler;
     GLuint temp_tex[2]; /* at the working size (work_w x work_h) */
     /* The size the method's passes run at: width x height times
        desc.resolution_scale, rounded up (cao_halfres.c). */
@@ -344,6 +350,19 @@ void cao__normals_resize(cao_context *ctx);
 /* Half resolution (cao_halfres.c): the working size from the desc, and
  * after the method's set-up the downsample, the redirection of the
  * method's passes to half size and the upsample. */
+/* cao_gl_state.c: the caller's GL state cao_render changes (curvao.h, GL
+   STATE). take saves it and sets the passes' own (no blending, scissor,
+   culling or sampler objects on units 0-5); give_back leaves units 0-5
+   unbound and puts the rest back. */
+typedef struct cao__gl_state {
+    GLint fbo, viewport[4], program, vao, active_texture, depth_func;
+    GLint blend[4]; /* src rgb, dst rgb, src alpha, dst alpha */
+    GLboolean depth_test, depth_mask;
+    GLfloat depth_range[2];
+} cao__gl_state;
+cao__gl_state cao__gl_state_take(void);
+void cao__gl_state_give_back(const cao__gl_state *s);
+
 void cao__halfres_work_size(cao_context *ctx);
 cao_result cao__halfres_setup(cao_context *ctx);
 void cao__halfres_resize(cao_context *ctx);

@@ -1,65 +1,11 @@
-/* cao_render.c - the pass runner: checks the caller's frame, saves the GL
- * state it changes, runs the context's passes in order (each into its
- * target, through a small cache of framebuffers) and puts the state back
- * (curvao.h, GL STATE). */
+/* cao_render.c - the pass runner: checks the caller's frame, takes the GL
+ * state (cao_gl_state.c), runs the context's passes in order (each into
+ * its target, through a small cache of framebuffers) and gives the state
+ * back (curvao.h, GL STATE). */
 #include "cao_internal.h"
 
 #include <stdio.h>
 #include <string.h>
-
-/* The GL state cao_render changes and puts back (see curvao.h). */
-typedef struct saved_state {
-    GLint fbo, viewport[4], program, vao, active_texture, depth_func;
-    GLint blend[4]; /* src rgb, dst rgb, src alpha, dst alpha */
-    GLboolean depth_test, depth_mask;
-    GLfloat depth_range[2];
-} saved_state;
-
-static saved_state save_state(void)
-{
-    saved_state s;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.fbo);
-    glGetIntegerv(GL_VIEWPORT, s.viewport);
-    glGetIntegerv(GL_CURRENT_PROGRAM, &s.program);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vao);
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &s.active_texture);
-    glGetIntegerv(GL_DEPTH_FUNC, &s.depth_func);
-    glGetIntegerv(GL_BLEND_SRC_RGB, &s.blend[0]);
-    glGetIntegerv(GL_BLEND_DST_RGB, &s.blend[1]);
-    glGetIntegerv(GL_BLEND_SRC_ALPHA, &s.blend[2]);
-    glGetIntegerv(GL_BLEND_DST_ALPHA, &s.blend[3]);
-    glGetFloatv(GL_DEPTH_RANGE, s.depth_range);
-    GLint mask = GL_TRUE;
-    glGetIntegerv(GL_DEPTH_WRITEMASK, &mask);
-    s.depth_mask = mask ? GL_TRUE : GL_FALSE;
-    s.depth_test = glIsEnabled(GL_DEPTH_TEST);
-    /* A program deleted while bound stays current until unbound; binding
-       it back after ours would be an error. */
-    GLint deleted = GL_FALSE;
-    if (s.program)
-        glGetProgramiv((GLuint)s.program, GL_DELETE_STATUS, &deleted);
-    if (deleted)
-        s.program = 0;
-    return s;
-}
-
-static void restore_state(const saved_state *s)
-{
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (GLuint)s->fbo);
-    glViewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);
-    glUseProgram((GLuint)s->program);
-    glBindVertexArray((GLuint)s->vao);
-    glActiveTexture((GLenum)s->active_texture);
-    glDepthFunc((GLenum)s->depth_func);
-    glBlendFuncSeparate((GLenum)s->blend[0], (GLenum)s->blend[1],
-                        (GLenum)s->blend[2], (GLenum)s->blend[3]);
-    glDepthRangef(s->depth_range[0], s->depth_range[1]);
-    glDepthMask(s->depth_mask);
-    if (s->depth_test)
-        glEnable(GL_DEPTH_TEST);
-    else
-        glDisable(GL_DEPTH_TEST);
-}
 
 static GLuint source_texture(const cao_context *ctx, const cao_frame *f,
                              const cao__pass *pass, cao__source src)
@@ -505,10 +451,7 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
                            "passes: first %d, count %d: expected a range "
                            "within [0, %d)",
                            first, count, ctx->pass_count);
-    saved_state saved = save_state();
-    glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_CULL_FACE);
+    cao__gl_state saved = cao__gl_state_take();
     glBindVertexArray(ctx->vao);
     glViewport(0, 0, ctx->desc.width, ctx->desc.height);
     /* Hardware depth: the prefilter runs with a range that starts at the
@@ -517,7 +460,7 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
        method's own) reads the linear depth it wrote. */
     const GLuint depth = cao__linear_depth(ctx, frame, first == 0 && count > 0);
     if (!depth) {
-        restore_state(&saved);
+        cao__gl_state_give_back(&saved);
         return ctx->status != CAO_OK ? ctx->status : CAO_ERROR_INVALID_ARGUMENT;
     }
     const GLuint zbuffer = frame->zbuffer_texture;
@@ -586,10 +529,12 @@ static cao_result run_passes(cao_context *ctx, const cao_frame *frame,
         if (ctx->footprint_tex)
             glBindTextureUnit(CAO__FOOTPRINT_UNIT, ctx->footprint_tex);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+        if (pass->depth_border)
+            glBindSampler(0, ctx->border_sampler);
         draw_pass(ctx, pass);
+        if (pass->depth_border)
+            glBindSampler(0, 0);
     }
-    for (GLuint unit = 0; unit <= CAO__FOOTPRINT_UNIT; unit++)
-        glBindTextureUnit(unit, 0);
-    restore_state(&saved);
+    cao__gl_state_give_back(&saved);
     return result;
 }
