@@ -21,8 +21,9 @@ layout(location = 0) out vec4 o_color;
 
 bool cao_is_background(float d)
 {
-    // NaN and Inf depths are treated as background, never propagated.
-    return !(d > 0.0) || isinf(d) || isnan(d);
+    // NaN and Inf depths are treated as background, never propagated: both
+    // comparisons are false for NaN, and +Inf exceeds the largest float.
+    return !(d > 0.0 && d <= 3.4028235e38);
 }
 
 bool cao_in_image(ivec2 p)
