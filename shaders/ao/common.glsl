@@ -53,7 +53,7 @@ vec4 cao_depth_block(ivec2 q)
 vec3 cao_unit_or_z(vec3 n)
 {
     float l2 = dot(n, n);
-    if (!(l2 > 1e-12) || isinf(l2))
+    if (!(l2 > 1e-12 && l2 <= 3.4028235e38)) // as cao_is_background: NaN, Inf
         return vec3(0.0, 0.0, 1.0);
     return n * inversesqrt(l2);
 }
