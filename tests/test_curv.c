@@ -202,6 +202,48 @@ static void test_open_plane(void **state)
     scene_free(&s);
 }
 
+/* A plane that fills the picture to its left and right edges and recedes
+   across them (the camera rolled, so that depth changes along a row):
+   the slice horizon's taps past the edge must read background, as
+   cao_depth does. The pass reads its depth through a sampler with a
+   border of 0 for that (cao_curv.c); read clamped to the edge instead,
+   past the edge the last column's depth stands nearer than the plane's
+   continuation there, a false occluder (min AO 0.880 at half size when
+   the pass was run without the sampler). mask=off runs the horizon on
+   every tile (a lone plane has no crease tile), at both sizes. */
+static void test_plane_across_the_image_edge(void **state)
+{
+    (void)state;
+    enum { PW = 192, PH = 144 };
+    scene s;
+    th_scene("{\"camera\": {\"eye\": [2.5, 1, 3], \"target\": [-1, 0, 0],"
+             " \"up\": [0.6, 1, 0]},"
+             " \"ao\": {\"radius\": 0.3},"
+             " \"objects\": [{\"type\": \"plane\", \"size\": [60, 60]}]}",
+             &s);
+    pipe_view v;
+    float *depth = th_view_depth(&s, PW, PH, &v);
+    long edge_hits = 0;
+    for (int y = 0; y < PH; y++)
+        edge_hits += (depth[y * PW] > 0) + (depth[y * PW + PW - 1] > 0);
+    assert_true(edge_hits > PH); /* the plane crosses both side edges */
+    static const char *const specs[] = {"curv:mask=off",
+                                        "curv:mask=off,scale=1"};
+    for (size_t m = 0; m < 2; m++) {
+        float *ao = th_run(&s, &v, specs[m]);
+        double lo = 1;
+        for (int i = 0; i < PW * PH; i++)
+            if (depth[i] > 0)
+                lo = fmin(lo, ao[i]);
+        printf("plane across the image edge %-22s min AO %.5f\n", specs[m], lo);
+        assert_true(lo >= 0.99);
+        free(ao);
+    }
+    free(depth);
+    pipe_view_destroy(&v);
+    scene_free(&s);
+}
+
 /* The flat-ish wedge (150 degrees) far from its edge (s/R > 1.5): no tap
    reaches the other face, the floor is a plane, AO is 1 up to rounding. */
 /* ---- 3. resources ---------------------------------------------------- */
@@ -329,6 +371,7 @@ int main(void)
         cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_inside_sphere),
         cmocka_unit_test(test_open_plane),
+        cmocka_unit_test(test_plane_across_the_image_edge),
         cmocka_unit_test(test_resources),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
