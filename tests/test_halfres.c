@@ -83,7 +83,7 @@ static void test_open_plane_stays_open(void **state)
    block that straddles the edge averages the two faces' normals; where
    one of its four samples lies on the other face the mean turns by 18
    degrees, inside the crease angle, and before the fit left such taps
-   out (docs/DESIGN.md 13.2) it read them as curvature: dark dots along
+   out (docs/DESIGN.md 13.7) it read them as curvature: dark dots along
    the edge (here min AO 0.80, 1231 px below 0.98), which crawled under
    motion. */
 static void test_crease_reads_no_curvature_at_half(void **state)

@@ -19,11 +19,14 @@ uniform float u_radius; // AO radius R, world units
 
 layout(location = 0) out vec4 o_color;
 
+// The largest finite float: x <= it is false for +Inf and NaN.
+#define CAO_FLOAT_MAX 3.4028235e38
+
 bool cao_is_background(float d)
 {
     // NaN and Inf depths are treated as background, never propagated: both
     // comparisons are false for NaN, and +Inf exceeds the largest float.
-    return !(d > 0.0 && d <= 3.4028235e38);
+    return !(d > 0.0 && d <= CAO_FLOAT_MAX);
 }
 
 bool cao_in_image(ivec2 p)
@@ -53,7 +56,7 @@ vec4 cao_depth_block(ivec2 q)
 vec3 cao_unit_or_z(vec3 n)
 {
     float l2 = dot(n, n);
-    if (!(l2 > 1e-12 && l2 <= 3.4028235e38)) // as cao_is_background: NaN, Inf
+    if (!(l2 > 1e-12 && l2 <= CAO_FLOAT_MAX)) // NaN and Inf too
         return vec3(0.0, 0.0, 1.0);
     return n * inversesqrt(l2);
 }

@@ -41,10 +41,10 @@ cao__gl_state cao__gl_state_take(void)
 
 void cao__gl_state_give_back(const cao__gl_state *s)
 {
-    for (GLuint unit = 0; unit <= CAO__FOOTPRINT_UNIT; unit++) {
+    /* sampler 0 is still bound on each unit: take bound it, and a pass
+       that reads through the border sampler unbinds it after its draw */
+    for (GLuint unit = 0; unit <= CAO__FOOTPRINT_UNIT; unit++)
         glBindTextureUnit(unit, 0);
-        glBindSampler(unit, 0);
-    }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (GLuint)s->fbo);
     glViewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);
     glUseProgram((GLuint)s->program);

@@ -347,9 +347,6 @@ void cao__grid_delete(cao_context *ctx, cao__grid grid);
 cao_result cao__normals_ensure(cao_context *ctx);
 void cao__normals_resize(cao_context *ctx);
 
-/* Half resolution (cao_halfres.c): the working size from the desc, and
- * after the method's set-up the downsample, the redirection of the
- * method's passes to half size and the upsample. */
 /* cao_gl_state.c: the caller's GL state cao_render changes (curvao.h, GL
    STATE). take saves it and sets the passes' own (no blending, scissor,
    culling or sampler objects on units 0-5); give_back leaves units 0-5
@@ -363,6 +360,9 @@ typedef struct cao__gl_state {
 cao__gl_state cao__gl_state_take(void);
 void cao__gl_state_give_back(const cao__gl_state *s);
 
+/* Half resolution (cao_halfres.c): the working size from the desc, and
+ * after the method's set-up the downsample, the redirection of the
+ * method's passes to half size and the upsample. */
 void cao__halfres_work_size(cao_context *ctx);
 cao_result cao__halfres_setup(cao_context *ctx);
 void cao__halfres_resize(cao_context *ctx);

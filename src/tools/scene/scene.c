@@ -472,11 +472,11 @@ void scene_use_camera_at(scene *s, double t)
     scene_with_camera(s, &cam, s);
 }
 
-static bool load_fail(scene_error *err, const char *path, const char *what)
+static char *read_fail(scene_error *err, const char *path, const char *what)
 {
     snprintf(err->msg, sizeof err->msg, "%s: %s", path, what);
     util_escape_controls(err->msg, sizeof err->msg);
-    return false;
+    return NULL;
 }
 
 char *scene_read_file(const char *path, scene_error *err)
@@ -484,16 +484,13 @@ char *scene_read_file(const char *path, scene_error *err)
     /* O_NONBLOCK: a FIFO must not block the open; then only a regular file
        is read (fstat on what was opened, no race). */
     int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) {
-        load_fail(err, path, "cannot open scene file");
-        return NULL;
-    }
+    if (fd < 0)
+        return read_fail(err, path, "cannot open scene file");
     struct stat st;
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         close(fd);
-        load_fail(err, path,
-                  "cannot read scene file (expected a regular file)");
-        return NULL;
+        return read_fail(err, path,
+                         "cannot read scene file (expected a regular file)");
     }
     if (st.st_size > SCENE_MAX_FILE_BYTES) {
         close(fd);
@@ -501,8 +498,7 @@ char *scene_read_file(const char *path, scene_error *err)
         snprintf(what, sizeof what,
                  "cannot read scene file (expected at most %ld bytes)",
                  SCENE_MAX_FILE_BYTES);
-        load_fail(err, path, what);
-        return NULL;
+        return read_fail(err, path, what);
     }
     size_t n = (size_t)st.st_size, got = 0;
     char *text = malloc(n + 1);
@@ -515,8 +511,7 @@ char *scene_read_file(const char *path, scene_error *err)
     close(fd);
     if (!text || got != n) {
         free(text);
-        load_fail(err, path, "cannot read scene file");
-        return NULL;
+        return read_fail(err, path, "cannot read scene file");
     }
     text[n] = '\0';
     const char *nul = memchr(text, '\0', n);
