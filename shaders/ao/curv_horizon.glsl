@@ -25,6 +25,10 @@
 //     the open horizon at CAO_HORIZON_FALLOFF_R x R (as XeGTAO's falloff;
 //     gtao.frag cuts at R), which measured lower RMSE on eight of nine
 //     scenes than the cut (cao_constants.h);
+//   - a tap with a gap before it and after it on its side (a thin
+//     occluder detached from the pixel's surface) keeps
+//     CAO_THIN_OCCLUDER_SHARE of its horizon (cao_slice_side; docs/DESIGN.md
+//     13.9);
 //   - the curvature term is not multiplied in where this runs: the horizon
 //     already reads the surface's own concavity, and counting both darkened
 //     every concave tile (docs/DESIGN.md 10.6).
@@ -66,21 +70,23 @@ cao_axis_rays cao_axis_rays_of(cao_pixel_rays p, ivec2 axis)
                          f.x * p.r_x + f.y * p.r_y);
 }
 
-// The cosine from V of the horizon of the tap m steps along the slice (m
-// < 0 on the -axis side) at linear depth dq, or open_cos (the hemisphere's
-// boundary) when it is background or beyond the falloff.
-float cao_slice_tap_cos(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
-                        float open_cos)
+// The tap m steps along the slice (m < 0 on the -axis side) at linear
+// depth dq: .x the cosine from V of its horizon with the falloff applied
+// (open_cos, the hemisphere's boundary, when it is background or beyond the
+// falloff), .y the falloff's weight (0 for background), which says how far
+// the tap is from being something within reach of the pixel.
+vec2 cao_slice_tap(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
+                   float open_cos)
 {
     if (cao_is_background(dq))
-        return open_cos;
+        return vec2(open_cos, 0.0);
     float fm = float(m);
     vec3 D = (a.o + fm * a.o_step) + dq * (a.r + fm * a.r_step) - pc;
     float dist = length(D);
     if (!(dist > 0.0))
-        return open_cos;
-    return mix(open_cos, dot(D, V) / dist,
-               cao_falloff(dist, CAO_HORIZON_FALLOFF_R));
+        return vec2(open_cos, 1.0);
+    float w = cao_falloff(dist, CAO_HORIZON_FALLOFF_R);
+    return vec2(mix(open_cos, dot(D, V) / dist, w), w);
 }
 
 // The taps' offsets in steps of a slice: CAO_SLICE_TAP_* (CAO_SLICE2_TAP_*
@@ -121,17 +127,40 @@ vec2 cao_depth_pair(ivec2 q0, ivec2 s)
 // the nearest pixel, a tap jumped by a pixel where the radius crossed a
 // half step, which at the motion frames' radii (a few pixels) moved the
 // far tap by 20 % and flickered (docs/DESIGN.md 10.8).
+//
+// Departure from GTAO, labelled: a thin detached occluder. A tap with a
+// gap before it (a nearer tap on the side read background or lay past the
+// falloff) and a gap after it (the next tap does) is something that is
+// neither connected to the pixel's surface nor wider than the taps'
+// spacing - another leg of a spider, seen past the floor far behind. The
+// depth buffer holds its front only, and the slice integral takes the
+// whole arc below its horizon as solid, where the thing itself covers a
+// few degrees of it. Its horizon counts CAO_THIN_OCCLUDER_SHARE of the
+// way up from the open one (the gaps are falloff weights, so the share
+// changes continuously). The last tap has no tap after it and is taken as
+// thick: taken as thin there, the dragon's head seen past a gap in its
+// coils read as thin and the dragon's RMSE rose 0.0304 -> 0.0403.
+// docs/DESIGN.md 13.9.
 float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
                      vec3 pc, vec3 V, float open_cos)
 {
-    float best = open_cos;
+    float c[4], w[4];
     for (int i = 0; i < 4; ++i) {
         float below = floor(taps[i]);
         int m = side * int(below);
         vec2 d = cao_depth_pair(p + axis * m, axis * side);
-        float c0 = cao_slice_tap_cos(d.x, m, a, pc, V, open_cos);
-        float c1 = cao_slice_tap_cos(d.y, m + side, a, pc, V, open_cos);
-        best = max(best, mix(c0, c1, taps[i] - below));
+        vec2 t0 = cao_slice_tap(d.x, m, a, pc, V, open_cos);
+        vec2 t1 = cao_slice_tap(d.y, m + side, a, pc, V, open_cos);
+        float f = taps[i] - below;
+        c[i] = mix(t0.x, t1.x, f);
+        w[i] = mix(t0.y, t1.y, f);
+    }
+    float best = open_cos, gap_before = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        float gap_after = i < 3 ? 1.0 - w[min(i + 1, 3)] : 0.0;
+        float thin = (1.0 - CAO_THIN_OCCLUDER_SHARE) * gap_before * gap_after;
+        best = max(best, c[i] - thin * (c[i] - open_cos));
+        gap_before = max(gap_before, 1.0 - w[i]);
     }
     return best;
 }

@@ -155,6 +155,15 @@
    lowest on five of nine and the only one below GTAO 2 x 3 on all nine
    (objects and truck, where a far object's halo shows first). */
 #define CAO_HORIZON_FALLOFF_R 2.0f
+/* curv_horizon.glsl: how much of its horizon a thin detached occluder (a
+   tap with a gap on the side before it and after it) keeps, between the
+   open horizon (0) and its own (1). Measured at 1280 x 720 on the nine
+   bench scenes (docs/DESIGN.md 13.9): 0.5 takes objects' edge band 0.1141 ->
+   0.1051 (HBAO's 0.1098) and leaves every other scene's RMSE within 0.0002
+   and its contact capture within 0.002; 0 (such a tap ignored) 0.1031, but
+   the dragon's edge band 0.0697 -> 0.0787 and its RMSE 0.0304 -> 0.0314,
+   where parts of its coils seen past a gap are thick. */
+#define CAO_THIN_OCCLUDER_SHARE 0.5f
 /* horizon.glsl: a slice's horizon cosine within this much of its
    hemisphere's boundary is read at the boundary. The expanded form of eq.
    (10) there carries acos's rounding linearly (about 1e-4 rad with llvmpipe:
