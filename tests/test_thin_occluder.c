@@ -6,11 +6,12 @@
  *   - a thin rod (narrower than the taps' spacing): from A's side its taps
  *     read the backdrop, the rod, the backdrop again. The depth buffer
  *     holds the rod's front only, and GTAO's slice integral took the whole
- *     arc below its horizon as solid: A's side read up to 0.21 too dark
- *     (mean |error| 0.044 over A), where the rod covers a few degrees;
+ *     arc below its horizon as solid: A's side read up to 0.26 too dark
+ *     (1.8x the reference's occlusion over A), where the rod covers a few
+ *     degrees;
  *   - a thick slab in the same place: taps past its edge read the slab
- *     too, so its horizon still counts in full and A's side stays as dark
- *     as the reference has it.
+ *     too, so its horizon still counts in full and A keeps most of the
+ *     reference's occlusion (0.86x).
  * Both at curv's default half size and at full size.
  */
 #include "harness.h"
