@@ -22,7 +22,7 @@
 // CAO_CREASE_COS) are rejected like taps across a depth edge, so the crease
 // is left to the crease term and not counted twice - also on the tiles
 // where that term does not run, so that both kinds of tile agree. With
-// CAO_MIXED_NORMALS (half size), a tap or pixel whose half-size normal
+// CAO_HALF_SIZE (half size), a tap or pixel whose half-size normal
 // is the mean of a crease's two faces (downsample_normal.frag flags it)
 // is left out of the fit too: one sample of four on the other face of a
 // right angle turns the mean by 18 degrees, inside the crease angle, and
@@ -93,7 +93,7 @@ bool cao_curv_tap_usable(vec3 pc, vec3 nc, cao_tap t)
 {
     if (!t.valid)
         return false;
-#ifdef CAO_MIXED_NORMALS
+#ifdef CAO_HALF_SIZE
     if (t.mixed)
         return false;
 #endif
@@ -142,7 +142,7 @@ void main()
     vec3 dp0, dn0, dp1, dn1;
     bool have0 = cao_curv_axis(pc, nc, near[0], near[1], dp0, dn0);
     bool have1 = cao_curv_axis(pc, nc, near[2], near[3], dp1, dn1);
-#ifdef CAO_MIXED_NORMALS
+#ifdef CAO_HALF_SIZE
     if (n_texel.w > 0.5) // the pixel's own normal mixes a crease's faces
         have0 = have1 = false;
 #endif

@@ -89,9 +89,18 @@ vec2 cao_slice_tap(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
     return vec2(mix(open_cos, dot(D, V) / dist, w), w);
 }
 
+// The nearest a tap comes, in steps: at half size CAO_SLICE_TAP_MIN_PX_HALF
+// (2: a tap one pixel away read the downsample's error, which flickered;
+// cao_constants.h), at full size one.
+#ifdef CAO_HALF_SIZE
+#define CAO_SLICE_TAP_MIN CAO_SLICE_TAP_MIN_PX_HALF
+#else
+#define CAO_SLICE_TAP_MIN 1.0
+#endif
+
 // The taps' offsets in steps of a slice: CAO_SLICE_TAP_* (CAO_SLICE2_TAP_*
-// with two slices) times the radius in steps, at least 1, not rounded
-// (cao_slice_side reads between pixels).
+// with two slices) times the radius in steps, at least CAO_SLICE_TAP_MIN,
+// not rounded (cao_slice_side reads between pixels).
 vec4 cao_slice_taps_px(float radius_px)
 {
 #if CAO_CURV_SLICES == 4
@@ -101,7 +110,7 @@ vec4 cao_slice_taps_px(float radius_px)
     vec4 share = vec4(CAO_SLICE2_TAP_CLOSE, CAO_SLICE2_TAP_NEAR,
                       CAO_SLICE2_TAP_MID, CAO_SLICE2_TAP_FAR);
 #endif
-    return max(radius_px * share, vec4(1.0));
+    return max(radius_px * share, vec4(CAO_SLICE_TAP_MIN));
 }
 
 // The linear depths at q0 and q0 + s, neighbours along a slice (s an axis

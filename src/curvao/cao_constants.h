@@ -146,6 +146,22 @@
 #define CAO_SLICE2_TAP_NEAR 0.25f
 #define CAO_SLICE2_TAP_MID CAO_CONTACT_MID_FAR
 #define CAO_SLICE2_TAP_FAR 1.0f
+/* The nearest a slice tap comes at half size, in pixels of the working
+   image (one at full size, curv_horizon.glsl). There a tap one pixel away
+   reads the next texel of the downsampled depth: a full-size sample
+   carried to that texel's centre along its normal's plane (docs/DESIGN.md
+   10.8), whose small error changes as the camera moves and is of the
+   order of the rise one pixel shows. At the motion frames' radii (a few
+   pixels, where the first two taps were both clamped to one pixel) that
+   was most of the flicker on the duck and objects (docs/DESIGN.md 13.10).
+   Flicker excess along the paths at 1 / 1.5 / 2 px: the duck +0.0066 /
+   +0.0035 / +0.0036, objects +0.0056 / +0.0023 / +0.0022, the dragon
+   +0.0018 / +0.0004 / +0.0003, the other six within 0.0004 or lower; still
+   RMSE at 1280 x 720 within 0.0006 at 1.5, 0.0004 at 2. Half a pixel (the
+   pixel itself mixed in): the duck +0.040. On a sphere on a floor, with 24
+   segments or 256 alike (so not the facets), and at full size not at all
+   (tests/test_curv_motion.c: two pixels there read 9 % more flicker). */
+#define CAO_SLICE_TAP_MIN_PX_HALF 2.0f
 /* A slice tap's horizon counts fully within R and falls to the open
    horizon at this many R. Swept on the nine bench scenes at 640 x 360
    (curv at full size, RMSE): a cut at R: higher on seven of nine (spheres

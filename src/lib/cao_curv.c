@@ -116,9 +116,10 @@ cao_result cao__setup_curvature(cao_context *ctx)
         creases && !slice && d->crease == CAO_ON && d->tap_filter == CAO_ON;
     if (footprint && cao__footprint_setup(ctx) != CAO_OK)
         return ctx->status;
-    /* at half size the fit leaves out normals that mix a crease's two faces
-       (downsample_normal.frag flags them in .w; a caller's .w means
-       nothing, so only there) */
+    /* at half size (CAO_HALF_SIZE) the fit leaves out normals that mix a
+       crease's two faces (downsample_normal.frag flags them in .w; a
+       caller's .w means nothing, so only there), and the slice horizon's
+       nearest tap keeps two pixels off (curv_horizon.glsl) */
     char defines[256];
     snprintf(defines, sizeof defines,
              "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n"
@@ -129,7 +130,7 @@ cao_result cao__setup_curvature(cao_context *ctx)
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "",
              footprint ? "#define CAO_FOOTPRINT 1\n" : "",
-             cao__halfres_on(ctx) ? "#define CAO_MIXED_NORMALS 1\n" : "");
+             cao__halfres_on(ctx) ? "#define CAO_HALF_SIZE 1\n" : "");
     const char *name = ctx->def->info.name;
     if (!creases) {
         add_curv_pass(ctx, name, defines, CAO__TILES_NONE, quadric);
