@@ -147,13 +147,14 @@
 #define CAO_SLICE2_TAP_MID CAO_CONTACT_MID_FAR
 #define CAO_SLICE2_TAP_FAR 1.0f
 /* The nearest a slice tap comes at half size, in pixels of the working
-   image (one at full size, curv_horizon.glsl). There a tap one pixel away
-   reads the next texel of the downsampled depth: a full-size sample
-   carried to that texel's centre along its normal's plane (docs/DESIGN.md
-   10.8), whose small error changes as the camera moves and is of the
-   order of the rise one pixel shows. At the motion frames' radii (a few
-   pixels, where the first two taps were both clamped to one pixel) that
-   was most of the flicker on the duck and objects (docs/DESIGN.md 13.10).
+   image (one at full size, curv_horizon.glsl). A tap one pixel away reads
+   the next texel of the downsampled depth: a full-size sample carried to
+   that texel's centre along its normal's plane (docs/DESIGN.md 10.8),
+   whose small error changes as the camera moves and is of the order of
+   the rise one pixel shows (the reading the measurements below point to).
+   At the motion frames' radii (a few pixels, where the first two taps
+   were both clamped to one pixel) that was about half the flicker excess
+   on the duck and objects (docs/DESIGN.md 13.10).
    Flicker excess along the paths at 1 / 1.5 / 2 px: the duck +0.0066 /
    +0.0035 / +0.0036, objects +0.0056 / +0.0023 / +0.0022, the dragon
    +0.0018 / +0.0004 / +0.0003, the other six within 0.0004 or lower; still
