@@ -12,7 +12,8 @@
 // Departures from GTAO (gtao.frag), labelled:
 //   - no noise: the slices are fixed screen directions and the taps sit at
 //     fixed fractions of the projected radius (CAO_SLICE_TAP_*: 0.1, 0.25,
-//     0.5, 0.8; two slices: CAO_SLICE2_TAP_*), so two frames of a
+//     0.5, 0.8; two slices: CAO_SLICE2_TAP_*; no nearer than two pixels
+//     at half size, docs/DESIGN.md 13.10), so two frames of a
 //     still camera are bit-identical; a tap between pixels mixes the
 //     cosines of the two it lies between (read by one gather, for a
 //     horizon continuous in the radius: docs/DESIGN.md 10.8); fixed slices are
