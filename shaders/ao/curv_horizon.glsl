@@ -154,7 +154,9 @@ vec2 cao_depth_pair(ivec2 q0, ivec2 s)
 float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
                      vec3 pc, vec3 V, float open_cos)
 {
-    float c[4], w[4];
+    // w[4] = 1: past the last tap there is no gap, so it is taken as thick
+    float c[4], w[5];
+    w[4] = 1.0;
     for (int i = 0; i < 4; ++i) {
         float below = floor(taps[i]);
         int m = side * int(below);
@@ -167,7 +169,7 @@ float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
     }
     float best = open_cos, gap_before = 0.0;
     for (int i = 0; i < 4; ++i) {
-        float gap_after = i < 3 ? 1.0 - w[min(i + 1, 3)] : 0.0;
+        float gap_after = 1.0 - w[i + 1];
         float thin = (1.0 - CAO_THIN_OCCLUDER_SHARE) * gap_before * gap_after;
         best = max(best, c[i] - thin * (c[i] - open_cos));
         gap_before = max(gap_before, 1.0 - w[i]);
