@@ -61,40 +61,60 @@ typedef struct rod_reading {
     double curv, ref, worst;
 } rod_reading;
 
-static rod_reading read_rod_a(const char *json, const char *spec)
+static const char *const k_specs[] = {"curv", "curv:scale=1"};
+enum { SPECS = sizeof k_specs / sizeof k_specs[0] };
+
+/* 1 on rod A's pixels in the middle third of the rows (away from the
+   rods' ends), from the view's depth; malloc'd. */
+static unsigned char *rod_a_mask(const scene *s, const pipe_view *v,
+                                 const float *depth)
 {
-    scene s;
-    th_scene(json, &s);
-    pipe_view v;
-    float *depth = th_view_depth(&s, W, H, &v);
-    float *ao = th_run(&s, &v, spec);
-    ref_image r = th_ref_render(&s, W, H, REF_SPP, 0.0f, 0, 0, NULL);
-    rod_reading e = {0};
+    unsigned char *mask = calloc((size_t)W * H, 1);
+    assert_non_null(mask);
     for (int y = H / 3; y < 2 * H / 3; y++)
         for (int x = 0; x < W; x++) {
             int i = y * W + x;
             if (!(depth[i] > 0) || depth[i] > 2.5f)
                 continue; /* the backdrop */
             double ray[3];
-            th_pixel_ray_world(&v, x, y, ray);
-            if (fabs(s.camera.eye[0] + depth[i] * ray[0]) > 0.025)
-                continue; /* the neighbour */
+            th_pixel_ray_world(v, x, y, ray);
+            /* not the neighbour */
+            mask[i] = fabs(s->camera.eye[0] + depth[i] * ray[0]) <= 0.025;
+        }
+    return mask;
+}
+
+/* Each of k_specs against one reference render of the scene. */
+static void read_rod_a(const char *json, rod_reading out[SPECS])
+{
+    scene s;
+    th_scene(json, &s);
+    pipe_view v;
+    float *depth = th_view_depth(&s, W, H, &v);
+    unsigned char *mask = rod_a_mask(&s, &v, depth);
+    ref_image r = th_ref_render(&s, W, H, REF_SPP, 0.0f, 0, 0, NULL);
+    for (size_t k = 0; k < SPECS; k++) {
+        float *ao = th_run(&s, &v, k_specs[k]);
+        rod_reading e = {0};
+        for (size_t i = 0; i < (size_t)W * H; i++) {
+            if (!mask[i])
+                continue;
             e.curv += 1.0 - ao[i];
             e.ref += 1.0 - r.ao[i];
             e.worst = fmax(e.worst, fabs((double)ao[i] - (double)r.ao[i]));
             e.n++;
         }
-    e.curv /= (double)e.n;
-    e.ref /= (double)e.n;
+        e.curv /= (double)e.n;
+        e.ref /= (double)e.n;
+        out[k] = e;
+        free(ao);
+    }
     ref_image_free(&r);
-    free(ao);
+    free(mask);
     free(depth);
     pipe_view_destroy(&v);
     scene_free(&s);
-    return e;
 }
-
-static const char *const k_specs[] = {"curv", "curv:scale=1"};
 
 /* Without the discount (CAO_THIN_OCCLUDER_SHARE 1): 1.78x (half size) and
    1.93x (full) the reference's occlusion, worst |error| 0.262 and 0.333;
@@ -102,8 +122,10 @@ static const char *const k_specs[] = {"curv", "curv:scale=1"};
 static void test_thin_rod_past_a_gap_is_not_solid(void **state)
 {
     (void)state;
-    for (size_t k = 0; k < sizeof k_specs / sizeof k_specs[0]; k++) {
-        rod_reading e = read_rod_a(RODS_SCENE(THIN_ROD), k_specs[k]);
+    rod_reading readings[SPECS];
+    read_rod_a(RODS_SCENE(THIN_ROD), readings);
+    for (size_t k = 0; k < SPECS; k++) {
+        rod_reading e = readings[k];
         printf("thin rod, %-13s %ld px of rod A: occlusion %.4f, reference "
                "%.4f (%.2fx); worst |error| %.3f\n",
                k_specs[k], e.n, e.curv, e.ref, e.curv / e.ref, e.worst);
@@ -119,8 +141,10 @@ static void test_thin_rod_past_a_gap_is_not_solid(void **state)
 static void test_thick_slab_past_a_gap_still_occludes(void **state)
 {
     (void)state;
-    for (size_t k = 0; k < sizeof k_specs / sizeof k_specs[0]; k++) {
-        rod_reading e = read_rod_a(RODS_SCENE(THICK_SLAB), k_specs[k]);
+    rod_reading readings[SPECS];
+    read_rod_a(RODS_SCENE(THICK_SLAB), readings);
+    for (size_t k = 0; k < SPECS; k++) {
+        rod_reading e = readings[k];
         printf("thick slab, %-13s %ld px of rod A: occlusion %.4f, reference "
                "%.4f (%.2fx)\n",
                k_specs[k], e.n, e.curv, e.ref, e.curv / e.ref);
