@@ -21,6 +21,7 @@
 #include <cmocka.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 enum { W = 320, H = 180, FRAMES = 9 };
 
@@ -35,45 +36,53 @@ static const char k_scene[] =
     "\"transform\": {\"translate\": [0, 0.6, 0]}}]}";
 #define PAN_PER_FRAME (0.25f * 0.0138f)
 
-/* The flicker of spec along the pan. */
-static double pan_flicker(const char *spec)
+/* The flicker of "curv" (out[0]) and "curv:scale=1" (out[1]) along the
+   pan, both on the same G-buffer of each frame. */
+static void pan_flicker(double out[2])
 {
+    static const char *const specs[2] = {"curv", "curv:scale=1"};
     scene s;
     th_scene(k_scene, &s);
-    bench_flicker_acc acc = {0};
-    float *prev_ao = NULL, *prev_depth = NULL;
+    bench_flicker_acc acc[2];
+    memset(acc, 0, sizeof acc);
+    float *prev_ao[2] = {NULL, NULL}, *prev_depth = NULL;
     bench_cam prev_cam;
     for (int k = 0; k < FRAMES; k++) {
         s.camera.eye[0] = s.camera.target[0] = (float)k * PAN_PER_FRAME;
         pipe_view v;
         float *depth = th_view_depth(&s, W, H, &v);
-        float *ao = th_run(&s, &v, spec);
         bench_cam cam;
         scene_view_matrix(&s.camera, cam.view);
         scene_proj_matrix(&s.camera, W, H, cam.proj);
-        if (prev_ao)
-            assert_true(bench_flicker_add(&acc, prev_ao, NULL, prev_depth,
-                                          &prev_cam, ao, NULL, depth, &cam, W,
-                                          H));
-        free(prev_ao);
+        for (int m = 0; m < 2; m++) {
+            float *ao = th_run(&s, &v, specs[m]);
+            if (prev_depth)
+                assert_true(bench_flicker_add(&acc[m], prev_ao[m], NULL,
+                                              prev_depth, &prev_cam, ao, NULL,
+                                              depth, &cam, W, H));
+            free(prev_ao[m]);
+            prev_ao[m] = ao;
+        }
         free(prev_depth);
-        prev_ao = ao;
         prev_depth = depth;
         prev_cam = cam;
         pipe_view_destroy(&v);
     }
-    free(prev_ao);
+    for (int m = 0; m < 2; m++) {
+        free(prev_ao[m]);
+        assert_true(acc[m].pixels > (size_t)W * H / 2);
+        out[m] = bench_flicker_rms(&acc[m], false);
+    }
     free(prev_depth);
     scene_free(&s);
-    assert_true(acc.pixels > (size_t)W * H / 2);
-    return bench_flicker_rms(&acc, false);
 }
 
 static void test_half_size_as_steady_as_full_size(void **state)
 {
     (void)state;
-    double half = pan_flicker("curv");
-    double full = pan_flicker("curv:scale=1");
+    double flicker[2];
+    pan_flicker(flicker);
+    double half = flicker[0], full = flicker[1];
     printf("pan at R of a few pixels: flicker curv %.5f, curv:scale=1 %.5f "
            "(%.2fx)\n",
            half, full, half / full);
