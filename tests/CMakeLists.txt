@@ -87,7 +87,7 @@ foreach(t test_math_models test_math_estimator test_closed_forms test_vcurv
           test_bench_failures test_crease_mask test_depth_mip
           test_depth_mip_radius test_set_radius test_footprint
           test_contact_horizon test_crease_bend test_thin_occluder
-          test_curv_motion)
+          test_curv_motion test_overhang)
   curvao_test(${t})
 endforeach()
 # A method that fails inside a bench scene: the failure comes from the

@@ -35,6 +35,7 @@ static const shipped k_scenes[] = {
     {"bench/scenes/real/objects.json", 0, 2},
     {"bench/scenes/real/truck.json", 0, 0},
     {"bench/scenes/real/wuson.json", 0, 0},
+    {"bench/scenes/real/rock.json", 0, 0},
 };
 
 typedef struct box {
@@ -100,9 +101,11 @@ static double view_distance(const scene_camera *c)
     return sqrt(d);
 }
 
-/* Geometry over 20 % of the frame; AO finite in [0, 1] with occlusion
- * (below 0.9) on at least 0.2 % of the geometry pixels (the real models,
- * R = 4 % of the model, have the least: about 0.4 % at this size). */
+/* Geometry over 20 % of the frame; curv's AO finite in [0, 1] with
+ * occlusion (below 0.9) on at least 0.2 % of the geometry pixels (the real
+ * models, R = 4 % of the model, have the least: the rock and Wuson 0.2-0.8 %
+ * at this size). curv, not the curvature alone: the rock's AO is its
+ * contact band, which curv-ball:step=auto read as none. */
 static void check_ao(const scene *s, const scene_camera *cam, const char *tag)
 {
     scene f = *s;
@@ -110,7 +113,7 @@ static void check_ao(const scene *s, const scene_camera *cam, const char *tag)
     pipe_view v;
     th_view(&f, W, H, &v);
     float *d = th_read_depth(&v);
-    float *ao = th_run(&f, &v, "curv-ball:step=auto");
+    float *ao = th_run(&f, &v, "curv");
     size_t geo = 0, dark = 0;
     for (size_t i = 0; i < (size_t)W * H; i++) {
         if (!(ao[i] >= 0 && ao[i] <= 1))

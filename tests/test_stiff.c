@@ -25,6 +25,7 @@ static const char *const k_methods[] = {"curv-ball",
                                         "gtao",
                                         "curv",
                                         "curv:shape=quadric",
+                                        "curv:overhang=on",
                                         "curv:normals=depth,scale=0.5",
                                         "gtao:normals=depth,scale=0.5"};
 

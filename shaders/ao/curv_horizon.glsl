@@ -30,6 +30,10 @@
 //     occluder detached from the pixel's surface) keeps
 //     CAO_THIN_OCCLUDER_SHARE of its horizon (cao_slice_side; docs/DESIGN.md
 //     13.9);
+//   - overhang=on (CAO_OVERHANG; off by default): a silhouette tap whose
+//     surface faces the pixel's is taken to go on behind what the camera
+//     sees, so that the floor under an overhang sees its hidden underside
+//     (cao_underside_cos; docs/DESIGN.md 13.11);
 //   - the curvature term is not multiplied in where this runs: the horizon
 //     already reads the surface's own concavity, and counting both darkened
 //     every concave tile (docs/DESIGN.md 10.6).
@@ -89,6 +93,56 @@ vec2 cao_slice_tap(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
     float w = cao_falloff(dist, CAO_HORIZON_FALLOFF_R);
     return vec2(mix(open_cos, dot(D, V) / dist, w), w);
 }
+
+#ifdef CAO_OVERHANG
+// Departure from GTAO, labelled (overhang=on): the hidden underside. The
+// depth buffer holds the front of a silhouette; an underside over the
+// pixel (a rock's overhang above the floor) lies behind it, where the
+// surface seen edge-on goes on along the view ray. The tap's surface is
+// taken to go on that way for CAO_OVERHANG_LENGTH_R x R: the cosine from V
+// of the point of that segment nearest the pixel, with the falloff, or -2
+// where it is background, out of reach or below the pixel's plane.
+// Whether the tap is such a silhouette is cao_underside_weight's to say.
+float cao_underside_cos(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
+                        vec3 N, float open_cos)
+{
+    if (cao_is_background(dq))
+        return -2.0;
+    float fm = float(m);
+    vec3 ray = a.r + fm * a.r_step; // per unit of linear depth
+    vec3 D = (a.o + fm * a.o_step) + dq * ray - pc;
+    float toward = -dot(D, ray);
+    if (!(toward > 0.0)) // the pixel is not behind the tap: the tap itself
+        return -2.0;
+    float ray2 = dot(ray, ray);
+    float behind = min(toward / ray2,
+                       CAO_OVERHANG_LENGTH_R * u_radius * inversesqrt(ray2));
+    vec3 E = D + behind * ray;
+    float dist = length(E);
+    float w = cao_falloff(dist, CAO_HORIZON_FALLOFF_R);
+    if (!(w > 0.0) || !(dot(E, N) > 0.0))
+        return -2.0;
+    return mix(open_cos, dot(E, V) / dist, w);
+}
+
+// How far the tap at q is a silhouette with an underside over the pixel
+// (normal N): its normal faces N (an underside, not a wall beside the
+// pixel) and the camera sees it edge-on (the surface goes on behind it);
+// both ramps are continuous (cao_constants.h, CAO_OVERHANG_*).
+float cao_underside_weight(ivec2 q, vec3 N)
+{
+    vec3 nt = cao_normal(q);
+    vec3 ray = cao_view_ray_dir(vec2(q) + 0.5);
+    float facing = clamp((-dot(nt, N) - CAO_OVERHANG_FACING_LO) /
+                             (CAO_OVERHANG_FACING_HI - CAO_OVERHANG_FACING_LO),
+                         0.0, 1.0);
+    float edge_on = abs(dot(nt, ray)) * inversesqrt(dot(ray, ray));
+    return facing *
+           clamp((CAO_OVERHANG_EDGE_ON_HI - edge_on) /
+                     (CAO_OVERHANG_EDGE_ON_HI - CAO_OVERHANG_EDGE_ON_LO),
+                 0.0, 1.0);
+}
+#endif
 
 // The nearest a tap comes, in steps: at half size CAO_SLICE_TAP_MIN_PX_HALF
 // (2: a tap one pixel away read the downsample's error, which flickered;
@@ -151,12 +205,21 @@ vec2 cao_depth_pair(ivec2 q0, ivec2 s)
 // thick: taken as thin there, the dragon's head seen past a gap in its
 // coils read as thin and the dragon's RMSE rose 0.0304 -> 0.0403.
 // docs/DESIGN.md 13.9.
+//
+// With overhang=on, each tap short of full weight also offers the hidden
+// underside behind it (cao_underside_cos), discounted like a thin tap's
+// horizon; the highest such candidate of the side is weighed by whether
+// its tap is such a silhouette, which reads one normal a side, not one a
+// tap (a normal a tap cost 1.8x the pass's time on the spheres).
 float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
-                     vec3 pc, vec3 V, float open_cos)
+                     vec3 pc, vec3 V, vec3 N, float open_cos)
 {
     // w[4] = 1: past the last tap there is no gap, so it is taken as thick
     float c[4], w[5];
     w[4] = 1.0;
+#ifdef CAO_OVERHANG
+    float under[4];
+#endif
     for (int i = 0; i < 4; ++i) {
         float below = floor(taps[i]);
         int m = side * int(below);
@@ -166,14 +229,36 @@ float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
         float f = taps[i] - below;
         c[i] = mix(t0.x, t1.x, f);
         w[i] = mix(t0.y, t1.y, f);
+#ifdef CAO_OVERHANG
+        under[i] = w[i] < 1.0 ? cao_underside_cos(d.x, m, a, pc, V, N, open_cos)
+                              : -2.0;
+#endif
     }
     float best = open_cos, gap_before = 0.0;
+#ifdef CAO_OVERHANG
+    float under_best = -2.0;
+    int under_tap = 0;
+#endif
     for (int i = 0; i < 4; ++i) {
         float gap_after = 1.0 - w[i + 1];
         float thin = (1.0 - CAO_THIN_OCCLUDER_SHARE) * gap_before * gap_after;
         best = max(best, c[i] - thin * (c[i] - open_cos));
+#ifdef CAO_OVERHANG
+        // a thin occluder (a spider's leg) has no underside to speak of
+        float u = under[i] - gap_before * gap_after * (under[i] - open_cos);
+        if (under[i] > -2.0 && u > under_best) {
+            under_best = u;
+            under_tap = i;
+        }
+#endif
         gap_before = max(gap_before, 1.0 - w[i]);
     }
+#ifdef CAO_OVERHANG
+    if (under_best > best) {
+        ivec2 q = p + axis * (side * int(floor(taps[under_tap])));
+        best = mix(best, under_best, cao_underside_weight(q, N));
+    }
+#endif
     return best;
 }
 
@@ -185,10 +270,10 @@ vec2 cao_axis_slice(ivec2 p, ivec2 axis, vec3 pc, vec3 n, vec3 V, vec4 taps,
     if (!cao_slice_setup(n, V, vec2(axis), s))
         return vec2(0.0);
     cao_axis_rays a = cao_axis_rays_of(rays, axis);
-    float c_minus = cao_slice_side(p, axis, -1, taps, a, pc, V,
+    float c_minus = cao_slice_side(p, axis, -1, taps, a, pc, V, n,
                                    cao_slice_open_cos(s, -1.0));
-    float c_plus =
-        cao_slice_side(p, axis, 1, taps, a, pc, V, cao_slice_open_cos(s, 1.0));
+    float c_plus = cao_slice_side(p, axis, 1, taps, a, pc, V, n,
+                                  cao_slice_open_cos(s, 1.0));
     return cao_slice_arc(s, c_minus, c_plus);
 }
 

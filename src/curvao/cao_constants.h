@@ -181,6 +181,26 @@
    the dragon's edge band 0.0697 -> 0.0787 and its RMSE 0.0304 -> 0.0314,
    where parts of its coils seen past a gap are thick. */
 #define CAO_THIN_OCCLUDER_SHARE 0.5f
+/* curv_horizon.glsl, overhang=on (docs/DESIGN.md 13.11): a tap seen edge-on
+   whose surface faces the pixel's is a silhouette with an underside over the
+   pixel (a rock's or a duck's overhang above the floor), taken to go on
+   behind what the camera sees, along the tap's view ray, for this many R;
+   the point of that segment nearest the pixel is a horizon candidate like
+   a tap (with the falloff). Measured at 1280 x 720 (curv, the nine bench
+   scenes and five models in no scene file): 0.5 R took the rock's contact
+   capture 0.72 -> 0.45 and its RMSE 0.0231 -> 0.0332. */
+#define CAO_OVERHANG_LENGTH_R 1.0f
+/* ... weighted by how far the tap's normal faces the pixel's, -dot(n_t, n),
+   from nothing at LO to fully at HI (a wall beside the pixel, dot 0, has no
+   underside over it: counted, the spheres' sides darkened), and by how
+   edge-on the camera sees the tap, |dot(n_t, view ray)|, fully below LO,
+   nothing above HI (a face turned to the camera is no silhouette: counted,
+   a teapot's lid rim read its lid as solid beneath; objects' edge band
+   0.1146 against 0.1094). */
+#define CAO_OVERHANG_FACING_LO 0.3f
+#define CAO_OVERHANG_FACING_HI 0.7f
+#define CAO_OVERHANG_EDGE_ON_LO 0.2f
+#define CAO_OVERHANG_EDGE_ON_HI 0.5f
 /* horizon.glsl: a slice's horizon cosine within this much of its
    hemisphere's boundary is read at the boundary. The expanded form of eq.
    (10) there carries acos's rounding linearly (about 1e-4 rad with llvmpipe:

@@ -316,6 +316,13 @@ typedef struct cao_desc {
        CAO_HORIZON_SLICE (measured: RMSE lower on all nine bench scenes
        than CAO_HORIZON_WEDGE, docs/DESIGN.md 10.6) */
     cao_horizon_model horizon;
+    /* curv, horizon=slice: a silhouette seen edge-on whose surface faces the
+       pixel's is taken to go on behind it, so that the floor under an
+       overhang sees the hidden underside (docs/DESIGN.md 13.11); 0:
+       CAO_OFF (measured: RMSE lower on overhangs, a rock's 0.041 -> 0.023,
+       but motion flicker higher, Suzanne's 2.8x, and the pass about 20 %
+       slower) */
+    cao_switch overhang;
 
     /* screen-space baselines (0 = the CAO_DEFAULT_* above) */
     int directions;  /* hbao */
@@ -502,14 +509,15 @@ typedef enum cao_knob {
     CAO_KNOB_SLICES,
     CAO_KNOB_BLUR_RADIUS, /* "blur" */
     CAO_KNOB_SEED,
-    CAO_KNOB_CREASE,  /* "crease": on | off */
-    CAO_KNOB_SHAPE,   /* "shape": ball | quadric */
-    CAO_KNOB_CONTACT, /* "contact": on | off */
-    CAO_KNOB_NOISE,   /* "noise": frame | fixed */
-    CAO_KNOB_DENOISE, /* "denoise": 0..3 passes */
-    CAO_KNOB_MASK,    /* "mask": on | off (curv's crease tiles) */
-    CAO_KNOB_FILTER,  /* "filter": on | off (curv's footprint normal) */
-    CAO_KNOB_HORIZON, /* "horizon": slice | wedge (curv's crease tiles) */
+    CAO_KNOB_CREASE,   /* "crease": on | off */
+    CAO_KNOB_SHAPE,    /* "shape": ball | quadric */
+    CAO_KNOB_CONTACT,  /* "contact": on | off */
+    CAO_KNOB_NOISE,    /* "noise": frame | fixed */
+    CAO_KNOB_DENOISE,  /* "denoise": 0..3 passes */
+    CAO_KNOB_MASK,     /* "mask": on | off (curv's crease tiles) */
+    CAO_KNOB_FILTER,   /* "filter": on | off (curv's footprint normal) */
+    CAO_KNOB_HORIZON,  /* "horizon": slice | wedge (curv's crease tiles) */
+    CAO_KNOB_OVERHANG, /* "overhang": on | off (curv's hidden undersides) */
     CAO_KNOB_COUNT_
 } cao_knob;
 

@@ -124,7 +124,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                           KNOB(CAO_KNOB_TAP_STEP) | KNOB(CAO_KNOB_CREASE) |
                               KNOB(CAO_KNOB_CONTACT) | KNOB(CAO_KNOB_SHAPE) |
                               KNOB(CAO_KNOB_MASK) | KNOB(CAO_KNOB_FILTER) |
-                              KNOB(CAO_KNOB_HORIZON) | KNOB(CAO_KNOB_SLICES)},
+                              KNOB(CAO_KNOB_HORIZON) | KNOB(CAO_KNOB_SLICES) |
+                              KNOB(CAO_KNOB_OVERHANG)},
                          "curv.frag",
                          cao__setup_curvature,
                          CAO__MODEL_BALL,
@@ -244,6 +245,12 @@ static const knob_def k_knobs[CAO_KNOB_COUNT_] = {
                           offsetof(cao_desc, horizon),
                           false,
                           CAO_HORIZON_SLICE},
+    [CAO_KNOB_OVERHANG] = {{"overhang", "on or off", 1, 2, 1, k_switch_names,
+                            NULL, 0, 0},
+                           "overhang",
+                           offsetof(cao_desc, overhang),
+                           false,
+                           CAO_OFF},
     [CAO_KNOB_NOISE] = {{"noise", "frame or fixed", 1, 2, 1, k_noise_names,
                          NULL, 0, 0},
                         "noise",

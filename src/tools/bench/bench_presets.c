@@ -19,15 +19,17 @@ static const char *const k_default_scenes[] = {
     "bench/scenes/suzanne.json", "bench/scenes/dragon.json"};
 
 /* Presets: the first of each method is its default, shown in the sheets. */
-/* curv's ablation rows: the curvature term alone (contact=off), the two
-   screen axes without the diagonals (slices=2, docs/DESIGN.md 10.7), the
-   crease tiles read as wedges and quarter-horizon shares instead of
-   slices (horizon=wedge, 10.6), and that without its crease half, the
-   crease tiles' mask (the same AO on every pixel: what the mask saves,
-   10.1); the normals=depth rows price depth-only input for curv and gtao
+/* curv's ablation rows: the hidden underside of silhouettes, off by
+   default (overhang=on, docs/DESIGN.md 13.11), the curvature term alone
+   (contact=off), the two screen axes without the diagonals (slices=2,
+   docs/DESIGN.md 10.7), the crease tiles read as wedges and quarter-horizon
+   shares instead of slices (horizon=wedge, 10.6), and that without its crease
+   half, the crease tiles' mask (the same AO on every pixel: what the mask
+   saves, 10.1); the normals=depth rows price depth-only input for curv and gtao
    (docs/DESIGN.md 11), the scale rows the other size for both (curv runs
    at half size by default, 13.2, 13.3). */
 static const char *const k_full_methods[] = {"curv",
+                                             "curv:overhang=on",
                                              "curv:contact=off",
                                              "curv:slices=2",
                                              "curv:horizon=wedge",
@@ -81,15 +83,21 @@ static const char *const k_sheet_methods[] = {
    its denoiser (what users ship), HBAO: README's motion table and one cheap
    point more for the flicker plot (curv-ball); curv at full size, and with
    the two axes alone at full size (the default before), what the half size
-   and the diagonals do under motion (docs/DESIGN.md 10.7).
+   and the diagonals do under motion (docs/DESIGN.md 10.7); curv with the
+   hidden undersides (overhang=on), what that term costs in flicker
+   (docs/DESIGN.md 13.11).
    gtao:noise=fixed, in the set before, cost as much as gtao and is left to
    --path-method (the suite's 3-minute budget, docs/DESIGN.md 12). */
-static const char *const k_path_methods[] = {
-    "curv",         "curv:contact=off",
-    "curv:scale=1", "curv:slices=2,scale=1",
-    "curv-ball",    "curv-ball:source=mesh",
-    "gtao",         "gtao:denoise=1",
-    "hbao"};
+static const char *const k_path_methods[] = {"curv",
+                                             "curv:overhang=on",
+                                             "curv:contact=off",
+                                             "curv:scale=1",
+                                             "curv:slices=2,scale=1",
+                                             "curv-ball",
+                                             "curv-ball:source=mesh",
+                                             "gtao",
+                                             "gtao:denoise=1",
+                                             "hbao"};
 static const char *const k_quick_path_methods[] = {"curv", "gtao",
                                                    "gtao:denoise=1"};
 static const char *const k_summary_path_methods[] = {
