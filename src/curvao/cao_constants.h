@@ -187,8 +187,8 @@
    behind what the camera sees, along the tap's view ray, for this many R;
    the point of that segment nearest the pixel is a horizon candidate like
    a tap (with the falloff). Measured at 1280 x 720 (curv, the nine bench
-   scenes and five models in no scene file): 0.5 R took the rock's contact
-   capture 0.72 -> 0.45 and its RMSE 0.0231 -> 0.0332. */
+   scenes and five models in no scene file): 0.5 R took the rock's (at R
+   0.06) contact capture 0.72 -> 0.45 and its RMSE 0.0231 -> 0.0332. */
 #define CAO_OVERHANG_LENGTH_R 1.0f
 /* ... weighted by how far the tap's normal faces the pixel's, -dot(n_t, n),
    from nothing at LO to fully at HI (a wall beside the pixel, dot 0, has no

@@ -319,9 +319,9 @@ typedef struct cao_desc {
     /* curv, horizon=slice: a silhouette seen edge-on whose surface faces the
        pixel's is taken to go on behind it, so that the floor under an
        overhang sees the hidden underside (docs/DESIGN.md 13.11); 0:
-       CAO_OFF (measured: RMSE lower on overhangs, a rock's 0.041 -> 0.023,
-       but motion flicker higher, Suzanne's 2.8x, and the pass about 20 %
-       slower) */
+       CAO_OFF (measured: RMSE lower under overhangs, the rock's 0.050 ->
+       0.023, but motion flicker higher, Suzanne's excess 2.8x, and the
+       crease pass 15-33 % slower) */
     cao_switch overhang;
 
     /* screen-space baselines (0 = the CAO_DEFAULT_* above) */
