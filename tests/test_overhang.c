@@ -84,17 +84,14 @@ static int read_floor_under_ball(void **state)
     float *depth = th_view_depth(&s, W, H, &v);
     unsigned char *mask = under_ball_mask(&s, &v, depth);
     ref_image r = th_ref_render(&s, W, H, REF_SPP, 0.0f, 0, 0, NULL);
+    const size_t n = (size_t)W * H;
+    long pixels = 0;
+    for (size_t i = 0; i < n; i++)
+        pixels += mask[i];
+    const double ref_occ = 1.0 - th_mean(r.ao, mask, n);
     for (size_t k = 0; k < SPECS; k++) {
         g_ao[k] = th_run(&s, &v, k_specs[k]);
-        floor_reading e = {0};
-        for (size_t i = 0; i < (size_t)W * H; i++)
-            if (mask[i]) {
-                e.ao_occ += 1.0 - g_ao[k][i];
-                e.ref_occ += 1.0 - r.ao[i];
-                e.n++;
-            }
-        e.ao_occ /= (double)(e.n > 0 ? e.n : 1);
-        e.ref_occ /= (double)(e.n > 0 ? e.n : 1);
+        floor_reading e = {pixels, 1.0 - th_mean(g_ao[k], mask, n), ref_occ};
         g_read[k] = e;
         printf("%-26s %ld floor px under the ball: occlusion %.4f, reference "
                "%.4f (%.2fx)\n",

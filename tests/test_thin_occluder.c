@@ -93,19 +93,17 @@ static void read_rod_a(const char *json, rod_reading out[SPECS])
     float *depth = th_view_depth(&s, W, H, &v);
     unsigned char *mask = rod_a_mask(&s, &v, depth);
     ref_image r = th_ref_render(&s, W, H, REF_SPP, 0.0f, 0, 0, NULL);
+    const size_t n = (size_t)W * H;
     for (size_t k = 0; k < SPECS; k++) {
         float *ao = th_run(&s, &v, k_specs[k]);
         rod_reading e = {0};
-        for (size_t i = 0; i < (size_t)W * H; i++) {
-            if (!mask[i])
-                continue;
-            e.curv += 1.0 - ao[i];
-            e.ref += 1.0 - r.ao[i];
-            e.worst = fmax(e.worst, fabs((double)ao[i] - (double)r.ao[i]));
-            e.n++;
-        }
-        e.curv /= (double)e.n;
-        e.ref /= (double)e.n;
+        for (size_t i = 0; i < n; i++)
+            if (mask[i]) {
+                e.worst = fmax(e.worst, fabs((double)ao[i] - (double)r.ao[i]));
+                e.n++;
+            }
+        e.curv = 1.0 - th_mean(ao, mask, n);
+        e.ref = 1.0 - th_mean(r.ao, mask, n);
         out[k] = e;
         free(ao);
     }

@@ -75,18 +75,30 @@ cao_axis_rays cao_axis_rays_of(cao_pixel_rays p, ivec2 axis)
                          f.x * p.r_x + f.y * p.r_y);
 }
 
-// The tap m steps along the slice (m < 0 on the -axis side) at linear
-// depth dq: .x the cosine from V of its horizon with the falloff applied
-// (open_cos, the hemisphere's boundary, when it is background or beyond the
-// falloff), .y the falloff's weight (0 for background), which says how far
-// the tap is from being something within reach of the pixel.
+// The ray of the pixel m steps along the slice (m < 0 on the -axis side),
+// per unit of linear depth, and the offset from the pixel's point pc of the
+// point on it at linear depth dq.
+vec3 cao_tap_ray(int m, cao_axis_rays a)
+{
+    return a.r + float(m) * a.r_step;
+}
+
+vec3 cao_tap_offset(float dq, int m, cao_axis_rays a, vec3 pc)
+{
+    return (a.o + float(m) * a.o_step) + dq * cao_tap_ray(m, a) - pc;
+}
+
+// The tap m steps along the slice at linear depth dq: .x the cosine from V of
+// its horizon with the falloff applied (open_cos, the hemisphere's boundary,
+// when it is background or beyond the falloff), .y the falloff's weight (0 for
+// background), which says how far the tap is from being something within reach
+// of the pixel.
 vec2 cao_slice_tap(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
                    float open_cos)
 {
     if (cao_is_background(dq))
         return vec2(open_cos, 0.0);
-    float fm = float(m);
-    vec3 D = (a.o + fm * a.o_step) + dq * (a.r + fm * a.r_step) - pc;
+    vec3 D = cao_tap_offset(dq, m, a, pc);
     float dist = length(D);
     if (!(dist > 0.0))
         return vec2(open_cos, 1.0);
@@ -108,9 +120,8 @@ float cao_underside_cos(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
 {
     if (cao_is_background(dq))
         return -2.0;
-    float fm = float(m);
-    vec3 ray = a.r + fm * a.r_step; // per unit of linear depth
-    vec3 D = (a.o + fm * a.o_step) + dq * ray - pc;
+    vec3 ray = cao_tap_ray(m, a);
+    vec3 D = cao_tap_offset(dq, m, a, pc);
     float toward = -dot(D, ray);
     if (!(toward > 0.0)) // the pixel is not behind the tap: the tap itself
         return -2.0;
@@ -218,7 +229,8 @@ float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
     float c[4], w[5];
     w[4] = 1.0;
 #ifdef CAO_OVERHANG
-    float under[4];
+    float under[4]; // each tap's hidden-underside candidate, or -2
+    int under_m[4]; // and the tap's pixel, in steps
 #endif
     for (int i = 0; i < 4; ++i) {
         float below = floor(taps[i]);
@@ -232,32 +244,33 @@ float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
 #ifdef CAO_OVERHANG
         under[i] = w[i] < 1.0 ? cao_underside_cos(d.x, m, a, pc, V, N, open_cos)
                               : -2.0;
+        under_m[i] = m;
 #endif
     }
     float best = open_cos, gap_before = 0.0;
 #ifdef CAO_OVERHANG
     float under_best = -2.0;
-    int under_tap = 0;
+    int under_best_m = 0;
 #endif
     for (int i = 0; i < 4; ++i) {
-        float gap_after = 1.0 - w[i + 1];
-        float thin = (1.0 - CAO_THIN_OCCLUDER_SHARE) * gap_before * gap_after;
+        // how far the tap is a thin detached occluder: gaps on both sides
+        float detached = gap_before * (1.0 - w[i + 1]);
+        float thin = (1.0 - CAO_THIN_OCCLUDER_SHARE) * detached;
         best = max(best, c[i] - thin * (c[i] - open_cos));
 #ifdef CAO_OVERHANG
         // a thin occluder (a spider's leg) has no underside to speak of
-        float u = under[i] - gap_before * gap_after * (under[i] - open_cos);
+        float u = under[i] - detached * (under[i] - open_cos);
         if (under[i] > -2.0 && u > under_best) {
             under_best = u;
-            under_tap = i;
+            under_best_m = under_m[i];
         }
 #endif
         gap_before = max(gap_before, 1.0 - w[i]);
     }
 #ifdef CAO_OVERHANG
-    if (under_best > best) {
-        ivec2 q = p + axis * (side * int(floor(taps[under_tap])));
-        best = mix(best, under_best, cao_underside_weight(q, N));
-    }
+    if (under_best > best)
+        best = mix(best, under_best,
+                   cao_underside_weight(p + axis * under_best_m, N));
 #endif
     return best;
 }
