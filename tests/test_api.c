@@ -44,7 +44,11 @@ static void test_zero_desc_means_documented_defaults(void **state)
     cao_desc b = {.method = CAO_METHOD_CURV_BALL};
     assert_int_equal(cao_desc_defaults(&b).tap_step, 1);
     assert_int_equal(d.directions, 16); /* NVIDIA SDK 10 HBAO */
-    assert_int_equal(d.steps, 8);
+    cao_desc h = {.method = CAO_METHOD_HBAO};
+    assert_int_equal(cao_desc_defaults(&h).steps, 8);
+    /* curv: four horizon taps a slice side */
+    assert_int_equal(d.steps, CAO_DEFAULT_CURV_STEPS);
+    assert_int_equal(d.steps, 4);
     assert_true(d.bias_deg == 30.0f);
     assert_int_equal(d.samples, 16);
     /* curv: the screen axes and diagonals; gtao: two slices */
@@ -124,6 +128,16 @@ static void test_method_table(void **state)
     const cao_knob_info *step = cao_knob_info_of(CAO_KNOB_TAP_STEP);
     assert_string_equal(step->special_word, "auto");
     assert_true(step->special_value == CAO_TAP_STEP_AUTO);
+    /* what a method accepts: curv narrows slices and steps to two values,
+       which help and messages say; other methods take the knob's range */
+    assert_non_null(strstr(
+        cao_knob_expected_for(CAO_METHOD_CURV, CAO_KNOB_STEPS), "4 or 8"));
+    assert_non_null(strstr(
+        cao_knob_expected_for(CAO_METHOD_CURV, CAO_KNOB_SLICES), "2 or 4"));
+    assert_string_equal(cao_knob_expected_for(CAO_METHOD_GTAO, CAO_KNOB_STEPS),
+                        cao_knob_info_of(CAO_KNOB_STEPS)->expected);
+    assert_null(cao_knob_expected_for(CAO_METHOD_COUNT_, CAO_KNOB_STEPS));
+    assert_null(cao_knob_expected_for(CAO_METHOD_CURV, CAO_KNOB_COUNT_));
 
     assert_int_equal(cao_knob_from_key(CAO_METHOD_HBAO, "dirs"),
                      CAO_KNOB_DIRECTIONS);
@@ -408,6 +422,11 @@ static void test_every_desc_field_is_checked(void **state)
     expect_desc_refused(
         (cao_desc){.method = CAO_METHOD_CURV, .directions = 1000},
         "curv directions=1000", "desc.directions");
+    /* in the knob's range, but curv reads 4 or 8 taps a side */
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV, .steps = 5},
+                        "curv steps=5", "desc.steps (curv)");
+    expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV, .slices = 3},
+                        "curv slices=3", "desc.slices (curv): expected 2 or 4");
     expect_desc_refused((cao_desc){.method = CAO_METHOD_FLOOR, .samples = -2},
                         "floor samples=-2", "desc.samples");
     expect_desc_refused((cao_desc){.method = (cao_method)99}, "method=99",

@@ -2,12 +2,12 @@
 // on the tiles where the G-buffer shows another surface within reach
 // (docs/DESIGN.md 10.1), the occlusion of everything the depth buffer holds
 // within R - a crease's other face, a contact, another object and the
-// surface's own shape - from the highest of four taps on each side of
-// fixed slices, through GTAO's slice integral (Jimenez et al. 2016, section
-// 4, eq. (10); horizon.glsl). CAO_CURV_SLICES (the slices knob): 4, the
-// default, the screen axes and the two diagonals; 2, the axes alone.
-// docs/DESIGN.md 10.6-10.8. Included after crease.glsl (cao_falloff) and
-// horizon.glsl.
+// surface's own shape - from the highest of four taps (eight with
+// steps=8) on each side of fixed slices, through GTAO's slice integral
+// (Jimenez et al. 2016, section 4, eq. (10); horizon.glsl).
+// CAO_CURV_SLICES (the slices knob): 4, the default, the screen axes and
+// the two diagonals; 2, the axes alone. docs/DESIGN.md 10.6-10.8, 13.12.
+// Included after crease.glsl (cao_falloff) and horizon.glsl.
 //
 // Departures from GTAO (gtao.frag), labelled:
 //   - no noise: the slices are fixed screen directions and the taps sit at
@@ -40,6 +40,11 @@
 
 #ifndef CAO_CURV_SLICES
 #define CAO_CURV_SLICES 4
+#endif
+// CAO_CURV_STEPS (the steps knob): the taps a slice side reads, 4 (the
+// default) or 8 (cao_side_taps).
+#ifndef CAO_CURV_STEPS
+#define CAO_CURV_STEPS 4
 #endif
 
 // The pixel's view ray and its change per pixel step along a slice (an axis
@@ -179,6 +184,43 @@ vec4 cao_slice_taps_px(float radius_px)
     return max(radius_px * share, vec4(CAO_SLICE_TAP_MIN));
 }
 
+// A side's taps, nearest first: the four of cao_slice_taps_px, or with
+// steps=8 those and one halfway between each two and one past the last by
+// half the last gap (0.1, 0.175, 0.25, 0.375, 0.5, 0.65, 0.8, 0.95 of the
+// radius with four slices). Four taps miss the highest point of a
+// contact's horizon between them: on the duck, where the body's underside
+// meets the floor, GTAO with 32 steps a side gives contact capture 0.74
+// and curv's four taps 0.61 (docs/DESIGN.md 13.12).
+void cao_side_taps(vec4 taps, out float t[CAO_CURV_STEPS])
+{
+#if CAO_CURV_STEPS == 8
+    for (int k = 0; k < 3; ++k) {
+        t[2 * k] = taps[k];
+        t[2 * k + 1] = 0.5 * (taps[k] + taps[k + 1]);
+    }
+    t[6] = taps.w;
+    t[7] = taps.w + 0.5 * (taps.w - taps.z);
+#else
+    for (int k = 0; k < 4; ++k)
+        t[k] = taps[k];
+#endif
+}
+
+// The index of the next of the four taps after tap i, whose gap says
+// whether tap i is a thin detached occluder (cao_slice_side): the four's
+// spacing stays the measure of thin with eight taps, for the tap between
+// two of them is read at a finer spacing than a thin occluder is
+// defined by (with the next tap's gap instead, the spider's legs on
+// objects read thick: its edge band 0.114 -> 0.117).
+int cao_next_of_four(int i)
+{
+#if CAO_CURV_STEPS == 8
+    return (i & 1) == 0 ? i + 2 : i + 1;
+#else
+    return i + 1;
+#endif
+}
+
 // The linear depths at q0 and q0 + s, neighbours along a slice (s an axis
 // or a diagonal step, so both lie in one 2x2 block): one textureGather; 0
 // outside the image, as cao_depth, since the library binds this pass's
@@ -196,12 +238,12 @@ vec2 cao_depth_pair(ivec2 q0, ivec2 s)
 }
 
 // The highest horizon on one side (side = 1 along the axis, -1 against
-// it): the largest cosine of the four taps. A tap between two pixels of
-// the slice reads both and mixes their cosines by its fraction, so that
-// its horizon changes continuously with the projected radius; rounded to
-// the nearest pixel, a tap jumped by a pixel where the radius crossed a
-// half step, which at the motion frames' radii (a few pixels) moved the
-// far tap by 20 % and flickered (docs/DESIGN.md 10.8).
+// it): the largest cosine of its taps (cao_side_taps). A tap between two pixels
+// of the slice reads both and mixes their cosines by its fraction, so that its
+// horizon changes continuously with the projected radius; rounded to the
+// nearest pixel, a tap jumped by a pixel where the radius crossed a half step,
+// which at the motion frames' radii (a few pixels) moved the far tap by 20 %
+// and flickered (docs/DESIGN.md 10.8).
 //
 // Departure from GTAO, labelled: a thin detached occluder. A tap with a
 // gap before it (a nearer tap on the side read background or lay past the
@@ -225,36 +267,37 @@ vec2 cao_depth_pair(ivec2 q0, ivec2 s)
 float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
                      vec3 pc, vec3 V, vec3 N, float open_cos)
 {
-    // w[4] = 1: past the last tap there is no gap, so it is taken as thick
-    float c[4], w[5];
-    w[4] = 1.0;
+    // w[n] = 1: past the last tap there is no gap, so it is taken as thick
+    // (cao_next_of_four is at most n)
+    const int n = CAO_CURV_STEPS;
+    float t[n], c[n], w[n + 1];
+    cao_side_taps(taps, t);
+    w[n] = 1.0;
 #ifdef CAO_OVERHANG
-    float under[4]; // each tap's hidden-underside candidate, or -2
-    int under_m[4]; // and the tap's pixel, in steps
+    float under[n]; // each tap's hidden-underside candidate, or -2
 #endif
-    for (int i = 0; i < 4; ++i) {
-        float below = floor(taps[i]);
+    for (int i = 0; i < n; ++i) {
+        float below = floor(t[i]);
         int m = side * int(below);
         vec2 d = cao_depth_pair(p + axis * m, axis * side);
         vec2 t0 = cao_slice_tap(d.x, m, a, pc, V, open_cos);
         vec2 t1 = cao_slice_tap(d.y, m + side, a, pc, V, open_cos);
-        float f = taps[i] - below;
+        float f = t[i] - below;
         c[i] = mix(t0.x, t1.x, f);
         w[i] = mix(t0.y, t1.y, f);
 #ifdef CAO_OVERHANG
         under[i] = w[i] < 1.0 ? cao_underside_cos(d.x, m, a, pc, V, N, open_cos)
                               : -2.0;
-        under_m[i] = m;
 #endif
     }
     float best = open_cos, gap_before = 0.0;
 #ifdef CAO_OVERHANG
     float under_best = -2.0;
-    int under_best_m = 0;
+    int under_tap = 0;
 #endif
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < n; ++i) {
         // how far the tap is a thin detached occluder: gaps on both sides
-        float detached = gap_before * (1.0 - w[i + 1]);
+        float detached = gap_before * (1.0 - w[cao_next_of_four(i)]);
         float thin = (1.0 - CAO_THIN_OCCLUDER_SHARE) * detached;
         best = max(best, c[i] - thin * (c[i] - open_cos));
 #ifdef CAO_OVERHANG
@@ -262,15 +305,17 @@ float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
         float u = under[i] - detached * (under[i] - open_cos);
         if (under[i] > -2.0 && u > under_best) {
             under_best = u;
-            under_best_m = under_m[i];
+            under_tap = i;
         }
 #endif
         gap_before = max(gap_before, 1.0 - w[i]);
     }
 #ifdef CAO_OVERHANG
-    if (under_best > best)
-        best = mix(best, under_best,
-                   cao_underside_weight(p + axis * under_best_m, N));
+    if (under_best > best) {
+        // the tap's pixel, as the first loop read it
+        ivec2 q = p + axis * (side * int(floor(t[under_tap])));
+        best = mix(best, under_best, cao_underside_weight(q, N));
+    }
 #endif
     return best;
 }

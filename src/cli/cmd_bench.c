@@ -59,10 +59,8 @@ static const char k_usage[] =
     "                      motion flicker, still-camera noise; the log says\n"
     "                      where its time went, per scene and stage)\n"
     "  --path-only         the path suite alone\n"
-    "  --path-method SPEC  a path preset (repeatable; default: curv,\n"
-    "                      curv:scale=1, curv:slices=2,scale=1, curv-ball,\n"
-    "                      curv-ball:source=mesh, gtao, gtao:denoise=1,\n"
-    "                      hbao; quick: curv, gtao, gtao:denoise=1)\n"
+    "  --path-method SPEC  a path preset (repeatable; default: the path\n"
+    "                      presets listed below)\n"
     "  --path-frames N     frames over the whole path (default 30; quick 24)\n"
     "  --path-size WxH     path resolution (default 640x360; quick 320x180)\n"
     "  --motion-frames N   consecutive 30 fps frames for flicker, 2..64\n"
@@ -71,9 +69,26 @@ static const char k_usage[] =
     "  --motion-spp N      the reference's rays per pixel there (default 256)\n"
     "  --help              this text\n";
 
+/* The default path presets, from the list the bench runs (bench_presets.c),
+   not a copy of it. */
+static void print_path_presets(FILE *f, bool quick)
+{
+    bench_opts o;
+    bench_opts_init(&o);
+    o.quick = quick;
+    bench_opts_defaults(&o);
+    fputs(quick ? "  quick:" : "path presets (--path-method), default:", f);
+    for (int i = 0; i < o.path_method_count; i++)
+        fprintf(f, "%s %s", i ? "," : "", o.path_methods[i]);
+    fputc('\n', f);
+}
+
 static void print_usage(FILE *f)
 {
     fputs(k_usage, f);
+    fputc('\n', f);
+    print_path_presets(f, false);
+    print_path_presets(f, true);
     fputc('\n', f);
     pipe_print_method_help(f);
 }

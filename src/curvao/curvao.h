@@ -268,6 +268,12 @@ typedef enum cao_noise_mode {
    lower than the two axes at full size (the default before) on seven of
    nine (docs/DESIGN.md 10.7). */
 #define CAO_DEFAULT_CURV_SLICES 4
+/* curv's horizon taps on each side of a slice: 4, or 8 (the four and one
+   between each two and past the last). Eight reach the duck's contact
+   (contact capture 0.61 -> 0.74) and lower RMSE on six of ten scenes, for
+   1.0-1.4x the AO time, but take objects' edge band above HBAO's
+   (main job 20261224-175109, docs/DESIGN.md 13.12). */
+#define CAO_DEFAULT_CURV_STEPS 4
 /* curv's resolution_scale: half size. With four slices the AO time at full
    size is 0.44-0.62x GTAO 2 x 3's, past the half the method is for; at
    half size 0.29-0.39x, with RMSE lower or within 0.001 on six of nine
@@ -326,7 +332,8 @@ typedef struct cao_desc {
 
     /* screen-space baselines (0 = the CAO_DEFAULT_* above) */
     int directions;  /* hbao */
-    int steps;       /* hbao (default 8), gtao (default 3) */
+    int steps;       /* hbao (default 8), gtao (default 3), curv (4 or 8,
+                        default 4: horizon taps a slice side) */
     float bias_deg;  /* hbao angle bias, degrees; < 0 means none */
     int samples;     /* crytek */
     int slices;      /* gtao (default 2), curv (2 or 4, default 4) */
@@ -550,6 +557,10 @@ typedef struct cao_method_info {
 /* NULL for CAO_METHOD_DEFAULT, _COUNT_ or anything unknown. */
 const cao_method_info *cao_method_info_of(cao_method m);
 const cao_knob_info *cao_knob_info_of(cao_knob k); /* NULL if unknown */
+/* What method m accepts for knob k, for help and messages: the knob's own
+   `expected`, or where m narrows it to two values (curv's slices: 2 or 4;
+   steps: 4 or 8) what those are. NULL if m or k is unknown. */
+const char *cao_knob_expected_for(cao_method m, cao_knob k);
 /* The knob a method reads under key ("dirs"), or CAO_KNOB_COUNT_. */
 cao_knob cao_knob_from_key(cao_method m, const char *key);
 /* The knob's value in desc (0 = default, as stored). */

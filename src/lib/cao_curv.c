@@ -120,13 +120,14 @@ cao_result cao__setup_curvature(cao_context *ctx)
        crease's two faces (downsample_normal.frag flags them in .w; a
        caller's .w means nothing, so only there), and the slice horizon's
        nearest tap keeps two pixels off (curv_horizon.glsl) */
-    char defines[288];
+    char defines[320];
     snprintf(defines, sizeof defines,
              "#define CAO_ESTIMATOR %d\n#define CAO_CREASE %d\n"
              "#define CAO_CONTACT %d\n#define CAO_SHAPE %d\n"
-             "#define CAO_HORIZON %d\n#define CAO_CURV_SLICES %d\n%s%s%s%s",
+             "#define CAO_HORIZON %d\n#define CAO_CURV_SLICES %d\n"
+             "#define CAO_CURV_STEPS %d\n%s%s%s%s",
              (int)d->estimator, (int)d->crease, (int)d->contact, (int)d->shape,
-             slice ? 1 : 2, d->slices,
+             slice ? 1 : 2, d->slices, d->steps,
              d->source == CAO_SOURCE_TEXTURE ? "#define CAO_SOURCE_TEXTURE 1\n"
                                              : "",
              footprint ? "#define CAO_FOOTPRINT 1\n" : "",
@@ -137,7 +138,7 @@ cao_result cao__setup_curvature(cao_context *ctx)
         add_curv_pass(ctx, name, defines, CAO__TILES_NONE, quadric);
         return ctx->status;
     }
-    char with_crease[320];
+    char with_crease[352];
     snprintf(with_crease, sizeof with_crease, "%s#define CAO_CREASE_TERM 1\n",
              defines);
     if (d->crease_mask == CAO_OFF) {

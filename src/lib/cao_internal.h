@@ -34,6 +34,8 @@ const char *cao__shader_find(const char *name);
    two outputs needs 12; a few more for a caller with more outputs. */
 #define CAO__MAX_FBOS 16
 #define CAO__MAX_CHECKED 8
+/* knob defaults a method may set (cao__method_def.defaults) */
+#define CAO__MAX_METHOD_DEFAULTS 3
 
 typedef enum cao__source {
     CAO__SRC_NONE = 0,
@@ -104,11 +106,11 @@ typedef struct cao__method_def {
        cao_depth_mip.c), which is then made */
     bool depth_mip;
     /* Knob defaults of this method that differ from the knob's own (up to
-       two; knob CAO_KNOB_COUNT_ ends the list). */
+       CAO__MAX_METHOD_DEFAULTS; knob CAO_KNOB_COUNT_ ends a shorter list). */
     struct {
         cao_knob knob;
         double value;
-    } defaults[2];
+    } defaults[CAO__MAX_METHOD_DEFAULTS];
     /* What desc.resolution_scale = 0 means for it: 1, or 0.5 where the
        half-size run is the better trade (curv, docs/DESIGN.md 13.3). */
     float resolution_scale;

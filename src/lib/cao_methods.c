@@ -15,7 +15,7 @@
 #define KNOB(k) (1u << (k))
 #define NO_DEFAULTS                                                            \
     {                                                                          \
-        {CAO_KNOB_COUNT_, 0},                                                  \
+        {CAO_KNOB_COUNT_, 0}, {CAO_KNOB_COUNT_, 0},                            \
         {                                                                      \
             CAO_KNOB_COUNT_, 0                                                 \
         }                                                                      \
@@ -104,6 +104,7 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                          false,
                          true,
                          {{CAO_KNOB_STEPS, CAO_DEFAULT_GTAO_STEPS},
+                          {CAO_KNOB_COUNT_, 0},
                           {CAO_KNOB_COUNT_, 0}},
                          FULL_SIZE},
     [CAO_METHOD_FLOOR] = {{CAO_METHOD_FLOOR, "floor", CAO_FAMILY_FLOOR,
@@ -125,7 +126,7 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                               KNOB(CAO_KNOB_CONTACT) | KNOB(CAO_KNOB_SHAPE) |
                               KNOB(CAO_KNOB_MASK) | KNOB(CAO_KNOB_FILTER) |
                               KNOB(CAO_KNOB_HORIZON) | KNOB(CAO_KNOB_SLICES) |
-                              KNOB(CAO_KNOB_OVERHANG)},
+                              KNOB(CAO_KNOB_STEPS) | KNOB(CAO_KNOB_OVERHANG)},
                          "curv.frag",
                          cao__setup_curvature,
                          CAO__MODEL_BALL,
@@ -133,7 +134,8 @@ static const cao__method_def k_methods[CAO_METHOD_COUNT_] = {
                          false,
                          false,
                          {{CAO_KNOB_TAP_STEP, CAO_TAP_STEP_AUTO},
-                          {CAO_KNOB_SLICES, CAO_DEFAULT_CURV_SLICES}},
+                          {CAO_KNOB_SLICES, CAO_DEFAULT_CURV_SLICES},
+                          {CAO_KNOB_STEPS, CAO_DEFAULT_CURV_STEPS}},
                          CAO_DEFAULT_CURV_SCALE},
 };
 
@@ -380,7 +382,9 @@ cao_result cao_knob_set(cao_desc *desc, cao_knob k, const char *value,
 static double knob_default(cao_knob k, cao_method m, const cao_desc *d)
 {
     const cao__method_def *md = cao__method_def_of(m);
-    for (int i = 0; md && i < 2 && md->defaults[i].knob != CAO_KNOB_COUNT_; i++)
+    for (int i = 0; md && i < CAO__MAX_METHOD_DEFAULTS &&
+                    md->defaults[i].knob != CAO_KNOB_COUNT_;
+         i++)
         if (md->defaults[i].knob == k)
             return md->defaults[i].value;
     if (k == CAO_KNOB_T_H)
@@ -403,6 +407,53 @@ cao_desc cao_desc_defaults(const cao_desc *desc)
             knob_store(&d, (cao_knob)k,
                        knob_default((cao_knob)k, d.method, &d));
     return d;
+}
+
+/* Knobs whose range a method narrows to two values: curv's slices are
+   fixed screen directions on the pixel lattice, the two axes or those and
+   the two diagonals; its taps on a slice side are the four of
+   cao_constants.h, or those and one between each two and past the last
+   (curv_horizon.glsl). */
+static const struct {
+    cao_method method;
+    cao_knob knob;
+    int a, b;
+    const char *expected;
+} k_two_valued[] = {
+    {CAO_METHOD_CURV, CAO_KNOB_SLICES, 2, 4,
+     "2 or 4 (the screen axes, or those and the diagonals)"},
+    {CAO_METHOD_CURV, CAO_KNOB_STEPS, 4, 8,
+     "4 or 8 (horizon taps a slice side)"},
+};
+
+const char *cao_knob_expected_for(cao_method m, cao_knob k)
+{
+    const cao_knob_info *ki = cao_knob_info_of(k);
+    if (!ki || !cao_method_info_of(m))
+        return NULL;
+    for (size_t i = 0; i < sizeof k_two_valued / sizeof *k_two_valued; i++)
+        if (k_two_valued[i].method == m && k_two_valued[i].knob == k)
+            return k_two_valued[i].expected;
+    return ki->expected;
+}
+
+/* d's knobs that its method narrows to two values hold one of them; else
+   the message says which field, what the method accepts and what it got. */
+static bool two_valued_ok(const cao_desc *d, const char *method_name, char *why,
+                          size_t n)
+{
+    for (size_t i = 0; i < sizeof k_two_valued / sizeof *k_two_valued; i++) {
+        if (k_two_valued[i].method != d->method)
+            continue;
+        double v = cao_knob_get(d, k_two_valued[i].knob);
+        if (v != k_two_valued[i].a && v != k_two_valued[i].b) {
+            snprintf(why, n, "desc.%s (%s): expected %s, got %g",
+                     k_knobs[k_two_valued[i].knob].field, method_name,
+                     k_two_valued[i].expected, v);
+            return false;
+        }
+    }
+    return true;
 }
 
 /* A stored value is in range: within [min, max], or a special value the
@@ -463,14 +514,5 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n)
             return false;
         }
     }
-    /* curv's slices are fixed screen directions on the pixel lattice: the
-       two axes, or those and the two diagonals (curv_horizon.glsl). */
-    if (d->method == CAO_METHOD_CURV && d->slices != 2 && d->slices != 4) {
-        snprintf(why, n,
-                 "desc.slices (curv): expected 2 (the screen axes) or 4 (and "
-                 "the diagonals), got %d",
-                 d->slices);
-        return false;
-    }
-    return true;
+    return two_valued_ok(d, mi->name, why, n);
 }

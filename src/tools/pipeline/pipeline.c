@@ -246,7 +246,8 @@ void pipe_print_method_help(FILE *f)
         for (int k = 0; k < CAO_KNOB_COUNT_; k++) {
             const cao_knob_info *ki = cao_knob_info_of((cao_knob)k);
             if ((mi->knobs & (1u << k)) && !is_tool_key(tools, ki->key))
-                print_key(f, ki->key, ki->expected);
+                print_key(f, ki->key,
+                          cao_knob_expected_for(mi->method, (cao_knob)k));
         }
     }
     fprintf(f, "  %-12s%s\n", "raytrace",
