@@ -138,6 +138,21 @@ static void test_method_table(void **state)
                         cao_knob_info_of(CAO_KNOB_STEPS)->expected);
     assert_null(cao_knob_expected_for(CAO_METHOD_COUNT_, CAO_KNOB_STEPS));
     assert_null(cao_knob_expected_for(CAO_METHOD_CURV, CAO_KNOB_COUNT_));
+    /* and as values, for a UI's choice list */
+    double values[2] = {0, 0};
+    assert_int_equal(
+        cao_knob_values_for(CAO_METHOD_CURV, CAO_KNOB_STEPS, values, 2), 2);
+    assert_true(values[0] == 4 && values[1] == 8);
+    assert_int_equal(
+        cao_knob_values_for(CAO_METHOD_CURV, CAO_KNOB_SLICES, values, 2), 2);
+    assert_true(values[0] == 2 && values[1] == 4);
+    /* the count without room for the values; a range is no choice list */
+    assert_int_equal(
+        cao_knob_values_for(CAO_METHOD_CURV, CAO_KNOB_STEPS, NULL, 0), 2);
+    assert_int_equal(
+        cao_knob_values_for(CAO_METHOD_GTAO, CAO_KNOB_STEPS, values, 2), 0);
+    assert_int_equal(
+        cao_knob_values_for(CAO_METHOD_COUNT_, CAO_KNOB_STEPS, values, 2), 0);
 
     assert_int_equal(cao_knob_from_key(CAO_METHOD_HBAO, "dirs"),
                      CAO_KNOB_DIRECTIONS);

@@ -561,6 +561,12 @@ const cao_knob_info *cao_knob_info_of(cao_knob k); /* NULL if unknown */
    `expected`, or where m narrows it to two values (curv's slices: 2 or 4;
    steps: 4 or 8) what those are. NULL if m or k is unknown. */
 const char *cao_knob_expected_for(cao_method m, cao_knob k);
+/* The values method m accepts for knob k where it narrows the knob to a
+   few (curv's slices: 2, 4; steps: 4, 8), ascending, for a UI's choice
+   list: writes up to max of them to values and returns how many m accepts;
+   0 where m takes the knob's whole range (a slider), or m or k is
+   unknown. */
+int cao_knob_values_for(cao_method m, cao_knob k, double *values, int max);
 /* The knob a method reads under key ("dirs"), or CAO_KNOB_COUNT_. */
 cao_knob cao_knob_from_key(cao_method m, const char *key);
 /* The knob's value in desc (0 = default, as stored). */

@@ -437,6 +437,19 @@ const char *cao_knob_expected_for(cao_method m, cao_knob k)
     return ki->expected;
 }
 
+int cao_knob_values_for(cao_method m, cao_knob k, double *values, int max)
+{
+    for (size_t i = 0; i < sizeof k_two_valued / sizeof *k_two_valued; i++) {
+        if (k_two_valued[i].method != m || k_two_valued[i].knob != k)
+            continue;
+        const double two[2] = {k_two_valued[i].a, k_two_valued[i].b};
+        for (int j = 0; values && j < max && j < 2; j++)
+            values[j] = two[j];
+        return 2;
+    }
+    return 0;
+}
+
 /* d's knobs that its method narrows to two values hold one of them; else
    the message says which field, what the method accepts and what it got. */
 static bool two_valued_ok(const cao_desc *d, const char *method_name, char *why,

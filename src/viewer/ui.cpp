@@ -113,7 +113,27 @@ static bool number_widget(cao_desc *d, float radius, cao_knob k,
     return changed;
 }
 
-// One knob: a combo for enumerated knobs, else a slider (two for T_h).
+// A knob the method narrows to a few values (curv's slices and steps): a
+// combo of those, so that no value the library refuses can be picked.
+static bool choice_widget(cao_desc *d, cao_knob k, const cao_knob_info *ki,
+                          double v, const double *values, int n)
+{
+    char cur[32], text[32];
+    snprintf(cur, sizeof cur, "%g", v);
+    bool changed = false;
+    if (ImGui::BeginCombo(ki->key, cur)) {
+        for (int i = 0; i < n; i++) {
+            snprintf(text, sizeof text, "%g", values[i]);
+            if (ImGui::Selectable(text, values[i] == v) && values[i] != v)
+                changed = set_knob(d, k, text);
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+// One knob: a combo for enumerated knobs and for those the method narrows
+// to a few values, else a slider (two for T_h).
 static bool knob_widget(cao_desc *d, float radius, cao_knob k)
 {
     const cao_knob_info *ki = cao_knob_info_of(k);
@@ -125,7 +145,11 @@ static bool knob_widget(cao_desc *d, float radius, cao_knob k)
     double v = cao_knob_get(&filled, k);
     ImGui::PushID((int)k);
     bool changed = false;
-    if (ki->names) {
+    double values[4];
+    int n_values = cao_knob_values_for(filled.method, k, values, 4);
+    if (n_values > 0 && n_values <= 4) {
+        changed = choice_widget(d, k, ki, v, values, n_values);
+    } else if (ki->names) {
         int n = 0;
         while (ki->names[n])
             n++;
