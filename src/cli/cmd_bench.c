@@ -73,13 +73,11 @@ static const char k_usage[] =
    not a copy of it. */
 static void print_path_presets(FILE *f, bool quick)
 {
-    bench_opts o;
-    bench_opts_init(&o);
-    o.quick = quick;
-    bench_opts_defaults(&o);
+    int n;
+    const char *const *m = bench_default_path_methods(quick, &n);
     fputs(quick ? "  quick:" : "path presets (--path-method), default:", f);
-    for (int i = 0; i < o.path_method_count; i++)
-        fprintf(f, "%s %s", i ? "," : "", o.path_methods[i]);
+    for (int i = 0; i < n; i++)
+        fprintf(f, "%s %s", i ? "," : "", m[i]);
     fputc('\n', f);
 }
 

@@ -60,6 +60,7 @@ add_library(curvao::curvao ALIAS curvao_lib)
 add_dependencies(curvao_lib curvao_ao_shader_check)
 set(public_headers ${PROJECT_SOURCE_DIR}/src/curvao/curvao.h
                    ${PROJECT_SOURCE_DIR}/src/curvao/curvao_math.h
+                   ${PROJECT_SOURCE_DIR}/src/curvao/curvao_methods.h
                    ${api_dir}/cao_constants.h)
 set_target_properties(curvao_lib PROPERTIES OUTPUT_NAME curvao EXPORT_NAME curvao
                       PUBLIC_HEADER "${public_headers}"

@@ -138,9 +138,9 @@ cao_result cao__setup_curvature(cao_context *ctx)
         add_curv_pass(ctx, name, defines, CAO__TILES_NONE, quadric);
         return ctx->status;
     }
-    char with_crease[352];
-    snprintf(with_crease, sizeof with_crease, "%s#define CAO_CREASE_TERM 1\n",
-             defines);
+    static const char crease_term[] = "#define CAO_CREASE_TERM 1\n";
+    char with_crease[sizeof defines + sizeof crease_term];
+    snprintf(with_crease, sizeof with_crease, "%s%s", defines, crease_term);
     if (d->crease_mask == CAO_OFF) {
         add_crease_pass(ctx, with_crease, CAO__TILES_NONE, quadric, slice);
         return ctx->status;

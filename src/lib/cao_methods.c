@@ -414,7 +414,7 @@ cao_desc cao_desc_defaults(const cao_desc *desc)
    the two diagonals; its taps on a slice side are the four of
    cao_constants.h, or those and one between each two and past the last
    (curv_horizon.glsl). */
-static const struct {
+static const struct two_valued {
     cao_method method;
     cao_knob knob;
     int a, b;
@@ -425,29 +425,36 @@ static const struct {
     {CAO_METHOD_CURV, CAO_KNOB_STEPS, 4, 8,
      "4 or 8 (horizon taps a slice side)"},
 };
+#define TWO_VALUED_COUNT (sizeof k_two_valued / sizeof *k_two_valued)
+
+/* The row of k_two_valued for method m and knob k, or NULL. */
+static const struct two_valued *two_valued_of(cao_method m, cao_knob k)
+{
+    for (size_t i = 0; i < TWO_VALUED_COUNT; i++)
+        if (k_two_valued[i].method == m && k_two_valued[i].knob == k)
+            return &k_two_valued[i];
+    return NULL;
+}
 
 const char *cao_knob_expected_for(cao_method m, cao_knob k)
 {
     const cao_knob_info *ki = cao_knob_info_of(k);
     if (!ki || !cao_method_info_of(m))
         return NULL;
-    for (size_t i = 0; i < sizeof k_two_valued / sizeof *k_two_valued; i++)
-        if (k_two_valued[i].method == m && k_two_valued[i].knob == k)
-            return k_two_valued[i].expected;
-    return ki->expected;
+    const struct two_valued *t = two_valued_of(m, k);
+    return t ? t->expected : ki->expected;
 }
 
 int cao_knob_values_for(cao_method m, cao_knob k, double *values, int max)
 {
-    for (size_t i = 0; i < sizeof k_two_valued / sizeof *k_two_valued; i++) {
-        if (k_two_valued[i].method != m || k_two_valued[i].knob != k)
-            continue;
-        const double two[2] = {k_two_valued[i].a, k_two_valued[i].b};
-        for (int j = 0; values && j < max && j < 2; j++)
-            values[j] = two[j];
-        return 2;
-    }
-    return 0;
+    const struct two_valued *t = two_valued_of(m, k);
+    if (!t)
+        return 0;
+    if (values && max > 0)
+        values[0] = t->a;
+    if (values && max > 1)
+        values[1] = t->b;
+    return 2;
 }
 
 /* d's knobs that its method narrows to two values hold one of them; else
@@ -455,7 +462,7 @@ int cao_knob_values_for(cao_method m, cao_knob k, double *values, int max)
 static bool two_valued_ok(const cao_desc *d, const char *method_name, char *why,
                           size_t n)
 {
-    for (size_t i = 0; i < sizeof k_two_valued / sizeof *k_two_valued; i++) {
+    for (size_t i = 0; i < TWO_VALUED_COUNT; i++) {
         if (k_two_valued[i].method != d->method)
             continue;
         double v = cao_knob_get(d, k_two_valued[i].knob);

@@ -66,6 +66,9 @@ void bench_opts_init(bench_opts *o);
  * came from, else beside the executable (bench_resolve_default), never
  * relative to the working directory alone. */
 void bench_opts_defaults(bench_opts *o);
+/* The path suite's default presets (the --quick ones with quick), as
+   bench_opts_defaults fills them in; *count their number. */
+const char *const *bench_default_path_methods(bool quick, int *count);
 /* "WxH,WxH,...": at most BENCH_MAX_SIZES sizes into o->sizes; false (and
  * o->size_count 0 or partial) on a bad list. */
 bool bench_parse_sizes(const char *list, bench_opts *o);

@@ -214,6 +214,12 @@ bool bench_parse_sizes(const char *list, bench_opts *o)
     return o->size_count > 0;
 }
 
+const char *const *bench_default_path_methods(bool quick, int *count)
+{
+    *count = quick ? COUNT(k_quick_path_methods) : COUNT(k_path_methods);
+    return quick ? k_quick_path_methods : k_path_methods;
+}
+
 void bench_opts_defaults(bench_opts *o)
 {
     if (o->scene_count == 0)
@@ -254,8 +260,8 @@ void bench_opts_defaults(bench_opts *o)
         o->target_stderr = o->quick ? 0.02f : 0.01f;
     o->max_spp = o->quick ? 256 : 1024;
     if (o->path_method_count == 0) {
-        const char *const *m = o->quick ? k_quick_path_methods : k_path_methods;
-        int n = o->quick ? COUNT(k_quick_path_methods) : COUNT(k_path_methods);
+        int n;
+        const char *const *m = bench_default_path_methods(o->quick, &n);
         for (int i = 0; i < n; i++)
             o->path_methods[o->path_method_count++] = m[i];
     }
