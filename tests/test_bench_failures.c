@@ -11,6 +11,9 @@
  * cao_create refuses with its own message (as it would refuse any desc it
  * cannot run). Nothing in src/ knows about the seam.
  *
+ * A failure in the second half of a row's timing (the methods timed again
+ * in reverse order, bench_run.c) keeps the row with its first half.
+ *
  * What it does not: bad input (exit 2 before any work:
  * test_hostile_outputs.c), timing.
  */
@@ -33,8 +36,11 @@
 #include "outdir.h"
 #include "pipeline.h"
 
-/* The spec whose context creation fails; NULL: none. */
+/* The spec whose context creation fails; NULL: none. Its first
+   g_fail_after creations succeed (the main rows create a method twice:
+   once for each half of its timing). */
 static const char *g_fail_spec;
+static int g_fail_after, g_created;
 
 cao_result __real_pipe_create_ao(const pipe_method *m, const scene *s,
                                  const pipe_view *v, const ctx *c,
@@ -47,7 +53,8 @@ cao_result __wrap_pipe_create_ao(const pipe_method *m, const scene *s,
                                  const pipe_view *v, const ctx *c,
                                  cao_context **out)
 {
-    if (!g_fail_spec || strcmp(m->spec, g_fail_spec) != 0)
+    if (!g_fail_spec || strcmp(m->spec, g_fail_spec) != 0 ||
+        g_created++ < g_fail_after)
         return __real_pipe_create_ao(m, s, v, c, out);
     pipe_method bad = *m;
     bad.desc.method = (cao_method)999;
@@ -121,6 +128,22 @@ static bench_status run_session(const char *out, bool paths)
     if (err[0])
         printf("  bench_execute: %s\n", err);
     return st;
+}
+
+/* The number of timed frames in the main row of spec (ao_samples), or
+   -1 if there is none. */
+static int main_row_samples(const cJSON *root, const char *spec)
+{
+    const cJSON *row;
+    cJSON_ArrayForEach(row, cJSON_GetObjectItemCaseSensitive(root, "rows"))
+    {
+        const char *s = string_field(row, "setting");
+        const char *kind = string_field(row, "kind");
+        if (s && kind && strcmp(s, spec) == 0 && strcmp(kind, "main") == 0)
+            return (int)cJSON_GetNumberValue(
+                cJSON_GetObjectItemCaseSensitive(row, "ao_samples"));
+    }
+    return -1;
 }
 
 /* The rows' settings in results.json, and its failures array. */
@@ -215,12 +238,48 @@ static void test_no_failure_is_ok(void **state)
     assert_true(good_row);
     assert_true(bad_row);
     assert_int_equal(cJSON_GetArraySize(failures), 0);
+    /* a frame from each half of the timing, pooled (o.frames = 2) */
+    assert_int_equal(main_row_samples(root, "floor"), 2);
+    assert_int_equal(main_row_samples(root, GOOD_SPEC), 2);
+    assert_int_equal(main_row_samples(root, BAD_SPEC), 2);
     cJSON_Delete(root);
     snprintf(path, sizeof path, "%s/results.md", out);
     char *md = read_all(path);
     assert_non_null(md);
     assert_null(strstr(md, "## Failed runs"));
     free(md);
+    assert_true(outdir_remove_tree(root_dir));
+}
+
+/* A method whose context fails for the second half of its timing (the
+ * methods timed again in reverse order) keeps its row, with the first
+ * half's frame, and the failure is recorded. */
+static void test_second_half_failure_keeps_the_row(void **state)
+{
+    (void)state;
+    char root_dir[] = "/tmp/curvao-bench-fail-XXXXXX", out[512];
+    assert_non_null(mkdtemp(root_dir));
+    snprintf(out, sizeof out, "%s/out", root_dir);
+    g_fail_spec = BAD_SPEC;
+    g_fail_after = 1;
+    g_created = 0;
+    assert_int_equal(run_session(out, false), BENCH_STATUS_RUN_FAILED);
+    g_fail_spec = NULL;
+    g_fail_after = 0;
+
+    cJSON *root, *failures;
+    bool good_row, bad_row;
+    read_results(out, &root, &failures, &good_row, &bad_row);
+    assert_true(good_row);
+    assert_true(bad_row);
+    assert_int_equal(main_row_samples(root, GOOD_SPEC), 2);
+    assert_int_equal(main_row_samples(root, BAD_SPEC), 1);
+    assert_int_equal(cJSON_GetArraySize(failures), 1);
+    const char *setting =
+        string_field(cJSON_GetArrayItem(failures, 0), "setting");
+    assert_non_null(setting);
+    assert_string_equal(setting, BAD_SPEC);
+    cJSON_Delete(root);
     assert_true(outdir_remove_tree(root_dir));
 }
 
@@ -276,6 +335,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_method_failure_is_exit_1_and_recorded),
         cmocka_unit_test(test_no_failure_is_ok),
+        cmocka_unit_test(test_second_half_failure_keeps_the_row),
         cmocka_unit_test(test_path_preset_failure_keeps_the_others),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

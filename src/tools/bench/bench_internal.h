@@ -107,6 +107,17 @@ typedef struct bench_timing {
     double pass_ms[CAO_MAX_PASSES];
 } bench_timing;
 
+/* A measurement's timed frames as taken, so that two halves of it can
+ * be pooled (bench_time_half). */
+typedef struct bench_samples {
+    int n, passes;
+    bool has_blur;
+    double ao_ms[BENCH_MAX_FRAMES], blur_ms[BENCH_MAX_FRAMES];
+    double total_ms[BENCH_MAX_FRAMES], frame_ms[BENCH_MAX_FRAMES];
+    double gbuffer_ms[BENCH_MAX_FRAMES];
+    double pass_ms[CAO_MAX_PASSES][BENCH_MAX_FRAMES];
+} bench_samples;
+
 /* (Re)creates the two output targets of a slot (0: the main size, 1: the
  * resolution sweep's). */
 void bench_make_targets(bench_env *e, int slot, int w, int h, GLenum format);
@@ -114,6 +125,14 @@ void bench_make_targets(bench_env *e, int slot, int w, int h, GLenum format);
 bench_timing bench_time_method(const bench_env *e, cao_context *ao,
                                const pipe_method *m, const pipe_view *v,
                                const GLuint targets[2]);
+/* Half of such a measurement (half the frames and the time budget),
+ * appended to s; the timing of all of s so far. The first half (s empty)
+ * also reads the GL timer and the tile share. */
+bench_timing bench_time_half(const bench_env *e, cao_context *ao,
+                             const pipe_method *m, const pipe_view *v,
+                             const GLuint targets[2], bench_samples *s);
+/* The statistics of the samples (GL timer and tile share: -1). */
+bench_timing bench_timing_of(const bench_samples *s);
 
 /* --- bench_scene.c ------------------------------------------------------ */
 

@@ -88,9 +88,12 @@ static void print_pass_times(const cao_context *ao, const bench_timing *t)
     printf("\n");
 }
 
-bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
-                   const pipe_view *v, const pipe_method *m, float radius_scale,
-                   int slot, bench_timing *t, float **ao_out)
+/* bench_measure, or with `half` one half of the measurement, appended
+   to it (bench_time_half); resources are reported at the first. */
+static bool measure(bench_env *e, const char *stage, const bench_scene *sd,
+                    const pipe_view *v, const pipe_method *m,
+                    float radius_scale, int slot, bench_samples *half,
+                    bench_timing *t, float **ao_out)
 {
     char err[512];
     scene s = sd->s; /* shallow: only the radius changes */
@@ -101,10 +104,12 @@ bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
         cao_destroy(ao);
         return false;
     }
-    if (e->o->report_resources)
+    bool report = e->o->report_resources && (!half || half->n == 0);
+    if (report)
         pipe_print_resources(m->spec, ao, v);
-    *t = bench_time_method(e, ao, m, v, e->targets[slot]);
-    if (e->o->report_resources)
+    *t = half ? bench_time_half(e, ao, m, v, e->targets[slot], half)
+              : bench_time_method(e, ao, m, v, e->targets[slot]);
+    if (report)
         print_pass_times(ao, t);
     if (ao_out) {
         *ao_out = bench_alloc_image(v->width, v->height, 1);
@@ -128,29 +133,55 @@ bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
     return ok;
 }
 
+bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
+                   const pipe_view *v, const pipe_method *m, float radius_scale,
+                   int slot, bench_timing *t, float **ao_out)
+{
+    return measure(e, stage, sd, v, m, radius_scale, slot, NULL, t, ao_out);
+}
+
+static const pipe_view *view_of(const bench_scene *sd, const pipe_method *m)
+{
+    return m->mesh_source ? &sd->mesh_view : &sd->view;
+}
+
+/* A main row's timing, taken in two halves: the scene's methods in
+ * order, then again in reverse (the floor first and last), so that a
+ * drift of the shared machine's speed over the minute a scene takes falls
+ * on every row alike, and the medians are of both halves pooled
+ * (docs/DESIGN.md 5). */
+typedef struct main_timing {
+    bench_samples s;
+    long row;                       /* index into e->run.rows; -1: no row */
+    double gl_timer_ms, tile_share; /* read with the first half */
+} main_timing;
+
 /* One main row: the method on the scene's view (or its per-vertex one),
- * with error and images; the AO image goes to the sheet if it fills a
- * panel there. A failure is recorded (bench_fail) and leaves no row. */
+ * with error and images and the first half of its timing; the AO image
+ * goes to the sheet if it fills a panel there. A failure is recorded
+ * (bench_fail) and leaves no row. */
 static void run_method(bench_env *e, bench_scene *sd, const pipe_method *m,
-                       bench_sheet_set *si)
+                       bench_sheet_set *si, main_timing *mt)
 {
     bench_timing t;
     char err[1024];
+    mt->row = -1;
     if (m->mesh_source &&
         !bench_scene_mesh_view(sd, m->smooth, err, sizeof err)) {
         bench_fail(e, sd->name, "main", m->spec, "%s", err);
         return;
     }
     float *ao = NULL;
-    if (!bench_measure(e, "main", sd,
-                       m->mesh_source ? &sd->mesh_view : &sd->view, m, 1, 0, &t,
-                       &ao))
+    if (!measure(e, "main", sd, view_of(sd, m), m, 1, 0, &mt->s, &t, &ao))
         return;
     bench_row *r = bench_new_row(e, "main", sd, m);
     if (!r) {
         free(ao);
         return;
     }
+    mt->row = (long)(r - e->run.rows);
+    mt->gl_timer_ms = t.gl_timer_ms;
+    mt->tile_share = t.tile_share;
     bench_init_row(r, BENCH_KIND_MAIN, sd, m, sd->w, sd->h);
     r->radius_world = sd->s.ao_radius;
     r->radius_px = sd->radius_px;
@@ -161,8 +192,8 @@ static void run_method(bench_env *e, bench_scene *sd, const pipe_method *m,
     char share[48] = "";
     if (r->tile_share >= 0)
         snprintf(share, sizeof share, "  tiles run %.2f", r->tile_share);
-    bench_log("bench: %-10s %-28s %8.2f ms (x%.1f floor)  RMSE %.4f  edge "
-              "RMSE %.4f%s",
+    bench_log("bench: %-10s %-28s %8.2f ms (first half, x%.1f floor)  RMSE "
+              "%.4f  edge RMSE %.4f%s",
               sd->name, m->spec, r->total.median, r->ratio_to_floor,
               r->all.rmse, r->edge.rmse, share);
     bench_write_method_images(e, sd, m->spec, ao);
@@ -175,38 +206,101 @@ static void run_method(bench_env *e, bench_scene *sd, const pipe_method *m,
     }
 }
 
-void bench_run_scene(bench_env *e, bench_scene *sd)
+/* The second half of a row's timing; a failure here is recorded and the
+   row keeps its first half. */
+static void retime_method(bench_env *e, bench_scene *sd, const pipe_method *m,
+                          main_timing *mt)
 {
-    const bench_opts *o = e->o;
     bench_timing t;
-    pipe_method floor;
-    bench_make_targets(e, 0, sd->w, sd->h, GL_R16F);
-    if (!bench_parse(e, sd, "main", "floor", &floor) ||
-        !bench_measure(e, "main", sd, &sd->view, &floor, 1, 0, &t, NULL))
+    char err[1024];
+    if (mt->row < 0)
         return;
+    /* the per-vertex view of this method's smoothing, which a later
+       method's may have replaced */
+    if (m->mesh_source &&
+        !bench_scene_mesh_view(sd, m->smooth, err, sizeof err)) {
+        bench_fail(e, sd->name, "main", m->spec, "%s", err);
+        return;
+    }
+    (void)measure(e, "main", sd, view_of(sd, m), m, 1, 0, &mt->s, &t, NULL);
+}
+
+static void fill_pooled(bench_env *e, const main_timing *mt,
+                        const bench_stat *floor)
+{
+    if (mt->row < 0)
+        return;
+    bench_timing t = bench_timing_of(&mt->s);
+    t.gl_timer_ms = mt->gl_timer_ms;
+    t.tile_share = mt->tile_share;
+    bench_fill_timing(&e->run.rows[mt->row], &t, floor);
+}
+
+/* The floor row, with the first half of its timing (sd->floor from it
+   until both halves are in). */
+static bool run_floor(bench_env *e, bench_scene *sd, const pipe_method *floor,
+                      main_timing *mt)
+{
+    bench_timing t;
+    mt->row = -1;
+    if (!measure(e, "main", sd, &sd->view, floor, 1, 0, &mt->s, &t, NULL))
+        return false;
     sd->floor = t.ao;
-    bench_row *r = bench_new_row(e, "main", sd, &floor);
+    bench_row *r = bench_new_row(e, "main", sd, floor);
     if (!r)
-        return;
-    bench_init_row(r, BENCH_KIND_MAIN, sd, &floor, sd->w, sd->h);
+        return false;
+    mt->row = (long)(r - e->run.rows);
+    mt->gl_timer_ms = t.gl_timer_ms;
+    mt->tile_share = t.tile_share;
+    bench_init_row(r, BENCH_KIND_MAIN, sd, floor, sd->w, sd->h);
     r->radius_world = sd->s.ao_radius;
     r->radius_px = sd->radius_px;
     bench_fill_timing(r, &t, &sd->floor);
-    /* The parsed methods outlive the loop: the sheet's titles are theirs. */
+    return true;
+}
+
+void bench_run_scene(bench_env *e, bench_scene *sd)
+{
+    const bench_opts *o = e->o;
+    pipe_method floor;
+    bench_make_targets(e, 0, sd->w, sd->h, GL_R16F);
+    /* [0] the floor, [1 + i] method i; parsed methods outlive the loops:
+       the sheet's titles are theirs. */
+    main_timing *mt = calloc((size_t)o->method_count + 1, sizeof *mt);
     pipe_method *methods = calloc((size_t)o->method_count, sizeof *methods);
-    if (!methods) {
+    if (!mt || !methods) {
         bench_fail(e, sd->name, "main", "", "out of memory for the methods");
+        free(mt);
+        free(methods);
+        return;
+    }
+    if (!bench_parse(e, sd, "main", "floor", &floor) ||
+        !run_floor(e, sd, &floor, &mt[0])) {
+        free(mt);
+        free(methods);
         return;
     }
     bench_sheet_set si = {0};
     si.lambert = bench_lambert_image(sd);
-    for (int i = 0; i < o->method_count; i++)
+    for (int i = 0; i < o->method_count; i++) {
+        mt[1 + i].row = -1;
         if (bench_parse(e, sd, "main", o->methods[i], &methods[i]))
-            run_method(e, sd, &methods[i], &si);
+            run_method(e, sd, &methods[i], &si, &mt[1 + i]);
+    }
     bench_write_scene_inputs(e, sd);
     bench_write_scene_sheet(e, sd, &si);
     free(si.lambert);
     for (int k = 0; k < BENCH_SHEET_PANELS; k++)
         free(si.ao[k]);
+    for (int i = o->method_count - 1; i >= 0; i--)
+        retime_method(e, sd, &methods[i], &mt[1 + i]);
+    retime_method(e, sd, &floor, &mt[0]);
+    sd->floor = bench_timing_of(&mt[0].s).ao;
+    for (int i = 0; i <= o->method_count; i++)
+        fill_pooled(e, &mt[i], &sd->floor);
+    bench_log("bench: %-10s timed in two halves, the methods in order and "
+              "then in reverse: floor %.2f ms",
+              sd->name, sd->floor.median);
+    free(mt);
     free(methods);
 }

@@ -11,6 +11,7 @@
 #include "util.h"
 
 #include <math.h>
+#include <string.h>
 
 /* Frames: a few to warm caches and compile lazily, then up to the count or
  * the time budget per measurement, whichever ends first, but never fewer
@@ -64,25 +65,22 @@ static double gl_timer_median(cao_context *ao, cao_frame *f, double wall_ms,
                : -1;
 }
 
-bench_timing bench_time_method(const bench_env *e, cao_context *ao,
-                               const pipe_method *m, const pipe_view *v,
-                               const GLuint targets[2])
+/* Appends to s up to `frames` timed frames after the warm-up, stopping
+ * once `seconds` of them have passed and at least `min_frames` are in. */
+static void time_frames(cao_context *ao, const pipe_method *m,
+                        const pipe_view *v, const GLuint targets[2], int frames,
+                        int min_frames, double seconds, bench_samples *s)
 {
-    const bench_opts *o = e->o;
-    double ao_ms[BENCH_MAX_FRAMES], blur_ms[BENCH_MAX_FRAMES];
-    double frame_ms[BENCH_MAX_FRAMES], gbuf_ms[BENCH_MAX_FRAMES];
-    double total_ms[BENCH_MAX_FRAMES];
-    static double pass_ms[CAO_MAX_PASSES][BENCH_MAX_FRAMES];
-    bool has_blur = false;
     cao_frame f = pipe_frame_for(m, v);
     /* One untimed frame first: a depth-only frame adds the library's
        normals pass, which the per-pass loop below must count. */
     f.output_texture = targets[1];
     cao_render(ao, &f);
-    int n = 0, passes = cao_pass_count(ao);
+    int passes = cao_pass_count(ao), n = 0;
+    s->passes = passes < CAO_MAX_PASSES ? passes : CAO_MAX_PASSES;
     volatile float sink = 0;
     double start = 0;
-    for (int i = 0; n < o->frames; i++) {
+    for (int i = 0; n < frames && s->n < BENCH_MAX_FRAMES; i++) {
         if (i == BENCH_WARMUP_FRAMES)
             start = util_now_s();
         f.output_texture = targets[i & 1];
@@ -91,46 +89,99 @@ bench_timing bench_time_method(const bench_env *e, cao_context *ao,
         gbuf_draw(&v->gbuffer, v->view, v->proj);
         glFinish();
         double t1 = util_now_s(), a = 0, b = 0;
+        bool timed = i >= BENCH_WARMUP_FRAMES;
         for (int p = 0; p < passes; p++) {
             double tp = util_now_s();
             cao_render_passes(ao, &f, p, 1);
             glFinish();
             double dt = util_now_s() - tp;
-            if (i >= BENCH_WARMUP_FRAMES && p < CAO_MAX_PASSES)
-                pass_ms[p][n] = 1e3 * dt;
+            if (timed && p < CAO_MAX_PASSES)
+                s->pass_ms[p][s->n] = 1e3 * dt;
             if (cao_pass_kind_of(ao, p) == CAO_PASS_BLUR) {
                 b += dt;
-                has_blur = true;
+                s->has_blur = true;
             } else {
                 a += dt;
             }
         }
         sink += consume(targets[i & 1], v->width, v->height);
-        if (i < BENCH_WARMUP_FRAMES)
+        if (!timed)
             continue;
-        gbuf_ms[n] = 1e3 * (t1 - t0);
-        ao_ms[n] = 1e3 * a;
-        blur_ms[n] = 1e3 * b;
-        total_ms[n] = 1e3 * (a + b);
-        frame_ms[n] = 1e3 * (t1 - t0 + a + b);
+        s->gbuffer_ms[s->n] = 1e3 * (t1 - t0);
+        s->ao_ms[s->n] = 1e3 * a;
+        s->blur_ms[s->n] = 1e3 * b;
+        s->total_ms[s->n] = 1e3 * (a + b);
+        s->frame_ms[s->n] = 1e3 * (t1 - t0 + a + b);
+        s->n++;
         n++;
-        if (n >= BENCH_MIN_FRAMES && util_now_s() - start > o->seconds)
+        if (n >= min_frames && util_now_s() - start > seconds)
             break;
     }
     (void)sink;
+}
+
+/* bench_stat_of sorts what it is given: the samples stay as taken. */
+static bench_stat stat_of_copy(const double *ms, int n)
+{
+    double tmp[BENCH_MAX_FRAMES];
+    memcpy(tmp, ms, (size_t)n * sizeof *tmp);
+    return bench_stat_of(tmp, n);
+}
+
+bench_timing bench_timing_of(const bench_samples *s)
+{
     bench_timing t;
-    t.ao = bench_stat_of(ao_ms, n);
-    t.blur = has_blur ? bench_stat_of(blur_ms, n) : (bench_stat){0, 0, 0, 0};
-    t.total = bench_stat_of(total_ms, n);
-    t.frame = bench_stat_of(frame_ms, n);
-    t.gbuffer = bench_stat_of(gbuf_ms, n);
-    t.passes = passes < CAO_MAX_PASSES ? passes : CAO_MAX_PASSES;
+    memset(&t, 0, sizeof t);
+    t.ao = stat_of_copy(s->ao_ms, s->n);
+    t.blur =
+        s->has_blur ? stat_of_copy(s->blur_ms, s->n) : (bench_stat){0, 0, 0, 0};
+    t.total = stat_of_copy(s->total_ms, s->n);
+    t.frame = stat_of_copy(s->frame_ms, s->n);
+    t.gbuffer = stat_of_copy(s->gbuffer_ms, s->n);
+    t.passes = s->passes;
     for (int p = 0; p < t.passes; p++)
-        t.pass_ms[p] = bench_stat_of(pass_ms[p], n).median;
+        t.pass_ms[p] = stat_of_copy(s->pass_ms[p], s->n).median;
+    t.gl_timer_ms = -1.0;
+    t.tile_share = -1.0;
+    return t;
+}
+
+/* What only a first measurement records: GL timer queries (hardware
+   only) and the crease tiles' share, both after the timed frames, since
+   their read-backs stall. */
+static void add_first_readings(const bench_env *e, cao_context *ao,
+                               const pipe_method *m, const pipe_view *v,
+                               const GLuint targets[2], bench_timing *t)
+{
+    cao_frame f = pipe_frame_for(m, v);
     f.output_texture = targets[0];
-    t.gl_timer_ms = gl_timer_median(ao, &f, t.total.median, e->c);
-    /* After the timed frames: the read-back stalls. */
-    if (cao_tile_share(ao, &t.tile_share) != CAO_OK)
-        t.tile_share = -1.0;
+    t->gl_timer_ms = gl_timer_median(ao, &f, t->total.median, e->c);
+    if (cao_tile_share(ao, &t->tile_share) != CAO_OK)
+        t->tile_share = -1.0;
+}
+
+bench_timing bench_time_method(const bench_env *e, cao_context *ao,
+                               const pipe_method *m, const pipe_view *v,
+                               const GLuint targets[2])
+{
+    static bench_samples s; /* 11 KB: off the stack */
+    memset(&s, 0, sizeof s);
+    time_frames(ao, m, v, targets, e->o->frames, BENCH_MIN_FRAMES,
+                e->o->seconds, &s);
+    bench_timing t = bench_timing_of(&s);
+    add_first_readings(e, ao, m, v, targets, &t);
+    return t;
+}
+
+bench_timing bench_time_half(const bench_env *e, cao_context *ao,
+                             const pipe_method *m, const pipe_view *v,
+                             const GLuint targets[2], bench_samples *s)
+{
+    bool first = s->n == 0;
+    time_frames(ao, m, v, targets, (e->o->frames + 1) / 2,
+                (BENCH_MIN_FRAMES + 1) / 2, 0.5 * e->o->seconds, s);
+    bench_timing t = bench_timing_of(s);
+    if (first)
+        add_first_readings(e, ao, m, v, targets, &t);
     return t;
 }
