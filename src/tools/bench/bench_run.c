@@ -1,6 +1,7 @@
 /* bench_run.c - one scene x the methods: measuring a method on a view, the
  * rows it makes, and the main table of a scene (every preset with its error
- * against the reference, its images and the comparison sheet). */
+ * against the reference, its images and the comparison sheet; its timing
+ * in two halves, the methods in order and then in reverse). */
 #include "bench_internal.h"
 #include "composite.h"
 
