@@ -141,11 +141,6 @@ bool bench_measure(bench_env *e, const char *stage, const bench_scene *sd,
     return measure(e, stage, sd, v, m, radius_scale, slot, NULL, t, ao_out);
 }
 
-static const pipe_view *view_of(const bench_scene *sd, const pipe_method *m)
-{
-    return m->mesh_source ? &sd->mesh_view : &sd->view;
-}
-
 /* A main row's timing, taken in two halves: the scene's methods in
  * order, then again in reverse (the floor first and last), so that a
  * drift of the shared machine's speed over the minute a scene takes falls
@@ -157,6 +152,40 @@ typedef struct main_timing {
     double gl_timer_ms, tile_share; /* read with the first half */
 } main_timing;
 
+/* The view method m is measured on: the scene's, or the per-vertex one
+   of its smoothing (made anew where another method's replaced it); NULL
+   after recording why. */
+static const pipe_view *main_view(bench_env *e, bench_scene *sd,
+                                  const pipe_method *m)
+{
+    char err[1024];
+    if (!m->mesh_source)
+        return &sd->view;
+    if (bench_scene_mesh_view(sd, m->smooth, err, sizeof err))
+        return &sd->mesh_view;
+    bench_fail(e, sd->name, "main", m->spec, "%s", err);
+    return NULL;
+}
+
+/* A main row for m with the first half of its timing t, remembered in mt;
+   NULL after recording the failure (out of memory). */
+static bench_row *add_main_row(bench_env *e, const bench_scene *sd,
+                               const pipe_method *m, const bench_timing *t,
+                               main_timing *mt)
+{
+    bench_row *r = bench_new_row(e, "main", sd, m);
+    if (!r)
+        return NULL;
+    mt->row = (long)(r - e->run.rows);
+    mt->gl_timer_ms = t->gl_timer_ms;
+    mt->tile_share = t->tile_share;
+    bench_init_row(r, BENCH_KIND_MAIN, sd, m, sd->w, sd->h);
+    r->radius_world = sd->s.ao_radius;
+    r->radius_px = sd->radius_px;
+    bench_fill_timing(r, t, &sd->floor);
+    return r;
+}
+
 /* One main row: the method on the scene's view (or its per-vertex one),
  * with error and images and the first half of its timing; the AO image
  * goes to the sheet if it fills a panel there. A failure is recorded
@@ -165,28 +194,15 @@ static void run_method(bench_env *e, bench_scene *sd, const pipe_method *m,
                        bench_sheet_set *si, main_timing *mt)
 {
     bench_timing t;
-    char err[1024];
-    mt->row = -1;
-    if (m->mesh_source &&
-        !bench_scene_mesh_view(sd, m->smooth, err, sizeof err)) {
-        bench_fail(e, sd->name, "main", m->spec, "%s", err);
-        return;
-    }
+    const pipe_view *v = main_view(e, sd, m);
     float *ao = NULL;
-    if (!measure(e, "main", sd, view_of(sd, m), m, 1, 0, &mt->s, &t, &ao))
+    if (!v || !measure(e, "main", sd, v, m, 1, 0, &mt->s, &t, &ao))
         return;
-    bench_row *r = bench_new_row(e, "main", sd, m);
+    bench_row *r = add_main_row(e, sd, m, &t, mt);
     if (!r) {
         free(ao);
         return;
     }
-    mt->row = (long)(r - e->run.rows);
-    mt->gl_timer_ms = t.gl_timer_ms;
-    mt->tile_share = t.tile_share;
-    bench_init_row(r, BENCH_KIND_MAIN, sd, m, sd->w, sd->h);
-    r->radius_world = sd->s.ao_radius;
-    r->radius_px = sd->radius_px;
-    bench_fill_timing(r, &t, &sd->floor);
     bench_fill_error(r, ao, sd);
     if (m->mesh_source)
         r->precompute_ms = 1e3 * sd->mesh_view.vcurv_s;
@@ -213,61 +229,32 @@ static void retime_method(bench_env *e, bench_scene *sd, const pipe_method *m,
                           main_timing *mt)
 {
     bench_timing t;
-    char err[1024];
     if (mt->row < 0)
         return;
-    /* the per-vertex view of this method's smoothing, which a later
-       method's may have replaced */
-    if (m->mesh_source &&
-        !bench_scene_mesh_view(sd, m->smooth, err, sizeof err)) {
-        bench_fail(e, sd->name, "main", m->spec, "%s", err);
-        return;
-    }
-    (void)measure(e, "main", sd, view_of(sd, m), m, 1, 0, &mt->s, &t, NULL);
+    const pipe_view *v = main_view(e, sd, m);
+    if (v)
+        (void)measure(e, "main", sd, v, m, 1, 0, &mt->s, &t, NULL);
 }
 
-static void fill_pooled(bench_env *e, const main_timing *mt,
-                        const bench_stat *floor)
+/* Both halves pooled, with what the first half read. */
+static bench_timing pooled_timing(const main_timing *mt)
 {
-    if (mt->row < 0)
-        return;
     bench_timing t = bench_timing_of(&mt->s);
     t.gl_timer_ms = mt->gl_timer_ms;
     t.tile_share = mt->tile_share;
-    bench_fill_timing(&e->run.rows[mt->row], &t, floor);
-}
-
-/* The floor row, with the first half of its timing (sd->floor from it
-   until both halves are in). */
-static bool run_floor(bench_env *e, bench_scene *sd, const pipe_method *floor,
-                      main_timing *mt)
-{
-    bench_timing t;
-    mt->row = -1;
-    if (!measure(e, "main", sd, &sd->view, floor, 1, 0, &mt->s, &t, NULL))
-        return false;
-    sd->floor = t.ao;
-    bench_row *r = bench_new_row(e, "main", sd, floor);
-    if (!r)
-        return false;
-    mt->row = (long)(r - e->run.rows);
-    mt->gl_timer_ms = t.gl_timer_ms;
-    mt->tile_share = t.tile_share;
-    bench_init_row(r, BENCH_KIND_MAIN, sd, floor, sd->w, sd->h);
-    r->radius_world = sd->s.ao_radius;
-    r->radius_px = sd->radius_px;
-    bench_fill_timing(r, &t, &sd->floor);
-    return true;
+    return t;
 }
 
 void bench_run_scene(bench_env *e, bench_scene *sd)
 {
     const bench_opts *o = e->o;
     pipe_method floor;
+    bench_timing t;
     bench_make_targets(e, 0, sd->w, sd->h, GL_R16F);
     /* [0] the floor, [1 + i] method i; parsed methods outlive the loops:
        the sheet's titles are theirs. */
-    main_timing *mt = calloc((size_t)o->method_count + 1, sizeof *mt);
+    int rows = o->method_count + 1;
+    main_timing *mt = calloc((size_t)rows, sizeof *mt);
     pipe_method *methods = calloc((size_t)o->method_count, sizeof *methods);
     if (!mt || !methods) {
         bench_fail(e, sd->name, "main", "", "out of memory for the methods");
@@ -275,19 +262,19 @@ void bench_run_scene(bench_env *e, bench_scene *sd)
         free(methods);
         return;
     }
+    for (int i = 0; i < rows; i++)
+        mt[i].row = -1;
     if (!bench_parse(e, sd, "main", "floor", &floor) ||
-        !run_floor(e, sd, &floor, &mt[0])) {
-        free(mt);
-        free(methods);
-        return;
-    }
+        !measure(e, "main", sd, &sd->view, &floor, 1, 0, &mt[0].s, &t, NULL))
+        goto done;
+    sd->floor = t.ao; /* the first half's until both halves are in */
+    if (!add_main_row(e, sd, &floor, &t, &mt[0]))
+        goto done;
     bench_sheet_set si = {0};
     si.lambert = bench_lambert_image(sd);
-    for (int i = 0; i < o->method_count; i++) {
-        mt[1 + i].row = -1;
+    for (int i = 0; i < o->method_count; i++)
         if (bench_parse(e, sd, "main", o->methods[i], &methods[i]))
             run_method(e, sd, &methods[i], &si, &mt[1 + i]);
-    }
     bench_write_scene_inputs(e, sd);
     bench_write_scene_sheet(e, sd, &si);
     free(si.lambert);
@@ -296,12 +283,19 @@ void bench_run_scene(bench_env *e, bench_scene *sd)
     for (int i = o->method_count - 1; i >= 0; i--)
         retime_method(e, sd, &methods[i], &mt[1 + i]);
     retime_method(e, sd, &floor, &mt[0]);
-    sd->floor = bench_timing_of(&mt[0].s).ao;
-    for (int i = 0; i <= o->method_count; i++)
-        fill_pooled(e, &mt[i], &sd->floor);
+    t = pooled_timing(&mt[0]);
+    sd->floor = t.ao;
+    bench_fill_timing(&e->run.rows[mt[0].row], &t, &sd->floor);
+    for (int i = 1; i < rows; i++) {
+        if (mt[i].row < 0)
+            continue;
+        t = pooled_timing(&mt[i]);
+        bench_fill_timing(&e->run.rows[mt[i].row], &t, &sd->floor);
+    }
     bench_log("bench: %-10s timed in two halves, the methods in order and "
               "then in reverse: floor %.2f ms",
               sd->name, sd->floor.median);
+done:
     free(mt);
     free(methods);
 }

@@ -160,28 +160,35 @@ static void add_first_readings(const bench_env *e, cao_context *ao,
         t->tile_share = -1.0;
 }
 
+/* Times up to `frames` frames into s and their statistics, with the
+   first readings where s held none before. */
+static bench_timing time_into(const bench_env *e, cao_context *ao,
+                              const pipe_method *m, const pipe_view *v,
+                              const GLuint targets[2], int frames,
+                              int min_frames, double seconds, bench_samples *s)
+{
+    bool first = s->n == 0;
+    time_frames(ao, m, v, targets, frames, min_frames, seconds, s);
+    bench_timing t = bench_timing_of(s);
+    if (first)
+        add_first_readings(e, ao, m, v, targets, &t);
+    return t;
+}
+
 bench_timing bench_time_method(const bench_env *e, cao_context *ao,
                                const pipe_method *m, const pipe_view *v,
                                const GLuint targets[2])
 {
     static bench_samples s; /* 11 KB: off the stack */
     memset(&s, 0, sizeof s);
-    time_frames(ao, m, v, targets, e->o->frames, BENCH_MIN_FRAMES,
-                e->o->seconds, &s);
-    bench_timing t = bench_timing_of(&s);
-    add_first_readings(e, ao, m, v, targets, &t);
-    return t;
+    return time_into(e, ao, m, v, targets, e->o->frames, BENCH_MIN_FRAMES,
+                     e->o->seconds, &s);
 }
 
 bench_timing bench_time_half(const bench_env *e, cao_context *ao,
                              const pipe_method *m, const pipe_view *v,
                              const GLuint targets[2], bench_samples *s)
 {
-    bool first = s->n == 0;
-    time_frames(ao, m, v, targets, (e->o->frames + 1) / 2,
-                (BENCH_MIN_FRAMES + 1) / 2, 0.5 * e->o->seconds, s);
-    bench_timing t = bench_timing_of(s);
-    if (first)
-        add_first_readings(e, ao, m, v, targets, &t);
-    return t;
+    return time_into(e, ao, m, v, targets, (e->o->frames + 1) / 2,
+                     (BENCH_MIN_FRAMES + 1) / 2, 0.5 * e->o->seconds, s);
 }
