@@ -46,9 +46,14 @@ static void test_zero_desc_means_documented_defaults(void **state)
     assert_int_equal(d.directions, 16); /* NVIDIA SDK 10 HBAO */
     cao_desc h = {.method = CAO_METHOD_HBAO};
     assert_int_equal(cao_desc_defaults(&h).steps, 8);
-    /* curv: four horizon taps a slice side */
+    /* curv: six horizon taps a slice side, four with the two axes alone
+       (whose taps reach R already); a value asked for is kept */
     assert_int_equal(d.steps, CAO_DEFAULT_CURV_STEPS);
-    assert_int_equal(d.steps, 4);
+    assert_int_equal(d.steps, 6);
+    cao_desc two = {.method = CAO_METHOD_CURV, .slices = 2};
+    assert_int_equal(cao_desc_defaults(&two).steps, 4);
+    two.steps = 8;
+    assert_int_equal(cao_desc_defaults(&two).steps, 8);
     assert_true(d.bias_deg == 30.0f);
     assert_int_equal(d.samples, 16);
     /* curv: the screen axes and diagonals; gtao: two slices */
@@ -128,10 +133,10 @@ static void test_method_table(void **state)
     const cao_knob_info *step = cao_knob_info_of(CAO_KNOB_TAP_STEP);
     assert_string_equal(step->special_word, "auto");
     assert_true(step->special_value == CAO_TAP_STEP_AUTO);
-    /* what a method accepts: curv narrows slices and steps to two values,
+    /* what a method accepts: curv narrows slices and steps to a few values,
        which help and messages say; other methods take the knob's range */
     assert_non_null(strstr(
-        cao_knob_expected_for(CAO_METHOD_CURV, CAO_KNOB_STEPS), "4 or 8"));
+        cao_knob_expected_for(CAO_METHOD_CURV, CAO_KNOB_STEPS), "4, 6 or 8"));
     assert_non_null(strstr(
         cao_knob_expected_for(CAO_METHOD_CURV, CAO_KNOB_SLICES), "2 or 4"));
     assert_string_equal(cao_knob_expected_for(CAO_METHOD_GTAO, CAO_KNOB_STEPS),
@@ -139,16 +144,21 @@ static void test_method_table(void **state)
     assert_null(cao_knob_expected_for(CAO_METHOD_COUNT_, CAO_KNOB_STEPS));
     assert_null(cao_knob_expected_for(CAO_METHOD_CURV, CAO_KNOB_COUNT_));
     /* and as values, for a UI's choice list */
-    double values[2] = {0, 0};
+    double values[3] = {0, 0, 0};
     assert_int_equal(
-        cao_knob_values_for(CAO_METHOD_CURV, CAO_KNOB_STEPS, values, 2), 2);
-    assert_true(values[0] == 4 && values[1] == 8);
+        cao_knob_values_for(CAO_METHOD_CURV, CAO_KNOB_STEPS, values, 3), 3);
+    assert_true(values[0] == 4 && values[1] == 6 && values[2] == 8);
+    /* room for fewer than it accepts: those, and the whole count */
+    values[1] = 0;
+    assert_int_equal(
+        cao_knob_values_for(CAO_METHOD_CURV, CAO_KNOB_STEPS, values, 1), 3);
+    assert_true(values[0] == 4 && values[1] == 0);
     assert_int_equal(
         cao_knob_values_for(CAO_METHOD_CURV, CAO_KNOB_SLICES, values, 2), 2);
     assert_true(values[0] == 2 && values[1] == 4);
     /* the count without room for the values; a range is no choice list */
     assert_int_equal(
-        cao_knob_values_for(CAO_METHOD_CURV, CAO_KNOB_STEPS, NULL, 0), 2);
+        cao_knob_values_for(CAO_METHOD_CURV, CAO_KNOB_STEPS, NULL, 0), 3);
     assert_int_equal(
         cao_knob_values_for(CAO_METHOD_GTAO, CAO_KNOB_STEPS, values, 2), 0);
     assert_int_equal(
@@ -437,7 +447,7 @@ static void test_every_desc_field_is_checked(void **state)
     expect_desc_refused(
         (cao_desc){.method = CAO_METHOD_CURV, .directions = 1000},
         "curv directions=1000", "desc.directions");
-    /* in the knob's range, but curv reads 4 or 8 taps a side */
+    /* in the knob's range, but curv reads 4, 6 or 8 taps a side */
     expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV, .steps = 5},
                         "curv steps=5", "desc.steps (curv)");
     expect_desc_refused((cao_desc){.method = CAO_METHOD_CURV, .slices = 3},

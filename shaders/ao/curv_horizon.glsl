@@ -2,17 +2,20 @@
 // on the tiles where the G-buffer shows another surface within reach
 // (docs/DESIGN.md 10.1), the occlusion of everything the depth buffer holds
 // within R - a crease's other face, a contact, another object and the
-// surface's own shape - from the highest of four taps (eight with
-// steps=8) on each side of fixed slices, through GTAO's slice integral
+// surface's own shape - from the highest of six taps (four with steps=4,
+// eight with steps=8) on each side of fixed slices, through GTAO's slice
+// integral
 // (Jimenez et al. 2016, section 4, eq. (10); horizon.glsl).
 // CAO_CURV_SLICES (the slices knob): 4, the default, the screen axes and
-// the two diagonals; 2, the axes alone. docs/DESIGN.md 10.6-10.8, 13.12.
+// the two diagonals; 2, the axes alone. docs/DESIGN.md 10.6-10.8, 13.12,
+// 13.13.
 // Included after crease.glsl (cao_falloff) and horizon.glsl.
 //
 // Departures from GTAO (gtao.frag), labelled:
 //   - no noise: the slices are fixed screen directions and the taps sit at
 //     fixed fractions of the projected radius (CAO_SLICE_TAP_*: 0.1, 0.25,
-//     0.5, 0.8; two slices: CAO_SLICE2_TAP_*; no nearer than two pixels
+//     0.5, 0.8, and by default 0.65 and 0.95 (cao_side_taps); two
+//     slices: CAO_SLICE2_TAP_*; no nearer than two pixels
 //     at half size, docs/DESIGN.md 13.10), so two frames of a
 //     still camera are bit-identical; a tap between pixels mixes the
 //     cosines of the two it lies between (read by one gather, for a
@@ -41,10 +44,10 @@
 #ifndef CAO_CURV_SLICES
 #define CAO_CURV_SLICES 4
 #endif
-// CAO_CURV_STEPS (the steps knob): the taps a slice side reads, 4 (the
-// default) or 8 (cao_side_taps).
+// CAO_CURV_STEPS (the steps knob): the taps a slice side reads, 6 (the
+// default), 4 or 8 (cao_side_taps).
 #ifndef CAO_CURV_STEPS
-#define CAO_CURV_STEPS 4
+#define CAO_CURV_STEPS 6
 #endif
 
 // The pixel's view ray and its change per pixel step along a slice (an axis
@@ -184,13 +187,18 @@ vec4 cao_slice_taps_px(float radius_px)
     return max(radius_px * share, vec4(CAO_SLICE_TAP_MIN));
 }
 
-// A side's taps, nearest first: the four of cao_slice_taps_px, or with
-// steps=8 those and one halfway between each two and one past the last by
-// half the last gap (0.1, 0.175, 0.25, 0.375, 0.5, 0.65, 0.8, 0.95 of the
-// radius with four slices). Four taps miss the highest point of a
-// contact's horizon between them: on the duck, where the body's underside
-// meets the floor, GTAO with 32 steps a side gives contact capture 0.74
-// and curv's four taps 0.61 (docs/DESIGN.md 13.12).
+// A side's taps, nearest first: the four of cao_slice_taps_px; with
+// steps=6 (the default) those and two more on the outer half, one halfway
+// between the last two and one past the last by half their gap (0.1, 0.25,
+// 0.5, 0.65, 0.8, 0.95 of the radius with four slices); with steps=8 one
+// halfway between each two and one past the last (0.1, 0.175, 0.25, 0.375,
+// 0.5, 0.65, 0.8, 0.95). Four taps miss the highest point of a contact's
+// horizon between them: on the duck, where the body's underside meets the
+// floor, GTAO with 32 steps a side gives contact capture 0.74 and four taps
+// 0.61. The outer two buy most of that (six: 0.705, eight: 0.74); the
+// inner ones land on the spider's legs over the floor, which the depth
+// buffer cannot tell from solid, and took objects' edge band above HBAO's
+// (docs/DESIGN.md 13.12, 13.13).
 void cao_side_taps(vec4 taps, out float t[CAO_CURV_STEPS])
 {
 #if CAO_CURV_STEPS == 8
@@ -200,6 +208,12 @@ void cao_side_taps(vec4 taps, out float t[CAO_CURV_STEPS])
     }
     t[6] = taps.w;
     t[7] = taps.w + 0.5 * (taps.w - taps.z);
+#elif CAO_CURV_STEPS == 6
+    for (int k = 0; k < 3; ++k)
+        t[k] = taps[k];
+    t[3] = 0.5 * (taps.z + taps.w);
+    t[4] = taps.w;
+    t[5] = taps.w + 0.5 * (taps.w - taps.z);
 #else
     for (int k = 0; k < 4; ++k)
         t[k] = taps[k];
@@ -208,14 +222,21 @@ void cao_side_taps(vec4 taps, out float t[CAO_CURV_STEPS])
 
 // The index of the next of the four taps after tap i, whose gap says
 // whether tap i is a thin detached occluder (cao_slice_side): the four's
-// spacing stays the measure of thin with eight taps, for the tap between
-// two of them is read at a finer spacing than a thin occluder is
+// spacing stays the measure of thin with six or eight taps, for a tap
+// between two of them is read at a finer spacing than a thin occluder is
 // defined by (with the next tap's gap instead, the spider's legs on
-// objects read thick: its edge band 0.114 -> 0.117).
+// objects read thick: its edge band 0.114 -> 0.117 with eight). With six,
+// the last of the four reads the gap at the tap past it (taken as thick
+// there, as with four, the duck 0.705 -> 0.701, objects' edge band 0.107
+// -> 0.106, the dragon's RMSE 0.0312 -> 0.0305, and the thin rod of
+// tests/test_thin_occluder.c read 1.48x the reference at full size, 1.23x
+// so). The last tap has none: CAO_CURV_STEPS, taken as thick.
 int cao_next_of_four(int i)
 {
 #if CAO_CURV_STEPS == 8
     return (i & 1) == 0 ? i + 2 : i + 1;
+#elif CAO_CURV_STEPS == 6
+    return i < 2 ? i + 1 : (i < 4 ? 4 : i + 1);
 #else
     return i + 1;
 #endif

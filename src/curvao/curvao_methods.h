@@ -5,7 +5,7 @@
  *   The one place the library and its tools (bench, render, the viewer)
  *   look up a method's name, family and knobs, a knob's key, range, names
  *   and special word, and what a method narrows a knob to (curv's slices:
- *   2 or 4; steps: 4 or 8). Method specs such as "hbao:dirs=8,blur=0" are
+ *   2 or 4; steps: 4, 6 or 8). Method specs such as "hbao:dirs=8,blur=0" are
  *   parsed against it, one knob at a time, with cao_knob_from_key and
  *   cao_knob_set; help text and UIs are built from it.
  *
@@ -91,11 +91,11 @@ typedef struct cao_method_info {
 const cao_method_info *cao_method_info_of(cao_method m);
 const cao_knob_info *cao_knob_info_of(cao_knob k); /* NULL if unknown */
 /* What method m accepts for knob k, for help and messages: the knob's own
-   `expected`, or where m narrows it to two values (curv's slices: 2 or 4;
-   steps: 4 or 8) what those are. NULL if m or k is unknown. */
+   `expected`, or where m narrows it to a few values (curv's slices: 2 or
+   4; steps: 4, 6 or 8) what those are. NULL if m or k is unknown. */
 const char *cao_knob_expected_for(cao_method m, cao_knob k);
 /* The values method m accepts for knob k where it narrows the knob to a
-   few (curv's slices: 2, 4; steps: 4, 8), ascending, for a UI's choice
+   few (curv's slices: 2, 4; steps: 4, 6, 8), ascending, for a UI's choice
    list: writes up to max of them to values and returns how many m accepts;
    0 where m takes the knob's whole range (a slider), or m or k is
    unknown. */

@@ -406,33 +406,47 @@ cao_desc cao_desc_defaults(const cao_desc *desc)
         if (cao_knob_get(&d, (cao_knob)k) == 0)
             knob_store(&d, (cao_knob)k,
                        knob_default((cao_knob)k, d.method, &d));
+    /* curv with the two axes alone keeps four taps a side: its taps (0.08
+       to 1 R, cao_constants.h) already reach R, where six taps' outer two
+       would lie past it (docs/DESIGN.md 13.13) */
+    if (d.method == CAO_METHOD_CURV && (!desc || desc->steps == 0) &&
+        d.slices == 2)
+        d.steps = CAO_DEFAULT_CURV_STEPS_TWO_SLICES;
     return d;
 }
 
-/* Knobs whose range a method narrows to two values: curv's slices are
+/* Knobs whose range a method narrows to a few values: curv's slices are
    fixed screen directions on the pixel lattice, the two axes or those and
    the two diagonals; its taps on a slice side are the four of
-   cao_constants.h, or those and one between each two and past the last
-   (curv_horizon.glsl). */
-static const struct two_valued {
+   cao_constants.h, those and two on the outer half (the default), or
+   those and one between each two and past the last (curv_horizon.glsl). */
+#define FEW_VALUES_MAX 3
+static const struct few_valued {
     cao_method method;
     cao_knob knob;
-    int a, b;
+    int count;
+    int values[FEW_VALUES_MAX]; /* ascending */
     const char *expected;
-} k_two_valued[] = {
-    {CAO_METHOD_CURV, CAO_KNOB_SLICES, 2, 4,
+} k_few_valued[] = {
+    {CAO_METHOD_CURV,
+     CAO_KNOB_SLICES,
+     2,
+     {2, 4},
      "2 or 4 (the screen axes, or those and the diagonals)"},
-    {CAO_METHOD_CURV, CAO_KNOB_STEPS, 4, 8,
-     "4 or 8 (horizon taps a slice side)"},
+    {CAO_METHOD_CURV,
+     CAO_KNOB_STEPS,
+     3,
+     {4, 6, 8},
+     "4, 6 or 8 (horizon taps a slice side)"},
 };
-#define TWO_VALUED_COUNT (sizeof k_two_valued / sizeof *k_two_valued)
+#define FEW_VALUED_COUNT (sizeof k_few_valued / sizeof *k_few_valued)
 
-/* The row of k_two_valued for method m and knob k, or NULL. */
-static const struct two_valued *two_valued_of(cao_method m, cao_knob k)
+/* The row of k_few_valued for method m and knob k, or NULL. */
+static const struct few_valued *few_valued_of(cao_method m, cao_knob k)
 {
-    for (size_t i = 0; i < TWO_VALUED_COUNT; i++)
-        if (k_two_valued[i].method == m && k_two_valued[i].knob == k)
-            return &k_two_valued[i];
+    for (size_t i = 0; i < FEW_VALUED_COUNT; i++)
+        if (k_few_valued[i].method == m && k_few_valued[i].knob == k)
+            return &k_few_valued[i];
     return NULL;
 }
 
@@ -441,35 +455,41 @@ const char *cao_knob_expected_for(cao_method m, cao_knob k)
     const cao_knob_info *ki = cao_knob_info_of(k);
     if (!ki || !cao_method_info_of(m))
         return NULL;
-    const struct two_valued *t = two_valued_of(m, k);
-    return t ? t->expected : ki->expected;
+    const struct few_valued *f = few_valued_of(m, k);
+    return f ? f->expected : ki->expected;
 }
 
 int cao_knob_values_for(cao_method m, cao_knob k, double *values, int max)
 {
-    const struct two_valued *t = two_valued_of(m, k);
-    if (!t)
+    const struct few_valued *f = few_valued_of(m, k);
+    if (!f)
         return 0;
-    if (values && max > 0)
-        values[0] = t->a;
-    if (values && max > 1)
-        values[1] = t->b;
-    return 2;
+    for (int i = 0; values && i < f->count && i < max; i++)
+        values[i] = f->values[i];
+    return f->count;
 }
 
-/* d's knobs that its method narrows to two values hold one of them; else
+static bool few_valued_holds(const struct few_valued *f, double v)
+{
+    for (int i = 0; i < f->count; i++)
+        if (v == f->values[i])
+            return true;
+    return false;
+}
+
+/* d's knobs that its method narrows to a few values hold one of them; else
    the message says which field, what the method accepts and what it got. */
-static bool two_valued_ok(const cao_desc *d, const char *method_name, char *why,
+static bool few_valued_ok(const cao_desc *d, const char *method_name, char *why,
                           size_t n)
 {
-    for (size_t i = 0; i < TWO_VALUED_COUNT; i++) {
-        if (k_two_valued[i].method != d->method)
+    for (size_t i = 0; i < FEW_VALUED_COUNT; i++) {
+        const struct few_valued *f = &k_few_valued[i];
+        if (f->method != d->method)
             continue;
-        double v = cao_knob_get(d, k_two_valued[i].knob);
-        if (v != k_two_valued[i].a && v != k_two_valued[i].b) {
+        double v = cao_knob_get(d, f->knob);
+        if (!few_valued_holds(f, v)) {
             snprintf(why, n, "desc.%s (%s): expected %s, got %g",
-                     k_knobs[k_two_valued[i].knob].field, method_name,
-                     k_two_valued[i].expected, v);
+                     k_knobs[f->knob].field, method_name, f->expected, v);
             return false;
         }
     }
@@ -534,5 +554,5 @@ bool cao__check_desc(const cao_desc *d, char *why, size_t n)
             return false;
         }
     }
-    return two_valued_ok(d, mi->name, why, n);
+    return few_valued_ok(d, mi->name, why, n);
 }

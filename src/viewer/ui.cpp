@@ -167,7 +167,7 @@ static bool knob_widget(cao_desc *d, float radius, cao_knob k)
     } else {
         changed = number_widget(d, radius, k, ki, v);
     }
-    // what this method accepts (curv narrows slices and steps to two values)
+    // what this method accepts (curv narrows slices and steps to a few values)
     const char *expected = cao_knob_expected_for(filled.method, k);
     if (ImGui::IsItemHovered() && expected)
         ImGui::SetTooltip("%s: %s", ki->key, expected);
