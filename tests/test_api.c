@@ -46,14 +46,9 @@ static void test_zero_desc_means_documented_defaults(void **state)
     assert_int_equal(d.directions, 16); /* NVIDIA SDK 10 HBAO */
     cao_desc h = {.method = CAO_METHOD_HBAO};
     assert_int_equal(cao_desc_defaults(&h).steps, 8);
-    /* curv: six horizon taps a slice side, four with the two axes alone
-       (whose taps reach R already); a value asked for is kept */
+    /* curv: four horizon taps a slice side */
     assert_int_equal(d.steps, CAO_DEFAULT_CURV_STEPS);
-    assert_int_equal(d.steps, 6);
-    cao_desc two = {.method = CAO_METHOD_CURV, .slices = 2};
-    assert_int_equal(cao_desc_defaults(&two).steps, 4);
-    two.steps = 8;
-    assert_int_equal(cao_desc_defaults(&two).steps, 8);
+    assert_int_equal(d.steps, 4);
     assert_true(d.bias_deg == 30.0f);
     assert_int_equal(d.samples, 16);
     /* curv: the screen axes and diagonals; gtao: two slices */

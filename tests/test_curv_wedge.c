@@ -237,10 +237,10 @@ static void test_wedge_against_closed_form(void **state)
 {
     (void)state;
     static const int angles[] = {90, 120, 150};
-    /* both readings of the crease tiles: the slices (the default four with
-       six taps a side, the two axes alone, four and eight taps a side) and
-       the wedge closed form */
-    static const char *const specs[] = {"curv", "curv:slices=2", "curv:steps=4",
+    /* both readings of the crease tiles: the slices (the default four, the
+       two axes alone, six and eight taps a side) and the wedge closed
+       form */
+    static const char *const specs[] = {"curv", "curv:slices=2", "curv:steps=6",
                                         "curv:steps=8", "curv:horizon=wedge"};
     for (size_t m = 0; m < sizeof specs / sizeof *specs; m++)
         for (size_t a = 0; a < sizeof angles / sizeof *angles; a++) {

@@ -7,8 +7,8 @@
  * silhouette, a little nearer and past R, and GTAO's slice integral sees
  * nothing over the floor. overhang=on takes the silhouette's surface,
  * seen edge-on and facing the floor, to go on behind it.
- *   - the floor under the ball: overhang=on keeps three quarters of the
- *     reference's occlusion there, the default a half;
+ *   - the floor under the ball: overhang=on keeps 0.6x the reference's
+ *     occlusion there, the default 0.4x;
  *   - the default is the same AO with or without the knob's code (the
  *     shader's #ifdef), so overhang=off reads what curv reads.
  * At curv's default half size and at full size.
@@ -112,10 +112,9 @@ static int free_readings(void **state)
     return th_group_teardown(state);
 }
 
-/* Measured: the default 0.54x and 0.53x (half and full size) the
-   reference's occlusion there, overhang=on 0.76x and 0.76x; the bound
-   sits between. With four taps a side (the default before, docs/DESIGN.md
-   13.13) the default read 0.41x and 0.39x, overhang=on 0.62x and 0.61x. */
+/* Measured: the default 0.41x and 0.39x (half and full size) the
+   reference's occlusion there, overhang=on 0.62x and 0.61x; the bounds
+   sit between. */
 static void test_floor_under_a_ball_sees_its_underside(void **state)
 {
     (void)state;
@@ -124,9 +123,9 @@ static void test_floor_under_a_ball_sees_its_underside(void **state)
         floor_reading a = g_read[on[j]], b = g_read[off[j]];
         assert_true(a.n > 200);
         assert_true(a.ref_occ > 0.3); /* the ball does shade it */
-        assert_true(a.ao_occ >= 0.65 * a.ref_occ);
+        assert_true(a.ao_occ >= 0.55 * a.ref_occ);
         assert_true(a.ao_occ <= 1.1 * a.ref_occ);
-        assert_true(b.ao_occ < 0.65 * b.ref_occ);
+        assert_true(b.ao_occ < 0.48 * b.ref_occ);
     }
 }
 

@@ -26,7 +26,7 @@ static const char *const k_methods[] = {"curv-ball",
                                         "curv",
                                         "curv:shape=quadric",
                                         "curv:overhang=on",
-                                        "curv:steps=4",
+                                        "curv:steps=6",
                                         "curv:steps=8",
                                         "curv:normals=depth,scale=0.5",
                                         "gtao:normals=depth,scale=0.5"};

@@ -114,13 +114,9 @@ static void read_rod_a(const char *json, rod_reading out[SPECS])
     scene_free(&s);
 }
 
-/* Six taps a side (the default, docs/DESIGN.md 13.13): without the
-   discount (CAO_THIN_OCCLUDER_SHARE 1) 2.09x the reference's occlusion at
-   half size, worst |error| 0.294; with it 1.39x (half size) and 1.23x
-   (full), worst 0.155 and 0.208: the tap at 0.95 R, past the last of the
-   four, has no tap after it and reads the rod as thick. Four taps a side
-   read 1.78x and 1.93x, 0.262 and 0.333 without it, 1.26x and 1.34x,
-   0.129 and 0.180 with it. The bounds sit between. */
+/* Without the discount (CAO_THIN_OCCLUDER_SHARE 1): 1.78x (half size) and
+   1.93x (full) the reference's occlusion, worst |error| 0.262 and 0.333;
+   with it: 1.26x and 1.34x, 0.129 and 0.180. The bounds sit between. */
 static void test_thin_rod_past_a_gap_is_not_solid(void **state)
 {
     (void)state;
@@ -134,7 +130,7 @@ static void test_thin_rod_past_a_gap_is_not_solid(void **state)
         assert_true(e.n > 300);
         assert_true(e.ref > 0.03); /* the rod does occlude A */
         assert_true(e.curv <= 1.5 * e.ref);
-        assert_true(e.worst <= 0.25);
+        assert_true(e.worst <= 0.2);
     }
 }
 

@@ -2,7 +2,7 @@
 // on the tiles where the G-buffer shows another surface within reach
 // (docs/DESIGN.md 10.1), the occlusion of everything the depth buffer holds
 // within R - a crease's other face, a contact, another object and the
-// surface's own shape - from the highest of six taps (four with steps=4,
+// surface's own shape - from the highest of four taps (six with steps=6,
 // eight with steps=8) on each side of fixed slices, through GTAO's slice
 // integral
 // (Jimenez et al. 2016, section 4, eq. (10); horizon.glsl).
@@ -14,7 +14,7 @@
 // Departures from GTAO (gtao.frag), labelled:
 //   - no noise: the slices are fixed screen directions and the taps sit at
 //     fixed fractions of the projected radius (CAO_SLICE_TAP_*: 0.1, 0.25,
-//     0.5, 0.8, and by default 0.65 and 0.95 (cao_side_taps); two
+//     0.5, 0.8, and with steps=6 0.65 and 0.95 (cao_side_taps); two
 //     slices: CAO_SLICE2_TAP_*; no nearer than two pixels
 //     at half size, docs/DESIGN.md 13.10), so two frames of a
 //     still camera are bit-identical; a tap between pixels mixes the
@@ -44,10 +44,10 @@
 #ifndef CAO_CURV_SLICES
 #define CAO_CURV_SLICES 4
 #endif
-// CAO_CURV_STEPS (the steps knob): the taps a slice side reads, 6 (the
-// default), 4 or 8 (cao_side_taps).
+// CAO_CURV_STEPS (the steps knob): the taps a slice side reads, 4 (the
+// default), 6 or 8 (cao_side_taps).
 #ifndef CAO_CURV_STEPS
-#define CAO_CURV_STEPS 6
+#define CAO_CURV_STEPS 4
 #endif
 
 // The pixel's view ray and its change per pixel step along a slice (an axis
@@ -188,7 +188,7 @@ vec4 cao_slice_taps_px(float radius_px)
 }
 
 // A side's taps, nearest first: the four of cao_slice_taps_px; with
-// steps=6 (the default) those and two more on the outer half, one halfway
+// steps=6 those and two more on the outer half, one halfway
 // between the last two and one past the last by half their gap (0.1, 0.25,
 // 0.5, 0.65, 0.8, 0.95 of the radius with four slices); with steps=8 one
 // halfway between each two and one past the last (0.1, 0.175, 0.25, 0.375,
@@ -197,8 +197,9 @@ vec4 cao_slice_taps_px(float radius_px)
 // floor, GTAO with 32 steps a side gives contact capture 0.74 and four taps
 // 0.61. The outer two buy most of that (six: 0.705, eight: 0.74); the
 // inner ones land on the spider's legs over the floor, which the depth
-// buffer cannot tell from solid, and took objects' edge band above HBAO's
-// (docs/DESIGN.md 13.12, 13.13).
+// buffer cannot tell from solid, and took objects' edge band above HBAO's.
+// Six are not the default for their time: 1.1-1.3x four's AO time, past
+// GTAO 1 x 2's on two scenes (docs/DESIGN.md 13.12, 13.13).
 void cao_side_taps(vec4 taps, out float t[CAO_CURV_STEPS])
 {
 #if CAO_CURV_STEPS == 8

@@ -212,7 +212,7 @@ typedef enum cao_shape_model {
    one (docs/DESIGN.md 10.6). */
 typedef enum cao_horizon_model {
     CAO_HORIZON_DEFAULT = 0, /* = CAO_HORIZON_SLICE */
-    /* the highest of desc.steps taps (6 by default) on each side of
+    /* the highest of desc.steps taps (4 by default) on each side of
        desc.slices fixed slices
        (4: the screen axes and diagonals; 2: the axes), through GTAO's
        slice integral (creases, contacts and the surface's own shape at
@@ -269,15 +269,15 @@ typedef enum cao_noise_mode {
    lower than the two axes at full size (the default before) on seven of
    nine (docs/DESIGN.md 10.7). */
 #define CAO_DEFAULT_CURV_SLICES 4
-/* curv's horizon taps on each side of a slice: 6, the default (the four
-   of cao_constants.h and two on the outer half), 4, or 8 (the four and one
-   between each two and past the last). Six reach the duck's contact
-   (contact capture 0.61 -> 0.705) with objects' edge band under HBAO's,
-   for 1.05-1.2x the AO time of four; eight reach 0.74 on the duck but take
-   objects' edge band above HBAO's (docs/DESIGN.md 13.12, 13.13). */
-#define CAO_DEFAULT_CURV_STEPS 6
-/* ... and with slices=2, whose four taps reach R already (13.13) */
-#define CAO_DEFAULT_CURV_STEPS_TWO_SLICES 4
+/* curv's horizon taps on each side of a slice: 4, the default (those of
+   cao_constants.h), 6 (those and two on the outer half) or 8 (those and
+   one between each two and past the last), measured with four slices. Six
+   reach the duck's contact (contact capture 0.61 -> 0.70) with objects'
+   edge band under HBAO's, eight reach 0.74 on the duck but take objects'
+   edge band above HBAO's; six cost 1.1-1.3x four's AO time, which put
+   curv past GTAO 1 x 2's on Suzanne and the dragon (main job
+   20261225-025729, docs/DESIGN.md 13.12, 13.13). */
+#define CAO_DEFAULT_CURV_STEPS 4
 /* curv's resolution_scale: half size. With four slices the AO time at full
    size is 0.44-0.62x GTAO 2 x 3's, past the half the method is for; at
    half size 0.29-0.39x, with RMSE lower or within 0.001 on six of nine
@@ -337,7 +337,7 @@ typedef struct cao_desc {
     /* screen-space baselines (0 = the CAO_DEFAULT_* above) */
     int directions;  /* hbao */
     int steps;       /* hbao (default 8), gtao (default 3), curv (4, 6 or
-                        8, default 6: horizon taps a slice side) */
+                        8, default 4: horizon taps a slice side) */
     float bias_deg;  /* hbao angle bias, degrees; < 0 means none */
     int samples;     /* crytek */
     int slices;      /* gtao (default 2), curv (2 or 4, default 4) */

@@ -406,19 +406,13 @@ cao_desc cao_desc_defaults(const cao_desc *desc)
         if (cao_knob_get(&d, (cao_knob)k) == 0)
             knob_store(&d, (cao_knob)k,
                        knob_default((cao_knob)k, d.method, &d));
-    /* curv with the two axes alone keeps four taps a side: its taps (0.08
-       to 1 R, cao_constants.h) already reach R, where six taps' outer two
-       would lie past it (docs/DESIGN.md 13.13) */
-    if (d.method == CAO_METHOD_CURV && (!desc || desc->steps == 0) &&
-        d.slices == 2)
-        d.steps = CAO_DEFAULT_CURV_STEPS_TWO_SLICES;
     return d;
 }
 
 /* Knobs whose range a method narrows to a few values: curv's slices are
    fixed screen directions on the pixel lattice, the two axes or those and
    the two diagonals; its taps on a slice side are the four of
-   cao_constants.h, those and two on the outer half (the default), or
+   cao_constants.h (the default), those and two on the outer half, or
    those and one between each two and past the last (curv_horizon.glsl). */
 #define FEW_VALUES_MAX 3
 static const struct few_valued {

@@ -20,9 +20,9 @@ static const char *const k_default_scenes[] = {
 
 /* Presets: the first of each method is its default, shown in the sheets. */
 /* curv's ablation rows: the hidden underside of silhouettes, off by
-   default (overhang=on, docs/DESIGN.md 13.11), four and eight horizon taps a
-   slice side instead of six (steps=4, the default before, and steps=8:
-   13.12, 13.13), overhang=on with eight, the curvature term alone
+   default (overhang=on, docs/DESIGN.md 13.11), six and eight horizon taps a
+   slice side instead of four (steps=6, steps=8: 13.12, 13.13), overhang=on
+   with eight, the curvature term alone
    (contact=off), the two screen axes without the diagonals (slices=2,
    docs/DESIGN.md 10.7), the crease tiles read as wedges and quarter-horizon
    shares instead of slices (horizon=wedge, 10.6), and that without its crease
@@ -32,7 +32,7 @@ static const char *const k_default_scenes[] = {
    at half size by default, 13.2, 13.3). */
 static const char *const k_full_methods[] = {"curv",
                                              "curv:overhang=on",
-                                             "curv:steps=4",
+                                             "curv:steps=6",
                                              "curv:steps=8",
                                              "curv:overhang=on,steps=8",
                                              "curv:contact=off",
@@ -90,13 +90,12 @@ static const char *const k_sheet_methods[] = {
    the two axes alone at full size (the default before), what the half size
    and the diagonals do under motion (docs/DESIGN.md 10.7); curv with the
    hidden undersides (overhang=on), what that term costs in flicker
-   (docs/DESIGN.md 13.11), and with four taps a side (steps=4, the default
-   before: 13.13).
+   (docs/DESIGN.md 13.11), and with six taps a side (steps=6, 13.13).
    gtao:noise=fixed, in the set before, cost as much as gtao and is left to
    --path-method (the suite's 3-minute budget, docs/DESIGN.md 12). */
 static const char *const k_path_methods[] = {
     "curv",         "curv:overhang=on",
-    "curv:steps=4", "curv:contact=off",
+    "curv:steps=6", "curv:contact=off",
     "curv:scale=1", "curv:slices=2,scale=1",
     "curv-ball",    "curv-ball:source=mesh",
     "gtao",         "gtao:denoise=1",
