@@ -227,11 +227,12 @@ void cao_side_taps(vec4 taps, out float t[CAO_CURV_STEPS])
 // between two of them is read at a finer spacing than a thin occluder is
 // defined by (with the next tap's gap instead, the spider's legs on
 // objects read thick: its edge band 0.114 -> 0.117 with eight). With six,
-// the last of the four reads the gap at the tap past it (taken as thick
-// there, as with four, the duck 0.705 -> 0.701, objects' edge band 0.107
-// -> 0.106, the dragon's RMSE 0.0312 -> 0.0305, and the thin rod of
-// tests/test_thin_occluder.c read 1.48x the reference at full size, 1.23x
-// so). The last tap has none: CAO_CURV_STEPS, taken as thick.
+// the last of the four has a tap after it (0.95) and reads that one's gap;
+// against taking it as thick, as four and eight do: the duck's contact
+// 0.705 -> 0.701, objects' edge band 0.107 -> 0.106, the dragon's RMSE
+// 0.0312 -> 0.0305, the thin rod of tests/test_thin_occluder.c 1.48x ->
+// 1.23x the reference's occlusion at full size. The last tap has none:
+// CAO_CURV_STEPS, taken as thick.
 int cao_next_of_four(int i)
 {
 #if CAO_CURV_STEPS == 8
