@@ -130,6 +130,28 @@ static bench_status run_session(const char *out, bool paths)
     return st;
 }
 
+/* A fresh output directory: root (a mkdtemp template) made, out set to
+   its "out". */
+static void make_out_dir(char *root, char *out, size_t n)
+{
+    assert_non_null(mkdtemp(root));
+    snprintf(out, n, "%s/out", root);
+}
+
+/* One session in which spec's contexts fail after its first `after`
+   creations (spec NULL: none fails); the seam is reset afterwards. */
+static bench_status run_failing(const char *out, bool paths, const char *spec,
+                                int after)
+{
+    g_fail_spec = spec;
+    g_fail_after = after;
+    g_created = 0;
+    bench_status st = run_session(out, paths);
+    g_fail_spec = NULL;
+    g_fail_after = 0;
+    return st;
+}
+
 /* The number of timed frames in the main row of spec (ao_samples), or
    -1 if there is none. */
 static int main_row_samples(const cJSON *root, const char *spec)
@@ -175,12 +197,10 @@ static void test_method_failure_is_exit_1_and_recorded(void **state)
 {
     (void)state;
     char root_dir[] = "/tmp/curvao-bench-fail-XXXXXX", out[512], path[1024];
-    assert_non_null(mkdtemp(root_dir));
-    snprintf(out, sizeof out, "%s/out", root_dir);
+    make_out_dir(root_dir, out, sizeof out);
 
-    g_fail_spec = BAD_SPEC;
-    assert_int_equal(run_session(out, false), BENCH_STATUS_RUN_FAILED);
-    g_fail_spec = NULL;
+    assert_int_equal(run_failing(out, false, BAD_SPEC, 0),
+                     BENCH_STATUS_RUN_FAILED);
 
     cJSON *root, *failures;
     bool good_row, bad_row;
@@ -228,10 +248,8 @@ static void test_no_failure_is_ok(void **state)
 {
     (void)state;
     char root_dir[] = "/tmp/curvao-bench-fail-XXXXXX", out[512], path[1024];
-    assert_non_null(mkdtemp(root_dir));
-    snprintf(out, sizeof out, "%s/out", root_dir);
-    g_fail_spec = NULL;
-    assert_int_equal(run_session(out, false), BENCH_STATUS_OK);
+    make_out_dir(root_dir, out, sizeof out);
+    assert_int_equal(run_failing(out, false, NULL, 0), BENCH_STATUS_OK);
     cJSON *root, *failures;
     bool good_row, bad_row;
     read_results(out, &root, &failures, &good_row, &bad_row);
@@ -258,14 +276,9 @@ static void test_second_half_failure_keeps_the_row(void **state)
 {
     (void)state;
     char root_dir[] = "/tmp/curvao-bench-fail-XXXXXX", out[512];
-    assert_non_null(mkdtemp(root_dir));
-    snprintf(out, sizeof out, "%s/out", root_dir);
-    g_fail_spec = BAD_SPEC;
-    g_fail_after = 1;
-    g_created = 0;
-    assert_int_equal(run_session(out, false), BENCH_STATUS_RUN_FAILED);
-    g_fail_spec = NULL;
-    g_fail_after = 0;
+    make_out_dir(root_dir, out, sizeof out);
+    assert_int_equal(run_failing(out, false, BAD_SPEC, 1),
+                     BENCH_STATUS_RUN_FAILED);
 
     cJSON *root, *failures;
     bool good_row, bad_row;
@@ -291,11 +304,9 @@ static void test_path_preset_failure_keeps_the_others(void **state)
 {
     (void)state;
     char root_dir[] = "/tmp/curvao-bench-fail-XXXXXX", out[512];
-    assert_non_null(mkdtemp(root_dir));
-    snprintf(out, sizeof out, "%s/out", root_dir);
-    g_fail_spec = BAD_SPEC;
-    assert_int_equal(run_session(out, true), BENCH_STATUS_RUN_FAILED);
-    g_fail_spec = NULL;
+    make_out_dir(root_dir, out, sizeof out);
+    assert_int_equal(run_failing(out, true, BAD_SPEC, 0),
+                     BENCH_STATUS_RUN_FAILED);
 
     cJSON *root, *failures;
     bool good_row, bad_row;

@@ -283,13 +283,13 @@ void bench_run_scene(bench_env *e, bench_scene *sd)
     for (int i = o->method_count - 1; i >= 0; i--)
         retime_method(e, sd, &methods[i], &mt[1 + i]);
     retime_method(e, sd, &floor, &mt[0]);
-    t = pooled_timing(&mt[0]);
-    sd->floor = t.ao;
-    bench_fill_timing(&e->run.rows[mt[0].row], &t, &sd->floor);
-    for (int i = 1; i < rows; i++) {
+    /* the floor first: every row's ratio is to its pooled median */
+    for (int i = 0; i < rows; i++) {
         if (mt[i].row < 0)
             continue;
         t = pooled_timing(&mt[i]);
+        if (i == 0)
+            sd->floor = t.ao;
         bench_fill_timing(&e->run.rows[mt[i].row], &t, &sd->floor);
     }
     bench_log("bench: %-10s timed in two halves, the methods in order and "
