@@ -132,8 +132,8 @@ float cao_wedge_from_tap(vec3 pc, vec3 nc, vec3 pq, vec3 nq)
 // switched a quarter of the horizon on and off as the camera moved).
 // The weight of a point dist away: 1 within R, falling linearly to 0 at
 // falloff_r x R (falloff_r > 1); the horizons of both readings use it
-// (CAO_CONTACT_FALLOFF_R here; CAO_HORIZON_FALLOFF_R, squared, in
-// curv_horizon.glsl's cao_horizon_falloff).
+// (CAO_CONTACT_FALLOFF_R here, CAO_HORIZON_FALLOFF_R in
+// curv_horizon.glsl).
 float cao_falloff(float dist, float falloff_r)
 {
     return clamp((falloff_r * u_radius - dist) / ((falloff_r - 1.0) * u_radius),

@@ -25,12 +25,10 @@
 //     (horizon.glsl). Its error turns with the camera (a slice is fixed to the
 //     screen, not to the surface), which is what flickers under motion: four
 //     slices cut that flicker by a half or more (docs/DESIGN.md 10.7);
-//   - falloff: a tap's horizon counts fully within R and falls to the open
-//     horizon at CAO_HORIZON_FALLOFF_R x R, as the square of a linear ramp
-//     (cao_horizon_falloff; XeGTAO falls linearly, gtao.frag cuts at R): a
-//     falloff measured lower RMSE than the cut on eight of nine scenes, and
-//     the squared ramp to 3 R lower than the linear one to 2 R on eight of
-//     thirteen models (cao_constants.h; docs/DESIGN.md 13.14);
+//   - falloff: a tap's horizon counts fully within R and falls linearly to
+//     the open horizon at CAO_HORIZON_FALLOFF_R x R (as XeGTAO's falloff;
+//     gtao.frag cuts at R), which measured lower RMSE on eight of nine
+//     scenes than the cut (cao_constants.h);
 //   - a tap with a gap before it and after it on its side (a thin
 //     occluder detached from the pixel's surface) keeps
 //     CAO_THIN_OCCLUDER_SHARE of its horizon (cao_slice_side; docs/DESIGN.md
@@ -103,18 +101,6 @@ vec3 cao_tap_offset(float dq, int m, cao_axis_rays a, vec3 pc)
 // when it is background or beyond the falloff), .y the falloff's weight (0 for
 // background), which says how far the tap is from being something within reach
 // of the pixel.
-// The falloff's weight of a point dist away: 1 within R, then the square of
-// cao_falloff's ramp to CAO_HORIZON_FALLOFF_R x R. With the ramp to 3 R its
-// slope at R is the linear ramp to 2 R's, and it meets 0 at 3 R with no
-// kink, so a contact's occluder seen a little past 2 R (the visible rim of
-// a rock whose underside, within R, the depth buffer hides) still counts a
-// little (docs/DESIGN.md 13.14).
-float cao_horizon_falloff(float dist)
-{
-    float w = cao_falloff(dist, CAO_HORIZON_FALLOFF_R);
-    return w * w;
-}
-
 vec2 cao_slice_tap(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
                    float open_cos)
 {
@@ -124,7 +110,7 @@ vec2 cao_slice_tap(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
     float dist = length(D);
     if (!(dist > 0.0))
         return vec2(open_cos, 1.0);
-    float w = cao_horizon_falloff(dist);
+    float w = cao_falloff(dist, CAO_HORIZON_FALLOFF_R);
     return vec2(mix(open_cos, dot(D, V) / dist, w), w);
 }
 
@@ -152,7 +138,7 @@ float cao_underside_cos(float dq, int m, cao_axis_rays a, vec3 pc, vec3 V,
                        CAO_OVERHANG_LENGTH_R * u_radius * inversesqrt(ray2));
     vec3 E = D + behind * ray;
     float dist = length(E);
-    float w = cao_horizon_falloff(dist);
+    float w = cao_falloff(dist, CAO_HORIZON_FALLOFF_R);
     if (!(w > 0.0) || !(dot(E, N) > 0.0))
         return -2.0;
     return mix(open_cos, dot(E, V) / dist, w);

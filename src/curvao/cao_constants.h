@@ -170,17 +170,8 @@
    duck 0.0534, objects 0.0541, truck 0.0411; 3 R: 0.0639, 0.1028, 0.0384,
    0.0607, 0.0472; 4 R: 0.0684, 0.1010, 0.0319, 0.0703, 0.0516. 2 R: the
    lowest on five of nine and the only one below GTAO 2 x 3 on all nine
-   (objects and truck, where a far object's halo shows first). Since
-   docs/DESIGN.md 13.14 the ramp is squared and reaches 3 R: the same slope
-   at R as the linear ramp to 2 R and no kink where it ends. At 1280 x 720,
-   against the linear ramp to 2 R (RMSE): lower on eight of thirteen models
-   (six of the ten bench scenes, two of three in no scene file; the duck
-   0.0437 -> 0.0407, the rock 0.0495 -> 0.0447), the same on Suzanne,
-   higher on the truck (0.0436 -> 0.0442), objects, Wuson and a standing
-   figure (0.0112 -> 0.0119); contact capture up on all ten. Linear to
-   3 R: the duck 0.0318 and its contact 0.73, but objects' edge band 0.127
-   (HBAO's 0.110); linear to 2.5 R: 0.116; squared to 4 R: 0.120. */
-#define CAO_HORIZON_FALLOFF_R 3.0f
+   (objects and truck, where a far object's halo shows first). */
+#define CAO_HORIZON_FALLOFF_R 2.0f
 /* curv_horizon.glsl: how much of its horizon a thin detached occluder (a
    tap with a gap on the side before it and after it) keeps, between the
    open horizon (0) and its own (1). Measured at 1280 x 720 on the nine
