@@ -30,9 +30,10 @@
 //     gtao.frag cuts at R), which measured lower RMSE on eight of nine
 //     scenes than the cut (cao_constants.h);
 //   - a tap with a gap before it and after it on its side (a thin
-//     occluder detached from the pixel's surface) keeps
-//     CAO_THIN_OCCLUDER_SHARE of its horizon (cao_slice_side; docs/DESIGN.md
-//     13.9);
+//     occluder detached from the pixel's surface), or with the pixel's own
+//     plane before it and after it (a thin thing floating in front of the
+//     surface), keeps CAO_THIN_OCCLUDER_SHARE of its horizon
+//     (cao_slice_side; docs/DESIGN.md 13.9, 13.14);
 //   - overhang=on (CAO_OVERHANG; off by default): a silhouette tap whose
 //     surface faces the pixel's is taken to go on behind what the camera
 //     sees, so that the floor under an overhang sees its hidden underside
@@ -282,20 +283,39 @@ vec2 cao_depth_pair(ivec2 q0, ivec2 s)
 // coils read as thin and the dragon's RMSE rose 0.0304 -> 0.0403.
 // docs/DESIGN.md 13.9.
 //
+// The same share goes to a tap floating in front of the pixel's surface:
+// the tap before it and the tap after it (the next of the four, as for the
+// gap) lie on the pixel's own tangent plane, within reach
+// (cao_on_own_plane) - a truck's mirror before its door, a spider's leg
+// over the floor next to the pixel. The depth buffer takes the space
+// behind such a thing as solid too. Only a neighbour within reach counts
+// as on the plane: a tap past the falloff reads the open horizon as well,
+// and taken as on the plane it made a bowl's rim and a room's ceiling
+// corners thin (docs/DESIGN.md 13.14).
+//
 // With overhang=on, each tap short of full weight also offers the hidden
 // underside behind it (cao_underside_cos), discounted like a thin tap's
 // horizon; the highest such candidate of the side is weighed by whether
 // its tap is such a silhouette, which reads one normal a side, not one a
 // tap (a normal a tap cost 1.8x the pass's time on the spheres).
+// How far a tap lies on the pixel's own tangent plane: within reach (its
+// falloff weight w) and no higher above the open horizon than
+// CAO_FLOATING_PLANE_COS in cosine (c its horizon's cosine).
+float cao_on_own_plane(float c, float w, float open_cos)
+{
+    return w * (1.0 - clamp((c - open_cos) / CAO_FLOATING_PLANE_COS, 0.0, 1.0));
+}
+
 float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
                      vec3 pc, vec3 V, vec3 N, float open_cos)
 {
-    // w[n] = 1: past the last tap there is no gap, so it is taken as thick
-    // (cao_next_of_four is at most n)
+    // w[n] = 1, on[n] = 0: past the last tap there is no gap and no plane,
+    // so it is taken as thick (cao_next_of_four is at most n)
     const int n = CAO_CURV_STEPS;
-    float t[n], c[n], w[n + 1];
+    float t[n], c[n], w[n + 1], on[n + 1];
     cao_side_taps(taps, t);
     w[n] = 1.0;
+    on[n] = 0.0;
 #ifdef CAO_OVERHANG
     float under[n]; // each tap's hidden-underside candidate, or -2
 #endif
@@ -308,19 +328,23 @@ float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
         float f = t[i] - below;
         c[i] = mix(t0.x, t1.x, f);
         w[i] = mix(t0.y, t1.y, f);
+        on[i] = cao_on_own_plane(c[i], w[i], open_cos);
 #ifdef CAO_OVERHANG
         under[i] = w[i] < 1.0 ? cao_underside_cos(d.x, m, a, pc, V, N, open_cos)
                               : -2.0;
 #endif
     }
-    float best = open_cos, gap_before = 0.0;
+    float best = open_cos, gap_before = 0.0, on_before = 1.0; // the pixel
 #ifdef CAO_OVERHANG
     float under_best = -2.0;
     int under_tap = 0;
 #endif
     for (int i = 0; i < n; ++i) {
-        // how far the tap is a thin detached occluder: gaps on both sides
-        float detached = gap_before * (1.0 - w[cao_next_of_four(i)]);
+        // how far the tap is a thin detached occluder: gaps on both sides,
+        // or the pixel's own plane on both sides
+        int next = cao_next_of_four(i);
+        float detached =
+            max(gap_before * (1.0 - w[next]), on_before * on[next]);
         float thin = (1.0 - CAO_THIN_OCCLUDER_SHARE) * detached;
         best = max(best, c[i] - thin * (c[i] - open_cos));
 #ifdef CAO_OVERHANG
@@ -332,6 +356,7 @@ float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
         }
 #endif
         gap_before = max(gap_before, 1.0 - w[i]);
+        on_before = on[i];
     }
 #ifdef CAO_OVERHANG
     if (under_best > best) {

@@ -181,6 +181,16 @@
    the dragon's edge band 0.0697 -> 0.0787 and its RMSE 0.0304 -> 0.0314,
    where parts of its coils seen past a gap are thick. */
 #define CAO_THIN_OCCLUDER_SHARE 0.5f
+/* curv_horizon.glsl (cao_on_own_plane): how far above the open horizon, in
+   cosine, a tap within reach may lie and still count as on the pixel's own
+   tangent plane, for a tap floating in front of the surface (the plane on
+   both sides of it: a thin thing, whose horizon keeps
+   CAO_THIN_OCCLUDER_SHARE). At 1280 x 720 on the ten bench scenes
+   (docs/DESIGN.md 13.14): 0.05 takes objects' RMSE 0.0449 -> 0.0420 and the
+   truck's 0.0436 -> 0.0433, the room's contact capture 0.704 -> 0.702 and
+   the engine's RMSE 0.0547 -> 0.0549; 0.1: the room 0.699 (under the
+   real-models issue's 0.7). */
+#define CAO_FLOATING_PLANE_COS 0.05f
 /* curv_horizon.glsl, overhang=on (docs/DESIGN.md 13.11): a tap seen edge-on
    whose surface faces the pixel's is a silhouette with an underside over the
    pixel (a rock's or a duck's overhang above the floor), taken to go on
