@@ -261,6 +261,14 @@ vec2 cao_depth_pair(ivec2 q0, ivec2 s)
     return vec2(b[o0.x + 2 * o0.y], b[o1.x + 2 * o1.y]);
 }
 
+// How far a tap lies on the pixel's own tangent plane: within reach (its
+// falloff weight w) and no higher above the open horizon than
+// CAO_FLOATING_PLANE_COS in cosine (c its horizon's cosine).
+float cao_on_own_plane(float c, float w, float open_cos)
+{
+    return w * (1.0 - clamp((c - open_cos) / CAO_FLOATING_PLANE_COS, 0.0, 1.0));
+}
+
 // The highest horizon on one side (side = 1 along the axis, -1 against
 // it): the largest cosine of its taps (cao_side_taps). A tap between two pixels
 // of the slice reads both and mixes their cosines by its fraction, so that its
@@ -298,14 +306,6 @@ vec2 cao_depth_pair(ivec2 q0, ivec2 s)
 // horizon; the highest such candidate of the side is weighed by whether
 // its tap is such a silhouette, which reads one normal a side, not one a
 // tap (a normal a tap cost 1.8x the pass's time on the spheres).
-// How far a tap lies on the pixel's own tangent plane: within reach (its
-// falloff weight w) and no higher above the open horizon than
-// CAO_FLOATING_PLANE_COS in cosine (c its horizon's cosine).
-float cao_on_own_plane(float c, float w, float open_cos)
-{
-    return w * (1.0 - clamp((c - open_cos) / CAO_FLOATING_PLANE_COS, 0.0, 1.0));
-}
-
 float cao_slice_side(ivec2 p, ivec2 axis, int side, vec4 taps, cao_axis_rays a,
                      vec3 pc, vec3 V, vec3 N, float open_cos)
 {
