@@ -38,9 +38,9 @@ static const bad_case k_cases[] = {
      "objects[0].transform.move", "unknown key"},
     {"{\"camera\": {\"eye\": \"here\", \"target\": [0,0,0]}, " AO
      ", \"objects\": [" PLANE "]}",
-     "camera.eye", "expected an array of 3 numbers"},
+     "camera.eye", "expected an array of 3 numbers, got \"here\""},
     {"{" CAMERA ", \"ao\": {\"radius\": \"big\"}, \"objects\": [" PLANE "]}",
-     "ao.radius", "expected a number"},
+     "ao.radius", "expected a number, got \"big\""},
     {"{" CAMERA ", " AO
      ", \"objects\": [{\"type\": \"sphere\", \"radius\": -1}]}",
      "objects[0].radius", "expected a finite number > 0, got -1"},
@@ -48,7 +48,7 @@ static const bad_case k_cases[] = {
      "ao.radius", "expected a finite number >= 1e-30, got -0.5"},
     {"{" CAMERA
      ", \"ao\": {\"radius\": 0.5, \"method\": 3}, \"objects\": [" PLANE "]}",
-     "ao.method", "expected a string"},
+     "ao.method", "expected a string, got 3"},
     {"{\"camera\": {\"eye\": [0,1,3], \"target\": [0,0,0], \"fov_y_deg\": "
      "180}, " AO ", \"objects\": [" PLANE "]}",
      "camera.fov_y_deg", "(0, 180)"},
@@ -65,7 +65,25 @@ static const bad_case k_cases[] = {
      "objects[0].type", "expected plane, box"},
     {"{" CAMERA ", " AO ", \"objects\": []}", "objects",
      "expected a non-empty array"},
-    {"{" CAMERA ", " AO "}", "objects", "expected a non-empty array"},
+    {"{" CAMERA ", " AO "}", "objects", "missing (expected a non-empty array)"},
+    {"{" CAMERA ", " AO ", \"objects\": {\"type\": \"plane\"}}", "objects",
+     "expected a non-empty array, got an object"},
+    {"{" CAMERA ", " AO ", \"objects\": [" PLANE ", [1, 2]]}", "objects[1]",
+     "expected an object, got an array of 2"},
+    {"{\"camera\": {\"eye\": [0, \"1\", 3], \"target\": [0,0,0]}, " AO
+     ", \"objects\": [" PLANE "]}",
+     "camera.eye", "element 1: expected a finite number, got \"1\""},
+    {"{" CAMERA ", " AO
+     ", \"objects\": [{\"type\": \"sphere\", \"radius\": 1, \"inside\": 1}]}",
+     "objects[0].inside", "expected true or false, got 1"},
+    {"{" CAMERA ", " AO ", \"objects\": [{\"type\": \"sphere\", \"radius\": 1, "
+     "\"segments\": 6.5}]}",
+     "objects[0].segments", "expected an integer in [4, 4096], got 6.5"},
+    {"{" CAMERA ", " AO ", \"objects\": [{\"type\": \"sphere\", \"radius\": 1, "
+     "\"segments\": \"a string much longer than forty characters, cut\"}]}",
+     "objects[0].segments",
+     "got \"a string much longer than forty characte...\""},
+    {"[1, 2, 3]", "(root)", "expected an object, got an array of 3"},
     {"{" AO ", \"objects\": [" PLANE "]}", "camera", "missing"},
     {"{" CAMERA ", " AO ", \"objects\": [" PLANE ",]}", "line 1, column",
      "invalid JSON"},

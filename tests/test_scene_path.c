@@ -340,7 +340,8 @@ typedef struct bad_case {
 
 static const bad_case k_bad[] = {
     {"{\"keyframes\": [" K0 "]}", "camera_path.keyframes",
-     "expected an array of 2 to 1024 keyframes"},
+     "expected an array of 2 to 1024 keyframes {t, eye, target}, got an array "
+     "of 1"},
     {"{\"keyframes\": [" K("1.5", "[0,1,3]", "[0,0,0]") ", " K("1", "[1,1,3]",
                                                                "[0,0,0]") "]}",
      "camera_path.keyframes[1].t",
@@ -375,11 +376,13 @@ static const bad_case k_bad[] = {
      "camera_path.orbit.spin", "unknown key"},
     {ORBIT(", \"seconds\": 4"), "camera_path.orbit.radius", "missing"},
     {"{\"keyframes\": {\"t\": 0}}", "camera_path.keyframes",
-     "expected an array of 2 to 1024 keyframes"},
+     "expected an array of 2 to 1024 keyframes {t, eye, target}, got an "
+     "object"},
     {"{\"keyframes\": [" K0 ", 3]}", "camera_path.keyframes[1]",
-     "expected an object"},
+     "expected an object {t, eye, target}, got 3"},
     {"{\"keyframes\": [" K0 ", " K("1", "[1,3]", "[0,0,0]") "]}",
-     "camera_path.keyframes[1].eye", "expected an array of 3 numbers"},
+     "camera_path.keyframes[1].eye",
+     "expected an array of 3 numbers, got an array of 2"},
     {"{\"keyframes\": [" K0 ", {\"eye\": [1,1,3], \"target\": [0,0,0]}]}",
      "camera_path.keyframes[1].t", "missing"},
     {"[1, 2]", "camera_path",
@@ -429,7 +432,7 @@ static void test_key_count_bound(void **state)
     assert_false(scene_load_string("bad.json", json, &s, &e));
     assert_non_null(strstr(e.msg, "camera_path.keyframes: expected an array "
                                   "of 2 to 1024 keyframes"));
-    assert_non_null(strstr(e.msg, "got 1025"));
+    assert_non_null(strstr(e.msg, "got an array of 1025"));
     assert_null(s.path.keys);
 }
 

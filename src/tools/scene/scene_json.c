@@ -97,6 +97,30 @@ static const char *json_kind(const cJSON *v)
     return "an object";
 }
 
+#define SJ_GOT_STRING_MAX 40 /* characters of a string quoted back */
+
+const char *sj_got(const cJSON *v, char *buf, size_t n)
+{
+    if (cJSON_IsNumber(v))
+        snprintf(buf, n, "%g", v->valuedouble);
+    else if (cJSON_IsString(v)) {
+        size_t len = strlen(v->valuestring), cut = len;
+        if (cut > SJ_GOT_STRING_MAX) /* not inside a UTF-8 sequence */
+            for (cut = SJ_GOT_STRING_MAX;
+                 cut > 0 && ((unsigned char)v->valuestring[cut] & 0xC0) == 0x80;
+                 cut--)
+                ;
+        snprintf(buf, n, "\"%.*s%s\"", (int)cut, v->valuestring,
+                 cut < len ? "..." : "");
+    } else if (cJSON_IsBool(v))
+        snprintf(buf, n, "%s", cJSON_IsTrue(v) ? "true" : "false");
+    else if (cJSON_IsArray(v))
+        snprintf(buf, n, "an array of %d", cJSON_GetArraySize(v));
+    else
+        snprintf(buf, n, "%s", json_kind(v));
+    return buf;
+}
+
 bool sj_object_hinted(const sj_ctx *c, const cJSON *parent, const char *key,
                       const char *path, bool required, const char *hint,
                       const cJSON **out)
@@ -133,8 +157,10 @@ bool sj_number(const sj_ctx *c, const cJSON *obj, const char *key,
         *out = (float)def;
         return true;
     }
+    char got[64];
     if (!cJSON_IsNumber(v))
-        return sj_fail(c, p, "expected a number");
+        return sj_fail(c, p, "expected a number, got %s",
+                       sj_got(v, got, sizeof got));
     double x = v->valuedouble;
     /* Checked on the value stored: a double that overflows a float, or a
        non-zero one that underflows to zero or a subnormal, is refused, not
@@ -169,9 +195,11 @@ bool sj_int(const sj_ctx *c, const cJSON *obj, const char *key,
         *out = def;
         return true;
     }
+    char got[64];
     if (!cJSON_IsNumber(v) || v->valuedouble != floor(v->valuedouble) ||
         v->valuedouble < lo || v->valuedouble > hi)
-        return sj_fail(c, p, "expected an integer in [%d, %d]", lo, hi);
+        return sj_fail(c, p, "expected an integer in [%d, %d], got %s", lo, hi,
+                       sj_got(v, got, sizeof got));
     *out = (int)v->valuedouble;
     return true;
 }
@@ -186,8 +214,10 @@ bool sj_bool(const sj_ctx *c, const cJSON *obj, const char *key,
         *out = def;
         return true;
     }
+    char got[64];
     if (!cJSON_IsBool(v))
-        return sj_fail(c, p, "expected true or false");
+        return sj_fail(c, p, "expected true or false, got %s",
+                       sj_got(v, got, sizeof got));
     *out = cJSON_IsTrue(v);
     return true;
 }
@@ -206,12 +236,15 @@ bool sj_vec(const sj_ctx *c, const cJSON *obj, const char *key,
         memcpy(out, def, (size_t)n * sizeof *out);
         return true;
     }
+    char got[64];
     if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) != n)
-        return sj_fail(c, p, "expected an array of %d numbers", n);
+        return sj_fail(c, p, "expected an array of %d numbers, got %s", n,
+                       sj_got(v, got, sizeof got));
     int i = 0;
     for (const cJSON *e = v->child; e; e = e->next, i++) {
         if (!cJSON_IsNumber(e) || !isfinite(e->valuedouble))
-            return sj_fail(c, p, "element %d: expected a finite number", i);
+            return sj_fail(c, p, "element %d: expected a finite number, got %s",
+                           i, sj_got(e, got, sizeof got));
         double x = e->valuedouble;
         float f = (float)x;
         /* on the stored float, like sj_number */
@@ -235,8 +268,10 @@ bool sj_string(const sj_ctx *c, const cJSON *obj, const char *key,
     *out = NULL;
     if (!v)
         return required ? sj_fail(c, p, "missing (expected a string)") : true;
+    char got[64];
     if (!cJSON_IsString(v))
-        return sj_fail(c, p, "expected a string");
+        return sj_fail(c, p, "expected a string, got %s",
+                       sj_got(v, got, sizeof got));
     *out = v->valuestring;
     return true;
 }

@@ -1,6 +1,7 @@
 /* scene_json.h - strict reading of cJSON values for scene files: every
  * accessor checks type and range and, on failure, writes one line
- * "FILE: JSON.PATH: expected WHAT" into the error. Unknown keys are errors.
+ * "FILE: JSON.PATH: expected WHAT, got WHAT" into the error. Unknown keys are
+ * errors.
  * Internal to the scene component. */
 #ifndef CURVAO_SCENE_JSON_H
 #define CURVAO_SCENE_JSON_H
@@ -18,6 +19,10 @@ typedef struct sj_ctx {
 void sj_join_path(char *buf, size_t n, const char *path, const char *key);
 bool sj_fail(const sj_ctx *c, const char *path, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+/* What v is, for "got ..." after a type mismatch, written into buf: the
+   value itself where it is short (a number, a string cut at 40 characters,
+   true or false, "an array of N"), else its kind ("an object", "null"). */
+const char *sj_got(const cJSON *v, char *buf, size_t n);
 /* Fails on any key of obj that is not in the NULL-terminated list. */
 bool sj_only_keys(const sj_ctx *c, const cJSON *obj, const char *path,
                   const char *const *allowed);
