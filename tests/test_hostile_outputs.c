@@ -1,7 +1,8 @@
 /* test_hostile_outputs.c - what a hostile or unlucky user does to the
  * outputs (issue 15): the benchmark's exit codes (bad input, including a
  * smoothing over its work bound; a run that fails inside a scene is
- * test_bench_failures.c) and default paths, the
+ * test_bench_failures.c), its one-line errors for bad option values, and
+ * default paths, the
  * reference cache's corrupt and wrong-content entries and the temporaries of
  * killed runs, and whole-directory atomic output directories (outdir.h).
  *
@@ -410,6 +411,59 @@ static void test_bench_output_atomic_from_tmp(void **state)
     assert_true(outdir_remove_tree(root));
 }
 
+/* A bad option value: exit 2 and one line that names the option, what it
+   expected and what it got, not the whole usage text. */
+static void test_bench_bad_option_values(void **state)
+{
+    (void)state;
+    static const char *const cases[][2] = {
+        {"--frames abc",
+         "--frames: expected an integer in [1, 64], got \"abc\""},
+        {"--frames 0", "--frames: expected an integer in [1, 64], got \"0\""},
+        {"--path-frames 1",
+         "--path-frames: expected an integer in [2, 10000], got \"1\""},
+        {"--size 12", "--size: expected WxH with W and H integers in [1, "
+                      "16384], got \"12\""},
+        {"--sizes 640x360,2", "--sizes: expected a list of at most 8 sizes"},
+        {"--seconds inf", "--seconds: expected a number of seconds > 0"},
+        {"--target-stderr x", "--target-stderr: expected a number > 0"},
+        {"--backend vulkan",
+         "--backend: expected egl or osmesa, got \"vulkan\""},
+        {"--depth z", "--depth: expected linear, hw or hw-reverse"},
+        {"--motion-spp 0", "--motion-spp: expected an integer in [1, 4096]"},
+        /* a value a method narrows its knob against, refused as it is
+           parsed, not as a failed row */
+        {"--method curv:steps=5", "steps: expected 4, 6 or 8"},
+        {"--method curv:slices=3", "slices: expected 2 or 4"},
+    };
+    char root[] = "/tmp/curvao-bench-XXXXXX", err[512], cmd[4096];
+    make_scratch(root);
+    snprintf(err, sizeof err, "%s/stderr.txt", root);
+    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+        snprintf(cmd, sizeof cmd,
+                 "cd /tmp && ASAN_OPTIONS=detect_leaks=0 '%s' bench %s "
+                 "--out '%s/out' >/dev/null 2>'%s'",
+                 CURVAO_CLI_PATH, cases[i][0], root, err);
+        int status = system(cmd);
+        char text[2048] = "";
+        FILE *f = fopen(err, "r");
+        assert_non_null(f);
+        size_t n = fread(text, 1, sizeof text - 1, f);
+        text[n] = '\0';
+        fclose(f);
+        printf("%s: %s", cases[i][0], text);
+        assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 2);
+        assert_non_null(strstr(text, cases[i][1]));
+        size_t lines = 0;
+        for (size_t k = 0; k < n; k++)
+            lines += text[k] == '\n';
+        assert_int_equal(lines, 1);
+        snprintf(cmd, sizeof cmd, "%s/out", root);
+        assert_false(exists(cmd)); /* nothing written */
+    }
+    assert_true(outdir_remove_tree(root));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -421,6 +475,7 @@ int main(void)
         cmocka_unit_test(test_bench_defaults_found_from_elsewhere),
         cmocka_unit_test(test_bench_bad_scene_exits_2_before_work),
         cmocka_unit_test(test_bench_output_atomic_from_tmp),
+        cmocka_unit_test(test_bench_bad_option_values),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

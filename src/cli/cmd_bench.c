@@ -11,6 +11,7 @@
 #include "util.h"
 
 #include <getopt.h>
+#include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -91,14 +92,27 @@ static void print_usage(FILE *f)
     pipe_print_method_help(f);
 }
 
-/* An integer option within [lo, hi] (the bound is in the usage text). */
-static bool parse_int(const char *text, long lo, long hi, int *out)
+/* Room for what an option's value should have been. */
+enum { EXPECT_LEN = 160 };
+
+/* An integer option within [lo, hi]; otherwise expect says what it should
+   have been. */
+static void expect_int(const char *text, long lo, long hi, int *out,
+                       char *expect)
 {
     long v;
-    if (!util_parse_long(text, lo, hi, &v))
-        return false;
-    *out = (int)v;
-    return true;
+    if (util_parse_long(text, lo, hi, &v))
+        *out = (int)v;
+    else
+        snprintf(expect, EXPECT_LEN, "an integer in [%ld, %ld]", lo, hi);
+}
+
+/* A WxH option, likewise. */
+static void expect_size(const char *text, int *w, int *h, char *expect)
+{
+    if (!util_parse_size(text, w, h))
+        snprintf(expect, EXPECT_LEN, "WxH with W and H integers in [1, %d]",
+                 UTIL_MAX_SIZE);
 }
 
 static int parse_args(int argc, char **argv, bench_opts *o)
@@ -139,12 +153,15 @@ static int parse_args(int argc, char **argv, bench_opts *o)
     optind = 1;
     int idx = 0;
     while ((c = getopt_long(argc, argv, "", longs, &idx)) != -1) {
-        bool bad = false;
+        /* what the option's value should have been, when it is not */
+        char expect[EXPECT_LEN] = "";
         pipe_method m;
         switch (c) {
         case 's':
-            bad = o->scene_count == BENCH_MAX_SCENES;
-            if (!bad)
+            if (o->scene_count == BENCH_MAX_SCENES)
+                snprintf(expect, sizeof expect, "at most %d scenes",
+                         BENCH_MAX_SCENES);
+            else
                 o->scenes[o->scene_count++] = optarg;
             break;
         case 'm':
@@ -156,15 +173,23 @@ static int parse_args(int argc, char **argv, bench_opts *o)
                             : err);
                 return CLI_USAGE;
             }
-            bad = o->method_count == BENCH_MAX_METHODS;
-            if (!bad)
+            if (o->method_count == BENCH_MAX_METHODS)
+                snprintf(expect, sizeof expect, "at most %d methods",
+                         BENCH_MAX_METHODS);
+            else
                 o->methods[o->method_count++] = optarg;
             break;
-        case 'z': bad = !util_parse_size(optarg, &o->width, &o->height); break;
-        case 'Z': bad = !bench_parse_sizes(optarg, o); break;
+        case 'z': expect_size(optarg, &o->width, &o->height, expect); break;
+        case 'Z':
+            if (!bench_parse_sizes(optarg, o))
+                snprintf(expect, sizeof expect,
+                         "a list of at most %d sizes WxH,WxH,... with W and H "
+                         "integers in [1, %d]",
+                         BENCH_MAX_SIZES, UTIL_MAX_SIZE);
+            break;
         case 'W': o->sweeps = false; break;
         case 'R':
-            bad = !util_parse_size(optarg, &o->radius_width, &o->radius_height);
+            expect_size(optarg, &o->radius_width, &o->radius_height, expect);
             break;
         case 'P': o->precompute = false; break;
         case 'S': o->stiff_dir = optarg; break;
@@ -172,23 +197,35 @@ static int parse_args(int argc, char **argv, bench_opts *o)
         case 'o': o->out_dir = optarg; break;
         case 'I':
             o->run_id = optarg;
-            bad = !*optarg || strlen(optarg) >= sizeof(((bench_run *)0)->id);
+            if (!*optarg || strlen(optarg) >= sizeof(((bench_run *)0)->id))
+                snprintf(expect, sizeof expect,
+                         "a non-empty id of at most %zu characters",
+                         sizeof(((bench_run *)0)->id) - 1);
             break;
         case 'i': o->images_dir = optarg; break;
         case 'f':
-            o->frames = (int)strtol(optarg, &end, 10);
-            bad = *end || o->frames < 1 || o->frames > BENCH_MAX_FRAMES;
+            expect_int(optarg, 1, BENCH_MAX_FRAMES, &o->frames, expect);
             break;
         case 't':
             o->seconds = strtod(optarg, &end);
-            bad = *end || !(o->seconds > 0);
+            if (end == optarg || *end || !(o->seconds > 0) ||
+                !isfinite(o->seconds))
+                snprintf(expect, sizeof expect, "a number of seconds > 0");
             break;
         case 'e':
             o->target_stderr = strtof(optarg, &end);
-            bad = *end || !(o->target_stderr > 0);
+            if (end == optarg || *end || !(o->target_stderr > 0) ||
+                !isfinite(o->target_stderr))
+                snprintf(expect, sizeof expect, "a number > 0");
             break;
-        case 'b': bad = !ctx_backend_from_name(optarg, &o->backend); break;
-        case 'd': bad = !pipe_parse_depth(optarg, &o->depth); break;
+        case 'b':
+            if (!ctx_backend_from_name(optarg, &o->backend))
+                snprintf(expect, sizeof expect, "egl or osmesa");
+            break;
+        case 'd':
+            if (!pipe_parse_depth(optarg, &o->depth))
+                snprintf(expect, sizeof expect, "linear, hw or hw-reverse");
+            break;
         case 'q': o->quick = true; break;
         case 'r': o->report_resources = true; break;
         case 'p': o->paths = true; break;
@@ -198,34 +235,40 @@ static int parse_args(int argc, char **argv, bench_opts *o)
             o->stiff_dir = NULL;
             break;
         case 'M':
-            bad = o->path_method_count == BENCH_MAX_METHODS;
-            if (!bad)
+            if (o->path_method_count == BENCH_MAX_METHODS)
+                snprintf(expect, sizeof expect, "at most %d path methods",
+                         BENCH_MAX_METHODS);
+            else
                 o->path_methods[o->path_method_count++] = optarg;
             break;
         case 'F':
-            bad = !parse_int(optarg, 2, BENCH_MAX_PATH_FRAMES, &o->path_frames);
+            expect_int(optarg, 2, BENCH_MAX_PATH_FRAMES, &o->path_frames,
+                       expect);
             break;
         case 'Y':
-            bad = !util_parse_size(optarg, &o->path_width, &o->path_height);
+            expect_size(optarg, &o->path_width, &o->path_height, expect);
             break;
         case 'k':
-            bad = !parse_int(optarg, 2, BENCH_MAX_MOTION_FRAMES,
-                             &o->motion_frames);
+            expect_int(optarg, 2, BENCH_MAX_MOTION_FRAMES, &o->motion_frames,
+                       expect);
             break;
         case 'y':
-            bad = !util_parse_size(optarg, &o->motion_width, &o->motion_height);
+            expect_size(optarg, &o->motion_width, &o->motion_height, expect);
             break;
         case 'x':
-            bad =
-                !parse_int(optarg, 1, BENCH_MAX_MOTION_SPP, &o->motion_ref_spp);
+            expect_int(optarg, 1, BENCH_MAX_MOTION_SPP, &o->motion_ref_spp,
+                       expect);
             break;
         case 'h': print_usage(stdout); return -1;
-        default: print_usage(stderr); return CLI_USAGE;
+        default:
+            fprintf(stderr, "curvao bench: see curvao bench --help\n");
+            return CLI_USAGE;
         }
-        if (bad) {
-            fprintf(stderr, "curvao bench: --%s: bad value \"%s\"\n",
-                    longs[idx].name, optarg);
-            print_usage(stderr);
+        if (expect[0]) {
+            fprintf(stderr,
+                    "curvao bench: --%s: expected %s, got \"%s\" (curvao "
+                    "bench --help lists the options)\n",
+                    longs[idx].name, expect, optarg);
             return CLI_USAGE;
         }
     }
