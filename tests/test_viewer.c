@@ -6,7 +6,8 @@
  * and after an orbit, a knob change, per-vertex curvature, and a restart
  * from the saved state; a session driven by xdotool (drag, wheel, F12,
  * Escape); camera path playback against `render --time`; what each option
- * makes. The split view, T_h slider, kappa and error displays:
+ * makes; without a display, the reason. The split view, T_h slider, kappa
+ * and error displays:
  * test_viewer_display.c. Skipped with a message where xvfb-run is missing
  * or no X server starts. */
 #include <setjmp.h>
@@ -253,6 +254,29 @@ static void test_view_made_when_used(void **state)
     }
 }
 
+/* Without a display the viewer says why, in GLFW's words, and what to do;
+ * exit 1 (the environment, not the input). */
+static void test_view_without_display(void **state)
+{
+    (void)state;
+    char cmd[2048], log[512], text[1024] = "";
+    snprintf(log, sizeof log, "%s/no-display.txt", th_viewer_dir());
+    snprintf(cmd, sizeof cmd,
+             "env -u DISPLAY -u WAYLAND_DISPLAY %s view --scene %s/scene.json "
+             "--size 160x90 --frames 1 2> %s",
+             CURVAO_CLI_PATH, th_viewer_dir(), log);
+    assert_int_equal(th_viewer_run(cmd), 1);
+    FILE *f = fopen(log, "r");
+    assert_non_null(f);
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    text[n] = '\0';
+    fclose(f);
+    print_message("%s", text);
+    assert_non_null(strstr(text, "curvao view: cannot initialise GLFW: "));
+    assert_null(strstr(text, "no reason given"));
+    assert_non_null(strstr(text, "xvfb-run"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -265,6 +289,7 @@ int main(void)
         cmocka_unit_test(test_view_xdotool_session),
         cmocka_unit_test(test_view_camera_path),
         cmocka_unit_test(test_view_made_when_used),
+        cmocka_unit_test(test_view_without_display),
     };
     return TH_VIEWER_RUN_TESTS(tests);
 }

@@ -135,10 +135,22 @@ static void present(viewer *vw, int *fw, int *fh)
     ui_draw();
 }
 
+/* GLFW's own description of its last error ("X11: The DISPLAY environment
+   variable is missing"), or a word when it has none. */
+static const char *glfw_why(void)
+{
+    const char *desc = NULL;
+    return glfwGetError(&desc) != GLFW_NO_ERROR && desc ? desc
+                                                        : "no reason given";
+}
+
 static bool open_window(viewer *vw)
 {
     if (!glfwInit()) {
-        fprintf(stderr, "curvao view: cannot initialise GLFW (no display?)\n");
+        fprintf(stderr,
+                "curvao view: cannot initialise GLFW: %s (the viewer needs a "
+                "display: a desktop session, or xvfb-run)\n",
+                glfw_why());
         return false;
     }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
@@ -149,7 +161,8 @@ static bool open_window(viewer *vw)
     vw->win =
         glfwCreateWindow(vw->o.width, vw->o.height, "curvao view", NULL, NULL);
     if (!vw->win) {
-        fprintf(stderr, "curvao view: cannot open a GL 4.5 core window\n");
+        fprintf(stderr, "curvao view: cannot open a GL 4.5 core window: %s\n",
+                glfw_why());
         glfwTerminate();
         return false;
     }
