@@ -207,6 +207,21 @@ static void test_knob_set_checks_values(void **state)
                      CAO_ERROR_INVALID_ARGUMENT);
     assert_int_equal(cao_knob_set(NULL, CAO_KNOB_SEED, "1", why, sizeof why),
                      CAO_ERROR_INVALID_ARGUMENT);
+    /* A value in the knob's range that the desc's method narrows away:
+       curv takes 4, 6 or 8 taps a side, GTAO any count. */
+    cao_desc cv = {.method = CAO_METHOD_CURV};
+    assert_int_equal(cao_knob_set(&cv, CAO_KNOB_STEPS, "6", why, sizeof why),
+                     CAO_OK);
+    assert_int_equal(cv.steps, 6);
+    why[0] = '\0';
+    assert_int_equal(cao_knob_set(&cv, CAO_KNOB_STEPS, "5", why, sizeof why),
+                     CAO_ERROR_INVALID_ARGUMENT);
+    printf("curv steps=5: %s\n", why);
+    assert_non_null(strstr(why, "expected 4, 6 or 8"));
+    assert_int_equal(cv.steps, 6);
+    cao_desc gt = {.method = CAO_METHOD_GTAO};
+    assert_int_equal(cao_knob_set(&gt, CAO_KNOB_STEPS, "5", why, sizeof why),
+                     CAO_OK);
 
     /* Special words, and a 0 that is a real setting. */
     cao_desc c = {.method = CAO_METHOD_CURV_BALL};

@@ -105,8 +105,10 @@ cao_knob cao_knob_from_key(cao_method m, const char *key);
 /* The knob's value in desc (0 = default, as stored). */
 double cao_knob_get(const cao_desc *desc, cao_knob k);
 /* Parses value text for knob k ("8", "auto", "div") into desc, checking its
- * range; on failure returns CAO_ERROR_INVALID_ARGUMENT and writes
- * "expected ..." into why. */
+ * range and, where desc->method narrows the knob to a few values
+ * (cao_knob_values_for: curv's steps=5 is refused), that it is one of them;
+ * on failure returns CAO_ERROR_INVALID_ARGUMENT, leaves desc as it was and
+ * writes "expected ..." into why. */
 cao_result cao_knob_set(cao_desc *desc, cao_knob k, const char *value,
                         char *why, size_t whylen);
 

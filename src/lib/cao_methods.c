@@ -359,24 +359,6 @@ static double knob_parse(const knob_def *kd, const char *text)
     return v == 0 && i->zero_stored_as != 0 ? i->zero_stored_as : v;
 }
 
-cao_result cao_knob_set(cao_desc *desc, cao_knob k, const char *value,
-                        char *why, size_t whylen)
-{
-    if (!desc || !value || k < 0 || k >= CAO_KNOB_COUNT_) {
-        if (why && whylen)
-            snprintf(why, whylen, "no such knob");
-        return CAO_ERROR_INVALID_ARGUMENT;
-    }
-    double v = knob_parse(&k_knobs[k], value);
-    if (isnan(v)) {
-        if (why && whylen)
-            snprintf(why, whylen, "expected %s", k_knobs[k].info.expected);
-        return CAO_ERROR_INVALID_ARGUMENT;
-    }
-    knob_store(desc, k, v);
-    return CAO_OK;
-}
-
 /* The default of knob k for method m (the computed ones: t_h follows R,
    steps depend on the method). */
 static double knob_default(cao_knob k, cao_method m, const cao_desc *d)
@@ -469,6 +451,27 @@ static bool few_valued_holds(const struct few_valued *f, double v)
         if (v == f->values[i])
             return true;
     return false;
+}
+
+cao_result cao_knob_set(cao_desc *desc, cao_knob k, const char *value,
+                        char *why, size_t whylen)
+{
+    if (!desc || !value || k < 0 || k >= CAO_KNOB_COUNT_) {
+        if (why && whylen)
+            snprintf(why, whylen, "no such knob");
+        return CAO_ERROR_INVALID_ARGUMENT;
+    }
+    double v = knob_parse(&k_knobs[k], value);
+    /* in range, and where desc's method narrows the knob, one of its few */
+    const struct few_valued *f = few_valued_of(desc->method, k);
+    if (isnan(v) || (f && !few_valued_holds(f, v))) {
+        if (why && whylen)
+            snprintf(why, whylen, "expected %s",
+                     f ? f->expected : k_knobs[k].info.expected);
+        return CAO_ERROR_INVALID_ARGUMENT;
+    }
+    knob_store(desc, k, v);
+    return CAO_OK;
 }
 
 /* d's knobs that its method narrows to a few values hold one of them; else

@@ -144,22 +144,6 @@ static void list_keys(const pipe_method *m, char *out, size_t n)
     }
 }
 
-/* Whether knob k's value in m's desc is one the method accepts where it
-   narrows the knob to a few (curv's steps: 4, 6 or 8), so that such a spec
-   is refused as it is parsed, not when the method is created. */
-static bool in_narrowed_values(const pipe_method *m, cao_knob k)
-{
-    double values[16];
-    int n = cao_knob_values_for(m->desc.method, k, values, 16);
-    double v = cao_knob_get(&m->desc, k);
-    if (n <= 0 || v == 0) /* the whole range, or the default */
-        return true;
-    for (int i = 0; i < n && i < 16; i++)
-        if (values[i] == v)
-            return true;
-    return false;
-}
-
 static bool apply_param(pipe_method *m, char *kv, char *err, size_t errlen)
 {
     char *eq = strchr(kv, '=');
@@ -183,18 +167,11 @@ static bool apply_param(pipe_method *m, char *kv, char *err, size_t errlen)
                                          : CAO_KNOB_COUNT_;
     if (k != CAO_KNOB_COUNT_) {
         char why[160];
-        if (cao_knob_set(&m->desc, k, value, why, sizeof why) != CAO_OK) {
-            snprintf(err, errlen, "--method %s: %s: %s, got \"%s\"", m->spec,
-                     kv, why, value);
-            return false;
-        }
-        if (!in_narrowed_values(m, k)) {
-            snprintf(err, errlen, "--method %s: %s: expected %s, got \"%s\"",
-                     m->spec, kv, cao_knob_expected_for(m->desc.method, k),
-                     value);
-            return false;
-        }
-        return true;
+        if (cao_knob_set(&m->desc, k, value, why, sizeof why) == CAO_OK)
+            return true;
+        snprintf(err, errlen, "--method %s: %s: %s, got \"%s\"", m->spec, kv,
+                 why, value);
+        return false;
     }
     char keys[256];
     list_keys(m, keys, sizeof keys);
