@@ -324,10 +324,8 @@ static bool parse_object(const sj_ctx *c, const cJSON *obj, int index,
 {
     char path[64];
     snprintf(path, sizeof path, "objects[%d]", index);
-    char got[64];
     if (!cJSON_IsObject(obj))
-        return sj_fail(c, path, "expected an object, got %s",
-                       sj_got(obj, got, sizeof got));
+        return sj_fail_got(c, path, obj, "expected an object");
     const char *type;
     static const float grey[3] = {DEFAULT_ALBEDO, DEFAULT_ALBEDO,
                                   DEFAULT_ALBEDO};
@@ -373,12 +371,10 @@ static bool parse_objects(const sj_ctx *c, const cJSON *root,
                           const char *scene_dir, scene *s)
 {
     const cJSON *arr = cJSON_GetObjectItemCaseSensitive(root, "objects");
-    char got[64];
     if (!arr)
         return sj_fail(c, "objects", "missing (expected a non-empty array)");
     if (!cJSON_IsArray(arr) || cJSON_GetArraySize(arr) == 0)
-        return sj_fail(c, "objects", "expected a non-empty array, got %s",
-                       sj_got(arr, got, sizeof got));
+        return sj_fail_got(c, "objects", arr, "expected a non-empty array");
     int n = cJSON_GetArraySize(arr);
     s->objects = calloc((size_t)n, sizeof *s->objects);
     shape_builder b = {0};
@@ -449,14 +445,13 @@ bool scene_load_string(const char *name, const char *json, scene *out,
         util_escape_controls(err->msg, sizeof err->msg);
         return false;
     }
-    char dir_buf[1024], got[64];
+    char dir_buf[1024];
     snprintf(dir_buf, sizeof dir_buf, "%s", name);
     const char *dir = dirname(dir_buf);
     bool ok =
         cJSON_IsObject(root)
             ? sj_check_tree(&c, root, "") && sj_only_keys(&c, root, "", keys)
-            : sj_fail(&c, "(root)", "expected an object, got %s",
-                      sj_got(root, got, sizeof got));
+            : sj_fail_got(&c, "(root)", root, "expected an object");
     ok = ok && scene_parse_camera(&c, root, &out->camera) &&
          scene_parse_path(&c, root, &out->camera, &out->path) &&
          parse_ao(&c, root, &out->ao_radius, out->ao_method,

@@ -99,7 +99,10 @@ static const char *json_kind(const cJSON *v)
 
 #define SJ_GOT_STRING_MAX 40 /* characters of a string quoted back */
 
-const char *sj_got(const cJSON *v, char *buf, size_t n)
+/* What v is, for "got ...": the value itself where it is short (a number, a
+   string cut at SJ_GOT_STRING_MAX characters on a UTF-8 boundary, true or
+   false, "an array of N"), else its kind; "nothing" for NULL. */
+static const char *sj_got(const cJSON *v, char *buf, size_t n)
 {
     if (cJSON_IsNumber(v))
         snprintf(buf, n, "%g", v->valuedouble);
@@ -117,8 +120,20 @@ const char *sj_got(const cJSON *v, char *buf, size_t n)
     else if (cJSON_IsArray(v))
         snprintf(buf, n, "an array of %d", cJSON_GetArraySize(v));
     else
-        snprintf(buf, n, "%s", json_kind(v));
+        snprintf(buf, n, "%s", v ? json_kind(v) : "nothing");
     return buf;
+}
+
+bool sj_fail_got(const sj_ctx *c, const char *path, const cJSON *got,
+                 const char *fmt, ...)
+{
+    char what[400], value[64];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    return sj_fail(c, path, "%s, got %s", what,
+                   sj_got(got, value, sizeof value));
 }
 
 bool sj_object_hinted(const sj_ctx *c, const cJSON *parent, const char *key,
@@ -157,10 +172,8 @@ bool sj_number(const sj_ctx *c, const cJSON *obj, const char *key,
         *out = (float)def;
         return true;
     }
-    char got[64];
     if (!cJSON_IsNumber(v))
-        return sj_fail(c, p, "expected a number, got %s",
-                       sj_got(v, got, sizeof got));
+        return sj_fail_got(c, p, v, "expected a number");
     double x = v->valuedouble;
     /* Checked on the value stored: a double that overflows a float, or a
        non-zero one that underflows to zero or a subnormal, is refused, not
@@ -195,11 +208,9 @@ bool sj_int(const sj_ctx *c, const cJSON *obj, const char *key,
         *out = def;
         return true;
     }
-    char got[64];
     if (!cJSON_IsNumber(v) || v->valuedouble != floor(v->valuedouble) ||
         v->valuedouble < lo || v->valuedouble > hi)
-        return sj_fail(c, p, "expected an integer in [%d, %d], got %s", lo, hi,
-                       sj_got(v, got, sizeof got));
+        return sj_fail_got(c, p, v, "expected an integer in [%d, %d]", lo, hi);
     *out = (int)v->valuedouble;
     return true;
 }
@@ -214,10 +225,8 @@ bool sj_bool(const sj_ctx *c, const cJSON *obj, const char *key,
         *out = def;
         return true;
     }
-    char got[64];
     if (!cJSON_IsBool(v))
-        return sj_fail(c, p, "expected true or false, got %s",
-                       sj_got(v, got, sizeof got));
+        return sj_fail_got(c, p, v, "expected true or false");
     *out = cJSON_IsTrue(v);
     return true;
 }
@@ -236,15 +245,13 @@ bool sj_vec(const sj_ctx *c, const cJSON *obj, const char *key,
         memcpy(out, def, (size_t)n * sizeof *out);
         return true;
     }
-    char got[64];
     if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) != n)
-        return sj_fail(c, p, "expected an array of %d numbers, got %s", n,
-                       sj_got(v, got, sizeof got));
+        return sj_fail_got(c, p, v, "expected an array of %d numbers", n);
     int i = 0;
     for (const cJSON *e = v->child; e; e = e->next, i++) {
         if (!cJSON_IsNumber(e) || !isfinite(e->valuedouble))
-            return sj_fail(c, p, "element %d: expected a finite number, got %s",
-                           i, sj_got(e, got, sizeof got));
+            return sj_fail_got(c, p, e, "element %d: expected a finite number",
+                               i);
         double x = e->valuedouble;
         float f = (float)x;
         /* on the stored float, like sj_number */
@@ -268,10 +275,8 @@ bool sj_string(const sj_ctx *c, const cJSON *obj, const char *key,
     *out = NULL;
     if (!v)
         return required ? sj_fail(c, p, "missing (expected a string)") : true;
-    char got[64];
     if (!cJSON_IsString(v))
-        return sj_fail(c, p, "expected a string, got %s",
-                       sj_got(v, got, sizeof got));
+        return sj_fail_got(c, p, v, "expected a string");
     *out = v->valuestring;
     return true;
 }

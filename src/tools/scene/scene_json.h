@@ -19,10 +19,12 @@ typedef struct sj_ctx {
 void sj_join_path(char *buf, size_t n, const char *path, const char *key);
 bool sj_fail(const sj_ctx *c, const char *path, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-/* What v is, for "got ..." after a type mismatch, written into buf: the
-   value itself where it is short (a number, a string cut at 40 characters,
-   true or false, "an array of N"), else its kind ("an object", "null"). */
-const char *sj_got(const cJSON *v, char *buf, size_t n);
+/* sj_fail with ", got WHAT" after the message: what the file holds there
+   instead (got), the value itself where it is short (a number, a string cut
+   at 40 characters, true or false, "an array of N"), else its kind ("an
+   object", "null"; "nothing" for NULL). */
+bool sj_fail_got(const sj_ctx *c, const char *path, const cJSON *got,
+                 const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 /* Fails on any key of obj that is not in the NULL-terminated list. */
 bool sj_only_keys(const sj_ctx *c, const cJSON *obj, const char *path,
                   const char *const *allowed);

@@ -199,10 +199,8 @@ static bool parse_key(const sj_ctx *c, const cJSON *obj, uint32_t i,
     char path[64];
     snprintf(path, sizeof path, "camera_path.keyframes[%u]", i);
     scene_path_key *k = &p->keys[i];
-    char got[64];
     if (!cJSON_IsObject(obj))
-        return sj_fail(c, path, "expected an object {t, eye, target}, got %s",
-                       sj_got(obj, got, sizeof got));
+        return sj_fail_got(c, path, obj, "expected an object {t, eye, target}");
     if (!sj_only_keys(c, obj, path, keys) ||
         !sj_number(c, obj, "t", path, true, 0, 0, SCENE_PATH_MAX_SECONDS, false,
                    &k->t) ||
@@ -229,15 +227,11 @@ static bool parse_keyframes(const sj_ctx *c, const cJSON *arr,
                             const scene_camera *still, scene_path *p)
 {
     int n = cJSON_IsArray(arr) ? cJSON_GetArraySize(arr) : -1;
-    if (n < 2 || n > SCENE_PATH_MAX_KEYS) {
-        char got[80], what[64];
-        snprintf(got, sizeof got, ", got %s",
-                 arr ? sj_got(arr, what, sizeof what) : "nothing");
-        return sj_fail(c, "camera_path.keyframes",
-                       "expected an array of 2 to %d keyframes {t, eye, "
-                       "target}%s",
-                       SCENE_PATH_MAX_KEYS, got);
-    }
+    if (n < 2 || n > SCENE_PATH_MAX_KEYS)
+        return sj_fail_got(c, "camera_path.keyframes", arr,
+                           "expected an array of 2 to %d keyframes {t, eye, "
+                           "target}",
+                           SCENE_PATH_MAX_KEYS);
     p->kind = SCENE_PATH_KEYFRAMES;
     p->keys = calloc((size_t)n, sizeof *p->keys);
     if (!p->keys)
