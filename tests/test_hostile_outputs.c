@@ -31,6 +31,7 @@
 #include <unistd.h>
 
 #include "bench_exec.h"
+#include "harness.h"
 #include "img.h"
 #include "outdir.h"
 #include "ref_internal.h"
@@ -446,11 +447,7 @@ static void test_bench_bad_option_values(void **state)
                  CURVAO_CLI_PATH, cases[i][0], root, err);
         int status = system(cmd);
         char text[2048] = "";
-        FILE *f = fopen(err, "r");
-        assert_non_null(f);
-        size_t n = fread(text, 1, sizeof text - 1, f);
-        text[n] = '\0';
-        fclose(f);
+        size_t n = th_read_text(err, text, sizeof text);
         printf("%s: %s", cases[i][0], text);
         assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 2);
         assert_non_null(strstr(text, cases[i][1]));

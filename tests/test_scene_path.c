@@ -19,6 +19,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "harness.h"
 #include "img.h"
 
 #define CAMERA                                                                 \
@@ -505,11 +506,7 @@ static void assert_stderr_has(const char *dir, const char *what)
 {
     char p[512], text[2048] = "";
     snprintf(p, sizeof p, "%s/stderr.txt", dir);
-    FILE *f = fopen(p, "r");
-    assert_non_null(f);
-    size_t n = fread(text, 1, sizeof text - 1, f);
-    text[n] = '\0';
-    fclose(f);
+    th_read_text(p, text, sizeof text);
     printf("stderr: %s", text);
     assert_non_null(strstr(text, what));
 }

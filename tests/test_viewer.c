@@ -21,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "harness.h"
 #include "viewer_fixture.h"
 
 /* view -> screenshot + state; render of the state -> the same picture. */
@@ -266,11 +267,7 @@ static void test_view_without_display(void **state)
              "--size 160x90 --frames 1 2> %s",
              CURVAO_CLI_PATH, th_viewer_dir(), log);
     assert_int_equal(th_viewer_run(cmd), 1);
-    FILE *f = fopen(log, "r");
-    assert_non_null(f);
-    size_t n = fread(text, 1, sizeof text - 1, f);
-    text[n] = '\0';
-    fclose(f);
+    th_read_text(log, text, sizeof text);
     print_message("%s", text);
     assert_non_null(strstr(text, "curvao view: cannot initialise GLFW: "));
     assert_null(strstr(text, "no reason given"));

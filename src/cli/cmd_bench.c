@@ -10,6 +10,7 @@
 #include "pipeline.h"
 #include "util.h"
 
+#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdbool.h>
@@ -148,7 +149,8 @@ static int parse_args(int argc, char **argv, bench_opts *o)
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
     bench_opts_init(o);
-    char err[512], *end;
+    char err[512];
+    double num;
     int c;
     optind = 1;
     int idx = 0;
@@ -207,15 +209,13 @@ static int parse_args(int argc, char **argv, bench_opts *o)
             expect_int(optarg, 1, BENCH_MAX_FRAMES, &o->frames, expect);
             break;
         case 't':
-            o->seconds = strtod(optarg, &end);
-            if (end == optarg || *end || !(o->seconds > 0) ||
-                !isfinite(o->seconds))
+            if (!util_parse_double(optarg, true, &o->seconds))
                 snprintf(expect, sizeof expect, "a number of seconds > 0");
             break;
         case 'e':
-            o->target_stderr = strtof(optarg, &end);
-            if (end == optarg || *end || !(o->target_stderr > 0) ||
-                !isfinite(o->target_stderr))
+            if (util_parse_double(optarg, true, &num) && num <= FLT_MAX)
+                o->target_stderr = (float)num;
+            else
                 snprintf(expect, sizeof expect, "a number > 0");
             break;
         case 'b':

@@ -6,6 +6,7 @@
 #include "img.h"
 #include "reference.h"
 
+#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdint.h>
@@ -62,7 +63,8 @@ int cli_cmd_reference(int argc, char **argv)
     d.height = 720;
     d.cache_dir = ref_cache_dir();
     int c;
-    char *end, err[1024];
+    char err[1024];
+    double num;
     optind = 1;
     int idx = 0;
     while ((c = getopt_long(argc, argv, "", longs, &idx)) != -1) {
@@ -88,9 +90,9 @@ int cli_cmd_reference(int argc, char **argv)
                 expected = "an integer in [1, 1048576]";
             break;
         case 'e':
-            d.target_stderr = strtof(optarg, &end);
-            if (end == optarg || *end || !isfinite(d.target_stderr) ||
-                !(d.target_stderr > 0))
+            if (util_parse_double(optarg, true, &num) && num <= FLT_MAX)
+                d.target_stderr = (float)num;
+            else
                 expected = "a finite number > 0";
             break;
         case 'd':

@@ -86,9 +86,7 @@ static int parse_args(int argc, char **argv, render_opts *o)
             o->out = optarg;
             break;
         case 't': {
-            char *end;
-            o->time = strtod(optarg, &end);
-            if (end == optarg || *end || !isfinite(o->time)) {
+            if (!util_parse_double(optarg, false, &o->time)) {
                 fprintf(stderr,
                         "curvao render: --time: expected a finite number of "
                         "seconds, got \"%s\"\n",

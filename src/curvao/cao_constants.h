@@ -68,8 +68,8 @@
    pixel (shaders/ao/curv.frag). A relative depth jump (CAO_EDGE_REL_DEPTH)
    rejected curved walls seen obliquely at R / 4: inside a sphere (R = 0.8
    rho, 160 x 128) the interior read 0.87 where the exact answer is 0.84;
-   with this test 0.8401, and RMSE on the nine bench scenes moved by at most
-   0.0002. */
+   with this test 0.8401 (0.8395 with today's default, tests/test_curv.c),
+   and RMSE on the nine bench scenes moved by at most 0.0002. */
 #define CAO_CREASE_SIN 0.3420f
 /* How far a near tap's normal may turn before the surface counts as
    bending smoothly there, so that its far tap's turn is no crease

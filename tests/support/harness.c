@@ -226,6 +226,17 @@ void th_sweep_add(th_sweep *s, double param, double value)
     s->last = value;
 }
 
+size_t th_read_text(const char *path, char *text, size_t size)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        fail_msg("cannot open %s", path);
+    size_t n = fread(text, 1, size - 1, f);
+    text[n] = '\0';
+    fclose(f);
+    return n;
+}
+
 double th_mean(const float *img, const unsigned char *mask, size_t n)
 {
     double sum = 0;

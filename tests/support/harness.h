@@ -105,6 +105,10 @@ typedef struct th_sweep {
 } th_sweep;
 void th_sweep_add(th_sweep *s, double param, double value);
 
+/* The file's first size - 1 bytes into text, NUL-terminated; fails the
+ * test when it cannot be opened. Returns the bytes read. */
+size_t th_read_text(const char *path, char *text, size_t size);
+
 /* Mean of img over pixels where mask (same size) is true. */
 double th_mean(const float *img, const unsigned char *mask, size_t n);
 

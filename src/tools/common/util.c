@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -65,6 +66,18 @@ bool util_parse_long(const char *text, long lo, long hi, long *out)
     errno = 0;
     long v = strtol(text, &end, 10);
     if (errno == ERANGE || *end != '\0' || v < lo || v > hi)
+        return false;
+    *out = v;
+    return true;
+}
+
+bool util_parse_double(const char *text, bool positive, double *out)
+{
+    if (!text || !*text)
+        return false;
+    char *end;
+    double v = strtod(text, &end);
+    if (*end != '\0' || !isfinite(v) || (positive && !(v > 0)))
         return false;
     *out = v;
     return true;

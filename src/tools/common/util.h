@@ -30,6 +30,9 @@ bool util_parse_size(const char *text, int *width, int *height);
 /* A decimal integer in [lo, hi], the whole string (no blanks, no '+', no
  * trailing text); false on overflow or out of range. */
 bool util_parse_long(const char *text, long lo, long hi, long *out);
+/* A finite number, the whole string (strtod's syntax, no trailing text);
+ * with positive, also > 0. False otherwise, *out unchanged. */
+bool util_parse_double(const char *text, bool positive, double *out);
 /* An --out directory: not empty, at most UTIL_MAX_OUT_PATH bytes with
  * components of at most UTIL_MAX_NAME, not the root. False with a message
  * (what was expected). Creates nothing. */
