@@ -115,9 +115,15 @@ def close(a, b):
 
 
 def main():
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        return
     if len(sys.argv) != 2:
         sys.exit(__doc__.strip().splitlines()[-1])
     out = sys.argv[1]
+    if not os.path.isfile(os.path.join(out, "results.csv")):
+        sys.exit(f"recompute_temporal.py: {out}: no results.csv here "
+                 "(expected the directory a `curvao bench --path` run wrote)")
     with open(os.path.join(out, "results.csv"), newline="") as f:
         rows = [r for r in csv.DictReader(f) if r["kind"] == "path"]
     traces = {}
