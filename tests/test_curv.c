@@ -267,14 +267,6 @@ static cao_resources resources_of(const char *spec)
     return r;
 }
 
-static bool has_pass(const cao_resources *r, const char *name)
-{
-    for (int i = 0; i < r->passes; i++)
-        if (strcmp(r->pass_names[i], name) == 0)
-            return true;
-    return false;
-}
-
 /* Make only what is used: curv's crease and contact pass and its tile mask
    exist only while either term is on, the mask only with mask=on, the
    footprint normals only for the crease half with filter=on (the contact
@@ -326,7 +318,7 @@ static void test_resources(void **state)
     /* crease=off: the contacts alone, on the marked tiles, no footprint */
     assert_int_equal(r[1].programs, 5);
     assert_int_equal(r[1].passes, 5);
-    assert_false(has_pass(&r[1], "footprint"));
+    assert_false(th_has_pass(&r[1], "footprint"));
     assert_int_equal(r[1].texture_bytes, output + tiles);
     /* the quadric table: one CAO_QUADRIC_TABLE_N^2 R16F texture on top */
     assert_int_equal(r[2].texture_bytes - r[0].texture_bytes,
@@ -341,18 +333,18 @@ static void test_resources(void **state)
     assert_int_equal(r[4].programs, 2);
     assert_int_equal(r[4].passes, 2);
     assert_string_equal(r[4].pass_names[0], "footprint");
-    assert_true(has_pass(&r[4], "crease"));
-    assert_false(has_pass(&r[4], "crease-classify"));
+    assert_true(th_has_pass(&r[4], "crease"));
+    assert_false(th_has_pass(&r[4], "crease-classify"));
     assert_int_equal(r[4].texture_bytes, output + footprint);
     /* filter=off: no footprint normals, the point sample */
     assert_int_equal(r[5].passes, 5);
-    assert_false(has_pass(&r[5], "footprint"));
+    assert_false(th_has_pass(&r[5], "footprint"));
     assert_int_equal(r[5].texture_bytes, output + tiles);
     /* horizon=slice (the default): the tiles and both passes, no
        footprint normals (its horizon reads the point normal) */
     assert_int_equal(r[6].programs, 5);
     assert_int_equal(r[6].passes, 5);
-    assert_false(has_pass(&r[6], "footprint"));
+    assert_false(th_has_pass(&r[6], "footprint"));
     assert_string_equal(r[6].pass_names[0], "crease-classify");
     assert_string_equal(r[6].pass_names[4], "crease");
     assert_int_equal(r[6].texture_bytes, output + tiles);

@@ -406,26 +406,6 @@ static double paper_occlusion(double kappa, double t_h)
     return fmin(kappa * (PI_D - theta - 0.5 * sin(2 * theta)) / 4, 1.0);
 }
 
-/* AO of spec on every pixel against expect: worst |error| <= tol and the
-   mean within mean_tol. */
-static void check_uniform_ao(const char *spec, const scene *s,
-                             const pipe_view *v, double expect, double tol,
-                             double mean_tol)
-{
-    float *ao = th_run(s, v, spec);
-    double worst = 0, sum = 0;
-    size_t n = (size_t)v->width * (size_t)v->height;
-    for (size_t i = 0; i < n; i++) {
-        worst = fmax(worst, fabs(ao[i] - expect));
-        sum += ao[i];
-    }
-    printf("inside sphere %-22s expected %.4f mean %.4f worst |error| %.4f\n",
-           spec, expect, sum / (double)n, worst);
-    assert_true(worst <= tol);
-    assert_true(fabs(sum / (double)n - expect) <= mean_tol);
-    free(ao);
-}
-
 static void test_ao_inside_sphere(void **state)
 {
     (void)state;
@@ -454,9 +434,11 @@ static void test_ao_inside_sphere(void **state)
                 char spec[96];
                 snprintf(spec, sizeof spec, "%s:est=%s,step=%d", models[mi],
                          est, step);
-                check_uniform_ao(spec, &s, &v, expect[mi], 0.01, 0.002);
+                th_check_uniform_ao("inside sphere", &s, &v, spec, expect[mi],
+                                    0.01, 0.002);
                 snprintf(spec, sizeof spec, "%s:est=%s", models[mi], est);
-                check_uniform_ao(spec, &s, &v, expect[mi], 0.01, 0.002);
+                th_check_uniform_ao("inside sphere", &s, &v, spec, expect[mi],
+                                    0.01, 0.002);
             }
         free(all);
         free(depth);

@@ -134,14 +134,6 @@ static void test_plane_normal_exact(void **state)
     scene_free(&s);
 }
 
-static bool has_program(const cao_resources *r, const char *name)
-{
-    for (int i = 0; i < r->programs; i++)
-        if (strcmp(r->program_names[i], name) == 0)
-            return true;
-    return false;
-}
-
 /* The pass, its program and its RGBA16F target appear with the first frame
    that gives no normals, never before, and a frame that gives normals
    again skips the pass (its AO is that of a context that never had it). */
@@ -159,7 +151,7 @@ static void test_normals_pass_only_when_asked(void **state)
         cao_frame f = pipe_frame(&v);
         assert_int_equal(cao_render(ao, &f), CAO_OK);
         cao_get_resources(ao, &before);
-        assert_false(has_program(&before, "normals_from_depth.frag"));
+        assert_false(th_has_program(&before, "normals_from_depth.frag"));
         assert_int_equal(cao_reconstructed_normals(ao), 0);
         f.normal_texture = 0;
         assert_int_equal(cao_render(ao, &f), CAO_OK);
@@ -171,7 +163,7 @@ static void test_normals_pass_only_when_asked(void **state)
         assert_string_equal(after.pass_names[0], "normals");
         assert_int_equal(cao_pass_kind_of(ao, 0), CAO_PASS_PREFILTER);
         assert_int_equal(after.programs, before.programs + 1);
-        assert_true(has_program(&after, "normals_from_depth.frag"));
+        assert_true(th_has_program(&after, "normals_from_depth.frag"));
         assert_int_equal(after.texture_bytes,
                          before.texture_bytes + (size_t)W * H * 8);
         cao_destroy(ao);

@@ -255,14 +255,6 @@ static void test_tiled_upsample_matches_bilateral(void **state)
     scene_free(&s);
 }
 
-static bool has_pass(const cao_resources *r, const char *name)
-{
-    for (int i = 0; i < r->passes; i++)
-        if (strcmp(r->pass_names[i], name) == 0)
-            return true;
-    return false;
-}
-
 static cao_context *create_at(const char *spec, float scale, int w, int h)
 {
     pipe_method m;
@@ -308,9 +300,9 @@ static void test_resources_only_at_half(void **state)
                 : &full;
         assert_int_equal(by_default.passes, expected->passes);
         assert_int_equal(by_default.texture_bytes, expected->texture_bytes);
-        assert_false(has_pass(&full, "downsample"));
-        assert_false(has_pass(&full, "upsample"));
-        assert_false(has_pass(&full, "upsample-classify"));
+        assert_false(th_has_pass(&full, "downsample"));
+        assert_false(th_has_pass(&full, "upsample"));
+        assert_false(th_has_pass(&full, "upsample-classify"));
         assert_int_equal(half.passes, full.passes + 6);
         assert_int_equal(half.programs, full.programs + 7);
         assert_string_equal(half.pass_names[0], "downsample");

@@ -162,25 +162,6 @@ static void inside_sphere_scene(double rho, double radius, double height,
     th_scene(json, out);
 }
 
-/* Every pixel against the oracle's AO of the sphere's curvature: the
-   perspective test's bars (test_curvature_gpu_shapes.c). */
-static void check_uniform_ao(const scene *s, const pipe_view *v,
-                             const char *spec, double expect)
-{
-    float *ao = th_run(s, v, spec);
-    double worst = 0, sum = 0;
-    size_t n = (size_t)v->width * (size_t)v->height;
-    for (size_t i = 0; i < n; i++) {
-        worst = fmax(worst, fabs(ao[i] - expect));
-        sum += ao[i];
-    }
-    printf("ortho inside sphere %-20s expected %.4f mean %.4f worst %.4f\n",
-           spec, expect, sum / (double)n, worst);
-    assert_true(worst <= 0.01);
-    assert_true(fabs(sum / (double)n - expect) <= 0.002);
-    free(ao);
-}
-
 static void test_curvature_ao_inside_sphere(void **state)
 {
     (void)state;
@@ -205,7 +186,9 @@ static void test_curvature_ao_inside_sphere(void **state)
             char spec[64];
             snprintf(spec, sizeof spec, "%s:est=%s", models[m],
                      e ? "div" : "fit");
-            check_uniform_ao(&s, &v, spec, expect[m]);
+            /* the perspective test's bars (test_curvature_gpu_shapes.c) */
+            th_check_uniform_ao("ortho inside sphere", &s, &v, spec, expect[m],
+                                0.01, 0.002);
         }
     free(depth);
     pipe_view_destroy(&v);

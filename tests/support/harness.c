@@ -237,6 +237,40 @@ size_t th_read_text(const char *path, char *text, size_t size)
     return n;
 }
 
+bool th_has_pass(const cao_resources *r, const char *name)
+{
+    for (int i = 0; i < r->passes; i++)
+        if (strcmp(r->pass_names[i], name) == 0)
+            return true;
+    return false;
+}
+
+bool th_has_program(const cao_resources *r, const char *name)
+{
+    for (int i = 0; i < r->programs; i++)
+        if (strcmp(r->program_names[i], name) == 0)
+            return true;
+    return false;
+}
+
+void th_check_uniform_ao(const char *label, const scene *s, const pipe_view *v,
+                         const char *spec, double expect, double tol,
+                         double mean_tol)
+{
+    float *ao = th_run(s, v, spec);
+    double worst = 0, sum = 0;
+    size_t n = (size_t)v->width * (size_t)v->height;
+    for (size_t i = 0; i < n; i++) {
+        worst = fmax(worst, fabs(ao[i] - expect));
+        sum += ao[i];
+    }
+    printf("%s %-22s expected %.4f mean %.4f worst |error| %.4f\n", label, spec,
+           expect, sum / (double)n, worst);
+    assert_true(worst <= tol);
+    assert_true(fabs(sum / (double)n - expect) <= mean_tol);
+    free(ao);
+}
+
 double th_mean(const float *img, const unsigned char *mask, size_t n)
 {
     double sum = 0;

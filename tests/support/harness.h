@@ -109,6 +109,18 @@ void th_sweep_add(th_sweep *s, double param, double value);
  * test when it cannot be opened. Returns the bytes read. */
 size_t th_read_text(const char *path, char *text, size_t size);
 
+/* Whether cao_get_resources' report lists a pass or a program of that
+ * name. */
+bool th_has_pass(const cao_resources *r, const char *name);
+bool th_has_program(const cao_resources *r, const char *name);
+
+/* Runs spec and asserts every pixel within tol of expect and their mean
+ * within mean_tol (a view filled by one surface of known AO); prints the
+ * figures under label. */
+void th_check_uniform_ao(const char *label, const scene *s, const pipe_view *v,
+                         const char *spec, double expect, double tol,
+                         double mean_tol);
+
 /* Mean of img over pixels where mask (same size) is true. */
 double th_mean(const float *img, const unsigned char *mask, size_t n);
 
