@@ -10,9 +10,7 @@
 #include "pipeline.h"
 #include "util.h"
 
-#include <float.h>
 #include <getopt.h>
-#include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -150,7 +148,6 @@ static int parse_args(int argc, char **argv, bench_opts *o)
         {NULL, 0, NULL, 0}};
     bench_opts_init(o);
     char err[512];
-    double num;
     int c;
     optind = 1;
     int idx = 0;
@@ -213,9 +210,7 @@ static int parse_args(int argc, char **argv, bench_opts *o)
                 snprintf(expect, sizeof expect, "a number of seconds > 0");
             break;
         case 'e':
-            if (util_parse_double(optarg, true, &num) && num <= FLT_MAX)
-                o->target_stderr = (float)num;
-            else
+            if (!util_parse_float(optarg, true, &o->target_stderr))
                 snprintf(expect, sizeof expect, "a number > 0");
             break;
         case 'b':

@@ -6,9 +6,7 @@
 #include "img.h"
 #include "reference.h"
 
-#include <float.h>
 #include <getopt.h>
-#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -64,7 +62,6 @@ int cli_cmd_reference(int argc, char **argv)
     d.cache_dir = ref_cache_dir();
     int c;
     char err[1024];
-    double num;
     optind = 1;
     int idx = 0;
     while ((c = getopt_long(argc, argv, "", longs, &idx)) != -1) {
@@ -90,9 +87,7 @@ int cli_cmd_reference(int argc, char **argv)
                 expected = "an integer in [1, 1048576]";
             break;
         case 'e':
-            if (util_parse_double(optarg, true, &num) && num <= FLT_MAX)
-                d.target_stderr = (float)num;
-            else
+            if (!util_parse_float(optarg, true, &d.target_stderr))
                 expected = "a finite number > 0";
             break;
         case 'd':

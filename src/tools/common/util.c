@@ -2,6 +2,7 @@
 #include "util.h"
 
 #include <errno.h>
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
@@ -80,6 +81,15 @@ bool util_parse_double(const char *text, bool positive, double *out)
     if (*end != '\0' || !isfinite(v) || (positive && !(v > 0)))
         return false;
     *out = v;
+    return true;
+}
+
+bool util_parse_float(const char *text, bool positive, float *out)
+{
+    double v;
+    if (!util_parse_double(text, positive, &v) || fabs(v) > FLT_MAX)
+        return false;
+    *out = (float)v;
     return true;
 }
 
