@@ -15,6 +15,10 @@
 /* Bounds on what scales the work (the usage text says them too). */
 #define REF_CLI_MAX_SPP 1048576
 #define REF_CLI_MAX_THREADS 4096
+/* k_usage spells the bounds out; these keep it honest. */
+_Static_assert(UTIL_MAX_SIZE == 16384, "k_usage says --size 1..16384");
+_Static_assert(REF_CLI_MAX_SPP == 1048576, "k_usage says --spp 1..1048576");
+_Static_assert(REF_CLI_MAX_THREADS == 4096, "k_usage says --threads 0..4096");
 
 static const char k_usage[] =
     "usage: curvao reference --scene FILE --out DIR [options]\n"
@@ -78,13 +82,14 @@ int cli_cmd_reference(int argc, char **argv)
             break;
         case 'z':
             if (!util_parse_size(optarg, &d.width, &d.height))
-                expected = "WxH with W and H integers in [1, 16384]";
+                expected = "WxH with W and H integers in [1, " UTIL_STR(
+                    UTIL_MAX_SIZE) "]";
             break;
         case 'n':
             if (util_parse_long(optarg, 1, REF_CLI_MAX_SPP, &v))
                 d.spp = (int)v;
             else
-                expected = "an integer in [1, 1048576]";
+                expected = "an integer in [1, " UTIL_STR(REF_CLI_MAX_SPP) "]";
             break;
         case 'e':
             if (!util_parse_float(optarg, true, &d.target_stderr))
@@ -100,7 +105,8 @@ int cli_cmd_reference(int argc, char **argv)
             if (util_parse_long(optarg, 0, REF_CLI_MAX_THREADS, &v))
                 d.threads = (int)v;
             else
-                expected = "an integer in [0, 4096] (0 = all cores)";
+                expected = "an integer in [0, " UTIL_STR(
+                    REF_CLI_MAX_THREADS) "] (0 = all cores)";
             break;
         case 'c': d.cache_dir = optarg; break;
         case 'C': d.cache_dir = NULL; break;

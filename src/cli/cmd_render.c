@@ -13,6 +13,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* k_usage spells the bound out; this keeps it honest. */
+_Static_assert(UTIL_MAX_SIZE == 16384, "k_usage says --size 1..16384");
+
 static const char k_usage[] =
     "usage: curvao render --scene FILE --out DIR [options]\n"
     "\n"

@@ -19,6 +19,10 @@ double util_now_s(void);
 bool util_make_dirs(const char *dir, char *err, size_t errlen);
 /* The largest image side the tools accept (--size, presets). */
 #define UTIL_MAX_SIZE 16384
+/* A macro's value as a string literal, so that a message says the
+ * bound the code checks: UTIL_STR(UTIL_MAX_SIZE) is "16384". */
+#define UTIL_STR_(x) #x
+#define UTIL_STR(x) UTIL_STR_(x)
 /* An output directory's longest path and component, checked up front so
  * nothing is truncated and no partial tree is made: room is left for the
  * file names and temporary suffixes written inside it. */
