@@ -428,6 +428,8 @@ static void test_bench_bad_option_values(void **state)
         {"--sizes 640x360,2", "--sizes: expected a list of at most 8 sizes"},
         {"--seconds inf", "--seconds: expected a number of seconds > 0"},
         {"--target-stderr x", "--target-stderr: expected a number > 0"},
+        /* > 0 as a double, 0 as the float it is kept in */
+        {"--target-stderr 1e-50", "--target-stderr: expected a number > 0"},
         {"--backend vulkan",
          "--backend: expected egl or osmesa, got \"vulkan\""},
         {"--depth z", "--depth: expected linear, hw or hw-reverse"},

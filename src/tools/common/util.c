@@ -89,7 +89,12 @@ bool util_parse_float(const char *text, bool positive, float *out)
     double v;
     if (!util_parse_double(text, positive, &v) || fabs(v) > FLT_MAX)
         return false;
-    *out = (float)v;
+    /* positive holds for the float too: 1e-50 is > 0 as a double and 0 as
+       a float, which strtof's callers refused before this parser */
+    float f = (float)v;
+    if (positive && !(f > 0))
+        return false;
+    *out = f;
     return true;
 }
 

@@ -37,7 +37,8 @@ bool util_parse_long(const char *text, long lo, long hi, long *out);
 /* A finite number, the whole string (strtod's syntax, no trailing text);
  * with positive, also > 0. False otherwise, *out unchanged. */
 bool util_parse_double(const char *text, bool positive, double *out);
-/* util_parse_double for a float: also within the float's range. */
+/* util_parse_double for a float: also within the float's range, and
+ * with positive, > 0 once rounded to a float. */
 bool util_parse_float(const char *text, bool positive, float *out);
 /* An --out directory: not empty, at most UTIL_MAX_OUT_PATH bytes with
  * components of at most UTIL_MAX_NAME, not the root. False with a message
