@@ -73,9 +73,8 @@ static const char k_usage[] =
 static bool parse_float(const char *opt, const char *text, float lo, float hi,
                         float *out)
 {
-    char *end;
-    double v = strtod(text, &end);
-    if (end == text || *end || !(v >= lo && v <= hi)) {
+    double v;
+    if (!util_parse_in_range(text, (double)lo, (double)hi, &v)) {
         fprintf(stderr,
                 "curvao view: %s: expected a number in %g..%g, got "
                 "\"%s\"\n",
@@ -191,7 +190,8 @@ int viewer_parse_args(int argc, char **argv, view_opts *o)
         case 'U': {
             float t;
             ok = parse_float("--time", optarg, 0.0f, 1e6f, &t);
-            o->time = t;
+            if (ok)
+                o->time = t;
             break;
         }
         case 'h': fputs(k_usage, stdout); return -1;

@@ -72,13 +72,32 @@ bool util_parse_long(const char *text, long lo, long hi, long *out)
     return true;
 }
 
-bool util_parse_double(const char *text, bool positive, double *out)
+/* strtod over the whole string, finite. */
+static bool parse_finite(const char *text, double *out)
 {
     if (!text || !*text)
         return false;
     char *end;
     double v = strtod(text, &end);
-    if (*end != '\0' || !isfinite(v) || (positive && !(v > 0)))
+    if (*end != '\0' || !isfinite(v))
+        return false;
+    *out = v;
+    return true;
+}
+
+bool util_parse_double(const char *text, bool positive, double *out)
+{
+    double v;
+    if (!parse_finite(text, &v) || (positive && !(v > 0)))
+        return false;
+    *out = v;
+    return true;
+}
+
+bool util_parse_in_range(const char *text, double lo, double hi, double *out)
+{
+    double v;
+    if (!parse_finite(text, &v) || !(v >= lo && v <= hi))
         return false;
     *out = v;
     return true;

@@ -37,6 +37,9 @@ bool util_parse_long(const char *text, long lo, long hi, long *out);
 /* A finite number, the whole string (strtod's syntax, no trailing text);
  * with positive, also > 0. False otherwise, *out unchanged. */
 bool util_parse_double(const char *text, bool positive, double *out);
+/* A number in [lo, hi], the whole string as util_parse_double reads it.
+ * False otherwise, *out unchanged. */
+bool util_parse_in_range(const char *text, double lo, double hi, double *out);
 /* util_parse_double for a float: also within the float's range, and
  * with positive, > 0 once rounded to a float. */
 bool util_parse_float(const char *text, bool positive, float *out);

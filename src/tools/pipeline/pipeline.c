@@ -20,16 +20,6 @@
 
 /* Keys the tools add to a method spec; the rest are the library's knobs
  * (cao_knob_info_of), parsed and range-checked by the library. */
-static bool parse_number(const char *v, double lo, double hi, double *out)
-{
-    char *end;
-    double x = strtod(v, &end);
-    if (*v == '\0' || *end != '\0' || !(x >= lo && x <= hi))
-        return false;
-    *out = x;
-    return true;
-}
-
 typedef struct tool_key {
     const char *key, *expected;
     bool (*apply)(pipe_method *m, const char *value);
@@ -38,7 +28,7 @@ typedef struct tool_key {
 static bool k_smooth(pipe_method *m, const char *v)
 {
     double x;
-    if (!parse_number(v, 0, 1e3, &x))
+    if (!util_parse_in_range(v, 0, 1e3, &x))
         return false;
     m->smooth = (float)x;
     return true;
@@ -46,7 +36,7 @@ static bool k_smooth(pipe_method *m, const char *v)
 static bool k_spp(pipe_method *m, const char *v)
 {
     double x;
-    if (!parse_number(v, 1, 1 << 20, &x) || x != (int)x)
+    if (!util_parse_in_range(v, 1, 1 << 20, &x) || x != (int)x)
         return false;
     m->spp = (int)x;
     return true;
@@ -54,7 +44,7 @@ static bool k_spp(pipe_method *m, const char *v)
 static bool k_stderr(pipe_method *m, const char *v)
 {
     double x;
-    if (!parse_number(v, 1e-9, 1, &x))
+    if (!util_parse_in_range(v, 1e-9, 1, &x))
         return false;
     m->target_stderr = (float)x;
     return true;
@@ -62,7 +52,7 @@ static bool k_stderr(pipe_method *m, const char *v)
 static bool k_seed(pipe_method *m, const char *v)
 {
     double x;
-    if (!parse_number(v, 0, 1 << 30, &x) || x != (int)x)
+    if (!util_parse_in_range(v, 0, 1 << 30, &x) || x != (int)x)
         return false;
     m->seed = (unsigned)x;
     return true;
