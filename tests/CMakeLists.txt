@@ -176,7 +176,9 @@ if(TARGET curvao_viewer AND TARGET curvao_cli)
     # The xdotool sessions time their input by sleeps, and the viewer's
     # first frame compiles every program: from a cold shader cache it
     # missed the divider drag. The programs' compiles are the unit tests'.
+    # RESOURCE_LOCK: two xvfb-run -a started together can pick the same
+    # free display and one fails to open it (seen under ctest -j2).
     set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77
-      ENVIRONMENT "${CURVAO_TEST_ENV}")
+      ENVIRONMENT "${CURVAO_TEST_ENV}" RESOURCE_LOCK xvfb)
   endforeach()
 endif()
