@@ -1,10 +1,10 @@
 /* test_api_render.c - the library's contract (curvao.h) as an application
  * sees it, rendering: resize gives what a fresh context of that size
- * gives, the caller's GL state is restored and its sampler objects do not
- * apply to the library's textures, bad frames are refused and
- * leave the context usable, the frame's textures are checked (target,
- * format, sample count, aliasing) with the field and what was expected,
- * and each pass has its kind. Creation, the desc and NULL arguments:
+ * gives, the caller's GL state is restored and neither its sampler objects
+ * nor the raster state it left set apply to the library's passes, bad frames
+ * are refused and leave the context usable, the frame's textures are checked
+ * (target, format, sample count, aliasing) with the field and what was
+ * expected, and each pass has its kind. Creation, the desc and NULL arguments:
  * test_api.c.
  *
  * Like src/sample, it sees the public header and nothing else of the
@@ -189,6 +189,123 @@ static void test_callers_samplers_do_not_apply(void **state)
         free(clean);
         free(bound);
     }
+}
+
+/* Raster state a renderer may leave set when it calls cao_render: each
+   would have the passes write nothing (colour mask, rasterizer discard, a
+   stencil test that always fails), write something else (a logic op on the
+   tile masks' R8 targets, lines, a polygon offset on the depth-tested
+   quads, a clip distance the library's shaders do not write) or put the
+   tiled passes' quads on mirrored tiles (an upper-left clip origin).
+   cao_render gives the same AO as without them and puts them back
+   (curvao.h, GL STATE). */
+static void set_hostile_raster_state(void)
+{
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glEnable(GL_RASTERIZER_DISCARD);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_NEVER, 0, 0xff);
+    glEnable(GL_COLOR_LOGIC_OP);
+    glLogicOp(GL_XOR);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(0.0f, -1000.0f);
+    glEnable(GL_CLIP_DISTANCE0);
+    glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE);
+}
+
+static void check_and_reset_hostile_raster_state(void)
+{
+    GLboolean mask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+    glGetBooleanv(GL_COLOR_WRITEMASK, mask);
+    assert_true(!mask[0] && !mask[1] && !mask[2] && !mask[3]);
+    assert_true(glIsEnabled(GL_RASTERIZER_DISCARD));
+    assert_true(glIsEnabled(GL_STENCIL_TEST));
+    assert_true(glIsEnabled(GL_COLOR_LOGIC_OP));
+    assert_true(glIsEnabled(GL_POLYGON_OFFSET_FILL));
+    assert_true(glIsEnabled(GL_CLIP_DISTANCE0));
+    GLint got[2] = {0, 0};
+    glGetIntegerv(GL_POLYGON_MODE, got);
+    assert_int_equal(got[0], GL_LINE);
+    glGetIntegerv(GL_CLIP_ORIGIN, got);
+    assert_int_equal(got[0], GL_UPPER_LEFT);
+    glGetIntegerv(GL_CLIP_DEPTH_MODE, got);
+    assert_int_equal(got[0], GL_ZERO_TO_ONE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_RASTERIZER_DISCARD);
+    glDisable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 0, 0xff);
+    glDisable(GL_COLOR_LOGIC_OP);
+    glLogicOp(GL_COPY);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(0.0f, 0.0f);
+    glDisable(GL_CLIP_DISTANCE0);
+    glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+}
+
+static void test_callers_raster_state_does_not_apply(void **state)
+{
+    (void)state;
+    enum { W = 160, H = 96 };
+    /* curv: tiled passes, R8 masks, half size; hbao: its blur */
+    const char *specs[] = {"curv", "gtao", "hbao:dirs=4,steps=3"};
+    for (size_t i = 0; i < sizeof specs / sizeof *specs; i++) {
+        float *clean = render_at(specs[i], W, H, false);
+        set_hostile_raster_state();
+        float *hostile = render_at(specs[i], W, H, false);
+        check_and_reset_hostile_raster_state();
+        long differ = 0;
+        for (int p = 0; p < W * H; p++)
+            differ += clean[p] != hostile[p];
+        printf("%s with the caller's raster state left set: %ld of %d px "
+               "differ\n",
+               specs[i], differ, W * H);
+        assert_int_equal(differ, 0);
+        free(clean);
+        free(hostile);
+    }
+}
+
+/* cao_tile_share reads the tile mask back into client memory: a pixel-pack
+   buffer or row length the caller left set would send the texels elsewhere
+   (and leave the share computed from unwritten memory). */
+static void test_tile_share_ignores_pack_state(void **state)
+{
+    (void)state;
+    ta_gbuffer g = ta_gbuffer_make(160, 96);
+    cao_context *ao = ta_create_ao("curv", 160, 96);
+    cao_frame f = ta_frame_of(&g);
+    assert_int_equal(cao_render(ao, &f), CAO_OK);
+    double clean = -1, packed = -1;
+    assert_int_equal(cao_tile_share(ao, &clean), CAO_OK);
+    GLuint pbo = 0;
+    glCreateBuffers(1, &pbo);
+    glNamedBufferData(pbo, 1 << 20, NULL, GL_STREAM_READ);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pbo);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 7);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 2);
+    assert_int_equal(cao_tile_share(ao, &packed), CAO_OK);
+    printf("tile share %g, with a pack buffer and row length set %g\n", clean,
+           packed);
+    assert_true(clean > 0 && clean < 1);
+    assert_true(packed == clean);
+    GLint got = 0;
+    glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &got);
+    assert_int_equal(got, (GLint)pbo);
+    glGetIntegerv(GL_PACK_ROW_LENGTH, &got);
+    assert_int_equal(got, 7);
+    glGetIntegerv(GL_PACK_SKIP_ROWS, &got);
+    assert_int_equal(got, 2);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glDeleteBuffers(1, &pbo);
+    char err[1024];
+    if (!ta_gl_check("tile share", err, sizeof err))
+        fail_msg("%s", err);
+    cao_destroy(ao);
+    ta_gbuffer_free(&g);
 }
 
 static void test_bad_frames_are_refused(void **state)
@@ -402,6 +519,8 @@ int main(void)
         cmocka_unit_test(test_resize_equals_fresh_context),
         cmocka_unit_test(test_gl_state_is_restored),
         cmocka_unit_test(test_callers_samplers_do_not_apply),
+        cmocka_unit_test(test_callers_raster_state_does_not_apply),
+        cmocka_unit_test(test_tile_share_ignores_pack_state),
         cmocka_unit_test(test_bad_frames_are_refused),
         cmocka_unit_test(test_pass_kinds),
         cmocka_unit_test(test_frame_textures_are_checked),

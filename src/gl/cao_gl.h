@@ -36,6 +36,10 @@
     X(PFNGLGETFLOATVPROC, GetFloatv)                                           \
     X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
     X(PFNGLCOLORMASKPROC, ColorMask)                                           \
+    X(PFNGLCOLORMASKIPROC, ColorMaski)                                         \
+    X(PFNGLGETBOOLEANI_VPROC, GetBooleani_v)                                   \
+    X(PFNGLPOLYGONMODEPROC, PolygonMode)                                       \
+    X(PFNGLBINDBUFFERPROC, BindBuffer)                                         \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)                                         \
     X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                       \
     X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                           \
@@ -138,6 +142,10 @@ bool cao__gl_load(void *(*get_proc)(const char *name), const char **missing);
 #define glGetFloatv cao__gl.GetFloatv
 #define glDepthMask cao__gl.DepthMask
 #define glColorMask cao__gl.ColorMask
+#define glColorMaski cao__gl.ColorMaski
+#define glGetBooleani_v cao__gl.GetBooleani_v
+#define glPolygonMode cao__gl.PolygonMode
+#define glBindBuffer cao__gl.BindBuffer
 #define glDrawArrays cao__gl.DrawArrays
 #define glDrawArraysInstanced cao__gl.DrawArraysInstanced
 #define glBlendFuncSeparate cao__gl.BlendFuncSeparate

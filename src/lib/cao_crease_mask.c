@@ -166,14 +166,13 @@ cao_result cao_tile_share(cao_context *ctx, double *share)
         free(mask);
         return cao__refuse(ctx, "cao_tile_share: out of memory");
     }
-    GLint alignment = 4; /* rows of R8 texels are not 4-byte multiples */
-    glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    /* rows of R8 texels are not 4-byte multiples: packed tightly */
+    cao__pack_state pack = cao__pack_state_take();
     glGetTextureImage(g->classes_tex, 0, GL_RG, GL_FLOAT,
                       (GLsizei)(sizeof *classes * 2 * n), classes);
     glGetTextureImage(g->mask_tex, 0, GL_RED, GL_UNSIGNED_BYTE, (GLsizei)n,
                       mask);
-    glPixelStorei(GL_PACK_ALIGNMENT, alignment);
+    cao__pack_state_give_back(&pack);
     size_t geometry = 0, marked = 0;
     for (size_t i = 0; i < n; i++) {
         geometry += classes[2 * i] > 0.5f;

@@ -356,11 +356,22 @@ void cao__normals_resize(cao_context *ctx);
 typedef struct cao__gl_state {
     GLint fbo, viewport[4], program, vao, active_texture, depth_func;
     GLint blend[4]; /* src rgb, dst rgb, src alpha, dst alpha */
-    GLboolean depth_test, depth_mask;
+    GLint clip_origin, clip_depth_mode, polygon_mode;
+    GLboolean depth_test, depth_mask, color_mask[4];
+    /* the switches cao_render turns off for its passes and back on after:
+       cao__SWITCHES in cao_gl_state.c, one bit each */
+    unsigned switches_on;
     GLfloat depth_range[2];
 } cao__gl_state;
 cao__gl_state cao__gl_state_take(void);
 void cao__gl_state_give_back(const cao__gl_state *s);
+/* The pixel-pack state around a read of the library's textures into
+   client memory (cao_tile_share): no pack buffer, rows tightly packed. */
+typedef struct cao__pack_state {
+    GLint buffer, params[8];
+} cao__pack_state;
+cao__pack_state cao__pack_state_take(void);
+void cao__pack_state_give_back(const cao__pack_state *s);
 
 /* Half resolution (cao_halfres.c): the working size from the desc, and
  * after the method's set-up the downsample, the redirection of the
