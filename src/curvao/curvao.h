@@ -30,7 +30,8 @@
  *
  * WHAT IT DOES NOT
  *   It never creates a GL context or window, never loads files, and never
- *   touches your framebuffers or textures except the output you pass. It
+ *   writes your framebuffers or textures except the output you pass (it
+ *   does rebind texture units 0-5 and other state: GL STATE below). It
  *   needs an OpenGL 4.5 core context current on the calling thread:
  *   cao_create returns CAO_ERROR_NO_CONTEXT when none is current (or it is
  *   older than 4.5, or a function is missing).
@@ -41,7 +42,8 @@
  *     desc.radius = 0.5f;                   // AO radius R, world units
  *     desc.width = w; desc.height = h;
  *     cao_context *ao = NULL;
- *     if (cao_create(&desc, &ao) != CAO_OK) { puts(cao_last_error(ao)); }
+ *     if (cao_create(&desc, &ao) != CAO_OK) {
+ *         puts(cao_last_error(ao)); cao_destroy(ao); return; } // yours too
  *     ...per frame:
  *     cao_frame f = {0};
  *     f.depth_texture = my_linear_depth;    // GL_R32F, 0 = background
@@ -52,7 +54,20 @@
  *     cao_destroy(ao);
  *   A failed cao_create still returns a context that is safe to pass to
  *   every function (they do nothing and return the stored error), so
- *   cao_last_error() always has a message.
+ *   cao_last_error() always has a message; it is the caller's to
+ *   cao_destroy like any other.
+ *
+ * CONVENTIONS (docs/DESIGN.md section 1)
+ *   Linear depth is the positive distance along -Z of view space (not the
+ *   distance to the eye), in the units of desc.radius: with a view matrix
+ *   that scales, give R in view units. Normals are unit, in the same view
+ *   space, and face the camera (n.z > 0 on a surface seen head-on): the
+ *   library does not flip them, so a renderer that draws back faces or
+ *   two-sided materials turns each normal to the camera's side of its
+ *   triangle before writing it (src/sample/postprocess_sample.c does).
+ *   A context is used with the GL context that was current at cao_create,
+ *   on the thread where it is current: its VAO and framebuffers are
+ *   container objects, which GL does not share between contexts.
  *
  * NULL AND BAD ARGUMENTS
  *   No function crashes on a NULL pointer or an out-of-range number:
@@ -136,7 +151,14 @@
  *   depth test enable, depth function, depth mask and blend function it
  *   found. Texture units 0-5 are left unbound, with no sampler object
  *   (a sampler of yours bound there does not apply to its textures);
- *   blending, scissor and culling are left disabled.
+ *   blending, scissor and culling are left disabled. State that would
+ *   have its passes write nothing or something else is set for them and
+ *   put back as it was: the stencil test, rasterizer discard, the colour
+ *   logic op, polygon offset fill and clip distances 0-7 (off), the colour
+ *   mask of draw buffer 0 (all on), the polygon mode (fill) and the clip
+ *   control (GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE). cao_tile_share reads
+ *   back with no pixel-pack buffer and tightly packed rows, and puts the
+ *   caller's pack buffer and pack parameters back.
  *   It never writes the depth buffer you pass.
  */
 #ifndef CURVAO_H
@@ -412,7 +434,8 @@ typedef struct cao_frame {
     uint32_t frame_index;
     /* CAO_DEPTH_LINEAR (0, default): depth_texture is GL_R32F positive linear
        view depth. CAO_DEPTH_HARDWARE: depth_texture is the depth buffer
-       (GL_DEPTH_COMPONENT16/24/32F, or DEPTH24_STENCIL8) as written with
+       (GL_DEPTH_COMPONENT16/24/32/32F, GL_DEPTH24_STENCIL8 or
+       GL_DEPTH32F_STENCIL8) as written with
        frame.proj; reverse-Z, infinite far and orthographic follow from
        proj (cao_depth_kind above; docs/DESIGN.md 11). */
     uint32_t depth_kind;
@@ -444,7 +467,11 @@ typedef struct cao_context cao_context;
 /* NULL desc: a failed context in *out; NULL out: INVALID_ARGUMENT, nothing
  * made. Every desc field is range-checked (THE DESC above). */
 cao_result cao_create(const cao_desc *desc, cao_context **out);
-/* NULL ctx: INVALID_ARGUMENT. A bad size is refused, the context kept. */
+/* NULL ctx: INVALID_ARGUMENT. A bad size is refused, the context kept.
+ * Every size-dependent texture is made anew, the output among them: call
+ * cao_output_texture (and cao_reconstructed_normals, cao_depth_mip,
+ * cao_footprint_normals) again after it. A texture the GL cannot allocate
+ * fails the context (CAO_ERROR_OUT_OF_MEMORY, as cao_create would). */
 cao_result cao_resize(cao_context *ctx, int width, int height);
 /* A new AO radius R for the next frames, without rebuilding anything (a
  * dragged slider): every pass reads R as a uniform. T_h follows it when the
@@ -496,7 +523,9 @@ cao_result cao_get_resources(const cao_context *ctx, cao_resources *out);
  * NULL: the defaults of the zero desc. Values are copied, not checked. */
 cao_desc cao_desc_defaults(const cao_desc *desc);
 
-const char *cao_method_name(cao_method m); /* "curv-ball", "hbao", ... */
+/* "curv", "curv-ball", "hbao", ...; "default" for CAO_METHOD_DEFAULT,
+ * "unknown" out of range */
+const char *cao_method_name(cao_method m);
 cao_method cao_method_from_name(const char *name); /* 0 if unknown or NULL */
 
 /* The method table (each method's knobs, their defaults and limits):
@@ -521,7 +550,8 @@ cao_pass_kind cao_pass_kind_of(const cao_context *ctx, int index); /* 0: none */
  * on which the method ran its per-tile pass - curv's crease and contact
  * term runs only where the G-buffer shows a crease or another surface
  * within reach (docs/DESIGN.md 10.1); *share = -1 for a method without one.
- * Reads back from the GL (a stall): for benchmarks, not for every frame. */
+ * Reads back from the GL (a stall): for benchmarks, not for every frame;
+ * the pixel-pack state is left as it was (GL STATE). */
 cao_result cao_tile_share(cao_context *ctx, double *share);
 
 #ifdef __cplusplus

@@ -105,8 +105,17 @@ bool cao__add_pass(cao_context *ctx, const char *name, cao_pass_kind kind,
 GLuint cao__owned_texture(cao_context *ctx, GLenum format, int w, int h)
 {
     GLuint tex = glh_texture(format, w, h);
+    /* A storage the GL could not allocate leaves the texture without levels
+       (GL_OUT_OF_MEMORY, which glGetError would also take from the
+       caller's queue): its width reads 0. */
+    GLint width = 0;
     if (tex)
-        ctx->texture_bytes += glh_texel_bytes(format) * (size_t)w * (size_t)h;
+        glGetTextureLevelParameteriv(tex, 0, GL_TEXTURE_WIDTH, &width);
+    if (width != w) {
+        glDeleteTextures(1, &tex);
+        return 0;
+    }
+    ctx->texture_bytes += glh_texel_bytes(format) * (size_t)w * (size_t)h;
     return tex;
 }
 
@@ -118,9 +127,18 @@ void cao__move_last_pass_first(cao_context *ctx)
     ctx->passes[0] = last;
 }
 
-static void make_target(cao_context *ctx, GLuint *tex)
+/* The output texture at the desc's size; a failed context if the GL could
+   not allocate it (who names the call: "cao_create" or "cao_resize"). */
+static cao_result make_output(cao_context *ctx, const char *who)
 {
-    *tex = cao__owned_texture(ctx, GL_R16F, ctx->desc.width, ctx->desc.height);
+    ctx->output_tex =
+        cao__owned_texture(ctx, GL_R16F, ctx->desc.width, ctx->desc.height);
+    if (!ctx->output_tex)
+        return cao__fail(ctx, CAO_ERROR_OUT_OF_MEMORY,
+                         "%s: could not allocate the %dx%d GL_R16F output "
+                         "texture",
+                         who, ctx->desc.width, ctx->desc.height);
+    return CAO_OK;
 }
 
 /* Scratch targets are read and written by the method's own passes, so they
@@ -234,7 +252,8 @@ cao_result cao_create(const cao_desc *desc, cao_context **out)
                          "expected OpenGL 4.5 or later",
                          (const char *)version, (int)major, (int)minor);
     ctx->vao = glh_empty_vao();
-    make_target(ctx, &ctx->output_tex);
+    if (make_output(ctx, "cao_create") != CAO_OK)
+        return ctx->status;
     cao__halfres_work_size(ctx);
     if (ctx->def->setup(ctx) != CAO_OK)
         return ctx->status;
@@ -276,7 +295,8 @@ cao_result cao_resize(cao_context *ctx, int width, int height)
     ctx->desc = d;
     /* Size-independent textures (noise) stay; targets are made anew. */
     ctx->texture_bytes = ctx->noise_bytes;
-    make_target(ctx, &ctx->output_tex);
+    if (make_output(ctx, "cao_resize") != CAO_OK)
+        return ctx->status;
     cao__halfres_work_size(ctx);
     for (int i = 0; i < 2; i++)
         if (temp[i])

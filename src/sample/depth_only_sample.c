@@ -230,6 +230,16 @@ int main(int argc, char **argv)
     /* The post-process: the depth buffer in, AO out; no normals anywhere. */
     cao_desc desc = {0}; /* zero = the documented defaults */
     desc.method = argc > 2 ? cao_method_from_name(argv[2]) : CAO_METHOD_DEFAULT;
+    if (argc > 2 && desc.method == CAO_METHOD_DEFAULT) {
+        /* a name only: settings such as gtao:denoise=1 are the CLI's */
+        fprintf(stderr,
+                "depth-only sample: unknown method \"%s\", expected one of:",
+                argv[2]);
+        for (int m = 1; m < CAO_METHOD_COUNT_; m++)
+            fprintf(stderr, " %s", cao_method_name((cao_method)m));
+        fprintf(stderr, "\n");
+        return 2;
+    }
     desc.radius = 0.5f; /* AO radius, world units */
     desc.width = W;
     desc.height = H;

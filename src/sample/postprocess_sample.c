@@ -197,6 +197,15 @@ int main(int argc, char **argv)
     /* The post-process: everything curvao needs is in these two structs. */
     cao_desc desc = {0};
     desc.method = argc > 2 ? cao_method_from_name(argv[2]) : CAO_METHOD_DEFAULT;
+    if (argc > 2 && desc.method == CAO_METHOD_DEFAULT) {
+        /* a name only: settings such as gtao:denoise=1 are the CLI's */
+        fprintf(stderr,
+                "sample: unknown method \"%s\", expected one of:", argv[2]);
+        for (int m = 1; m < CAO_METHOD_COUNT_; m++)
+            fprintf(stderr, " %s", cao_method_name((cao_method)m));
+        fprintf(stderr, "\n");
+        return 2;
+    }
     desc.radius = 0.5f;
     desc.width = W;
     desc.height = H;
@@ -215,6 +224,7 @@ int main(int argc, char **argv)
         frame.proj[i] = proj[i];
     if (cao_render(ao, &frame) != CAO_OK) {
         fprintf(stderr, "sample: %s\n", cao_last_error(ao));
+        cao_destroy(ao);
         return 1;
     }
     static float px[W * H];
