@@ -2,9 +2,10 @@
  * outputs (issue 15): the benchmark's exit codes (bad input, including a
  * smoothing over its work bound; a run that fails inside a scene is
  * test_bench_failures.c), its one-line errors for bad option values, and
- * default paths, the
+ * default paths, an output it cannot write in full (nothing published), the
  * reference cache's corrupt and wrong-content entries and the temporaries of
- * killed runs, and whole-directory atomic output directories (outdir.h).
+ * killed runs, and whole-directory atomic output directories (outdir.h);
+ * the reference command's --target-stderr range.
  *
  * What it does not: scene-file errors (test_scene_errors.c); the cache key
  * (test_reference_io.c).
@@ -23,9 +24,12 @@
 // clang-format on
 
 #include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -427,9 +431,15 @@ static void test_bench_bad_option_values(void **state)
                       "16384], got \"12\""},
         {"--sizes 640x360,2", "--sizes: expected a list of at most 8 sizes"},
         {"--seconds inf", "--seconds: expected a number of seconds > 0"},
-        {"--target-stderr x", "--target-stderr: expected a number > 0"},
+        {"--target-stderr x",
+         "--target-stderr: expected a number in (0, 1], got \"x\""},
         /* > 0 as a double, 0 as the float it is kept in */
-        {"--target-stderr 1e-50", "--target-stderr: expected a number > 0"},
+        {"--target-stderr 1e-50", "--target-stderr: expected a number in (0, "
+                                  "1], got \"1e-50\""},
+        /* AO is in [0, 1]: a standard error above 1 means nothing (the
+           range raytrace:stderr= takes) */
+        {"--target-stderr 2",
+         "--target-stderr: expected a number in (0, 1], got \"2\""},
         {"--backend vulkan",
          "--backend: expected egl or osmesa, got \"vulkan\""},
         {"--depth z", "--depth: expected linear, hw or hw-reverse"},
@@ -463,6 +473,122 @@ static void test_bench_bad_option_values(void **state)
     assert_true(outdir_remove_tree(root));
 }
 
+/* sh -c cmd's exit status (or -1) and stderr (into text); its files limited
+ * to limit bytes (RLIMIT_FSIZE, SIGXFSZ ignored, both kept through exec: a
+ * write past it fails with EFBIG, as one on a full disk fails). */
+static int run_limited(const char *cmd, rlim_t limit, char *text, size_t size)
+{
+    int fds[2];
+    assert_int_equal(pipe(fds), 0);
+    pid_t p = fork();
+    assert_true(p >= 0);
+    if (p == 0) {
+        struct rlimit rl = {limit, limit};
+        int devnull = open("/dev/null", O_WRONLY);
+        if (devnull < 0 || dup2(devnull, 1) < 0 || dup2(fds[1], 2) < 0 ||
+            setrlimit(RLIMIT_FSIZE, &rl) != 0 ||
+            signal(SIGXFSZ, SIG_IGN) == SIG_ERR)
+            _exit(127);
+        close(fds[0]);
+        execl("/bin/sh", "sh", "-c", cmd, (char *)NULL);
+        _exit(127);
+    }
+    close(fds[1]);
+    /* drained to the end, so that the child never blocks on a full pipe */
+    size_t n = 0;
+    ssize_t got;
+    char chunk[4096];
+    while ((got = read(fds[0], chunk, sizeof chunk)) > 0)
+        for (ssize_t i = 0; i < got && n + 1 < size; i++)
+            text[n++] = chunk[i];
+    text[n] = '\0';
+    close(fds[0]);
+    int status;
+    assert_int_equal(waitpid(p, &status, 0), p);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/* An output the bench cannot write in full (every file past 4 KB refused,
+   as by a full disk): exit 1, one line that names the file and says that
+   nothing was published, and nothing is: the earlier output at --out stays
+   as it was, no temporary is left. */
+static void test_bench_failed_write_publishes_nothing(void **state)
+{
+    (void)state;
+    char root[] = "/tmp/curvao-bench-XXXXXX", out[512], path[700];
+    char cmd[4096], want[700];
+    static char text[1 << 16];
+    make_scratch(root);
+    snprintf(out, sizeof out, "%s/out", root);
+    assert_int_equal(mkdir(out, 0755), 0); /* an earlier run's output */
+    snprintf(path, sizeof path, "%s/%s", out, OUTDIR_MARKER);
+    write_text(path, "curvao output directory\n");
+    snprintf(path, sizeof path, "%s/results.csv", out);
+    write_text(path, "earlier");
+    snprintf(cmd, sizeof cmd,
+             "cd /tmp && ASAN_OPTIONS=detect_leaks=0 '%s' bench " SMALL_RUN
+             " --scene '%s/bench/scenes/spheres.json' --out '%s'",
+             CURVAO_CLI_PATH, CURVAO_SOURCE_DIR, out);
+    int rc = run_limited(cmd, 4096, text, sizeof text);
+    printf("%s", text);
+    assert_int_equal(rc, 1);
+    snprintf(want, sizeof want, "; nothing published at %s, left as it was",
+             out);
+    const char *last = strstr(text, "curvao bench: ");
+    assert_non_null(last);
+    assert_non_null(strstr(last, want));
+    assert_non_null(strstr(last, root));             /* it names the file */
+    assert_null(strstr(last + 1, "curvao bench: ")); /* one line */
+    assert_null(strstr(last, ".tmp.")); /* not by the temporary's name */
+    assert_null(strstr(text, "bench: results in"));
+    char got[64] = "";
+    th_read_text(path, got, sizeof got);
+    assert_string_equal(got, "earlier");
+    snprintf(path, sizeof path, "%s/results.json", out);
+    assert_false(exists(path));
+    assert_int_equal(count_tmp(root), 0);
+    assert_int_equal(count_tmp(out), 0);
+    assert_true(outdir_remove_tree(root));
+}
+
+/* The reference's --target-stderr takes (0, 1] too: AO is in [0, 1]. */
+static void test_reference_target_stderr_range(void **state)
+{
+    (void)state;
+    char root[] = "/tmp/curvao-ref-XXXXXX", err[512], cmd[4096], out[600];
+    char ao[700];
+    make_scratch(root);
+    snprintf(err, sizeof err, "%s/stderr.txt", root);
+    snprintf(out, sizeof out, "%s/out", root);
+    snprintf(ao, sizeof ao, "%s/ao.exr", out);
+    /* the last, 1 itself, is accepted (16 x 9 pixels: a moment's tracing) */
+    static const char *const values[] = {"2", "0", "-0.5", "x", "nan", "1"};
+    const size_t count = sizeof values / sizeof *values;
+    for (size_t i = 0; i < count; i++) {
+        snprintf(cmd, sizeof cmd,
+                 "cd /tmp && ASAN_OPTIONS=detect_leaks=0 '%s' reference "
+                 "--scene '%s/bench/scenes/spheres.json' --size 16x9 "
+                 "--no-cache --quiet --target-stderr '%s' --out '%s' "
+                 ">/dev/null 2>'%s'",
+                 CURVAO_CLI_PATH, CURVAO_SOURCE_DIR, values[i], out, err);
+        int status = system(cmd);
+        char text[2048] = "", want[200];
+        th_read_text(err, text, sizeof text);
+        printf("--target-stderr %s: %s\n", values[i], text);
+        assert_true(WIFEXITED(status));
+        assert_int_equal(WEXITSTATUS(status), i + 1 == count ? 0 : 2);
+        assert_int_equal(exists(ao), i + 1 == count);
+        if (i + 1 == count)
+            break;
+        snprintf(want, sizeof want,
+                 "curvao reference: --target-stderr: expected a number in "
+                 "(0, 1], got \"%s\"\n",
+                 values[i]);
+        assert_string_equal(text, want); /* one line */
+    }
+    assert_true(outdir_remove_tree(root));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -475,6 +601,8 @@ int main(void)
         cmocka_unit_test(test_bench_bad_scene_exits_2_before_work),
         cmocka_unit_test(test_bench_output_atomic_from_tmp),
         cmocka_unit_test(test_bench_bad_option_values),
+        cmocka_unit_test(test_bench_failed_write_publishes_nothing),
+        cmocka_unit_test(test_reference_target_stderr_range),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

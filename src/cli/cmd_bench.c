@@ -1,8 +1,9 @@
 /* cmd_bench.c - `curvao bench`: the command line of the benchmark. The
  * options become a bench_opts (bench_exec.h); the bench wing runs it
  * (src/tools/bench: presets, timing, measuring, sweeps, suites, reports) and
- * this file turns its status into the exit code: 0 ok, 1 a run failed, 2 bad
- * usage or a bad scene or output directory (checked before any work).
+ * this file turns its status into the exit code: 0 ok, 1 a run failed or an
+ * output could not be written (then nothing is published), 2 bad usage or a
+ * bad scene or output directory (checked before any work).
  */
 #include "bench.h"
 #include "bench_exec.h"
@@ -46,7 +47,8 @@ static const char k_usage[] =
     "  --images DIR        plots and sheets (default OUT/images)\n"
     "  --frames N          timed frames per measurement (default 30)\n"
     "  --seconds S         time budget per measurement (default 1.5)\n"
-    "  --target-stderr E   reference accuracy (default 0.01; quick 0.02)\n"
+    "  --target-stderr E   reference accuracy, in (0, 1] (default 0.01;\n"
+    "                      quick 0.02)\n"
     "  --backend NAME      egl (default) or osmesa\n"
     "  --depth KIND        depth handed to the library: linear (default), hw\n"
     "                      or hw-reverse (as for render)\n"
@@ -210,8 +212,11 @@ static int parse_args(int argc, char **argv, bench_opts *o)
                 snprintf(expect, sizeof expect, "a number of seconds > 0");
             break;
         case 'e':
-            if (!util_parse_float(optarg, true, &o->target_stderr))
-                snprintf(expect, sizeof expect, "a number > 0");
+            /* AO is in [0, 1]: a standard error above 1 stops nothing
+               (raytrace:stderr= takes the same range). */
+            if (!util_parse_float(optarg, true, &o->target_stderr) ||
+                o->target_stderr > 1.0f)
+                snprintf(expect, sizeof expect, "a number in (0, 1]");
             break;
         case 'b':
             if (!ctx_backend_from_name(optarg, &o->backend))
@@ -289,6 +294,7 @@ int cli_cmd_bench(int argc, char **argv)
         fprintf(stderr, "curvao bench: %s\n", err);
         return CLI_USAGE;
     case BENCH_STATUS_SETUP_FAILED:
+    case BENCH_STATUS_WRITE_FAILED:
         fprintf(stderr, "curvao bench: %s\n", err);
         return CLI_FAILED;
     case BENCH_STATUS_REPORT_FAILED:

@@ -35,7 +35,8 @@ static const char k_usage[] =
     "  --size WxH           image size, 1..16384 each (default 1280x720)\n"
     "  --spp N              AO rays per pixel, 1..1048576 (max when adaptive;\n"
     "                       default 256)\n"
-    "  --target-stderr E    stop a pixel once its standard error is below E\n"
+    "  --target-stderr E    stop a pixel once its standard error is below E,\n"
+    "                       in (0, 1]\n"
     "  --seed S             sample seed, 0..4294967295 (default 0)\n"
     "  --threads N          0..4096, 0 = all cores (default)\n"
     "  --cache DIR          cache directory (default $CURVAO_CACHE_DIR, else\n"
@@ -92,8 +93,11 @@ int cli_cmd_reference(int argc, char **argv)
                 expected = "an integer in [1, " UTIL_STR(REF_CLI_MAX_SPP) "]";
             break;
         case 'e':
-            if (!util_parse_float(optarg, true, &d.target_stderr))
-                expected = "a finite number > 0";
+            /* AO is in [0, 1]: a standard error above 1 stops nothing
+               (raytrace:stderr= takes the same range). */
+            if (!util_parse_float(optarg, true, &d.target_stderr) ||
+                d.target_stderr > 1.0f)
+                expected = "a number in (0, 1]";
             break;
         case 'd':
             if (util_parse_long(optarg, 0, (long)UINT32_MAX, &v))
@@ -127,7 +131,7 @@ int cli_cmd_reference(int argc, char **argv)
     }
     scene s;
     scene_error se;
-    if (!scene_load(scene_path, &s, &se)) {
+    if (!pipe_load_scene(scene_path, &s, &se)) {
         fprintf(stderr, "curvao reference: %s\n", se.msg);
         return CLI_USAGE;
     }

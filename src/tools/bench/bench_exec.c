@@ -7,6 +7,7 @@
 #include "scene.h"
 #include "util.h"
 
+#include <ctype.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -22,6 +23,58 @@ void bench_log(const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     va_end(ap);
     fputc('\n', stderr);
+}
+
+/* c may follow a whole directory name in a path (so that "x.tmp.12" is not
+ * taken for the start of "x.tmp.123"). */
+static bool name_ends(char c)
+{
+    return !(isalnum((unsigned char)c) || c == '.' || c == '_' || c == '-');
+}
+
+void bench_final_path(const bench_env *e, const char *text, char *out, size_t n)
+{
+    /* The images first: inside the run directory it is the same rename,
+       outside it its own temporary (bench_execute). */
+    const char *from[2] = {e->images_dir, e->run.dir};
+    const char *to[2] = {e->final_images, e->final_dir};
+    size_t k = 0;
+    if (n == 0)
+        return;
+    for (const char *p = text; *p && k + 1 < n;) {
+        bool swapped = false;
+        for (int i = 0; i < 2 && !swapped; i++) {
+            size_t len = strlen(from[i]), room = n - k;
+            if (len == 0 || strncmp(p, from[i], len) != 0 || !name_ends(p[len]))
+                continue;
+            int w = snprintf(out + k, room, "%s", to[i]);
+            k += w < 0 ? 0 : ((size_t)w < room ? (size_t)w : room - 1);
+            p += len;
+            swapped = true;
+        }
+        if (!swapped)
+            out[k++] = *p++;
+    }
+    out[k] = '\0';
+}
+
+void bench_write_failed(bench_env *e, const char *fmt, ...)
+{
+    char raw[1024], msg[sizeof e->write_failure];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(raw, sizeof raw, fmt, ap);
+    va_end(ap);
+    bench_final_path(e, raw, msg, sizeof msg);
+    bench_log("bench: %s", msg);
+    if (e->write_failures++ == 0) {
+        /* bench_execute's closing line goes on after it */
+        size_t len = strlen(msg);
+        while (len > 0 &&
+               (msg[len - 1] == '.' || isspace((unsigned char)msg[len - 1])))
+            msg[--len] = '\0';
+        memcpy(e->write_failure, msg, sizeof msg);
+    }
 }
 
 static void describe_machine(bench_run *run, const ctx *c, ctx_backend b)
@@ -49,17 +102,15 @@ static void describe_machine(bench_run *run, const ctx *c, ctx_backend b)
 typedef bool (*report_writer)(const bench_run *run, const char *path, char *err,
                               size_t errlen);
 
-/* Writes run->dir/name with the writer; a failure is logged, not fatal for
- * the other reports. */
-static bool write_report(const bench_run *run, const char *name,
-                         report_writer write)
+/* Writes run.dir/name with the writer; a failure is recorded (nothing is
+ * published then), and the other reports are still tried, so that the log
+ * lists every file that failed. */
+static void write_report(bench_env *e, const char *name, report_writer write)
 {
-    char path[1024], err[512];
-    snprintf(path, sizeof path, "%s/%s", run->dir, name);
-    if (write(run, path, err, sizeof err))
-        return true;
-    bench_log("bench: %s", err);
-    return false;
+    char path[1024], err[1024];
+    snprintf(path, sizeof path, "%s/%s", e->run.dir, name);
+    if (!write(&e->run, path, err, sizeof err))
+        bench_write_failed(e, "%s", err);
 }
 
 /* results.json names the run's final directory, not the temporary one (the
@@ -74,23 +125,25 @@ static bool write_json_final(const bench_run *run, const char *path, char *err,
     return bench_write_json(&shown, path, err, errlen);
 }
 
+/* False when gnuplot is missing: a tool the plots need, not a failed
+ * write, so the tables are still published without the plots (and the exit
+ * status says so); failed writes are in e->write_failures. */
 static bool write_reports(bench_env *e)
 {
-    bool ok = write_report(&e->run, "results.csv", bench_write_csv);
-    ok = write_report(&e->run, "results.json", write_json_final) && ok;
-    ok = write_report(&e->run, "results.md", bench_write_markdown) && ok;
-    ok = write_report(&e->run, "summary.md", bench_write_summary) && ok;
-    char err[512];
-    if (!bench_plot_all(&e->run, e->images_dir, err, sizeof err)) {
+    write_report(e, "results.csv", bench_write_csv);
+    write_report(e, "results.json", write_json_final);
+    write_report(e, "results.md", bench_write_markdown);
+    write_report(e, "summary.md", bench_write_summary);
+    char err[1024];
+    bool ok = bench_gnuplot_available(err, sizeof err);
+    if (!ok)
         bench_log("bench: plots: %s", err);
-        ok = false;
-    }
+    else if (!bench_plot_all(&e->run, e->images_dir, err, sizeof err))
+        bench_write_failed(e, "plots: %s", err);
     if (e->o->paths) {
         double t0 = util_now_s();
-        if (!bench_write_path_outputs(e, err, sizeof err)) {
-            bench_log("bench: path outputs: %s", err);
-            ok = false;
-        }
+        if (!bench_write_path_outputs(e, ok, err, sizeof err))
+            bench_write_failed(e, "path outputs: %s", err);
         bench_log("bench: path: plots and path_frames.csv took %.1f s",
                   util_now_s() - t0);
     }
@@ -310,26 +363,45 @@ bench_status bench_execute(const bench_opts *o, char *err, size_t errlen)
     if (o->paths)
         bench_run_paths(&e);
     bool ok = write_reports(&e);
-    char msg[1024];
-    if (!outdir_commit(&od, msg, sizeof msg) ||
-        (own_images && !outdir_commit(&oi, msg, sizeof msg))) {
-        bench_log("bench: %s", msg);
-        ok = false;
+    /* A failed write publishes nothing: a half-written directory would pass
+       for a run's results, and the earlier output at --out stays. */
+    bool published = false;
+    if (e.write_failures == 0) {
+        char msg[1024];
+        published = outdir_commit(&od, msg, sizeof msg) &&
+                    (!own_images || outdir_commit(&oi, msg, sizeof msg));
+        if (!published) {
+            bench_log("bench: %s", msg);
+            ok = false;
+        }
     }
     outdir_abort(&od); /* what did not go into place */
     if (own_images)
         outdir_abort(&oi);
-    bench_log("bench: results in %s, plots and sheets in %s", e.final_dir,
-              e.final_images);
+    if (published)
+        bench_log("bench: results in %s, plots and sheets in %s", e.final_dir,
+                  e.final_images);
     bench_log("bench: %zu rows in %.0f s", e.run.count, util_now_s() - t0);
-    if (e.failures)
+    if (e.failures && published)
         bench_log("bench: %d run(s) failed (listed in results.json and "
                   "results.md): exit status 1",
                   e.failures);
+    else if (e.failures)
+        bench_log("bench: %d run(s) failed (logged above)", e.failures);
+    if (e.write_failures)
+        util_set_error(err, errlen,
+                       "%s; nothing published at %s%s%s, left as %s (%d "
+                       "failed write%s, logged above)",
+                       e.write_failure, e.final_dir, own_images ? " nor " : "",
+                       own_images ? e.final_images : "",
+                       own_images ? "they were" : "it was", e.write_failures,
+                       e.write_failures == 1 ? "" : "s");
     for (int s = 0; s < 2; s++)
         glDeleteTextures(2, e.targets[s]);
     bench_run_free(&e.run);
     ctx_destroy(e.c);
+    if (e.write_failures)
+        return BENCH_STATUS_WRITE_FAILED;
     if (!ok)
         return BENCH_STATUS_REPORT_FAILED;
     return e.failures ? BENCH_STATUS_RUN_FAILED : BENCH_STATUS_OK;

@@ -84,11 +84,18 @@ bool bench_validate(const bench_opts *o, char *err, size_t errlen);
 typedef enum bench_status {
     BENCH_STATUS_OK = 0,
     BENCH_STATUS_SETUP_FAILED,  /* nothing run: err says why */
-    BENCH_STATUS_REPORT_FAILED, /* ran, but a report or plot failed (logged) */
+    BENCH_STATUS_REPORT_FAILED, /* ran, but the plots could not be made
+                                   (no gnuplot; logged): the rest is
+                                   published */
     BENCH_STATUS_BAD_INPUT,     /* a bad scene or output directory: nothing
                                    run or written, err says which */
     BENCH_STATUS_RUN_FAILED,    /* ran, but a scene or a method run failed
                                    (logged, and listed in the reports) */
+    BENCH_STATUS_WRITE_FAILED,  /* ran, but an output (a report, plot, image
+                                   or EXR) could not be written: nothing
+                                   published, the directories at --out and
+                                   --images left as they were; err names
+                                   the first file that failed */
 } bench_status;
 
 /* Validates o (bench_validate), then runs every scene x method, the
@@ -99,7 +106,9 @@ typedef enum bench_status {
  * partial results (the next run removes its temporary). A scene or a method
  * run that fails is logged, skipped and listed in results.json ("failures")
  * and results.md ("Failed runs"); the other rows are still measured and
- * written, and the status is BENCH_STATUS_RUN_FAILED. */
+ * written, and the status is BENCH_STATUS_RUN_FAILED. An output that cannot
+ * be written (a full disk) is another matter: every one is logged, nothing
+ * is renamed into place, and the status is BENCH_STATUS_WRITE_FAILED. */
 bench_status bench_execute(const bench_opts *o, char *err, size_t errlen);
 
 #endif

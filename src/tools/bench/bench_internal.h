@@ -39,9 +39,25 @@ typedef struct bench_env {
                              one in run.failures ran out of memory */
     GLuint targets[2][2]; /* [size slot][alternate] */
     double path_stage_s[BENCH_STAGE_COUNT]; /* seconds so far, all scenes */
+    /* Outputs that could not be written (bench_write_failed): any one keeps
+       the whole output unpublished, and the first says which. */
+    int write_failures;
+    char write_failure[1024];
 } bench_env;
 
 void bench_log(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* Logs "bench: message" and records a failed write of one of the run's
+ * outputs (a report, plot, image, EXR, or a folder for them): bench_execute
+ * then publishes nothing (outdir_abort) and exits 1. Not for a method run
+ * that failed (bench_fail). The temporaries' paths in the message are named
+ * by their final paths (bench_final_path). */
+void bench_write_failed(bench_env *e, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+/* text with every temporary directory of the run (e->run.dir and
+ * e->images_dir while running) named by its final path, the one the user
+ * gave: for the log, where a temporary is gone once the run ends. */
+void bench_final_path(const bench_env *e, const char *text, char *out,
+                      size_t n);
 /* Logs "bench: SCENE: [SETTING: ]message" and records the failure for the
  * reports (bench_failures.c); scene and setting may be empty. */
 void bench_fail(bench_env *e, const char *scene, const char *stage,
@@ -216,14 +232,14 @@ typedef struct bench_sheet_set {
 } bench_sheet_set;
 
 /* OUT/<scene>/<method>/ao.exr, ao.png, error.png. */
-void bench_write_method_images(const bench_env *e, const bench_scene *sd,
+void bench_write_method_images(bench_env *e, const bench_scene *sd,
                                const char *spec, const float *ao);
 /* OUT/<scene>/reference/: the reference's images and the raster depth. */
-void bench_write_scene_inputs(const bench_env *e, const bench_scene *sd);
+void bench_write_scene_inputs(bench_env *e, const bench_scene *sd);
 /* The Lambert panel, from a G-buffer with albedo made for it alone. */
 float *bench_lambert_image(const bench_scene *sd);
 /* IMAGES/sheet_<scene>.png. */
-void bench_write_scene_sheet(const bench_env *e, const bench_scene *sd,
+void bench_write_scene_sheet(bench_env *e, const bench_scene *sd,
                              const bench_sheet_set *si);
 
 /* --- bench_sweep.c, bench_suite.c --------------------------------------- */
@@ -249,8 +265,10 @@ typedef struct bench_stage_clock {
 bench_stage_clock bench_stage_start(const bench_env *e);
 void bench_stage_stop(bench_env *e, bench_path_stage stage,
                       bench_stage_clock c);
-/* OUT/path_frames.csv and, in the images directory, frametime_<scene>.png
- * and flicker_vs_time_<scene>.png; false with a message. */
-bool bench_write_path_outputs(const bench_env *e, char *err, size_t errlen);
+/* OUT/path_frames.csv and, with_plots (gnuplot is there), in the images
+ * directory frametime_<scene>.png and flicker_vs_time_<scene>.png; false
+ * with a message (a failed write). */
+bool bench_write_path_outputs(const bench_env *e, bool with_plots, char *err,
+                              size_t errlen);
 
 #endif

@@ -47,7 +47,7 @@ static bool write_exr(bench_env *e, const char *dir, const char *name, int w,
     bool ok = img_write_in(dir, name, w, h, 1, img, err, sizeof err);
     e->path_stage_s[BENCH_STAGE_EXR] += util_now_s() - t0;
     if (!ok)
-        bench_log("bench: %s", err);
+        bench_write_failed(e, "%s", err);
     return ok;
 }
 
@@ -68,7 +68,7 @@ static cJSON *float_array(const float *v, int n)
 }
 
 /* cameras.json: what reprojection needs, frame by frame. */
-static bool write_cameras(const bench_motion *mo)
+static bool write_cameras(bench_env *e, const bench_motion *mo)
 {
     cJSON *root = cJSON_CreateObject(), *frames = cJSON_CreateArray();
     cJSON_AddStringToObject(root, "scene", mo->scene);
@@ -99,7 +99,7 @@ static bool write_cameras(const bench_motion *mo)
         ok = fclose(fp) == 0 && ok;
     free(text);
     if (!ok)
-        bench_log("bench: %s: cannot write", path);
+        bench_write_failed(e, "%s: cannot write", path);
     return ok;
 }
 
@@ -149,7 +149,11 @@ static bool trace_reference(bench_env *e, const scene *s, bench_motion *mo,
     ref_image_free(&b);
     char dir[1100];
     snprintf(dir, sizeof dir, "%s/reference", mo->dir);
-    return ok && util_make_dirs(dir, err, sizeof err) &&
+    if (ok && !util_make_dirs(dir, err, sizeof err)) {
+        bench_write_failed(e, "%s", err);
+        return false;
+    }
+    return ok &&
            write_frame(e, dir, "ao", k, mo->width, mo->height, mo->ref[k].ao) &&
            write_frame(e, dir, "stderr", k, mo->width, mo->height,
                        mo->ref[k].stderr_) &&
@@ -192,7 +196,7 @@ bool bench_motion_begin(bench_env *e, const scene *s, const char *name,
     char err[1024];
     snprintf(mo->dir, sizeof mo->dir, "%s/path/%s", e->run.dir, name);
     if (!util_make_dirs(mo->dir, err, sizeof err)) {
-        bench_log("bench: %s", err);
+        bench_write_failed(e, "%s", err);
         return false;
     }
     /* Centred on the path's middle, inside it when it is long enough. */
@@ -208,7 +212,7 @@ bool bench_motion_begin(bench_env *e, const scene *s, const char *name,
     bench_stage_clock clk = bench_stage_start(e);
     bool ok = trace_reference_frames(e, s, mo);
     bench_stage_stop(e, BENCH_STAGE_REFERENCE, clk);
-    return ok && write_cameras(mo);
+    return ok && write_cameras(e, mo);
 }
 
 /* The view's G-buffer at camera cam (one draw for every preset of the
@@ -375,7 +379,7 @@ static bool begin_run(bench_env *e, const bench_motion *mo, const scene *s,
     bench_file_stem(p->m.spec, stem, sizeof stem);
     snprintf(mr->dir, sizeof mr->dir, "%s/%s", mo->dir, stem);
     if (!util_make_dirs(mr->dir, err, sizeof err)) {
-        bench_log("bench: %s", err);
+        bench_write_failed(e, "%s", err);
         return false;
     }
     size_t n = (size_t)v->width * (size_t)v->height;
@@ -442,7 +446,7 @@ void bench_motion_reference_row(const bench_motion *mo, bench_row *r)
 
 /* Panels side by side with a white gap: curv | gtao | reference. */
 #define GIF_GAP 2
-static bool write_animation(const bench_env *e, const bench_motion *mo)
+static bool write_animation(bench_env *e, const bench_motion *mo)
 {
     if (mo->frames < 1 || mo->frames > BENCH_MOTION_MAX_FRAMES)
         return false;
@@ -472,7 +476,7 @@ static bool write_animation(const bench_env *e, const bench_motion *mo)
     if (ok && !img_write_animation(path, gw, h, 1, (const float *const *)frames,
                                    mo->frames, BENCH_MOTION_GIF_FPS, err,
                                    sizeof err)) {
-        bench_log("bench: %s", err);
+        bench_write_failed(e, "%s", err);
         ok = false;
     }
     for (int k = 0; frames && k < mo->frames; k++)

@@ -132,15 +132,14 @@ static bool plot_flicker(const bench_run *run, const char *scene,
     return ok;
 }
 
-bool bench_write_path_outputs(const bench_env *e, char *err, size_t errlen)
+bool bench_write_path_outputs(const bench_env *e, bool with_plots, char *err,
+                              size_t errlen)
 {
     const bench_run *run = &e->run;
     if (!write_frames_csv(run, err, errlen))
         return false;
-    if (run->trace_count == 0)
+    if (run->trace_count == 0 || !with_plots)
         return true;
-    if (!bench_gnuplot_available(err, errlen))
-        return false;
     char plots[700], script[800], log[800];
     snprintf(plots, sizeof plots, "%s/plots", run->dir);
     if (!util_make_dirs(plots, err, errlen))

@@ -15,6 +15,7 @@
 
 #include "pipeline.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -517,7 +518,8 @@ bool bench_plot_all(const bench_run *run, const char *out_dir, char *err,
     bool ok = write_script(run, plots, out_dir, gp);
     ok = fclose(gp) == 0 && ok;
     if (!ok) {
-        util_set_error(err, n, "%s: cannot write the plot data", plots);
+        util_set_error(err, n, "%s: cannot write the plot data: %s", plots,
+                       strerror(errno));
         return false;
     }
     return bench_gnuplot_run(script, log, err, n);

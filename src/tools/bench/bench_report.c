@@ -203,9 +203,10 @@ static bool write_atomically(const char *path, const bench_run *run,
         util_set_error(err, errlen, "%s: path too long", path);
         return false;
     }
+    /* The messages name path: the temporary is gone once they are read. */
     FILE *f = fopen(tmp, "w");
     if (!f) {
-        util_set_error(err, errlen, "%s: cannot create: %s", tmp,
+        util_set_error(err, errlen, "%s: cannot create: %s", path,
                        strerror(errno));
         return false;
     }
@@ -214,7 +215,7 @@ static bool write_atomically(const char *path, const bench_run *run,
     if (fclose(f) != 0)
         ok = false;
     if (!ok) {
-        util_set_error(err, errlen, "%s: write failed: %s", tmp,
+        util_set_error(err, errlen, "%s: write failed: %s", path,
                        strerror(errno));
         remove(tmp);
         return false;

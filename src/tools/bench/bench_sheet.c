@@ -20,6 +20,7 @@
 #include "pipeline.h"
 #include "img.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -420,16 +421,19 @@ static bool draw_sheet(const char *path_png, const char *tmp_png,
     bool written =
         write_raw(raw, &c) &&
         write_script(script, raw, tmp_png, &c, &l, scene_title, panels, n);
+    int write_errno = errno;
     free(c.px);
     if (!written) {
-        util_set_error(err, errlen, "%s: cannot write the sheet's data",
-                       work_dir);
+        util_set_error(err, errlen, "%s: cannot write the sheet's data: %s",
+                       work_dir, strerror(write_errno));
+        remove(raw); /* an intermediate, partial too: never left behind */
         return false;
     }
     bool ok = bench_gnuplot_run(script, log, err, errlen);
     remove(raw); /* a few MB each; the script and log stay for diagnosis */
+    /* An empty image is gnuplot's write failing without failing itself. */
     FILE *f = ok ? fopen(tmp_png, "rb") : NULL;
-    if (ok && (!f || fseek(f, 0, SEEK_END) != 0 || (*bytes = ftell(f)) < 0)) {
+    if (ok && (!f || fseek(f, 0, SEEK_END) != 0 || (*bytes = ftell(f)) <= 0)) {
         util_set_error(err, errlen, "%s: gnuplot wrote no image", tmp_png);
         ok = false;
     }

@@ -4,6 +4,7 @@
  * full tables are results.md, results.csv and results.json. */
 #include "bench_internal.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -105,13 +106,13 @@ bool bench_write_summary(const bench_run *run, const char *path, char *err,
     /* The run's directory is committed whole (outdir.h): a plain write. */
     FILE *f = fopen(path, "w");
     if (!f) {
-        snprintf(err, errlen, "%s: cannot write", path);
+        snprintf(err, errlen, "%s: cannot create: %s", path, strerror(errno));
         return false;
     }
     bench_print_summary(run, f);
-    if (fclose(f) != 0) {
-        snprintf(err, errlen, "%s: write failed", path);
-        return false;
-    }
-    return true;
+    bool ok = !ferror(f);
+    ok = fclose(f) == 0 && ok;
+    if (!ok)
+        snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
+    return ok;
 }
