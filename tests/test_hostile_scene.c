@@ -388,6 +388,67 @@ static void test_cli_options_bounded(void **state)
     expect_cli_refused("reference", "--threads 99999999999", "--threads");
 }
 
+/* Method specs: a key given twice, an empty list after ':' and empty
+ * items are refused as ambiguous, by render and bench alike; the control
+ * (the same keys once each) runs. */
+static void test_cli_method_spec_strict(void **state)
+{
+    (void)state;
+    static const char *const cmds[] = {"render", "bench --quick"};
+    for (int i = 0; i < 2; i++) {
+        expect_cli_refused(cmds[i], "--method curv:steps=6,steps=8",
+                           "--method curv:steps=6,steps=8: steps: given "
+                           "twice (steps=6, then steps=8");
+        expect_cli_refused(cmds[i], "--method curv:",
+                           "--method curv:: expected key=value after ':'");
+        expect_cli_refused(cmds[i], "--method curv:,steps=6",
+                           "setting 1 is empty");
+        expect_cli_refused(cmds[i], "--method curv:steps=6,",
+                           "setting 2 is empty");
+        expect_cli_refused(cmds[i], "--method gtao:slices=2,,steps=4",
+                           "setting 2 is empty");
+    }
+    /* a tool key (source) and a library knob are each "given" once too */
+    expect_cli_refused("render", "--method curv-ball:source=mesh,source=screen",
+                       "source: given twice");
+    char scene_path[256], out[256], args[2048];
+    snprintf(scene_path, sizeof scene_path, "%s/custom.json", g_dir);
+    snprintf(out, sizeof out, "%s/out-spec-ok", g_dir);
+    snprintf(args, sizeof args,
+             "render --scene '%s' --size 16x16 --out '%s' --method "
+             "curv:steps=6,crease=off",
+             scene_path, out);
+    assert_int_equal(run(args), 0);
+    struct stat st;
+    assert_int_equal(stat(out, &st), 0);
+}
+
+/* A bad "ao.method" in the file is bad input whenever the file is read:
+ * by render with and without --method, by reference (which renders no
+ * method at all) and by bench; one line naming the file and the path. */
+static void test_cli_scene_method_checked_by_every_command(void **state)
+{
+    (void)state;
+    static const char *const methods[] = {"gtao:slices=99",
+                                          "curv:steps=6,steps=8", "curv:"};
+    static const char *const runs[][2] = {
+        {"render", ""},
+        {"render", "--method curv"},
+        {"reference", "--spp 1 --no-cache --quiet"},
+        {"bench", "--quick --method curv"},
+    };
+    for (int m = 0; m < 3; m++) {
+        char json[1024];
+        snprintf(json, sizeof json,
+                 "{" CAMERA ", \"ao\": {\"radius\": 0.5, \"method\": "
+                 "\"%s\"}, \"objects\": [" PLANE "]}",
+                 methods[m]);
+        for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++)
+            expect_cli_refused_in(json, runs[r][0], runs[r][1],
+                                  "custom.json: ao.method: \"");
+    }
+}
+
 /* A per-vertex smoothing whose work is over vcurv's bound: a 512-segment
  * sphere (about 130k vertices) with a radius that covers it means every
  * vertex visits every other, ~1.7e10 visits. render refuses it before any
@@ -466,6 +527,8 @@ int main(void)
         cmocka_unit_test(test_json_strictness),
         cmocka_unit_test(test_scene_file_not_text_or_not_regular),
         cmocka_unit_test(test_cli_options_bounded),
+        cmocka_unit_test(test_cli_method_spec_strict),
+        cmocka_unit_test(test_cli_scene_method_checked_by_every_command),
         cmocka_unit_test(test_cli_smoothing_work_bounded),
         cmocka_unit_test(test_cli_out_root_and_too_long),
     };

@@ -1,6 +1,7 @@
 /* test_scene_errors.c - every kind of bad scene file gets one line naming the
  * file, the JSON path and what was expected; the CLI exits with 2 and
  * writes nothing. */
+#include "pipeline.h"
 #include "scene.h"
 
 #include <setjmp.h>
@@ -94,6 +95,24 @@ static const bad_case k_cases[] = {
      "\"radius\": 0, \"height\": 1, \"seconds\": 4}}, " AO
      ", \"objects\": [" PLANE "]}",
      "camera_path.orbit.radius", "expected a finite number > 0, got 0"},
+    /* ao.method is a method spec, checked as every tool loads the scene
+       (pipe_load_scene): a bad value, a key given twice, an empty list
+       after ':' and an empty item. */
+    {"{" CAMERA ", \"ao\": {\"radius\": 0.5, \"method\": "
+     "\"gtao:slices=99\"}, \"objects\": [" PLANE "]}",
+     "ao.method", "\"gtao:slices=99\": slices: expected an integer 1..64"},
+    {"{" CAMERA ", \"ao\": {\"radius\": 0.5, \"method\": "
+     "\"curv:steps=6,steps=8\"}, \"objects\": [" PLANE "]}",
+     "ao.method", "steps: given twice (steps=6, then steps=8"},
+    {"{" CAMERA ", \"ao\": {\"radius\": 0.5, \"method\": \"curv:\"}, "
+     "\"objects\": [" PLANE "]}",
+     "ao.method", "\"curv:\": expected key=value after ':'"},
+    {"{" CAMERA ", \"ao\": {\"radius\": 0.5, \"method\": "
+     "\"curv:steps=6,\"}, \"objects\": [" PLANE "]}",
+     "ao.method", "setting 2 is empty"},
+    {"{" CAMERA ", \"ao\": {\"radius\": 0.5, \"method\": \"nope\"}, "
+     "\"objects\": [" PLANE "]}",
+     "ao.method", "unknown method \"nope\""},
 };
 
 static void test_messages_name_file_path_and_expectation(void **state)
@@ -103,6 +122,11 @@ static void test_messages_name_file_path_and_expectation(void **state)
         scene s;
         scene_error e = {{0}};
         bool ok = scene_load_string("bad.json", k_cases[i].json, &s, &e);
+        if (ok && !pipe_check_scene_method(&s, "bad.json", &e)) {
+            scene_free(&s); /* as pipe_load_scene does */
+            memset(&s, 0, sizeof s);
+            ok = false;
+        }
         printf("case %zu: %s\n", i, e.msg);
         assert_false(ok);
         assert_non_null(strstr(e.msg, "bad.json: "));

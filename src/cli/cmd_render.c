@@ -372,7 +372,7 @@ int cli_cmd_render(int argc, char **argv)
         return rc < 0 ? CLI_OK : rc;
     scene s;
     scene_error se;
-    if (!scene_load(o.scene, &s, &se)) {
+    if (!pipe_load_scene(o.scene, &s, &se)) {
         fprintf(stderr, "curvao render: %s\n", se.msg);
         return CLI_USAGE;
     }

@@ -348,7 +348,7 @@ int viewer_main(int argc, char **argv)
         return rc < 0 ? VIEW_OK : rc;
     }
     scene_error se;
-    if (!scene_load(vw->o.scene, &vw->s, &se)) {
+    if (!pipe_load_scene(vw->o.scene, &vw->s, &se)) {
         fprintf(stderr, "curvao view: %s\n", se.msg);
         free(vw);
         return VIEW_USAGE;

@@ -178,7 +178,7 @@ static bool validate_scene(const bench_opts *o, const char *path,
 {
     scene s;
     scene_error se;
-    if (!scene_load(path, &s, &se)) {
+    if (!pipe_load_scene(path, &s, &se)) {
         util_set_error(err, errlen, "%s", se.msg);
         return false;
     }

@@ -360,7 +360,7 @@ static bool run_scene_paths(bench_env *e, const char *path)
     const bench_opts *o = e->o;
     scene s;
     scene_error se;
-    if (!scene_load(path, &s, &se)) {
+    if (!pipe_load_scene(path, &s, &se)) {
         bench_log("bench: %s", se.msg);
         return false;
     }

@@ -96,7 +96,7 @@ bool bench_scene_load(const bench_env *e, const char *path, int w, int h,
     sd->w = w;
     sd->h = h;
     bench_scene_stem(path, sd->name, sizeof sd->name);
-    if (!scene_load(path, &sd->s, &se)) {
+    if (!pipe_load_scene(path, &sd->s, &se)) {
         snprintf(err, errlen, "%s", se.msg);
         return false;
     }

@@ -118,7 +118,7 @@ static void run_precompute(bench_env *e, const char *path)
     scene_error se;
     char name[64];
     bench_scene_stem(path, name, sizeof name);
-    if (!scene_load(path, &s, &se)) {
+    if (!pipe_load_scene(path, &s, &se)) {
         bench_fail(e, name, "precompute", "", "%s", se.msg);
         return;
     }

@@ -134,40 +134,87 @@ static void list_keys(const pipe_method *m, char *out, size_t n)
     }
 }
 
-static bool apply_param(pipe_method *m, char *kv, char *err, size_t errlen)
+/* One key=value of a spec; who names the spec in messages ("--method
+ * SPEC", or the quoted spec of a scene's ao.method). */
+static bool apply_param(pipe_method *m, const char *who, const char *key,
+                        const char *value, char *err, size_t errlen)
 {
-    char *eq = strchr(kv, '=');
-    if (!eq) {
-        snprintf(err, errlen, "--method %s: \"%s\": expected key=value",
-                 m->spec, kv);
-        return false;
-    }
-    *eq = '\0';
-    const char *value = eq + 1;
     for (const tool_key *t = tool_keys_for(m); t->key; t++) {
-        if (strcmp(t->key, kv) != 0)
+        if (strcmp(t->key, key) != 0)
             continue;
         if (t->apply(m, value))
             return true;
-        snprintf(err, errlen, "--method %s: %s: expected %s, got \"%s\"",
-                 m->spec, kv, t->expected, value);
+        snprintf(err, errlen, "%s: %s: expected %s, got \"%s\"", who, key,
+                 t->expected, value);
         return false;
     }
-    cao_knob k = m->kind == PIPE_KIND_AO ? cao_knob_from_key(m->desc.method, kv)
-                                         : CAO_KNOB_COUNT_;
+    cao_knob k = m->kind == PIPE_KIND_AO
+                     ? cao_knob_from_key(m->desc.method, key)
+                     : CAO_KNOB_COUNT_;
     if (k != CAO_KNOB_COUNT_) {
         char why[160];
         if (cao_knob_set(&m->desc, k, value, why, sizeof why) == CAO_OK)
             return true;
-        snprintf(err, errlen, "--method %s: %s: %s, got \"%s\"", m->spec, kv,
-                 why, value);
+        snprintf(err, errlen, "%s: %s: %s, got \"%s\"", who, key, why, value);
         return false;
     }
     char keys[256];
     list_keys(m, keys, sizeof keys);
-    snprintf(err, errlen, "--method %s: unknown parameter \"%s\" (expected %s)",
-             m->spec, kv, keys[0] ? keys : "none");
+    snprintf(err, errlen, "%s: unknown parameter \"%s\" (expected %s)", who,
+             key, keys[0] ? keys : "none");
     return false;
+}
+
+/* The settings after ':', split on every comma by hand: strtok would skip
+   empty items, so "curv:,steps=6" and "curv:steps=6," would pass as
+   "curv:steps=6". Each key once: with two values for one key, which one
+   was meant is a guess. */
+static bool apply_params(pipe_method *m, const char *who, char *params,
+                         char *err, size_t errlen)
+{
+    if (!*params) {
+        snprintf(err, errlen,
+                 "%s: expected key=value after ':' (or the bare method name "
+                 "for its defaults), got nothing",
+                 who);
+        return false;
+    }
+    /* At most one item per two characters of the 160-byte spec. */
+    const char *keys[80], *values[80];
+    int n = 0;
+    for (char *kv = params;; n++) {
+        char *comma = strchr(kv, ',');
+        if (comma)
+            *comma = '\0';
+        if (!*kv) {
+            snprintf(err, errlen,
+                     "%s: setting %d is empty (expected key=value, "
+                     "separated by single commas)",
+                     who, n + 1);
+            return false;
+        }
+        char *eq = strchr(kv, '=');
+        if (!eq) {
+            snprintf(err, errlen, "%s: \"%s\": expected key=value", who, kv);
+            return false;
+        }
+        *eq = '\0';
+        for (int i = 0; i < n; i++)
+            if (strcmp(keys[i], kv) == 0) {
+                snprintf(err, errlen,
+                         "%s: %s: given twice (%s=%s, then %s=%s; expected "
+                         "each key once)",
+                         who, kv, kv, values[i], kv, eq + 1);
+                return false;
+            }
+        keys[n] = kv;
+        values[n] = eq + 1;
+        if (!apply_param(m, who, kv, eq + 1, err, errlen))
+            return false;
+        if (!comma)
+            return true;
+        kv = comma + 1;
+    }
 }
 
 /* "curv-ball, curv-cap, ... or raytrace", from the method table. */
@@ -182,12 +229,17 @@ static void list_methods(char *out, size_t n)
     snprintf(out + strlen(out), n - strlen(out), "or raytrace");
 }
 
-bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
-                       size_t errlen)
+/* pipe_parse_method, with messages that name the spec as the command line
+ * gave it (from_file false: "--method SPEC") or as a scene file holds it
+ * (from_file true: "\"SPEC\"", after the file and ao.method). */
+static bool parse_spec(const char *spec, bool from_file, pipe_method *out,
+                       char *err, size_t errlen)
 {
     memset(out, 0, sizeof *out);
     out->smooth = PIPE_DEFAULT_SMOOTH;
     snprintf(out->spec, sizeof out->spec, "%s", spec);
+    char who[sizeof out->spec + 16];
+    snprintf(who, sizeof who, from_file ? "\"%s\"" : "--method %s", out->spec);
     char buf[160];
     snprintf(buf, sizeof buf, "%s", spec);
     char *params = strchr(buf, ':');
@@ -200,17 +252,45 @@ bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
         if (out->desc.method == CAO_METHOD_DEFAULT) {
             char names[256];
             list_methods(names, sizeof names);
-            snprintf(err, errlen,
-                     "--method: unknown method \"%s\" (expected %s)", buf,
-                     names);
+            snprintf(err, errlen, "%s: unknown method \"%s\" (expected %s)",
+                     from_file ? who : "--method", buf, names);
             return false;
         }
     }
-    for (char *kv = params ? strtok(params, ",") : NULL; kv;
-         kv = strtok(NULL, ","))
-        if (!apply_param(out, kv, err, errlen))
-            return false;
-    return true;
+    return !params || apply_params(out, who, params, err, errlen);
+}
+
+bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
+                       size_t errlen)
+{
+    return parse_spec(spec, false, out, err, errlen);
+}
+
+/* Whether spec parses, with the message worded for a scene file's
+   ao.method: the spec quoted, not "--method SPEC". */
+static bool check_spec_text(const char *spec, char *err, size_t errlen)
+{
+    pipe_method m;
+    return parse_spec(spec, true, &m, err, errlen);
+}
+
+bool pipe_check_scene_method(const scene *s, const char *path, scene_error *err)
+{
+    char why[sizeof err->msg / 2];
+    if (!s->ao_method[0] || check_spec_text(s->ao_method, why, sizeof why))
+        return true;
+    snprintf(err->msg, sizeof err->msg, "%s: ao.method: %s", path, why);
+    return false;
+}
+
+bool pipe_load_scene(const char *path, scene *out, scene_error *err)
+{
+    if (!scene_load(path, out, err))
+        return false;
+    if (pipe_check_scene_method(out, path, err))
+        return true;
+    scene_free(out);
+    return false;
 }
 
 /* One "key=  what it must be" line of the help. */

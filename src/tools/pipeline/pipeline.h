@@ -33,8 +33,21 @@ typedef struct pipe_method {
     unsigned seed;
 } pipe_method;
 
+/* "NAME" or "NAME:KEY=VALUE,...": false with one line naming the spec and
+ * what was wrong for an unknown name or key, a bad value, an empty list
+ * after ':' or an empty item, and a key given twice (which value was meant
+ * would be a guess). */
 bool pipe_parse_method(const char *spec, pipe_method *out, char *err,
                        size_t errlen);
+/* scene_load, then its ao.method checked as a method spec, so that a bad one
+ * is bad input whichever tool reads the file and whatever method it is
+ * given ("FILE: ao.method: ..."; *out freed). Every tool loads scenes
+ * through this: the scene wing cannot check a spec itself, since the
+ * pipeline sits above it (docs/ARCHITECTURE.md). */
+bool pipe_load_scene(const char *path, scene *out, scene_error *err);
+/* The check alone, for a scene loaded otherwise (scene_load_string). */
+bool pipe_check_scene_method(const scene *s, const char *path,
+                             scene_error *err);
 /* What pipe_parse_method accepts, for usage texts: every method of the
  * library's table with its summary and knobs, the keys the tools add
  * (source, smooth) and raytrace with its own. */
