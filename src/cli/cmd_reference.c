@@ -116,7 +116,9 @@ int cli_cmd_reference(int argc, char **argv)
         case 'C': d.cache_dir = NULL; break;
         case 'q': d.quiet = true; break;
         case 'h': fputs(k_usage, stdout); return CLI_OK;
-        default: fputs(k_usage, stderr); return CLI_USAGE;
+        default: /* getopt has said which option */
+            fputs("curvao reference: see curvao reference --help\n", stderr);
+            return CLI_USAGE;
         }
         if (expected) {
             fprintf(stderr, "curvao reference: --%s: expected %s, got \"%s\"\n",
@@ -125,8 +127,11 @@ int cli_cmd_reference(int argc, char **argv)
         }
     }
     if (!scene_path || !out || optind < argc) {
-        fprintf(stderr, "curvao reference: --scene and --out are required\n%s",
-                k_usage);
+        fprintf(stderr,
+                "curvao reference: %s\ncurvao reference: see curvao "
+                "reference --help\n",
+                optind < argc ? "unexpected argument"
+                              : "--scene and --out are required");
         return CLI_USAGE;
     }
     scene s;

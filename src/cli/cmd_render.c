@@ -135,14 +135,16 @@ static int parse_args(int argc, char **argv, render_opts *o)
             }
             o->has_method = true;
             break;
-        default: print_usage(stderr); return CLI_USAGE;
+        default: /* getopt has said which option */
+            fprintf(stderr, "curvao render: see curvao render --help\n");
+            return CLI_USAGE;
         }
     }
     if (!o->scene || !o->out || optind < argc) {
         fprintf(stderr, "curvao render: %s\n",
                 optind < argc ? "unexpected argument"
                               : "--scene and --out are required");
-        print_usage(stderr);
+        fprintf(stderr, "curvao render: see curvao render --help\n");
         return CLI_USAGE;
     }
     return CLI_OK;

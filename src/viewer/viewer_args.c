@@ -216,7 +216,9 @@ int viewer_parse_args(int argc, char **argv, view_opts *o)
             break;
         case 'd': ok = parse_display(optarg, &o->display); break;
         case 'a': ok = parse_anim(optarg, &o->anim); break;
-        default: fputs(k_usage, stderr); return ARGS_USAGE;
+        default: /* getopt has said which option */
+            fputs("curvao view: see curvao view --help\n", stderr);
+            return ARGS_USAGE;
         }
     }
     if (!ok)
@@ -225,7 +227,7 @@ int viewer_parse_args(int argc, char **argv, view_opts *o)
         fprintf(stderr, "curvao view: %s\n",
                 optind < argc ? "unexpected argument"
                               : "--scene (or --state) is required");
-        fputs(k_usage, stderr);
+        fputs("curvao view: see curvao view --help\n", stderr);
         return ARGS_USAGE;
     }
     if (o->wait_reference && !o->live_error && o->display != UI_DISPLAY_ERROR) {
