@@ -146,6 +146,33 @@ static void test_missing_file(void **state)
     assert_non_null(strstr(e.msg, "/nonexistent/scene.json: cannot open"));
 }
 
+/* A mesh file that assimp reads but that holds no triangle (an OBJ of one
+   line) is named by its object, beside a floor that would draw. */
+static void test_mesh_without_triangles(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/curvao-lines-XXXXXX", obj[512], json[1024];
+    assert_non_null(mkdtemp(dir));
+    snprintf(obj, sizeof obj, "%s/line.obj", dir);
+    FILE *f = fopen(obj, "w");
+    assert_non_null(f);
+    fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n", f);
+    assert_int_equal(fclose(f), 0);
+    snprintf(json, sizeof json,
+             "{" CAMERA ", " AO ", \"objects\": [" PLANE
+             ", {\"type\": \"mesh\", \"path\": \"%s\"}]}",
+             obj);
+    scene s;
+    scene_error e = {{0}};
+    bool ok = scene_load_string("lines.json", json, &s, &e);
+    printf("%s\n", e.msg);
+    remove(obj);
+    rmdir(dir);
+    assert_false(ok);
+    assert_non_null(strstr(e.msg, "lines.json: objects[1]: expected a mesh "
+                                  "with at least one triangle, got none"));
+}
+
 static int run_cli(const char *scene_path, const char *out_dir)
 {
     char cmd[4096];
@@ -185,6 +212,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_messages_name_file_path_and_expectation),
         cmocka_unit_test(test_missing_file),
+        cmocka_unit_test(test_mesh_without_triangles),
         cmocka_unit_test(test_cli_exits_2_and_writes_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -352,6 +352,11 @@ static bool parse_object(const sj_ctx *c, const cJSON *obj, int index,
         if (!check_vertices(c, path, &b->mesh, first_vertex))
             return false;
         out->index_count = b->mesh.index_count - out->first_index;
+        /* a file of lines or points: said here, where the object is named */
+        if (k_types[i].build == build_mesh && out->index_count == 0)
+            return sj_fail(c, path,
+                           "expected a mesh with at least one triangle, got "
+                           "none (only lines or points)");
         if (b->mesh.index_count / 3 > SCENE_MAX_TRIANGLES)
             return sj_fail(c, path,
                            "expected at most %u triangles in the scene, got "
