@@ -181,6 +181,8 @@ static bool apply_params(pipe_method *m, const char *who, char *params,
     }
     /* At most one item per two characters of the 160-byte spec. */
     const char *keys[80], *values[80];
+    _Static_assert(sizeof((pipe_method *)0)->spec <= 2 * 80,
+                   "room for every item of a spec");
     int n = 0;
     for (char *kv = params;; n++) {
         char *comma = strchr(kv, ',');
