@@ -295,17 +295,58 @@ bool pipe_load_scene(const char *path, scene *out, scene_error *err)
     return false;
 }
 
-/* One "key=  what it must be" line of the help. */
-static void print_key(FILE *f, const char *key, const char *expected)
+/* One "key=  what it must be [default]" line of the help. */
+static void print_key(FILE *f, const char *key, const char *expected,
+                      const char *dflt)
 {
     char k[32];
     snprintf(k, sizeof k, "%s=", key);
-    fprintf(f, "      %-12s%s\n", k, expected);
+    fprintf(f, "      %-12s%s", k, expected);
+    if (dflt && *dflt)
+        fprintf(f, " [%s]", dflt);
+    fputc('\n', f);
+}
+
+/* The default of knob k for method m, as a spec would spell it: what the
+   zero desc's defaults hold (cao_desc_defaults), by name, special word or
+   number. */
+static void knob_default(cao_method m, cao_knob k, char *out, size_t n)
+{
+    const cao_knob_info *ki = cao_knob_info_of(k);
+    cao_desc d = {.method = m};
+    d = cao_desc_defaults(&d);
+    double v = cao_knob_get(&d, k);
+    if (k == CAO_KNOB_T_H) /* follows the scene's R (cao_desc.t_h 0) */
+        snprintf(out, n, "R");
+    else if (ki->special_word && v == ki->special_value)
+        snprintf(out, n, "%s", ki->special_word);
+    else if (ki->zero_stored_as != 0 && v == ki->zero_stored_as)
+        snprintf(out, n, "0");
+    else if (ki->names && v >= 1)
+        snprintf(out, n, "%s", ki->names[(int)v - 1]);
+    else
+        snprintf(out, n, "%g", v);
+}
+
+/* A tool key's default for method m ("" where it has none to show). */
+static void tool_default(cao_method m, const char *key, char *out, size_t n)
+{
+    cao_desc d = {.method = m};
+    d = cao_desc_defaults(&d);
+    out[0] = '\0';
+    if (strcmp(key, "source") == 0)
+        snprintf(out, n, "screen");
+    else if (strcmp(key, "smooth") == 0)
+        snprintf(out, n, "%g", (double)PIPE_DEFAULT_SMOOTH);
+    else if (strcmp(key, "normals") == 0)
+        snprintf(out, n, "gbuffer");
+    else if (strcmp(key, "scale") == 0)
+        snprintf(out, n, "%g", (double)d.resolution_scale);
 }
 
 void pipe_print_method_help(FILE *f)
 {
-    fputs("methods (--method NAME or NAME:KEY=VALUE,...):\n", f);
+    fputs("methods (--method NAME or NAME:KEY=VALUE,...; [the default]):\n", f);
     for (int i = 1; i < CAO_METHOD_COUNT_; i++) {
         const cao_method_info *mi = cao_method_info_of((cao_method)i);
         if (!mi)
@@ -313,19 +354,24 @@ void pipe_print_method_help(FILE *f)
         fprintf(f, "  %-12s%s\n", mi->name, mi->summary);
         pipe_method m = {.kind = PIPE_KIND_AO, .desc.method = mi->method};
         const tool_key *tools = tool_keys_for(&m);
-        for (const tool_key *t = tools; t->key; t++)
-            print_key(f, t->key, t->expected);
+        char dflt[64];
+        for (const tool_key *t = tools; t->key; t++) {
+            tool_default(mi->method, t->key, dflt, sizeof dflt);
+            print_key(f, t->key, t->expected, dflt);
+        }
         for (int k = 0; k < CAO_KNOB_COUNT_; k++) {
             const cao_knob_info *ki = cao_knob_info_of((cao_knob)k);
-            if ((mi->knobs & (1u << k)) && !is_tool_key(tools, ki->key))
-                print_key(f, ki->key,
-                          cao_knob_expected_for(mi->method, (cao_knob)k));
+            if (!(mi->knobs & (1u << k)) || is_tool_key(tools, ki->key))
+                continue;
+            knob_default(mi->method, (cao_knob)k, dflt, sizeof dflt);
+            print_key(f, ki->key,
+                      cao_knob_expected_for(mi->method, (cao_knob)k), dflt);
         }
     }
     fprintf(f, "  %-12s%s\n", "raytrace",
             "the Embree reference (binary visibility, rays of length R)");
     for (const tool_key *t = k_ray_keys; t->key; t++)
-        print_key(f, t->key, t->expected);
+        print_key(f, t->key, t->expected, NULL);
 }
 
 bool pipe_is_curvature(const pipe_method *m)
