@@ -443,6 +443,7 @@ static void test_bench_bad_option_values(void **state)
         {"--backend vulkan",
          "--backend: expected egl or osmesa, got \"vulkan\""},
         {"--depth z", "--depth: expected linear, hw or hw-reverse"},
+        {"--stiff /nonexistent", "--stiff: expected a directory"},
         {"--motion-spp 0", "--motion-spp: expected an integer in [1, 4096]"},
         /* a value a method narrows its knob against, refused as it is
            parsed, not as a failed row */

@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/utsname.h>
 #include <time.h>
 #include <unistd.h>
@@ -239,6 +240,15 @@ bool bench_validate(const bench_opts *o, char *err, size_t errlen)
     }
     /* The stiff set runs the sheet's presets, not o's methods. */
     bench_opts stiff_opts = {.method_count = 0};
+    struct stat st;
+    if (o->stiff_dir &&
+        (stat(o->stiff_dir, &st) != 0 || !S_ISDIR(st.st_mode))) {
+        util_set_error(err, errlen,
+                       "--stiff: expected a directory of the stiff scenes "
+                       "(%s.json, ...), got \"%s\"",
+                       bench_stiff_scenes[0].name, o->stiff_dir);
+        return false;
+    }
     if (o->stiff_dir)
         for (int i = 0; i < bench_stiff_scene_count; i++) {
             char path[4096];
