@@ -222,6 +222,31 @@ static void md_precompute_table(const bench_run *run, FILE *f)
     }
 }
 
+/* One line naming the parts of a full run that this one left out (--no-sweeps,
+   --no-stiff, --no-precompute, no --path), so that a missing table reads as
+   not run rather than as lost. */
+static void md_parts_not_run(const bench_run *run, FILE *f)
+{
+    const char *parts[5];
+    int n = 0;
+    if (!has_kind(run, BENCH_KIND_RESOLUTION))
+        parts[n++] = "the resolution sweep";
+    if (!has_kind(run, BENCH_KIND_RADIUS))
+        parts[n++] = "the radius sweep";
+    if (!has_kind(run, BENCH_KIND_STIFF))
+        parts[n++] = "the stiff set";
+    if (!run->precompute_count)
+        parts[n++] = "the per-vertex precompute";
+    if (!has_kind(run, BENCH_KIND_PATH))
+        parts[n++] = "the path suite";
+    if (n == 0)
+        return;
+    fputs("\nNot run in this run: ", f);
+    for (int i = 0; i < n; i++)
+        fprintf(f, "%s%s", parts[i],
+                i + 1 == n ? ".\n" : (i + 2 == n ? " and " : ", "));
+}
+
 void bench_print_markdown(const bench_run *run, FILE *f)
 {
     fprintf(f, "# curvao benchmark %s\n\n", run->id);
@@ -240,4 +265,5 @@ void bench_print_markdown(const bench_run *run, FILE *f)
     md_precompute_table(run, f);
     bench_print_path_markdown(run, f);
     bench_print_failures(run, f);
+    md_parts_not_run(run, f);
 }
