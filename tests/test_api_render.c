@@ -147,6 +147,18 @@ static void test_gl_state_is_restored(void **state)
     ta_gbuffer_free(&g);
 }
 
+/* The AO rendered with some caller state set (what) is the clean AO, to the
+   bit. */
+static void assert_same_ao(const char *spec, const char *what,
+                           const float *clean, const float *other, int n)
+{
+    long differ = 0;
+    for (int p = 0; p < n; p++)
+        differ += clean[p] != other[p];
+    printf("%s with %s: %ld of %d px differ\n", spec, what, differ, n);
+    assert_int_equal(differ, 0);
+}
+
 /* A sampler object the caller left bound overrides its unit's texture
    parameters: nearest filtering would read the footprint normals of
    curv's wedge reading (horizon=wedge,filter=on: half size, read between
@@ -172,12 +184,8 @@ static void test_callers_samplers_do_not_apply(void **state)
             glBindSampler(unit, sm);
         }
         float *bound = render_at(specs[i], W, H, false);
-        long differ = 0;
-        for (int p = 0; p < W * H; p++)
-            differ += clean[p] != bound[p];
-        printf("%s with the caller's samplers bound: %ld of %d px differ\n",
-               specs[i], differ, W * H);
-        assert_int_equal(differ, 0);
+        assert_same_ao(specs[i], "the caller's samplers bound", clean, bound,
+                       W * H);
         for (GLuint unit = 0; unit < 6; unit++) {
             GLint got = -1;
             glActiveTexture(GL_TEXTURE0 + unit);
@@ -255,13 +263,8 @@ static void test_callers_raster_state_does_not_apply(void **state)
         set_hostile_raster_state();
         float *hostile = render_at(specs[i], W, H, false);
         check_and_reset_hostile_raster_state();
-        long differ = 0;
-        for (int p = 0; p < W * H; p++)
-            differ += clean[p] != hostile[p];
-        printf("%s with the caller's raster state left set: %ld of %d px "
-               "differ\n",
-               specs[i], differ, W * H);
-        assert_int_equal(differ, 0);
+        assert_same_ao(specs[i], "the caller's raster state left set", clean,
+                       hostile, W * H);
         free(clean);
         free(hostile);
     }

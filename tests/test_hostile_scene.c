@@ -388,6 +388,22 @@ static void test_cli_options_bounded(void **state)
     expect_cli_refused("reference", "--threads 99999999999", "--threads");
 }
 
+/* The control beside a refusal: render of the last custom.json (what
+   expect_cli_refused_in wrote) with method into g_dir/out_name exits 0 and
+   writes its output. */
+static void expect_cli_renders(const char *out_name, const char *method)
+{
+    char scene_path[256], out[256], args[2048];
+    snprintf(scene_path, sizeof scene_path, "%s/custom.json", g_dir);
+    snprintf(out, sizeof out, "%s/%s", g_dir, out_name);
+    snprintf(args, sizeof args,
+             "render --scene '%s' --size 16x16 --out '%s' --method %s",
+             scene_path, out, method);
+    assert_int_equal(run(args), 0);
+    struct stat st;
+    assert_int_equal(stat(out, &st), 0);
+}
+
 /* Method specs: a key given twice, an empty list after ':' and empty
  * items are refused as ambiguous, by render and bench alike; the control
  * (the same keys once each) runs. */
@@ -411,16 +427,7 @@ static void test_cli_method_spec_strict(void **state)
     /* a tool key (source) and a library knob are each "given" once too */
     expect_cli_refused("render", "--method curv-ball:source=mesh,source=screen",
                        "source: given twice");
-    char scene_path[256], out[256], args[2048];
-    snprintf(scene_path, sizeof scene_path, "%s/custom.json", g_dir);
-    snprintf(out, sizeof out, "%s/out-spec-ok", g_dir);
-    snprintf(args, sizeof args,
-             "render --scene '%s' --size 16x16 --out '%s' --method "
-             "curv:steps=6,crease=off",
-             scene_path, out);
-    assert_int_equal(run(args), 0);
-    struct stat st;
-    assert_int_equal(stat(out, &st), 0);
+    expect_cli_renders("out-spec-ok", "curv:steps=6,crease=off");
 }
 
 /* A bad "ao.method" in the file is bad input whenever the file is read:
@@ -462,16 +469,7 @@ static void test_cli_smoothing_work_bounded(void **state)
         "render", "--method curv-ball:source=mesh,smooth=1000",
         "smooth: expected a smoothing whose work fits the bound of 1e+09");
     /* The control: the default smoothing (R / 4) on the same scene runs. */
-    char scene_path[256], out[256], args[2048];
-    snprintf(scene_path, sizeof scene_path, "%s/custom.json", g_dir);
-    snprintf(out, sizeof out, "%s/out-ok", g_dir);
-    snprintf(args, sizeof args,
-             "render --scene '%s' --size 16x16 --out '%s' --method "
-             "curv-ball:source=mesh",
-             scene_path, out);
-    assert_int_equal(run(args), 0);
-    struct stat st;
-    assert_int_equal(stat(out, &st), 0);
+    expect_cli_renders("out-ok", "curv-ball:source=mesh");
 }
 
 static void test_cli_out_root_and_too_long(void **state)
