@@ -427,6 +427,13 @@ static void test_cli_method_spec_strict(void **state)
     /* a tool key (source) and a library knob are each "given" once too */
     expect_cli_refused("render", "--method curv-ball:source=mesh,source=screen",
                        "source: given twice");
+    /* a spec too long to keep is refused, not cut to another spec */
+    char opts[400] = "--method curv:steps=6";
+    while (strlen(opts) < 200)
+        strcat(opts, ",mask=on");
+    expect_cli_refused("render", opts,
+                       "--method: expected a method spec of at most 159 "
+                       "characters");
     expect_cli_renders("out-spec-ok", "curv:steps=6,crease=off");
 }
 

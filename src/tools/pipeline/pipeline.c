@@ -239,10 +239,19 @@ static bool parse_spec(const char *spec, bool from_file, pipe_method *out,
 {
     memset(out, 0, sizeof *out);
     out->smooth = PIPE_DEFAULT_SMOOTH;
+    /* cut to fit, a spec would be parsed as another one */
+    if (strlen(spec) >= sizeof out->spec) {
+        snprintf(err, errlen,
+                 "%s: expected a method spec of at most %zu characters, got "
+                 "%zu",
+                 from_file ? "ao.method" : "--method", sizeof out->spec - 1,
+                 strlen(spec));
+        return false;
+    }
     snprintf(out->spec, sizeof out->spec, "%s", spec);
     char who[sizeof out->spec + 16];
     snprintf(who, sizeof who, from_file ? "\"%s\"" : "--method %s", out->spec);
-    char buf[160];
+    char buf[sizeof out->spec];
     snprintf(buf, sizeof buf, "%s", spec);
     char *params = strchr(buf, ':');
     if (params)
