@@ -73,7 +73,7 @@ curvao_wing(reference SOURCES reference/reference.c reference/ref_embree.c
 target_compile_definitions(curvao_reference PRIVATE CURVAO_CACHE_DIR="${CURVAO_CACHE_DIR}")
 
 # pipeline: method spec <-> cao_desc, scene -> G-buffer -> AO.
-curvao_wing(pipeline SOURCES pipeline/pipeline.c
+curvao_wing(pipeline SOURCES pipeline/pipeline.c pipeline/pipeline_spec.c
             LINKS curvao_gpu curvao_vcurv curvao::curvao)
 
 # bench: the benchmark's run (presets, timing, scenes, sweeps, suites) and

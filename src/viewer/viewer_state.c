@@ -30,19 +30,11 @@ static void method_spec(const viewer *vw, char *out, size_t n)
         if (v == 0)
             continue; /* the default */
         char val[48];
-        if (k == CAO_KNOB_SOURCE)
+        if (k == CAO_KNOB_SOURCE) /* the tools' key: mesh, not texture */
             snprintf(val, sizeof val, "%s",
                      v == CAO_SOURCE_TEXTURE ? "mesh" : "screen");
-        else if (ki->names)
-            snprintf(val, sizeof val, "%s", ki->names[(int)v - 1]);
-        else if (ki->special_word && v == ki->special_value)
-            snprintf(val, sizeof val, "%s", ki->special_word);
-        else if (ki->zero_stored_as != 0 && v == ki->zero_stored_as)
-            snprintf(val, sizeof val, "0");
-        else if (ki->is_integer)
-            snprintf(val, sizeof val, "%d", (int)v);
         else
-            snprintf(val, sizeof val, "%.9g", v);
+            pipe_knob_text((cao_knob)k, v, val, sizeof val);
         size_t l = strlen(out);
         snprintf(out + l, n - l, "%c%s=%s", sep, ki->key, val);
         sep = ',';

@@ -52,6 +52,10 @@ bool pipe_check_scene_method(const scene *s, const char *path,
  * library's table with its summary and knobs, the keys the tools add
  * (source, smooth) and raytrace with its own. */
 void pipe_print_method_help(FILE *f);
+/* The value v of knob k as a method spec spells it (the value's name, the
+ * special word, "0" for a zero stored otherwise, or the number), for help
+ * texts and specs written back (the viewer's saved state). */
+void pipe_knob_text(cao_knob k, double v, char *out, size_t n);
 
 /* What the AO library is handed as depth (--depth; docs/DESIGN.md 11). */
 typedef enum pipe_depth {
