@@ -15,7 +15,12 @@
 
 bool bench_gnuplot_available(char *err, size_t n)
 {
-    if (system("command -v gnuplot >/dev/null 2>&1") == 0)
+    /* asked before every sheet and plot set: one shell a process answers
+       it (the bench calls it from its main thread only) */
+    static int found = -1;
+    if (found < 0)
+        found = system("command -v gnuplot >/dev/null 2>&1") == 0;
+    if (found)
         return true;
     util_set_error(err, n,
                    "gnuplot not found: install gnuplot-nox "

@@ -22,7 +22,8 @@ bool bench_plot_all(const bench_run *run, const char *out_dir, char *err,
 
 /* --- shared with bench_sheet.c ------------------------------------------- */
 
-/* False with "install gnuplot-nox" when no gnuplot is on PATH. */
+/* False with "install gnuplot-nox" when no gnuplot is on PATH (looked up
+   once a process). */
 bool bench_gnuplot_available(char *err, size_t n);
 /* Runs `gnuplot script`, stderr into log_path; false with the log's first
  * line on failure. */
