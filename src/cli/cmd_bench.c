@@ -9,6 +9,7 @@
 #include "bench_exec.h"
 #include "cli_cmds.h"
 #include "pipeline.h"
+#include "reference.h"
 #include "util.h"
 
 #include <getopt.h>
@@ -213,10 +214,7 @@ static int parse_args(int argc, char **argv, bench_opts *o)
                 snprintf(expect, sizeof expect, "a number of seconds > 0");
             break;
         case 'e':
-            /* AO is in [0, 1]: a standard error above 1 stops nothing
-               (raytrace:stderr= takes the same range). */
-            if (!util_parse_float(optarg, true, &o->target_stderr) ||
-                o->target_stderr > 1.0f)
+            if (!ref_parse_target_stderr(optarg, &o->target_stderr))
                 snprintf(expect, sizeof expect, "a number in (0, 1]");
             break;
         case 'b':

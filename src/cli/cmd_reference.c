@@ -93,10 +93,7 @@ int cli_cmd_reference(int argc, char **argv)
                 expected = "an integer in [1, " UTIL_STR(REF_CLI_MAX_SPP) "]";
             break;
         case 'e':
-            /* AO is in [0, 1]: a standard error above 1 stops nothing
-               (raytrace:stderr= takes the same range). */
-            if (!util_parse_float(optarg, true, &d.target_stderr) ||
-                d.target_stderr > 1.0f)
+            if (!ref_parse_target_stderr(optarg, &d.target_stderr))
                 expected = "a number in (0, 1]";
             break;
         case 'd':

@@ -509,6 +509,15 @@ static bool trace_image(const scene *s, const ref_desc *d, ref_image *out,
     return ok;
 }
 
+bool ref_parse_target_stderr(const char *text, float *out)
+{
+    float v;
+    if (!util_parse_float(text, true, &v) || v > 1.0f)
+        return false;
+    *out = v;
+    return true;
+}
+
 bool ref_render(const scene *s, const ref_desc *d, ref_image *out,
                 ref_stats *st_out, char *err, size_t n)
 {

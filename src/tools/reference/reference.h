@@ -49,6 +49,11 @@ typedef struct ref_desc {
     atomic_int *progress;
 } ref_desc;
 
+/* A --target-stderr: a number in (0, 1] once kept as a float (AO is in
+ * [0, 1], so a standard error above 1 stops nothing; 1e-50 rounds to 0).
+ * False otherwise, *out unchanged. */
+bool ref_parse_target_stderr(const char *text, float *out);
+
 typedef enum ref_bvh_quality {
     REF_BVH_DEFAULT = 0, /* the fastest total on the dragon (reference.c) */
     REF_BVH_LOW,
