@@ -240,28 +240,28 @@ bool bench_validate(const bench_opts *o, char *err, size_t errlen)
     }
     /* The stiff set runs the sheet's presets, not o's methods. */
     bench_opts stiff_opts = {.method_count = 0};
+    if (!o->stiff_dir)
+        return true;
     struct stat st;
-    if (o->stiff_dir &&
-        (stat(o->stiff_dir, &st) != 0 || !S_ISDIR(st.st_mode))) {
+    if (stat(o->stiff_dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
         util_set_error(err, errlen,
                        "--stiff: expected a directory of the stiff scenes "
                        "(%s.json, ...), got \"%s\"",
                        bench_stiff_scenes[0].name, o->stiff_dir);
         return false;
     }
-    if (o->stiff_dir)
-        for (int i = 0; i < bench_stiff_scene_count; i++) {
-            char path[4096];
-            snprintf(path, sizeof path, "%s/%s.json", o->stiff_dir,
-                     bench_stiff_scenes[i].name);
-            if (!validate_scene(&stiff_opts, path, NULL, err, errlen)) {
-                size_t len = errlen ? strlen(err) : 0;
-                if (len + 1 < errlen)
-                    util_set_error(err + len, errlen - len, " (--stiff %s)",
-                                   o->stiff_dir);
-                return false;
-            }
+    for (int i = 0; i < bench_stiff_scene_count; i++) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s.json", o->stiff_dir,
+                 bench_stiff_scenes[i].name);
+        if (!validate_scene(&stiff_opts, path, NULL, err, errlen)) {
+            size_t len = errlen ? strlen(err) : 0;
+            if (len + 1 < errlen)
+                util_set_error(err + len, errlen - len, " (--stiff %s)",
+                               o->stiff_dir);
+            return false;
         }
+    }
     return true;
 }
 
